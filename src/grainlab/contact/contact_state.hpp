@@ -1,0 +1,33 @@
+#pragma once
+// What a contact law sees (kinematics computed once per contact), what it keeps between
+// steps (history), and what it returns (forces and this step's energy increments).
+#include "grainlab/core/vec3.hpp"
+
+namespace grainlab::contact {
+
+struct ContactKinematics {
+    Vec3 normal;               // unit vector from body i towards body j
+    double overlap;            // alpha_n > 0 (paper 002, eq 1)
+    double effective_radius;   // R* = ri rj / (ri + rj); ri for a wall
+    double effective_mass;     // m* = mi mj / (mi + mj); mi for a wall
+    Vec3 relative_velocity;    // velocity of i's contact point relative to j's
+    double time_step;
+};
+
+struct ContactHistory {
+    Vec3 tangential_force;            // elastic shear spring force on body i (paper 002, eq 2)
+    double tangential_strain_energy;  // E_st of this contact (eq 32)
+    double friction_dissipated;       // accumulated E_f of this contact (eq 30)
+};
+
+struct ContactResponse {
+    Vec3 force_on_i;                // total contact force on body i (j gets the opposite)
+    double normal_force;            // |Fn| actually applied, >= 0 (no tension)
+    double normal_strain_energy;    // E_sn of this contact now (closed form, eq 31)
+    double tangential_energy_step;  // delta E_st this step (eq 33)
+    double friction_step;           // delta E_f this step (eq 29)
+    double damping_step;            // energy removed by contact viscous damping this step
+    bool sliding;                   // |Ft trial| > mu |Fn| (eq 4 invoked)
+};
+
+}  // namespace grainlab::contact

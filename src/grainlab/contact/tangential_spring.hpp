@@ -1,0 +1,75 @@
+#pragma once
+// Incremental tangential spring with Coulomb slip, shared by every contact law.
+// Paper 002: eq 2 (increment), eq 4 (slip), eq 29 (friction), eq 33 (tangential strain energy).
+#include <cmath>
+
+#include "grainlab/contact/contact_state.hpp"
+
+namespace grainlab::contact {
+
+struct TangentialOutcome {
+    Vec3 force;             // tangential force on body i (spring + dashpot while sticking)
+    double strain_step;     // delta E_st
+    double friction_step;   // delta E_f
+    double damping_step;    // energy removed by the tangential dashpot
+    bool sliding;
+};
+
+// Rotates the stored spring force into the current contact plane, keeping its magnitude
+// (the spring rotates with the contact, as in LAMMPS and PFC).
+inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& normal) {
+    const double magnitude2 = norm2(spring);
+    if (magnitude2 == 0.0) return spring;
+    const Vec3 projected = spring - normal * dot(spring, normal);
+    const double projected2 = norm2(projected);
+    if (projected2 == 0.0) return {};
+    return projected * std::sqrt(magnitude2 / projected2);
+}
+
+// Energy split. With F_old the rotated spring force, F_trial = F_old - kt d (eq 2) and F_new
+// the force after the slip check, the energy the contact receives, -(F_old + F_new)/2 . d,
+// splits exactly into
+//   delta E_st = (F_old + F_new)/2 . (F_new - F_old) / kt        (eq 33, signed)
+//   delta E_f  = (F_old + F_new)/2 . (F_trial - F_new) / kt      (eq 29)
+// Eq 29 is written with magnitudes; the projection used here is identical when the forces
+// are colinear (steady sliding) and makes the split exact, so the ledger closes.
+inline TangentialOutcome update_tangential_spring(ContactHistory& history,
+                                                  const ContactKinematics& k,
+                                                  double tangential_stiffness,
+                                                  double tangential_damping, double friction,
+                                                  double normal_force) {
+    TangentialOutcome out{};
+    const Vec3 v_normal = k.normal * dot(k.relative_velocity, k.normal);
+    const Vec3 v_tangential = k.relative_velocity - v_normal;
+    const Vec3 displacement = v_tangential * k.time_step;  // delta alpha_t of eq 2
+    const Vec3 old_spring = rotate_into_plane(history.tangential_force, k.normal);
+    if (tangential_stiffness <= 0.0) {
+        history.tangential_force = {};
+        return out;
+    }
+    const Vec3 trial_spring = old_spring - displacement * tangential_stiffness;
+    const Vec3 dashpot = v_tangential * (-tangential_damping);
+    const Vec3 trial_total = trial_spring + dashpot;
+    const double limit = friction * normal_force;  // eq 4
+    const double trial2 = norm2(trial_total);
+    Vec3 new_spring = trial_spring;
+    if (trial2 > limit * limit) {
+        out.sliding = true;
+        const double scale = trial2 > 0.0 ? limit / std::sqrt(trial2) : 0.0;
+        new_spring = trial_total * scale;  // the dashpot does not act while sliding
+        out.force = new_spring;
+        const Vec3 mean = (old_spring + new_spring) * 0.5;
+        out.friction_step = dot(mean, trial_spring - new_spring) / tangential_stiffness;
+    } else {
+        out.force = trial_total;
+        out.damping_step = -dot(dashpot, displacement);
+    }
+    const Vec3 mean = (old_spring + new_spring) * 0.5;
+    out.strain_step = dot(mean, new_spring - old_spring) / tangential_stiffness;
+    history.tangential_force = new_spring;
+    history.tangential_strain_energy += out.strain_step;
+    history.friction_dissipated += out.friction_step;
+    return out;
+}
+
+}  // namespace grainlab::contact

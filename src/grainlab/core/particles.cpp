@@ -1,0 +1,59 @@
+#include "grainlab/core/particles.hpp"
+
+#include <numbers>
+
+namespace grainlab {
+
+std::size_t ParticleStore::add_sphere(const Vec3& x, double r, double density,
+                                      std::uint16_t material_id, const Vec3& v, const Vec3& w) {
+    const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    id.push_back(static_cast<ParticleId>(id.size()));
+    material.push_back(material_id);
+    radius.push_back(r);
+    mass.push_back(m);
+    inertia.push_back(0.4 * m * r * r);
+    position.push_back(x);
+    velocity.push_back(v);
+    angular_velocity.push_back(w);
+    force.push_back({});
+    torque.push_back({});
+    return id.size() - 1;
+}
+
+namespace {
+template <class T>
+void apply_order(std::vector<T>& values, std::span<const std::size_t> order, std::vector<T>& scratch) {
+    scratch.resize(values.size());
+    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[order[k]];
+    values.swap(scratch);
+}
+}  // namespace
+
+void ParticleStore::permute(std::span<const std::size_t> order) {
+    {
+        std::vector<ParticleId> s;
+        apply_order(id, order, s);
+    }
+    {
+        std::vector<std::uint16_t> s;
+        apply_order(material, order, s);
+    }
+    std::vector<double> sd;
+    apply_order(radius, order, sd);
+    apply_order(mass, order, sd);
+    apply_order(inertia, order, sd);
+    std::vector<Vec3> sv;
+    apply_order(position, order, sv);
+    apply_order(velocity, order, sv);
+    apply_order(angular_velocity, order, sv);
+    apply_order(force, order, sv);
+    apply_order(torque, order, sv);
+}
+
+double ParticleStore::solid_volume() const {
+    double v = 0.0;
+    for (double r : radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    return v;
+}
+
+}  // namespace grainlab

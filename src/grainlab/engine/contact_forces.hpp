@@ -1,0 +1,115 @@
+#pragma once
+// The force loops over particle pairs and particle-wall contacts, written once for any
+// contact law (template), with the ledger terms booked as each force is computed.
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/plane_wall.hpp"
+#include "grainlab/contact/contact_model.hpp"
+#include "grainlab/core/particles.hpp"
+#include "grainlab/engine/contact_tally.hpp"
+#include "grainlab/neighbor/contact_lists.hpp"
+
+namespace grainlab::engine {
+
+// A contact that has opened hands its residual tangential strain energy to friction
+// (paper 002, after eq 36) and forgets its history.
+inline void release_contact(contact::ContactHistory& h, ContactTally& tally) {
+    tally.friction_step += h.tangential_strain_energy;
+    h = {};
+}
+
+template <bool Observe, class Table>
+void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
+                 const std::array<Vec3, 27>& shifts, double time_step, ContactTally& tally,
+                 std::vector<std::uint32_t>* contact_count) {
+    using Law = typename Table::Law_t;
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+        contact::ContactHistory& history = pairs.history[k];
+        const Vec3 branch = p.position[j] + shifts[pairs.image[k]] - p.position[i];
+        const double ri = p.radius[i], rj = p.radius[j];
+        const double reach = ri + rj;
+        const double dist2 = norm2(branch);
+        if (dist2 >= reach * reach) {
+            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
+                release_contact(history, tally);
+            else
+                history.friction_dissipated = 0.0;
+            continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const double overlap = reach - dist;
+        const Vec3 n = branch * (1.0 / dist);
+        const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+        const Vec3 v_rel = p.velocity[i] - p.velocity[j] +
+                           cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+        const double mi = p.mass[i], mj = p.mass[j];
+        const contact::ContactKinematics kin{n, overlap, ri * rj / reach, mi * mj / (mi + mj),
+                                             v_rel, time_step};
+        const contact::ContactResponse r =
+            Law::evaluate(table(p.material[i], p.material[j]), kin, history);
+        p.force[i] += r.force_on_i;
+        p.force[j] -= r.force_on_i;
+        const Vec3 moment = cross(n, r.force_on_i);
+        p.torque[i] += moment * arm_i;
+        p.torque[j] += moment * arm_j;
+        tally.strain_normal += r.normal_strain_energy;
+        tally.strain_tangential += history.tangential_strain_energy;
+        tally.friction_step += r.friction_step;
+        tally.damping_step += r.damping_step;
+        tally.note_overlap(overlap / std::min(ri, rj), i, j, false);
+        if constexpr (Observe) {
+            ++tally.contacts;
+            tally.sliding += r.sliding ? 1 : 0;
+            const Vec3 f_on_j = -r.force_on_i;
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
+            ++(*contact_count)[i];
+            ++(*contact_count)[j];
+        }
+    }
+}
+
+// Forces between particles and plane walls. `wall_force` receives, per wall, the total
+// force the wall exerts on the particles (for its work and its reaction).
+template <class Table>
+void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& contacts,
+                 const std::vector<boundary::PlaneWall>& walls, double time_step,
+                 ContactTally& tally, std::vector<Vec3>& wall_force) {
+    using Law = typename Table::Law_t;
+    wall_force.assign(walls.size(), Vec3{});
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+        const std::uint32_t i = contacts.particle[k];
+        const boundary::PlaneWall& wall = walls[contacts.wall[k]];
+        contact::ContactHistory& history = contacts.history[k];
+        const double ri = p.radius[i];
+        const double gap = wall.distance(p.position[i]);
+        if (gap >= ri) {
+            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
+                release_contact(history, tally);
+            else
+                history.friction_dissipated = 0.0;
+            continue;
+        }
+        const double overlap = ri - gap;
+        const Vec3 n = -wall.normal;  // from the particle towards the wall
+        const double arm = ri - 0.5 * overlap;
+        const Vec3 v_rel = p.velocity[i] - wall.velocity + cross(p.angular_velocity[i] * arm, n);
+        const contact::ContactKinematics kin{n, overlap, ri, p.mass[i], v_rel, time_step};
+        const contact::ContactResponse r =
+            Law::evaluate(table(p.material[i], wall.material), kin, history);
+        p.force[i] += r.force_on_i;
+        p.torque[i] += cross(n, r.force_on_i) * arm;
+        wall_force[contacts.wall[k]] += r.force_on_i;
+        tally.strain_normal += r.normal_strain_energy;
+        tally.strain_tangential += history.tangential_strain_energy;
+        tally.friction_step += r.friction_step;
+        tally.damping_step += r.damping_step;
+        tally.note_overlap(overlap / ri, i, contacts.wall[k], true);
+    }
+}
+
+}  // namespace grainlab::engine

@@ -1,0 +1,176 @@
+#include "grainlab/engine/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/engine/contact_forces.hpp"
+#include "grainlab/engine/integrator.hpp"
+
+namespace grainlab::engine {
+
+namespace {
+double mean_diameter(const ParticleStore& p) {
+    if (p.size() == 0) return 0.0;
+    return 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / p.size();
+}
+}  // namespace
+
+Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> materials,
+                       contact::LawKind law, SimulationSettings settings,
+                       std::optional<boundary::PeriodicBox> box,
+                       std::vector<boundary::PlaneWall> walls)
+    : particles_(std::move(particles)),
+      materials_(std::move(materials)),
+      law_(law),
+      model_(contact::make_contact_model(law, materials_)),
+      settings_(settings),
+      box_(box),
+      walls_(std::move(walls)),
+      search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_)) {
+    settings_.skin = search_.skin();
+    if (!(settings_.time_step > 0.0))
+        throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));
+    if (box_) {
+        const double r_max = particles_.size() ? *std::max_element(particles_.radius.begin(),
+                                                                   particles_.radius.end())
+                                               : 0.0;
+        const double cutoff = 2.0 * r_max + settings_.skin;
+        for (int a = 0; a < 3; ++a)
+            if (box_->periodic[a] && !(box_->length[a] > 2.0 * cutoff))
+                throw InputError(fmt::format(
+                    "periodic length along {} is {:.6g} m; it must exceed twice the largest "
+                    "diameter plus the skin ({:.6g} m)",
+                    "xyz"[a], box_->length[a], 2.0 * cutoff));
+    }
+    for (const auto& w : walls_)
+        if (w.material >= materials_.size())
+            throw InputError(fmt::format("wall '{}' refers to an unknown material", w.name));
+    previous_wall_force_.assign(walls_.size(), Vec3{});
+    wall_step_.assign(walls_.size(), Vec3{});
+    reset_ledger();
+}
+
+void Simulation::reset_ledger() {
+    search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
+    compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
+    previous_wall_force_ = wall_force_;
+    update_kinetic_energy(particles_, ledger_);
+    ledger_.E_strain_n = tally_.strain_normal;
+    ledger_.E_strain_t = tally_.strain_tangential;
+    ledger_.open();
+    finish_observation();
+}
+
+void Simulation::compute_forces(double kinematic_step, bool observe) {
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        particles_.force[i] = settings_.gravity * particles_.mass[i];
+        particles_.torque[i] = {};
+    }
+    tally_ = {};
+    if (observe) contact_count_.assign(particles_.size(), 0);
+    const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
+    std::visit(
+        [&](const auto& table) {
+            if (observe)
+                pair_forces<true>(table, particles_, pairs_, shifts, kinematic_step, tally_,
+                                  &contact_count_);
+            else
+                pair_forces<false>(table, particles_, pairs_, shifts, kinematic_step, tally_,
+                                   nullptr);
+            engine::wall_forces(table, particles_, wall_contacts_, walls_, kinematic_step, tally_,
+                        wall_force_);
+        },
+        model_);
+}
+
+void Simulation::step(bool observe) {
+    const double dt = settings_.time_step;
+    half_kick(particles_, dt, settings_.gravity, settings_.damping, ledger_);
+    drift(particles_, dt);
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        wall_step_[w] = walls_[w].velocity * dt;
+        walls_[w].point += wall_step_[w];
+    }
+    if (search_.needs_rebuild(particles_, walls_))
+        search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
+    compute_forces(dt, observe);
+    // Work of each wall on the sample, midpoint rule over the step.
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        ledger_.W_boundary += dot((previous_wall_force_[w] + wall_force_[w]) * 0.5, wall_step_[w]);
+        previous_wall_force_[w] = wall_force_[w];
+    }
+    ledger_.E_strain_n = tally_.strain_normal;
+    ledger_.E_strain_t = tally_.strain_tangential;
+    ledger_.E_friction += tally_.friction_step;
+    ledger_.E_damp_contact += tally_.damping_step;
+    half_kick(particles_, dt, settings_.gravity, settings_.damping, ledger_);
+    update_kinetic_energy(particles_, ledger_);
+    ++step_count_;
+    time_ += dt;
+    check_health();
+    if (observe) finish_observation();
+}
+
+void Simulation::finish_observation() {
+    Observation o;
+    const std::size_t n = particles_.size();
+    o.contacts = tally_.contacts;
+    o.coordination = n ? 2.0 * tally_.contacts / n : 0.0;
+    // Thornton (2000): Zm = (2 C - N1) / (N - N0 - N1).
+    std::size_t n0 = 0, n1 = 0;
+    for (std::uint32_t c : contact_count_) {
+        n0 += c == 0;
+        n1 += c == 1;
+    }
+    const double mechanical_particles = double(n) - n0 - n1;
+    o.mechanical_coordination =
+        mechanical_particles > 0 ? (2.0 * tally_.contacts - n1) / mechanical_particles : 0.0;
+    o.sliding_fraction = tally_.contacts ? double(tally_.sliding) / tally_.contacts : 0.0;
+    if (box_ && box_->periodic[0] && box_->periodic[1] && box_->periodic[2]) {
+        o.has_stress = true;
+        const double volume = box_->volume();
+        for (int k = 0; k < 9; ++k) o.stress[k] = tally_.stress_sum[k] / volume;
+        o.void_ratio = volume / particles_.solid_volume() - 1.0;
+    }
+    observation_ = o;
+}
+
+void Simulation::check_health() const {
+    const double kinetic = ledger_.kinetic();
+    if (!std::isfinite(kinetic) || !std::isfinite(ledger_.E_strain_n))
+        throw NumericalError(fmt::format(
+            "non-finite energy at step {} (t = {:.6g} s): kinetic {} J, normal strain {} J; "
+            "the time step {:.4g} s is probably too large",
+            step_count_, time_, kinetic, ledger_.E_strain_n, settings_.time_step));
+    if (tally_.worst_overlap_ratio > settings_.failure_overlap_ratio) {
+        const auto& p = particles_;
+        const std::string partner =
+            tally_.worst_is_wall ? fmt::format("wall '{}'", walls_[tally_.worst_second].name)
+                                 : fmt::format("particle {}", p.id[tally_.worst_second]);
+        throw NumericalError(fmt::format(
+            "overlap of {:.3g} x the radius between particle {} and {} at step {} "
+            "(t = {:.6g} s), above the failure threshold {:.3g}; the time step {:.4g} s is too "
+            "large or the loading too fast",
+            tally_.worst_overlap_ratio, p.id[tally_.worst_first], partner, step_count_, time_,
+            settings_.failure_overlap_ratio, settings_.time_step));
+    }
+}
+
+std::size_t Simulation::bytes() const {
+    const auto& p = particles_;
+    std::size_t b = p.id.capacity() * sizeof(ParticleId) +
+                    p.material.capacity() * sizeof(std::uint16_t) +
+                    (p.radius.capacity() + p.mass.capacity() + p.inertia.capacity()) * sizeof(double) +
+                    (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
+                     p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
+    b += pairs_.bytes() + search_.bytes();
+    b += wall_contacts_.particle.capacity() * 6 +
+         wall_contacts_.history.capacity() * sizeof(contact::ContactHistory);
+    return b;
+}
+
+}  // namespace grainlab::engine

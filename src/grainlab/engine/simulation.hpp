@@ -1,0 +1,100 @@
+#pragma once
+// A DEM simulation: particles, contacts, boundaries, integrator and energy ledger, advanced
+// in a fixed step order:
+//   1. half kick (forces of the previous step; gravity and body damping booked)
+//   2. drift of particles and walls
+//   3. neighbour-list rebuild when the skin criterion says so
+//   4. forces: gravity, particle pairs, walls (contact energy and wall work booked)
+//   5. half kick with the new forces; kinetic energy
+//   6. health check (finite values, overlap below the failure threshold)
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/plane_wall.hpp"
+#include "grainlab/contact/contact_model.hpp"
+#include "grainlab/core/particles.hpp"
+#include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/engine/contact_tally.hpp"
+#include "grainlab/engine/damping.hpp"
+#include "grainlab/neighbor/neighbor_search.hpp"
+
+namespace grainlab::engine {
+
+struct SimulationSettings {
+    double time_step = 0.0;  // s; must be set
+    double skin = 0.0;       // m; 0 picks 0.1 x the mean diameter
+    Vec3 gravity;
+    DampingSettings damping;
+    double failure_overlap_ratio = 0.5;  // overlap / smaller radius that counts as a blow-up
+};
+
+// Micro and macro quantities of an observed step.
+struct Observation {
+    std::size_t contacts = 0;           // particle-particle contacts
+    double coordination = 0.0;          // Z = 2 Nc / Np
+    double mechanical_coordination = 0.0;  // Zm (Thornton 2000)
+    double sliding_fraction = 0.0;
+    bool has_stress = false;            // a fully periodic box gives the volume
+    std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa
+    double void_ratio = 0.0;
+};
+
+class Simulation {
+public:
+    Simulation(ParticleStore particles, std::vector<contact::Material> materials,
+               contact::LawKind law, SimulationSettings settings,
+               std::optional<boundary::PeriodicBox> box = std::nullopt,
+               std::vector<boundary::PlaneWall> walls = {});
+
+    // Advances one step; when `observe` is set the step also gathers an Observation.
+    void step(bool observe = false);
+
+    const ParticleStore& particles() const { return particles_; }
+    ParticleStore& particles() { return particles_; }
+    const energy::EnergyLedger& ledger() const { return ledger_; }
+    const Observation& observation() const { return observation_; }
+    const std::vector<boundary::PlaneWall>& walls() const { return walls_; }
+    std::vector<boundary::PlaneWall>& walls() { return walls_; }
+    const std::vector<Vec3>& wall_forces() const { return wall_force_; }
+    const std::optional<boundary::PeriodicBox>& box() const { return box_; }
+    const neighbor::PairContacts& pair_contacts() const { return pairs_; }
+    const neighbor::WallContacts& wall_contacts() const { return wall_contacts_; }
+    const SimulationSettings& settings() const { return settings_; }
+    const std::vector<contact::Material>& materials() const { return materials_; }
+    contact::LawKind law() const { return law_; }
+    long long step_count() const { return step_count_; }
+    double time() const { return time_; }
+    std::size_t neighbor_builds() const { return search_.builds(); }
+    std::size_t bytes() const;
+
+    // Re-evaluates forces without advancing (e.g. after an external change) and restarts
+    // the ledger from the present state.
+    void reset_ledger();
+
+private:
+    void compute_forces(double kinematic_step, bool observe);
+    void finish_observation();
+    void check_health() const;
+
+    ParticleStore particles_;
+    std::vector<contact::Material> materials_;
+    contact::LawKind law_;
+    contact::ContactModel model_;
+    SimulationSettings settings_;
+    std::optional<boundary::PeriodicBox> box_;
+    std::vector<boundary::PlaneWall> walls_;
+    neighbor::NeighborSearch search_;
+    neighbor::PairContacts pairs_;
+    neighbor::WallContacts wall_contacts_;
+    energy::EnergyLedger ledger_;
+    ContactTally tally_;
+    Observation observation_;
+    std::vector<std::uint32_t> contact_count_;
+    std::vector<Vec3> wall_force_, previous_wall_force_, wall_step_;
+    long long step_count_ = 0;
+    double time_ = 0.0;
+};
+
+}  // namespace grainlab::engine

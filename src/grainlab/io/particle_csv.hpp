@@ -1,0 +1,24 @@
+#pragma once
+// Particle CSV files: a header row naming the columns, then one particle per row.
+// Required columns x,y,z,r (metres); optional vx,vy,vz (m/s), wx,wy,wz (rad/s), material
+// (a material name or a zero-based index into the scenario's materials).
+#include <string>
+#include <vector>
+
+#include "grainlab/core/vec3.hpp"
+
+namespace grainlab::io {
+
+struct ParticleRecord {
+    Vec3 position;
+    double radius = 0.0;
+    Vec3 velocity;
+    Vec3 angular_velocity;
+    std::string material;  // empty when the file has no material column
+};
+
+// Reads and validates a particle CSV. Throws InputError naming the file, the line, what was
+// expected and what was found (missing column, non-number, non-positive radius, ...).
+std::vector<ParticleRecord> read_particle_csv(const std::string& path);
+
+}  // namespace grainlab::io

@@ -1,0 +1,57 @@
+#pragma once
+// Verlet lists that keep the contact history next to each candidate pair, in
+// structure-of-arrays form. A pair is listed when its gap is below the skin; its history is
+// zero until the bodies touch and is reset when they separate.
+#include <cstdint>
+#include <vector>
+
+#include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/contact/contact_state.hpp"
+
+namespace grainlab::neighbor {
+
+struct PairContacts {
+    std::vector<std::uint32_t> first;   // storage index of body i
+    std::vector<std::uint32_t> second;  // storage index of body j
+    std::vector<boundary::ImageCode> image;  // periodic image of j relative to i
+    std::vector<contact::ContactHistory> history;
+
+    std::size_t size() const { return first.size(); }
+    void clear() {
+        first.clear();
+        second.clear();
+        image.clear();
+        history.clear();
+    }
+    void add(std::uint32_t i, std::uint32_t j, boundary::ImageCode c) {
+        first.push_back(i);
+        second.push_back(j);
+        image.push_back(c);
+        history.push_back({});
+    }
+    std::size_t bytes() const {
+        return first.capacity() * sizeof(std::uint32_t) * 2 +
+               image.capacity() * sizeof(boundary::ImageCode) +
+               history.capacity() * sizeof(contact::ContactHistory);
+    }
+};
+
+struct WallContacts {
+    std::vector<std::uint32_t> particle;  // storage index
+    std::vector<std::uint16_t> wall;      // index into the simulation's walls
+    std::vector<contact::ContactHistory> history;
+
+    std::size_t size() const { return particle.size(); }
+    void clear() {
+        particle.clear();
+        wall.clear();
+        history.clear();
+    }
+    void add(std::uint32_t i, std::uint16_t w) {
+        particle.push_back(i);
+        wall.push_back(w);
+        history.push_back({});
+    }
+};
+
+}  // namespace grainlab::neighbor

@@ -1,0 +1,50 @@
+#pragma once
+// Cell-grid neighbour search feeding Verlet lists with a skin. The lists are rebuilt when
+// any particle has moved more than half the skin (or a wall and a particle together more
+// than the skin) since the last build. At each build particles are sorted by cell for
+// memory locality and the contact history is carried over by matching particle ids.
+#include <optional>
+#include <vector>
+
+#include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/plane_wall.hpp"
+#include "grainlab/core/particles.hpp"
+#include "grainlab/neighbor/contact_lists.hpp"
+
+namespace grainlab::neighbor {
+
+class NeighborSearch {
+public:
+    explicit NeighborSearch(double skin) : skin_(skin) {}
+
+    double skin() const { return skin_; }
+    std::size_t builds() const { return builds_; }
+
+    bool needs_rebuild(const ParticleStore& particles,
+                       const std::vector<boundary::PlaneWall>& walls) const;
+
+    // Wraps positions into the periodic box, sorts particles by cell, rebuilds both lists
+    // and migrates the contact history of pairs that persist.
+    void rebuild(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box,
+                 const std::vector<boundary::PlaneWall>& walls, PairContacts& pairs,
+                 WallContacts& wall_contacts);
+
+    std::size_t bytes() const;
+
+private:
+    void sort_by_cell(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box);
+    void build_pairs(const ParticleStore& particles,
+                     const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) const;
+
+    double skin_;
+    std::size_t builds_ = 0;
+    std::vector<Vec3> reference_positions_;
+    std::vector<Vec3> reference_wall_points_;
+    // Cell grid of the last build.
+    double cell_size_[3] = {0, 0, 0};
+    int cells_[3] = {1, 1, 1};
+    Vec3 lower_;
+    std::vector<std::uint32_t> cell_start_;  // particles of cell c are [start[c], start[c+1])
+};
+
+}  // namespace grainlab::neighbor

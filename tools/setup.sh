@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Shared set-up for the quick-start scripts: installs the Debian packages grainlab needs
+# (only those missing), then configures and builds in Release. Source it, do not run it.
+set -euo pipefail
+
+GRAINLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
+GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
+                   nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+                   libomp-dev python3 python3-numpy)
+
+grainlab_install_packages() {
+    local missing=()
+    for p in "${GRAINLAB_PACKAGES[@]}" "$@"; do
+        dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    done
+    if [ ${#missing[@]} -gt 0 ]; then
+        echo "Installing Debian packages: ${missing[*]}"
+        local sudo=""
+        [ "$(id -u)" -eq 0 ] || sudo="sudo"
+        $sudo apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+    fi
+}
+
+grainlab_build() {
+    local dir="${1:-$GRAINLAB_BUILD}"; shift || true
+    cmake -S "$GRAINLAB_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+    cmake --build "$dir" -j "$(nproc)"
+}
