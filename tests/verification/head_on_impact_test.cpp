@@ -17,6 +17,7 @@ struct ImpactResult {
     double duration = 0.0, max_overlap = 0.0, rebound_speed = 0.0, max_error_rel = 0.0;
 };
 
+// Runs the impact with time step dt_fraction x the Hertz contact time.
 ImpactResult collide(double approach_speed, double dt_fraction) {
     Material m;
     m.density = 2650.0;
@@ -70,12 +71,8 @@ TEST(HeadOnImpact, MatchesHertzTheory) {
     EXPECT_NEAR(res.duration / tc, 1.0, 0.01);
     EXPECT_NEAR(res.max_overlap / amax, 1.0, 0.01);
     EXPECT_NEAR(res.rebound_speed / v, 1.0, 1e-6);
-    std::printf("duration %.6g / %.6g, overlap %.6g / %.6g, rebound %.12g, max err %.3g\n",
-                res.duration, tc, res.max_overlap, amax, res.rebound_speed / v, res.max_error_rel);
-    for (double f : {1.0 / 25, 1.0 / 50, 1.0 / 100, 1.0 / 200}) {
-        auto r2 = collide(v, f);
-        std::printf("dt=tc*%.4f err %.3g rebound %.3g\n", f, r2.max_error_rel, r2.rebound_speed / v - 1);
-    }
+    // The ledger follows the collision: the stored energy returns to kinetic energy.
+    EXPECT_LT(res.max_error_rel, 1e-4);
 }
 
 }  // namespace

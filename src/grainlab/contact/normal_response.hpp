@@ -24,13 +24,12 @@ inline ContactResponse assemble_response(const ContactKinematics& k, const Norma
         std::max(0.0, spring.elastic_force + spring.damping * approach_speed);
     r.normal_force = normal_force;
     r.normal_strain_energy = spring.strain_energy;
-    r.damping_step = (normal_force - spring.elastic_force) * approach_speed * k.time_step;
     const TangentialOutcome t = update_tangential_spring(history, k, tangential_stiffness,
                                                          tangential_damping, friction, normal_force);
     r.force_on_i = t.force - k.normal * normal_force;
     r.tangential_energy_step = t.strain_step;
     r.friction_step = t.friction_step;
-    r.damping_step += t.damping_step;
+    r.dashpot_on_i = t.dashpot - k.normal * (normal_force - spring.elastic_force);
     r.sliding = t.sliding;
     return r;
 }

@@ -1,23 +1,27 @@
 #pragma once
-// Viscous damping ratios that give a prescribed coefficient of restitution.
-#include <cmath>
-#include <numbers>
-
+// Contact dashpots set from a coefficient of restitution e. The dashpot acts with the
+// "no tension" rule (the total normal force never pulls), so a contact ends when the spring
+// and dashpot forces cancel, before the overlap returns to zero. The textbook relation
+// e = exp(-gamma pi / sqrt(1 - gamma^2)) ignores this and overestimates the rebound; here the
+// damping is calibrated on the no-tension model itself:
+//   linear:  closed form of the clipped damped oscillator;
+//   Hertz:   the dimensionless impact x'' = -x^(3/2) - sqrt(3/2) D x^(1/4) x', x(0) = 0,
+//            x'(0) = 1 (dashpot c = D sqrt(m* dFn/dalpha), Tsuji et al. 1992), whose
+//            restitution depends on D alone, integrated once per material pair.
 namespace grainlab::contact {
 
-// Damping ratio gamma = c / (2 sqrt(m* k)) of a linear spring-dashpot whose restitution is e:
-// e = exp(-gamma pi / sqrt(1 - gamma^2))  =>  gamma = -ln e / sqrt(pi^2 + ln^2 e).
-inline double linear_damping_ratio(double restitution) {
-    if (restitution >= 1.0) return 0.0;
-    const double l = std::log(restitution);
-    return -l / std::sqrt(std::numbers::pi * std::numbers::pi + l * l);
-}
+// Restitution of a linear spring-dashpot with damping ratio gamma = c / (2 sqrt(m* k)).
+double linear_restitution(double damping_ratio);
 
-// Hertzian dashpot coefficient factor (Tsuji et al. 1992 form, as LIGGGHTS uses):
-// c = 2 sqrt(5/6) beta sqrt(S m*), with S the tangent stiffness and
-// beta = -ln e / sqrt(ln^2 e + pi^2).
-inline double hertz_damping_factor(double restitution) {
-    return 2.0 * std::sqrt(5.0 / 6.0) * linear_damping_ratio(restitution);
-}
+// Restitution of a Hertzian contact with dashpot factor D.
+double hertz_restitution(double damping_factor);
+
+// Inverses: the damping that gives restitution e. Throw InputError when e is below the
+// smallest restitution the model reaches (see minimum_restitution).
+double linear_damping_ratio(double restitution);
+double hertz_damping_factor(double restitution);
+
+enum class LawKind;
+double minimum_restitution(LawKind law);
 
 }  // namespace grainlab::contact

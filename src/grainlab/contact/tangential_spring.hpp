@@ -9,9 +9,9 @@ namespace grainlab::contact {
 
 struct TangentialOutcome {
     Vec3 force;             // tangential force on body i (spring + dashpot while sticking)
+    Vec3 dashpot;           // the dashpot part of `force`
     double strain_step;     // delta E_st
     double friction_step;   // delta E_f
-    double damping_step;    // energy removed by the tangential dashpot
     bool sliding;
 };
 
@@ -62,7 +62,7 @@ inline TangentialOutcome update_tangential_spring(ContactHistory& history,
         out.friction_step = dot(mean, trial_spring - new_spring) / tangential_stiffness;
     } else {
         out.force = trial_total;
-        out.damping_step = -dot(dashpot, displacement);
+        out.dashpot = dashpot;
     }
     const Vec3 mean = (old_spring + new_spring) * 0.5;
     out.strain_step = dot(mean, new_spring - old_spring) / tangential_stiffness;

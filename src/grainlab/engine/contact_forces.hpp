@@ -10,6 +10,7 @@
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/contact_tally.hpp"
+#include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
 namespace grainlab::engine {
@@ -24,7 +25,7 @@ inline void release_contact(contact::ContactHistory& h, ContactTally& tally) {
 template <bool Observe, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts, double time_step, ContactTally& tally,
-                 std::vector<std::uint32_t>* contact_count) {
+                 ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count) {
     using Law = typename Table::Law_t;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.first[k], j = pairs.second[k];
@@ -56,10 +57,16 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         const Vec3 moment = cross(n, r.force_on_i);
         p.torque[i] += moment * arm_i;
         p.torque[j] += moment * arm_j;
+        if (dashpots) {
+            const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
+            dashpots->force[i] += r.dashpot_on_i;
+            dashpots->force[j] -= r.dashpot_on_i;
+            dashpots->torque[i] += dashpot_moment * arm_i;
+            dashpots->torque[j] += dashpot_moment * arm_j;
+        }
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
-        tally.damping_step += r.damping_step;
         tally.note_overlap(overlap / std::min(ri, rj), i, j, false);
         if constexpr (Observe) {
             ++tally.contacts;
@@ -74,13 +81,16 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
 }
 
 // Forces between particles and plane walls. `wall_force` receives, per wall, the total
-// force the wall exerts on the particles (for its work and its reaction).
+// force the wall exerts on the particles (for its work and its reaction) and
+// `wall_dashpot` the dashpot part of it.
 template <class Table>
 void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& contacts,
                  const std::vector<boundary::PlaneWall>& walls, double time_step,
-                 ContactTally& tally, std::vector<Vec3>& wall_force) {
+                 ContactTally& tally, ForceTorque* dashpots, std::vector<Vec3>& wall_force,
+                 std::vector<Vec3>& wall_dashpot) {
     using Law = typename Table::Law_t;
     wall_force.assign(walls.size(), Vec3{});
+    wall_dashpot.assign(walls.size(), Vec3{});
     for (std::size_t k = 0; k < contacts.size(); ++k) {
         const std::uint32_t i = contacts.particle[k];
         const boundary::PlaneWall& wall = walls[contacts.wall[k]];
@@ -104,10 +114,14 @@ void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& c
         p.force[i] += r.force_on_i;
         p.torque[i] += cross(n, r.force_on_i) * arm;
         wall_force[contacts.wall[k]] += r.force_on_i;
+        if (dashpots) {
+            dashpots->force[i] += r.dashpot_on_i;
+            dashpots->torque[i] += cross(n, r.dashpot_on_i) * arm;
+            wall_dashpot[contacts.wall[k]] += r.dashpot_on_i;
+        }
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
-        tally.damping_step += r.damping_step;
         tally.note_overlap(overlap / ri, i, contacts.wall[k], true);
     }
 }

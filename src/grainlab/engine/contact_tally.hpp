@@ -13,7 +13,6 @@ struct ContactTally {
     double strain_normal = 0.0;      // sum of E_sn (state)
     double strain_tangential = 0.0;  // sum of per-contact E_st (state, eq 35)
     double friction_step = 0.0;      // eq 29 summed, plus residuals of opened contacts
-    double damping_step = 0.0;       // contact dashpots
     double worst_overlap_ratio = 0.0;  // overlap / smaller radius
     std::uint32_t worst_first = 0, worst_second = 0;  // storage indices (second: wall index)
     bool worst_is_wall = false;

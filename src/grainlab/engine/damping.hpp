@@ -1,16 +1,18 @@
 #pragma once
-// Body damping applied in the integrator: local non-viscous damping (Cundall 1987, PFC's
-// "local damping") and global mass-proportional viscous damping. Contact dashpots belong to
-// the contact laws.
+// Body damping: local non-viscous damping (Cundall 1987, PFC's "local damping") and global
+// mass-proportional viscous damping. Contact dashpots belong to the contact laws. Both are
+// evaluated once per step, with the forces of the step and the velocities the drift used,
+// and act in the two half kicks around it (see integrator.hpp for why).
 #include <cmath>
 
-#include "grainlab/core/vec3.hpp"
+#include "grainlab/core/particles.hpp"
+#include "grainlab/engine/dissipative_forces.hpp"
 
 namespace grainlab::engine {
 
 struct DampingSettings {
-    double local_coefficient = 0.0;   // Cundall coefficient, 0..1
-    double viscous_rate = 0.0;        // global viscous damping, 1/s: F = -rate m v
+    double local_coefficient = 0.0;  // Cundall coefficient, 0..1
+    double viscous_rate = 0.0;       // global viscous damping, 1/s: F = -rate m v
 };
 
 // F_d = -local |F| sign(v), component by component.
@@ -20,6 +22,34 @@ inline Vec3 local_damping_force(const Vec3& unbalanced, const Vec3& velocity, do
     };
     return {one(unbalanced.x, velocity.x), one(unbalanced.y, velocity.y),
             one(unbalanced.z, velocity.z)};
+}
+
+// Computes the body damping of this step from the undamped forces in `p`, stores it in
+// `dissipative` and adds it to the particles' forces and torques.
+inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
+                               DissipativeForces& dissipative) {
+    const bool local = s.local_coefficient > 0.0, viscous = s.viscous_rate > 0.0;
+    if (local) dissipative.local.reset(p.size());
+    if (viscous) dissipative.viscous.reset(p.size());
+    if (!local && !viscous) return;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        Vec3 f{}, t{};
+        if (local) {
+            dissipative.local.force[i] = local_damping_force(p.force[i], p.velocity[i], s.local_coefficient);
+            dissipative.local.torque[i] =
+                local_damping_force(p.torque[i], p.angular_velocity[i], s.local_coefficient);
+            f += dissipative.local.force[i];
+            t += dissipative.local.torque[i];
+        }
+        if (viscous) {
+            dissipative.viscous.force[i] = p.velocity[i] * (-s.viscous_rate * p.mass[i]);
+            dissipative.viscous.torque[i] = p.angular_velocity[i] * (-s.viscous_rate * p.inertia[i]);
+            f += dissipative.viscous.force[i];
+            t += dissipative.viscous.torque[i];
+        }
+        p.force[i] += f;
+        p.torque[i] += t;
+    }
 }
 
 }  // namespace grainlab::engine

@@ -2,37 +2,34 @@
 
 namespace grainlab::engine {
 
+namespace {
+// Work of one dissipative part during a half kick (before multiplying by h).
+double part_work(const ForceTorque& part, std::size_t i, const Vec3& v_mid, const Vec3& w_mid) {
+    return dot(part.force[i], v_mid) + dot(part.torque[i], w_mid);
+}
+}  // namespace
+
 void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
-               const DampingSettings& damping, energy::EnergyLedger& ledger) {
+               const DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
     const double h = 0.5 * time_step;
-    const bool local = damping.local_coefficient > 0.0;
-    const bool viscous = damping.viscous_rate > 0.0;
-    double gravity_work = 0.0, local_work = 0.0, viscous_work = 0.0;
+    const bool local = dissipative.local.enabled(), viscous = dissipative.viscous.enabled(),
+               dashpot = dissipative.dashpot.enabled();
+    double gravity_work = 0.0, local_work = 0.0, viscous_work = 0.0, dashpot_work = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double m = p.mass[i], inertia = p.inertia[i];
-        Vec3 force = p.force[i], torque = p.torque[i];
-        Vec3 local_f{}, local_t{}, viscous_f{}, viscous_t{};
-        if (local) {
-            local_f = local_damping_force(force, p.velocity[i], damping.local_coefficient);
-            local_t = local_damping_force(torque, p.angular_velocity[i], damping.local_coefficient);
-        }
-        if (viscous) {
-            viscous_f = p.velocity[i] * (-damping.viscous_rate * m);
-            viscous_t = p.angular_velocity[i] * (-damping.viscous_rate * inertia);
-        }
-        force += local_f + viscous_f;
-        torque += local_t + viscous_t;
-        const Vec3 v_mid = p.velocity[i] + force * (0.5 * h / m);
-        const Vec3 w_mid = p.angular_velocity[i] + torque * (0.5 * h / inertia);
+        const Vec3 v_mid = p.velocity[i] + p.force[i] * (0.5 * h / m);
+        const Vec3 w_mid = p.angular_velocity[i] + p.torque[i] * (0.5 * h / inertia);
         gravity_work += m * dot(gravity, v_mid);
-        local_work += dot(local_f, v_mid) + dot(local_t, w_mid);
-        viscous_work += dot(viscous_f, v_mid) + dot(viscous_t, w_mid);
-        p.velocity[i] += force * (h / m);
-        p.angular_velocity[i] += torque * (h / inertia);
+        if (local) local_work += part_work(dissipative.local, i, v_mid, w_mid);
+        if (viscous) viscous_work += part_work(dissipative.viscous, i, v_mid, w_mid);
+        if (dashpot) dashpot_work += part_work(dissipative.dashpot, i, v_mid, w_mid);
+        p.velocity[i] += p.force[i] * (h / m);
+        p.angular_velocity[i] += p.torque[i] * (h / inertia);
     }
     ledger.W_gravity += h * gravity_work;
     ledger.E_damp_local -= h * local_work;
     ledger.E_damp_viscous -= h * viscous_work;
+    ledger.E_damp_contact -= h * dashpot_work;
 }
 
 void drift(ParticleStore& p, double time_step) {

@@ -1,19 +1,23 @@
 #pragma once
 // Velocity Verlet for translation and rotation of spheres (isotropic inertia, so no
-// gyroscopic term). The step is split into two half kicks around one drift.
+// gyroscopic term), split into two half kicks around one drift.
 //
-// Energy booking: a half kick v -> v + h F/m changes the kinetic energy by exactly
-// h F . v_mid with v_mid = v + h F/(2m) (h = dt/2). F is the sum of the contact, gravity and
-// damping forces, so booking h F_part . v_mid for gravity and each damping makes those terms
-// add up to the kinetic energy change to round-off; no term is reconstructed afterwards.
+// Energy booking. A half kick v -> v + h F/m (h = dt/2) changes the kinetic energy by
+// exactly h F . v_mid, v_mid = v + h F/(2m). F is the sum of contact, gravity and
+// dissipative forces, so booking h F_part . v_mid for gravity and for each dissipative part
+// makes those terms add up to the kinetic energy change to round-off. The force of step n,
+// dissipative parts included, acts unchanged in the half kicks on either side of it; then
+// its kick work is F_n . (x_{n+1} - x_{n-1}) / 2, the same central sum as the trapezoidal
+// work the contacts book, and the ledger closes to the discretisation error of the elastic
+// forces alone.
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
-#include "grainlab/engine/damping.hpp"
+#include "grainlab/engine/dissipative_forces.hpp"
 
 namespace grainlab::engine {
 
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,
-               const DampingSettings& damping, energy::EnergyLedger& ledger);
+               const DissipativeForces& dissipative, energy::EnergyLedger& ledger);
 
 void drift(ParticleStore& particles, double time_step);
 

@@ -13,6 +13,11 @@
 namespace grainlab::engine {
 
 namespace {
+bool any_dashpot(const std::vector<contact::Material>& materials) {
+    return std::any_of(materials.begin(), materials.end(),
+                       [](const contact::Material& m) { return m.restitution < 1.0; });
+}
+
 double mean_diameter(const ParticleStore& p) {
     if (p.size() == 0) return 0.0;
     return 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / p.size();
@@ -49,15 +54,26 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
     for (const auto& w : walls_)
         if (w.material >= materials_.size())
             throw InputError(fmt::format("wall '{}' refers to an unknown material", w.name));
+    contact_dashpots_ = any_dashpot(materials_);
     previous_wall_force_.assign(walls_.size(), Vec3{});
     wall_step_.assign(walls_.size(), Vec3{});
     reset_ledger();
+}
+
+void Simulation::set_materials(std::vector<contact::Material> materials) {
+    if (materials.size() != materials_.size())
+        throw InputError(fmt::format("expected {} materials, found {}", materials_.size(),
+                                     materials.size()));
+    materials_ = std::move(materials);
+    model_ = contact::make_contact_model(law_, materials_);
+    contact_dashpots_ = any_dashpot(materials_);
 }
 
 void Simulation::reset_ledger() {
     search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
     compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
     previous_wall_force_ = wall_force_;
+    previous_wall_dashpot_ = wall_dashpot_;
     update_kinetic_energy(particles_, ledger_);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
@@ -72,24 +88,32 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
     }
     tally_ = {};
     if (observe) contact_count_.assign(particles_.size(), 0);
+    ForceTorque* dashpots = nullptr;
+    if (contact_dashpots_) {
+        dissipative_.dashpot.reset(particles_.size());
+        dashpots = &dissipative_.dashpot;
+    } else {
+        dissipative_.dashpot = {};
+    }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     std::visit(
         [&](const auto& table) {
             if (observe)
                 pair_forces<true>(table, particles_, pairs_, shifts, kinematic_step, tally_,
-                                  &contact_count_);
+                                  dashpots, &contact_count_);
             else
                 pair_forces<false>(table, particles_, pairs_, shifts, kinematic_step, tally_,
-                                   nullptr);
-            engine::wall_forces(table, particles_, wall_contacts_, walls_, kinematic_step, tally_,
-                        wall_force_);
+                                   dashpots, nullptr);
+            engine::wall_forces(table, particles_, wall_contacts_, walls_, kinematic_step,
+                                tally_, dashpots, wall_force_, wall_dashpot_);
         },
         model_);
+    apply_body_damping(particles_, settings_.damping, dissipative_);
 }
 
 void Simulation::step(bool observe) {
     const double dt = settings_.time_step;
-    half_kick(particles_, dt, settings_.gravity, settings_.damping, ledger_);
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
     drift(particles_, dt);
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         wall_step_[w] = walls_[w].velocity * dt;
@@ -98,16 +122,20 @@ void Simulation::step(bool observe) {
     if (search_.needs_rebuild(particles_, walls_))
         search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
     compute_forces(dt, observe);
-    // Work of each wall on the sample, midpoint rule over the step.
+    // Work of each wall on the sample, midpoint rule over the step. A wall dashpot also
+    // dissipates on the wall's side of the contact: the kicks book -F_d . dx_particle, the
+    // wall adds F_d . dx_wall, so the dashpot's total is -F_d . (relative displacement).
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         ledger_.W_boundary += dot((previous_wall_force_[w] + wall_force_[w]) * 0.5, wall_step_[w]);
+        ledger_.E_damp_contact +=
+            dot((previous_wall_dashpot_[w] + wall_dashpot_[w]) * 0.5, wall_step_[w]);
         previous_wall_force_[w] = wall_force_[w];
+        previous_wall_dashpot_[w] = wall_dashpot_[w];
     }
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
-    ledger_.E_damp_contact += tally_.damping_step;
-    half_kick(particles_, dt, settings_.gravity, settings_.damping, ledger_);
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
     update_kinetic_energy(particles_, ledger_);
     ++step_count_;
     time_ += dt;

@@ -1,10 +1,11 @@
 #pragma once
 // A DEM simulation: particles, contacts, boundaries, integrator and energy ledger, advanced
 // in a fixed step order:
-//   1. half kick (forces of the previous step; gravity and body damping booked)
+//   1. half kick with the forces of the previous step (gravity and damping work booked)
 //   2. drift of particles and walls
 //   3. neighbour-list rebuild when the skin criterion says so
-//   4. forces: gravity, particle pairs, walls (contact energy and wall work booked)
+//   4. forces: gravity, particle pairs, walls (contact energy and wall work booked), then
+//      body damping from those forces and the drift velocities
 //   5. half kick with the new forces; kinetic energy
 //   6. health check (finite values, overlap below the failure threshold)
 #include <optional>
@@ -18,6 +19,7 @@
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/neighbor/neighbor_search.hpp"
 
 namespace grainlab::engine {
@@ -69,6 +71,10 @@ public:
     std::size_t neighbor_builds() const { return search_.builds(); }
     std::size_t bytes() const;
 
+    // Replaces the materials (e.g. the test friction after a preparation friction); the
+    // contact history is kept and the new law parameters apply from the next step.
+    void set_materials(std::vector<contact::Material> materials);
+
     // Re-evaluates forces without advancing (e.g. after an external change) and restarts
     // the ledger from the present state.
     void reset_ledger();
@@ -92,7 +98,10 @@ private:
     ContactTally tally_;
     Observation observation_;
     std::vector<std::uint32_t> contact_count_;
+    DissipativeForces dissipative_;
+    bool contact_dashpots_ = false;
     std::vector<Vec3> wall_force_, previous_wall_force_, wall_step_;
+    std::vector<Vec3> wall_dashpot_, previous_wall_dashpot_;
     long long step_count_ = 0;
     double time_ = 0.0;
 };

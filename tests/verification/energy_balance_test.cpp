@@ -1,0 +1,131 @@
+// Issue test 5: the energy ledger closes.
+//
+// The ledger books, in the force loop and the integrator's kicks, exactly the work each
+// force does in the discrete scheme; what remains in energy_error is the truncation error
+// of velocity Verlet on the elastic contact forces: second order in the time step, and
+// proportional to the energy moved by fast (dynamic) motion. So:
+//  - a dense frictional packing relaxing under local damping from near equilibrium (the
+//    situation of every quasi-static lab stage) and a frictionless elastic gas in a
+//    periodic box keep |energy_error| below 1e-6 of the largest ledger term;
+//  - a violent relaxation (a packing released from large overlaps) shows an error that
+//    falls as dt^2: halving the step divides it by 4 (within 25%), so no term is booked
+//    to first order only.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/time_step.hpp"
+#include "support/lattice_packing.hpp"
+
+namespace grainlab {
+namespace {
+
+using contact::LawKind;
+using contact::Material;
+
+Material sand(double friction) {
+    Material m;
+    m.density = 2650.0;
+    m.shear_modulus = 29e9;
+    m.poisson_ratio = 0.2;
+    m.friction = friction;
+    m.normal_stiffness = 2e5;
+    m.shear_stiffness = 1.5e5;
+    return m;
+}
+
+double worst_balance(engine::Simulation& sim, int steps) {
+    double worst = 0.0;
+    for (int s = 0; s < steps; ++s) {
+        sim.step();
+        const auto& l = sim.ledger();
+        worst = std::max(worst, std::abs(l.error()) / l.largest_term());
+    }
+    return worst;
+}
+
+// A dense 1000-sphere packing released from overlaps of a few per cent of the radius.
+testing::LatticeSample overlapping_packing() {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 10;
+    spec.spacing_ratio = 1.97;
+    spec.jitter_ratio = 0.02;
+    return testing::lattice_sample(spec);
+}
+
+double violent_relaxation_error(LawKind law, double step_fraction) {
+    const auto sample = overlapping_packing();
+    const std::vector<Material> materials{sand(0.3)};
+    engine::SimulationSettings s;
+    s.time_step = step_fraction * engine::estimate_time_step(law, materials, sample.particles).stable;
+    s.damping.local_coefficient = 0.3;
+    engine::Simulation sim(sample.particles, materials, law, s, sample.box);
+    const int steps = static_cast<int>(300 * 0.2 / step_fraction);
+    worst_balance(sim, steps);
+    return std::abs(sim.ledger().error()) / sim.ledger().largest_term();
+}
+
+class EnergyBalance : public ::testing::TestWithParam<LawKind> {};
+
+TEST_P(EnergyBalance, DensePackingRelaxingUnderLocalDamping) {
+    // Solid fraction 0.66, above random close packing: it jams with a prestress.
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 10;
+    spec.spacing_ratio = 1.86;
+    spec.jitter_ratio = 0.05;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<Material> materials{sand(0.3)};
+    const LawKind law = GetParam();
+    engine::SimulationSettings s;
+    s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
+    s.damping.local_coefficient = 0.7;
+    engine::Simulation sim(sample.particles, materials, law, s, sample.box);
+    for (int k = 0; k < 6000; ++k) sim.step();  // a settled, prestressed frictional packing
+    // A small isotropic strain increment (1e-5), then relaxation with the ledger checked.
+    for (auto& x : sim.particles().position) x *= 1.0 - 1e-5;
+    sim.reset_ledger();
+    const double kinetic_before = sim.ledger().kinetic();
+    const double worst = worst_balance(sim, 2000);
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.E_damp_local, 0.0);           // it really relaxed...
+    EXPECT_GT(l.E_friction, 0.0);             // ...with sliding contacts
+    EXPECT_GT(l.E_damp_local + l.E_friction, kinetic_before);
+    EXPECT_LT(worst, 1e-6) << "final error " << l.error() << " J of " << l.largest_term() << " J";
+}
+
+TEST_P(EnergyBalance, ElasticGasInPeriodicBox) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 8;
+    spec.spacing_ratio = 4.0;  // solid fraction about 0.065
+    spec.jitter_ratio = 0.5;
+    spec.speed = 0.5;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<Material> materials{sand(0.0)};
+    engine::SimulationSettings s;
+    s.time_step =
+        0.02 * engine::estimate_time_step(GetParam(), materials, sample.particles).stable;
+    engine::Simulation sim(sample.particles, materials, GetParam(), s, sample.box);
+    const double worst = worst_balance(sim, 15000);
+    const auto& l = sim.ledger();
+    EXPECT_GT(sim.neighbor_builds(), 2u);  // particles really travelled
+    EXPECT_EQ(l.E_friction, 0.0);
+    EXPECT_NEAR(l.kinetic() + l.stored(), l.initial_energy, 1e-6 * l.initial_energy);
+    EXPECT_LT(worst, 1e-6) << "final error " << l.error() << " J of " << l.largest_term() << " J";
+}
+
+TEST_P(EnergyBalance, ViolentRelaxationErrorIsSecondOrderInTheStep) {
+    const double coarse = violent_relaxation_error(GetParam(), 0.1);
+    const double fine = violent_relaxation_error(GetParam(), 0.05);
+    EXPECT_NEAR(coarse / fine, 4.0, 1.0) << coarse << " vs " << fine;
+    EXPECT_LT(coarse, 3e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance,
+                         ::testing::Values(LawKind::hertz_mindlin, LawKind::linear),
+                         [](const auto& info) {
+                             return info.param == LawKind::linear ? "linear" : "hertz_mindlin";
+                         });
+
+}  // namespace
+}  // namespace grainlab
