@@ -1,0 +1,275 @@
+// Dense periodic packing benchmark, set up exactly like the peer runs in
+// ../shared/bench/peers (LAMMPS, LIGGGHTS, YADE): the same packing, Hertz-Mindlin with
+// tangential history, G = 29 GPa, nu = 0.2, rho = 2650, mu = 0.25, e = 0.5, dt = 2e-7 s,
+// skin 0.2 mm, no gravity; untimed steps, then a timed stage. Figure of merit:
+// particle-steps per second of the timed stage only. Prints one machine-readable RESULT
+// line per run. A benchmark, not a test: nothing here judges the timings.
+//
+// usage: grainlab_bench [N | PREFIX] [--packings DIR] [--untimed S] [--timed S]
+//                       [--replicate K | KXxKYxKZ] [--repeat R] [--threads T]
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dense_packing.hpp"
+#include "grainlab/core/errors.hpp"
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/time_step.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace fs = std::filesystem;
+using namespace grainlab;
+
+namespace {
+
+constexpr std::string_view usage =
+    "usage: grainlab_bench [N | PREFIX] [options]\n"
+    "  N | PREFIX        packing size (reads PACKINGS/dense_N.csv and .json; default 10000)\n"
+    "                    or a path prefix such that PREFIX.csv and PREFIX.json exist\n"
+    "  --packings DIR    folder of dense_N.* (default: ../shared/bench/peers/packings\n"
+    "                    relative to the repository root)\n"
+    "  --untimed S       untimed steps before the timed stage (default: from the json)\n"
+    "  --timed S         timed steps (default: from the json)\n"
+    "  --replicate K     tile the periodic packing K x K x K times; KXxKYxKZ for a\n"
+    "                    non-cubic tiling (e.g. 2x2x1 of the 50k packing = 200,000)\n"
+    "  --repeat R        independent runs, each from the packing file state (default 1)\n"
+    "  --threads T       OpenMP threads (only when the engine is built with OpenMP)\n";
+
+struct Options {
+    std::string packing = "10000";
+    std::optional<fs::path> packings_dir;
+    std::optional<long> untimed, timed;
+    std::array<int, 3> copies{1, 1, 1};
+    int repeat = 1;
+    std::optional<int> threads;
+};
+
+long parse_integer(std::string_view text, std::string_view flag, long minimum) {
+    long value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || value < minimum)
+        throw InputError(
+            fmt::format("{}: expected an integer >= {}, found '{}'", flag, minimum, text));
+    return value;
+}
+
+std::array<int, 3> parse_copies(const std::string_view text) {
+    std::array<int, 3> copies{};
+    if (text.find('x') == std::string_view::npos) {
+        copies.fill(static_cast<int>(parse_integer(text, "--replicate", 1)));
+        return copies;
+    }
+    std::string_view rest = text;
+    for (int a = 0; a < 3; ++a) {
+        const auto cut = rest.find('x');
+        if ((a < 2) == (cut == std::string_view::npos))
+            throw InputError(fmt::format("--replicate: expected K or KXxKYxKZ, found '{}'", text));
+        copies[a] = static_cast<int>(parse_integer(rest.substr(0, cut), "--replicate", 1));
+        rest = cut == std::string_view::npos ? std::string_view{} : rest.substr(cut + 1);
+    }
+    return copies;
+}
+
+Options parse_options(int argc, char** argv) {
+    Options o;
+    bool have_packing = false;
+    for (int k = 1; k < argc; ++k) {
+        const std::string_view arg = argv[k];
+        auto value = [&]() -> std::string_view {
+            if (k + 1 >= argc) throw InputError(fmt::format("{}: missing value", arg));
+            return argv[++k];
+        };
+        if (arg == "-h" || arg == "--help") {
+            fmt::print("{}", usage);
+            std::exit(0);
+        } else if (arg == "--packings") {
+            o.packings_dir = fs::path(value());
+        } else if (arg == "--untimed") {
+            o.untimed = parse_integer(value(), arg, 0);
+        } else if (arg == "--timed") {
+            o.timed = parse_integer(value(), arg, 1);
+        } else if (arg == "--replicate") {
+            o.copies = parse_copies(value());
+        } else if (arg == "--repeat") {
+            o.repeat = static_cast<int>(parse_integer(value(), arg, 1));
+        } else if (arg == "--threads") {
+            o.threads = static_cast<int>(parse_integer(value(), arg, 1));
+        } else if (!arg.starts_with("-") && !have_packing) {
+            o.packing = std::string(arg);
+            have_packing = true;
+        } else {
+            throw InputError(fmt::format("unknown argument '{}'\n{}", arg, usage));
+        }
+    }
+    return o;
+}
+
+// The repository root is the nearest ancestor holding src/grainlab, searched from the
+// working directory and from the executable (which normally sits in ROOT/build), so the
+// default packing folder is found whichever folder the benchmark is started from.
+std::optional<fs::path> repository_root() {
+    std::vector<fs::path> starts{fs::current_path()};
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (!ec) starts.push_back(exe.parent_path());
+    for (fs::path dir : starts) {
+        for (; !dir.empty(); dir = dir.parent_path()) {
+            if (fs::is_directory(dir / "src" / "grainlab") && fs::exists(dir / "CMakeLists.txt"))
+                return dir;
+            if (dir == dir.root_path()) break;
+        }
+    }
+    return std::nullopt;
+}
+
+fs::path packing_prefix(const Options& o) {
+    const bool is_size =
+        !o.packing.empty() && std::all_of(o.packing.begin(), o.packing.end(),
+                                          [](unsigned char c) { return std::isdigit(c); });
+    if (!is_size) {
+        fs::path prefix = o.packing;
+        if (prefix.extension() == ".csv" || prefix.extension() == ".json")
+            prefix.replace_extension();
+        return prefix;
+    }
+    fs::path dir;
+    if (o.packings_dir) {
+        dir = *o.packings_dir;
+    } else {
+        const auto root = repository_root();
+        if (!root)
+            throw InputError(
+                "cannot find the repository root for the default packing folder; pass "
+                "--packings DIR");
+        dir = *root / ".." / "shared" / "bench" / "peers" / "packings";
+    }
+    return fs::weakly_canonical(dir) / ("dense_" + o.packing);
+}
+
+std::string copies_text(const std::array<int, 3>& c) {
+    return fmt::format("{}x{}x{}", c[0], c[1], c[2]);
+}
+
+int active_threads(const Options& o) {
+#ifdef _OPENMP
+    if (o.threads) omp_set_num_threads(*o.threads);
+    return omp_get_max_threads();
+#else
+    if (o.threads && *o.threads != 1)
+        std::fprintf(stderr,
+                     "grainlab_bench: built without OpenMP, the engine runs on one thread; "
+                     "--threads %d ignored\n",
+                     *o.threads);
+    return 1;
+#endif
+}
+
+double relative_balance_error(const energy::EnergyLedger& l) {
+    const double scale = l.largest_term();
+    return scale > 0.0 ? std::abs(l.error()) / scale : 0.0;
+}
+
+void run_once(const bench::DensePacking& packing, const std::string& source, const Options& o,
+              long untimed, long timed, int threads) {
+    const std::vector<contact::Material> materials{packing.material};
+    engine::SimulationSettings settings;
+    settings.time_step = packing.time_step;
+    settings.skin = packing.skin;
+    settings.gravity = packing.gravity;
+    engine::Simulation sim(bench::make_particles(packing), materials,
+                           contact::LawKind::hertz_mindlin, settings, packing.box);
+
+    // The worst balance error over the whole run, not only at its end; reading the ledger
+    // is a handful of flops per step, invisible next to the force loop.
+    double worst_error = relative_balance_error(sim.ledger());
+    for (long s = 0; s < untimed; ++s) {
+        sim.step();
+        worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
+    }
+    const std::size_t builds_before = sim.neighbor_builds();
+
+    const auto start = std::chrono::steady_clock::now();
+    for (long s = 0; s < timed; ++s) {
+        sim.step();
+        worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
+    }
+    const auto stop = std::chrono::steady_clock::now();
+    const double wall = std::chrono::duration<double>(stop - start).count();
+    const std::size_t timed_builds = sim.neighbor_builds() - builds_before;
+
+    // One extra, untimed, observed step for the contact statistics: observing gathers
+    // per-particle counts and the stress, which is not part of the figure of merit.
+    sim.step(true);
+    worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
+    const engine::Observation& obs = sim.observation();
+    const double pressure =
+        obs.has_stress ? (obs.stress[0] + obs.stress[4] + obs.stress[8]) / 3.0 : std::nan("");
+
+    const double n = static_cast<double>(packing.size());
+    fmt::print(
+        "RESULT N={} source={} replicate={} threads={} untimed_steps={} steps={} wall_s={:.4f} "
+        "particle_steps_per_s={:.4e} bytes_per_particle={:.1f} "
+        "pair_list_bytes_per_particle={:.1f} Z={:.4f} pairs_per_particle={:.3f} "
+        "pressure_Pa={:.4e} neighbor_builds={} timed_builds={} energy_error_rel={:.3e} "
+        "energy_error_rel_max={:.3e}\n",
+        packing.size(), source, copies_text(o.copies), threads, untimed, timed, wall,
+        n * static_cast<double>(timed) / wall, static_cast<double>(sim.bytes()) / n,
+        static_cast<double>(sim.pair_contacts().bytes()) / n, obs.coordination,
+        static_cast<double>(sim.pair_contacts().size()) / n, pressure, sim.neighbor_builds(),
+        timed_builds, relative_balance_error(sim.ledger()), worst_error);
+    std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    try {
+        const Options o = parse_options(argc, argv);
+        const fs::path prefix = packing_prefix(o);
+        bench::DensePacking packing = bench::read_dense_packing(prefix);
+        if (o.copies != std::array<int, 3>{1, 1, 1}) packing = bench::replicate(packing, o.copies);
+        const long untimed = o.untimed.value_or(packing.untimed_steps);
+        const long timed = o.timed.value_or(packing.timed_steps);
+        const int threads = active_threads(o);
+
+        const std::vector<contact::Material> materials{packing.material};
+        const auto particles = bench::make_particles(packing);
+        const auto estimate =
+            engine::estimate_time_step(contact::LawKind::hertz_mindlin, materials, particles);
+        fmt::print(
+            "# grainlab dense packing benchmark: {} particles ({} tiled {}), periodic box "
+            "{:.6g} x {:.6g} x {:.6g} m, hertz_mindlin G={:.4g} Pa nu={} rho={} mu={} e={}, "
+            "dt={:.4g} s ({:.3f} of the stability estimate: {}), skin={:.4g} m\n",
+            packing.size(), prefix.string(), copies_text(o.copies), packing.box.length.x,
+            packing.box.length.y, packing.box.length.z, packing.material.shear_modulus,
+            packing.material.poisson_ratio, packing.material.density, packing.material.friction,
+            packing.material.restitution, packing.time_step, packing.time_step / estimate.stable,
+            estimate.basis, packing.skin);
+        std::fflush(stdout);
+        const std::string source = prefix.filename().string();
+        for (int r = 0; r < o.repeat; ++r) run_once(packing, source, o, untimed, timed, threads);
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "grainlab_bench: %s\n", e.what());
+        return exit_input_error;
+    } catch (const NumericalError& e) {
+        std::fprintf(stderr, "grainlab_bench: %s\n", e.what());
+        return exit_numerical_error;
+    }
+    return 0;
+}
