@@ -76,6 +76,7 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
             return v;
         };
         ParticleRecord r;
+        r.line = line_number;
         r.position = {number("x", 0), number("y", 0), number("z", 0)};
         r.radius = number("r", 0);
         if (!(r.radius > 0.0))

@@ -15,6 +15,7 @@ struct ParticleRecord {
     Vec3 velocity;
     Vec3 angular_velocity;
     std::string material;  // empty when the file has no material column
+    std::size_t line = 0;  // line of the file it was read from (1 is the header), for messages
 };
 
 // Reads and validates a particle CSV. Throws InputError naming the file, the line, what was

@@ -1,0 +1,88 @@
+#pragma once
+// A scenario: everything a run needs, typed, in SI units and validated. Produced by
+// read_scenario() from a TOML file (see docs in examples/demo.toml and read_scenario()).
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/plane_wall.hpp"
+#include "grainlab/contact/contact_model.hpp"
+#include "grainlab/contact/material.hpp"
+#include "grainlab/core/vec3.hpp"
+#include "grainlab/engine/damping.hpp"
+
+namespace grainlab::io {
+
+struct SimulationSection {
+    contact::LawKind law = contact::LawKind::hertz_mindlin;
+    std::optional<double> time_step;  // s; empty = "auto"
+    double time_step_safety = 0.2;    // applied to the stability estimate when "auto"
+    bool force_time_step = false;     // allow an explicit step above the estimate
+    double skin = 0.0;                // m; 0 = engine default (0.1 x mean diameter)
+    Vec3 gravity;
+    std::uint64_t seed = 1;
+    double failure_overlap_ratio = 0.5;
+    engine::DampingSettings damping;
+};
+
+// [box]: a region, periodic along the flagged axes.
+struct BoxSection {
+    Vec3 min, max;
+    std::array<bool, 3> periodic{true, true, true};
+
+    bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+    boundary::PeriodicBox periodic_box() const { return {min, max - min, periodic}; }
+};
+
+// [sample] csv = "...": particles read from a file.
+struct CsvSample {
+    std::filesystem::path path;  // resolved against the scenario's folder
+    std::string path_as_written;
+    bool allow_overlap = false;
+    contact::MaterialIndex material = 0;  // for rows without a material column
+};
+
+// [sample.gas]: a random non-overlapping gas.
+struct GasSample {
+    std::size_t count = 0;
+    double radius_min = 0.0, radius_max = 0.0;  // uniform in [min, max]
+    Vec3 region_min, region_max;
+    double speed = 0.0;  // every particle moves at this speed in a random direction
+    contact::MaterialIndex material = 0;
+};
+
+struct Stage {
+    std::string name;
+    std::optional<long long> steps;  // exactly one of steps and duration is set
+    std::optional<double> duration;  // s
+    long long output_interval = 100;
+    // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
+    // walls not named keep the velocity they had.
+    std::vector<std::pair<std::size_t, Vec3>> wall_velocities;
+};
+
+struct Scenario {
+    std::filesystem::path file;
+    SimulationSection simulation;
+    // Materials in scenario order, then the default wall material when a wall needs it.
+    std::vector<contact::Material> materials;
+    std::optional<BoxSection> box;
+    std::vector<boundary::PlaneWall> walls;
+    std::variant<CsvSample, GasSample> sample;
+    std::vector<Stage> stages;
+    nlohmann::json echo;  // the TOML document as JSON, for summary.json
+};
+
+const char* law_name(contact::LawKind law);
+
+// Reads and validates a scenario. Throws InputError naming the file, the key path, what was
+// expected and what was found; malformed TOML is reported with toml++'s line and column.
+Scenario read_scenario(const std::filesystem::path& file);
+
+}  // namespace grainlab::io

@@ -1,0 +1,323 @@
+// read_scenario(): TOML -> Scenario. Each section has one reader function; each declares its
+// keys first (accept_only) so a misspelt key is reported as such, with a suggestion.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/engine/time_step.hpp"
+#include "grainlab/io/did_you_mean.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/toml_json.hpp"
+#include "grainlab/io/toml_reader.hpp"
+
+namespace grainlab::io {
+
+const char* law_name(contact::LawKind law) {
+    return law == contact::LawKind::linear ? "linear" : "hertz_mindlin";
+}
+
+namespace {
+
+namespace dim = dimension;
+
+constexpr long long default_output_interval = 100;
+
+// Fails with the names one may use (and the closest one) when `name` is not among them.
+[[noreturn]] void fail_name(const TableReader& t, std::string_view key, const std::string& name,
+                            const std::vector<std::string>& names, std::string_view what) {
+    std::string list;
+    for (const auto& n : names) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", n);
+    const auto guess = closest_match(name, names);
+    t.fail(
+        key, fmt::format("{} ({})", what, list),
+        fmt::format("\"{}\"{}", name, guess ? fmt::format("; did you mean \"{}\"?", *guess) : ""));
+}
+
+std::vector<std::string> material_names(const std::vector<contact::Material>& materials) {
+    std::vector<std::string> names;
+    for (const auto& m : materials) names.push_back(m.name);
+    return names;
+}
+
+contact::MaterialIndex material_index(TableReader& t, std::string_view key,
+                                      const std::vector<contact::Material>& materials) {
+    const std::string name = t.string(key);
+    for (std::size_t k = 0; k < materials.size(); ++k)
+        if (materials[k].name == name) return static_cast<contact::MaterialIndex>(k);
+    fail_name(t, key, name, material_names(materials), "the name of a [[materials]] entry");
+}
+
+SimulationSection read_simulation(TableReader t) {
+    t.accept_only({"law", "time_step", "time_step_safety", "force_time_step", "skin", "gravity",
+                   "seed", "failure_overlap_ratio"});
+    SimulationSection s;
+    const std::string law = t.string("law");
+    if (law == "hertz_mindlin")
+        s.law = contact::LawKind::hertz_mindlin;
+    else if (law == "linear")
+        s.law = contact::LawKind::linear;
+    else
+        fail_name(t, "law", law, {"hertz_mindlin", "linear"}, "a contact law");
+
+    if (const toml::node* n = t.node("time_step")) {
+        const auto* text = n->as_string();
+        if (!(text && text->get() == "auto"))
+            s.time_step = t.to_quantity(*n, t.path_of("time_step"), dim::time, Bounds::positive());
+    }
+    s.time_step_safety = t.quantity_or("time_step_safety", dim::none,
+                                       engine::default_time_step_safety, Bounds::open_closed(0, 1));
+    s.force_time_step = t.boolean_or("force_time_step", false);
+    s.skin = t.quantity_or("skin", dim::length, 0.0, Bounds::positive());
+    s.gravity = t.optional_vector("gravity", dim::acceleration).value_or(Vec3{});
+    s.seed = static_cast<std::uint64_t>(t.optional_integer("seed", 0).value_or(1));
+    s.failure_overlap_ratio =
+        t.quantity_or("failure_overlap_ratio", dim::none, 0.5, Bounds::open_closed(0, 1));
+    return s;
+}
+
+engine::DampingSettings read_damping(TableReader t) {
+    t.accept_only({"local", "viscous"});
+    engine::DampingSettings d;
+    d.local_coefficient = t.quantity_or("local", dim::none, 0.0, Bounds::closed_open(0, 1));
+    d.viscous_rate = t.quantity_or("viscous", dim::rate, 0.0, Bounds::non_negative());
+    return d;
+}
+
+contact::Material read_material(TableReader t, contact::LawKind law) {
+    t.accept_only({"name", "density", "shear_modulus", "poisson_ratio", "friction", "restitution",
+                   "normal_stiffness", "shear_stiffness"});
+    contact::Material m;
+    m.name = t.string("name");
+    // Names appear in particle CSV files, so no commas, quotes or spaces at the ends.
+    if (m.name.empty() || m.name.find_first_of(",\"\n\r") != std::string::npos ||
+        m.name.front() == ' ' || m.name.back() == ' ')
+        t.fail("name", "a non-empty name without commas, quotes or surrounding spaces",
+               fmt::format("\"{}\"", m.name));
+    m.density = t.quantity("density", dim::density, Bounds::positive());
+    m.friction = t.quantity("friction", dim::none, Bounds::non_negative());
+    m.restitution = t.quantity_or("restitution", dim::none, 1.0, Bounds::open_closed(0, 1));
+    // Each law requires its own elastic constants; the other law's are checked if present,
+    // so one materials table serves both laws.
+    const bool hertz = law == contact::LawKind::hertz_mindlin;
+    const Bounds poisson = Bounds::open(-1, 0.5);
+    if (hertz) {
+        m.shear_modulus = t.quantity("shear_modulus", dim::pressure, Bounds::positive());
+        m.poisson_ratio = t.quantity("poisson_ratio", dim::none, poisson);
+        m.normal_stiffness = t.quantity_or("normal_stiffness", dim::stiffness, m.normal_stiffness,
+                                           Bounds::positive());
+        m.shear_stiffness =
+            t.quantity_or("shear_stiffness", dim::stiffness, m.shear_stiffness, Bounds::positive());
+    } else {
+        m.normal_stiffness = t.quantity("normal_stiffness", dim::stiffness, Bounds::positive());
+        m.shear_stiffness = t.quantity("shear_stiffness", dim::stiffness, Bounds::positive());
+        m.shear_modulus =
+            t.quantity_or("shear_modulus", dim::pressure, m.shear_modulus, Bounds::positive());
+        m.poisson_ratio = t.quantity_or("poisson_ratio", dim::none, m.poisson_ratio, poisson);
+    }
+    return m;
+}
+
+BoxSection read_box(TableReader t) {
+    t.accept_only({"min", "max", "periodic"});
+    BoxSection b;
+    b.min = t.vector("min", dim::length);
+    b.max = t.vector("max", dim::length);
+    for (int a = 0; a < 3; ++a)
+        if (!(b.max[a] > b.min[a]))
+            t.fail("max", fmt::format("max[{0}] above min[{0}] = {1} m", a, b.min[a]),
+                   fmt::format("{} m", b.max[a]));
+    b.periodic = t.optional_flags("periodic").value_or(b.periodic);
+    return b;
+}
+
+// Walls without a material use "<first>_wall": the scenario's material of that name if it
+// has one, otherwise a frictionless copy of the first material, appended on demand.
+contact::MaterialIndex default_wall_material(std::vector<contact::Material>& materials) {
+    const std::string name = materials.front().name + "_wall";
+    for (std::size_t k = 0; k < materials.size(); ++k)
+        if (materials[k].name == name) return static_cast<contact::MaterialIndex>(k);
+    contact::Material wall = materials.front();
+    wall.name = name;
+    wall.friction = 0.0;
+    materials.push_back(wall);
+    return static_cast<contact::MaterialIndex>(materials.size() - 1);
+}
+
+boundary::PlaneWall read_wall(TableReader t, std::size_t index,
+                              std::vector<contact::Material>& materials,
+                              std::set<std::string>& names) {
+    t.accept_only({"name", "point", "normal", "velocity", "material"});
+    boundary::PlaneWall w;
+    w.name = t.optional_string("name").value_or(fmt::format("wall{}", index));
+    if (w.name.empty()) t.fail("name", "a non-empty name", "\"\"");
+    if (!names.insert(w.name).second)
+        t.fail("name", "a name no other wall has", fmt::format("\"{}\" again", w.name));
+    w.point = t.vector("point", dim::length);
+    const Vec3 normal = t.vector("normal", dim::none);
+    if (!(norm(normal) > 0.0)) t.fail("normal", "a non-zero vector", "[0, 0, 0]");
+    w.normal = normal * (1.0 / norm(normal));
+    w.velocity = t.optional_vector("velocity", dim::speed).value_or(Vec3{});
+    w.material = t.has("material") ? material_index(t, "material", materials)
+                                   : default_wall_material(materials);
+    return w;
+}
+
+GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
+                   const std::vector<contact::Material>& materials) {
+    t.accept_only({"count", "radius", "radius_min", "radius_max", "region_min", "region_max",
+                   "speed", "material"});
+    GasSample g;
+    const auto count = t.optional_integer("count", 1, 100'000'000);
+    if (!count) t.fail_missing("count", "an integer >= 1");
+    g.count = static_cast<std::size_t>(*count);
+    const auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
+    const bool range = t.has("radius_min") || t.has("radius_max");
+    if (radius && range) t.fail("radius", "either radius or radius_min and radius_max", "both");
+    if (radius) {
+        g.radius_min = g.radius_max = *radius;
+    } else if (range) {
+        g.radius_min = t.quantity("radius_min", dim::length, Bounds::positive());
+        g.radius_max = t.quantity("radius_max", dim::length, Bounds::positive());
+        if (g.radius_max < g.radius_min)
+            t.fail("radius_max", fmt::format("a length >= radius_min = {} m", g.radius_min),
+                   fmt::format("{} m", g.radius_max));
+    } else {
+        t.fail_missing("radius", "a length > 0 (or radius_min and radius_max)");
+    }
+    const auto lo = t.optional_vector("region_min", dim::length);
+    const auto hi = t.optional_vector("region_max", dim::length);
+    if (!box && !lo) t.fail_missing("region_min", "a point [x, y, z] (there is no [box])");
+    if (!box && !hi) t.fail_missing("region_max", "a point [x, y, z] (there is no [box])");
+    g.region_min = lo ? *lo : box->min;
+    g.region_max = hi ? *hi : box->max;
+    for (int a = 0; a < 3; ++a)
+        if (!(g.region_max[a] > g.region_min[a]))
+            t.fail("region_max",
+                   fmt::format("region_max[{0}] above region_min[{0}] = {1} m", a, g.region_min[a]),
+                   fmt::format("{} m", g.region_max[a]));
+    g.speed = t.quantity_or("speed", dim::speed, 0.0, Bounds::non_negative());
+    g.material = t.has("material") ? material_index(t, "material", materials) : 0;
+    return g;
+}
+
+std::variant<CsvSample, GasSample> read_sample(TableReader t, const std::filesystem::path& file,
+                                               const std::optional<BoxSection>& box,
+                                               const std::vector<contact::Material>& materials) {
+    t.accept_only({"csv", "allow_overlap", "material", "gas"});
+    const bool csv = t.has("csv"), gas = t.has("gas");
+    if (csv && gas) t.fail("gas", "exactly one of sample.csv and [sample.gas]", "both");
+    if (!csv && !gas)
+        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\" and [sample.gas]");
+    if (gas) {
+        for (const char* key : {"allow_overlap", "material"})
+            if (t.has(key))
+                t.fail(key, "no such key with [sample.gas] (it applies to csv samples)",
+                       describe_node(*t.node(key)));
+        return read_gas(t.table("gas"), box, materials);
+    }
+    CsvSample c;
+    c.path_as_written = t.string("csv");
+    c.path = file.parent_path() / c.path_as_written;
+    if (!std::filesystem::is_regular_file(c.path))
+        t.fail("csv", "an existing particle file (relative to the scenario)",
+               fmt::format("\"{}\" (no file at {})", c.path_as_written, c.path.string()));
+    c.allow_overlap = t.boolean_or("allow_overlap", false);
+    c.material = t.has("material") ? material_index(t, "material", materials) : 0;
+    return c;
+}
+
+bool valid_stage_name(const std::string& name) {
+    if (name.empty() || name.front() == '.' || name.size() > 100) return false;
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+            return false;
+    return true;
+}
+
+Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
+                 const std::vector<boundary::PlaneWall>& walls) {
+    t.accept_only({"name", "steps", "time", "output_interval", "wall_velocity"});
+    Stage s;
+    s.name = t.string("name");
+    // The name becomes a file name (<name>.csv), so keep it portable.
+    if (!valid_stage_name(s.name))
+        t.fail("name", "a file-name-safe name (letters, digits, '_', '-', '.')",
+               fmt::format("\"{}\"", s.name));
+    if (!names.insert(s.name).second)
+        t.fail("name", "a name no other stage has", fmt::format("\"{}\" again", s.name));
+    s.steps = t.optional_integer("steps", 1);
+    s.duration = t.optional_quantity("time", dim::time, Bounds::positive());
+    if (s.steps && s.duration) t.fail("time", "either steps or time, not both", "both");
+    if (!s.steps && !s.duration) t.fail_missing("steps", "an integer >= 1 (or time = \"1 ms\")");
+    s.output_interval = t.optional_integer("output_interval", 1).value_or(default_interval);
+    if (auto velocities = t.optional_table("wall_velocity")) {
+        // wall_velocity = { top = [0, 0, "-1 mm/s"] }: keys are wall names.
+        for (std::size_t k = 0; k < walls.size(); ++k)
+            if (auto v = velocities->optional_vector(walls[k].name, dim::speed))
+                s.wall_velocities.emplace_back(k, *v);
+        velocities->finish();  // a key that names no wall, with the closest wall name
+    }
+    return s;
+}
+
+toml::table parse_toml(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot open the scenario file", file.string()));
+    std::ostringstream text;
+    text << in.rdbuf();
+    try {
+        return toml::parse(text.str(), file.string());
+    } catch (const toml::parse_error& e) {
+        throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", file.string(),
+                                     e.source().begin.line, e.source().begin.column,
+                                     e.description()));
+    }
+}
+
+}  // namespace
+
+Scenario read_scenario(const std::filesystem::path& file) {
+    const toml::table document = parse_toml(file);
+    TableReader root(document, file.string(), "");
+    root.accept_only(
+        {"simulation", "damping", "materials", "box", "walls", "sample", "stages", "output"});
+    Scenario s;
+    s.file = file;
+    s.echo = to_json(document);
+    s.simulation = read_simulation(root.table("simulation"));
+    if (auto d = root.optional_table("damping")) s.simulation.damping = read_damping(*d);
+
+    std::set<std::string> names;
+    for (auto& t : root.array_of_tables("materials")) {
+        s.materials.push_back(read_material(t, s.simulation.law));
+        if (!names.insert(s.materials.back().name).second)
+            t.fail("name", "a name no other material has",
+                   fmt::format("\"{}\" again", s.materials.back().name));
+    }
+    if (s.materials.empty()) root.fail_missing("materials", "at least one [[materials]] table");
+    if (s.materials.size() > 1000) root.fail("materials", "at most 1000 materials", "more");
+
+    if (auto b = root.optional_table("box")) s.box = read_box(*b);
+    std::set<std::string> wall_names;
+    for (auto& t : root.array_of_tables("walls"))
+        s.walls.push_back(read_wall(t, s.walls.size(), s.materials, wall_names));
+
+    s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
+
+    long long interval = default_output_interval;
+    if (auto out = root.optional_table("output")) {
+        out->accept_only({"interval"});
+        interval = out->optional_integer("interval", 1).value_or(interval);
+    }
+    std::set<std::string> stage_names;
+    for (auto& t : root.array_of_tables("stages"))
+        s.stages.push_back(read_stage(t, interval, stage_names, s.walls));
+    if (s.stages.empty())
+        root.fail_missing("stages", "at least one [[stages]] table (name and steps or time)");
+    return s;
+}
+
+}  // namespace grainlab::io
