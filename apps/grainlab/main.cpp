@@ -1,1 +1,32 @@
-int main(){}
+// The grainlab command line: parses arguments and hands over to grainlab::lab.
+//   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical)
+//   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
+//   grainlab --version
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <string>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/lab/commands.hpp"
+
+int main(int argc, char** argv) {
+    CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
+    app.set_version_flag("--version", std::string("grainlab ") + GRAINLAB_VERSION);
+    app.require_subcommand(1);
+
+    std::string run_scenario, run_outdir, check_scenario;
+    CLI::App* run = app.add_subcommand("run", "run every stage of a scenario");
+    run->add_option("scenario", run_scenario, "scenario file (TOML)")->required();
+    run->add_option("-o,--output", run_outdir, "output folder")->required();
+    CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
+    check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int status = app.exit(e);  // prints help, version or the usage error
+        return status == 0 ? 0 : grainlab::exit_input_error;
+    }
+    if (*run) return grainlab::lab::run_command(run_scenario, run_outdir, std::cerr);
+    return grainlab::lab::check_command(check_scenario, std::cout, std::cerr);
+}

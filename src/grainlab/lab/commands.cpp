@@ -1,0 +1,132 @@
+#include "grainlab/lab/commands.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/io/atomic_file.hpp"
+#include "grainlab/io/particle_csv_writer.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/run_summary.hpp"
+#include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_runner.hpp"
+
+namespace grainlab::lab {
+namespace {
+
+void describe_time_step(std::ostream& log, const TimeStepChoice& dt) {
+    if (dt.mode == "auto")
+        fmt::print(log,
+                   "time step {:.6g} s = safety factor {} x stability estimate {:.6g} s ({})\n",
+                   dt.value, dt.safety, dt.estimate, dt.basis);
+    else
+        fmt::print(log, "time step {:.6g} s, {}{}; stability estimate {:.6g} s ({})\n", dt.value,
+                   dt.mode == "forced" ? "forced above the estimate" : "set explicitly",
+                   dt.mode == "forced" ? " (results may be unstable)" : "", dt.estimate, dt.basis);
+}
+
+// Runs `body`, mapping the two failure kinds (and anything unexpected) to exit statuses.
+template <class Body, class OnFailure>
+int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
+    std::string message;
+    int status = 0;
+    try {
+        return body();
+    } catch (const InputError& e) {
+        message = e.what();
+        status = exit_input_error;
+    } catch (const NumericalError& e) {
+        message = fmt::format("numerical failure: {}", e.what());
+        status = exit_numerical_error;
+    } catch (const std::exception& e) {
+        message = e.what();
+        status = 1;
+    }
+    fmt::print(log, "grainlab: error: {}\n", message);
+    on_failure(message, status);
+    return status;
+}
+
+}  // namespace
+
+int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
+                std::ostream& log) {
+    RunSummary summary(scenario_file.string());
+    std::string current_stage;
+    bool outdir_ready = false;
+    auto body = [&]() -> int {
+        std::error_code ec;
+        std::filesystem::create_directories(outdir, ec);
+        if (ec || !std::filesystem::is_directory(outdir))
+            throw InputError(fmt::format("{}: cannot create the output folder: {}", outdir.string(),
+                                         ec ? ec.message() : "not a folder"));
+        outdir_ready = true;
+        // A summary from an earlier run must never pass for this one's.
+        std::filesystem::remove(outdir / "summary.json");
+
+        const io::Scenario scenario = io::read_scenario(scenario_file);
+        summary.set_scenario(scenario);
+        PreparedRun run = prepare_run(scenario);
+        engine::Simulation& sim = *run.simulation;
+        summary.set_run(run.time_step, sim);
+        fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{})\n", GRAINLAB_VERSION,
+                   scenario_file.string(), sim.particles().size(),
+                   io::law_name(scenario.simulation.law), scenario.stages.size(),
+                   scenario.stages.size() == 1 ? "" : "s");
+        describe_time_step(log, run.time_step);
+
+        const bool with_stress = sim.observation().has_stress;
+        for (const io::Stage& stage : scenario.stages) {
+            current_stage = stage.name;
+            const std::filesystem::path csv = outdir / (stage.name + ".csv");
+            const std::filesystem::path final_particles =
+                outdir / ("sample-" + stage.name + ".csv");
+            std::filesystem::remove(csv);
+            std::filesystem::remove(final_particles);
+            io::StageSeriesCsv series(csv, with_stress);
+            const StageResult result =
+                run_stage(sim, stage, stage_steps(stage, sim.settings().time_step), series, log);
+            series.commit();
+            io::AtomicFile particles(final_particles);
+            io::write_particle_csv(particles.stream(), sim.particles(), sim.materials());
+            particles.commit();
+            summary.add_stage(result);
+            fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",
+                       stage.name, result.steps, result.observation.coordination,
+                       relative_energy_error(result.ledger));
+        }
+        current_stage.clear();
+        io::write_file_atomically(outdir / "summary.json", summary.complete());
+        fmt::print(log, "results in {}\n", outdir.string());
+        return 0;
+    };
+    auto on_failure = [&](const std::string& message, int status) {
+        if (!outdir_ready) return;
+        try {
+            io::write_file_atomically(outdir / "summary.json",
+                                      summary.failed(message, status, current_stage));
+        } catch (const std::exception& e) {
+            fmt::print(log, "grainlab: could not write the failed summary either: {}\n", e.what());
+        }
+    };
+    return guarded(log, body, on_failure);
+}
+
+int check_command(const std::filesystem::path& scenario_file, std::ostream& out,
+                  std::ostream& log) {
+    auto body = [&]() -> int {
+        const io::Scenario scenario = io::read_scenario(scenario_file);
+        const PreparedRun run = prepare_run(scenario);
+        fmt::print(out, "{}: valid: {} particles, {} law, {} stage{}\n", scenario_file.string(),
+                   run.simulation->particles().size(), io::law_name(scenario.simulation.law),
+                   scenario.stages.size(), scenario.stages.size() == 1 ? "" : "s");
+        describe_time_step(out, run.time_step);
+        for (const io::Stage& stage : scenario.stages)
+            fmt::print(out, "  stage '{}': {} steps\n", stage.name,
+                       stage_steps(stage, run.time_step.value));
+        return 0;
+    };
+    return guarded(log, body, [](const std::string&, int) {});
+}
+
+}  // namespace grainlab::lab

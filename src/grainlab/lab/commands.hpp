@@ -1,0 +1,20 @@
+#pragma once
+// The `run` and `check` commands behind the command line: they turn every failure into one
+// message on `log` and an exit status (0 ok, 2 invalid input, 3 numerical failure, 1 an
+// unexpected error such as a full disk).
+#include <filesystem>
+#include <ostream>
+
+namespace grainlab::lab {
+
+// Runs every stage of the scenario. OUTDIR gets <stage>.csv and sample-<stage>.csv per
+// stage and summary.json last; each file is written as NAME.partial and renamed when
+// complete, and a failed run leaves a summary.json with "status": "failed".
+int run_command(const std::filesystem::path& scenario, const std::filesystem::path& outdir,
+                std::ostream& log);
+
+// Validates the scenario as `run` would (including building the sample and choosing the
+// time step) without running it; prints a short description on `out`.
+int check_command(const std::filesystem::path& scenario, std::ostream& out, std::ostream& log);
+
+}  // namespace grainlab::lab

@@ -1,0 +1,97 @@
+#include "grainlab/lab/run_summary.hpp"
+
+#include "grainlab/analysis/stress_invariants.hpp"
+
+#ifndef GRAINLAB_VERSION
+#define GRAINLAB_VERSION "unknown"
+#endif
+
+namespace grainlab::lab {
+
+using json = nlohmann::ordered_json;
+
+RunSummary::RunSummary(const std::string& scenario_file) {
+    head_["status"] = "running";
+    head_["grainlab_version"] = GRAINLAB_VERSION;
+    head_["scenario_file"] = scenario_file;
+}
+
+void RunSummary::set_scenario(const io::Scenario& s) {
+    head_["law"] = io::law_name(s.simulation.law);
+    head_["seed"] = s.simulation.seed;
+    json materials = json::array();
+    for (const auto& m : s.materials)  // in SI, with the default wall material if added
+        materials.push_back({{"name", m.name},
+                             {"density", m.density},
+                             {"shear_modulus", m.shear_modulus},
+                             {"poisson_ratio", m.poisson_ratio},
+                             {"friction", m.friction},
+                             {"restitution", m.restitution},
+                             {"normal_stiffness", m.normal_stiffness},
+                             {"shear_stiffness", m.shear_stiffness}});
+    head_["materials"] = materials;
+    echo_ = s.echo;
+}
+
+void RunSummary::set_run(const TimeStepChoice& dt, const engine::Simulation& sim) {
+    head_["particle_count"] = sim.particles().size();
+    head_["time_step"] = {{"value", dt.value},
+                          {"estimate", dt.estimate},
+                          {"safety_factor", dt.safety},
+                          {"mode", dt.mode},
+                          {"basis", dt.basis}};
+    head_["skin"] = sim.settings().skin;
+}
+
+void RunSummary::add_stage(const StageResult& r) {
+    json ledger = json::object();
+    const auto values = r.ledger.values();
+    for (std::size_t k = 0; k < values.size(); ++k)
+        ledger[std::string(energy::EnergyLedger::column_names[k])] = values[k];
+    ledger["initial_energy"] = r.ledger.initial_energy;
+    const auto& o = r.observation;
+    json stage = {{"name", r.name},
+                  {"steps", r.steps},
+                  {"first_step", r.first_step},
+                  {"last_step", r.last_step},
+                  {"time", r.end_time - r.start_time},
+                  {"end_time", r.end_time},
+                  {"time_series", r.name + ".csv"},
+                  {"rows", r.rows},
+                  {"final_particles", "sample-" + r.name + ".csv"},
+                  {"ledger", ledger},
+                  {"energy_error_rel", relative_energy_error(r.ledger)},
+                  {"contacts", o.contacts},
+                  {"Z", o.coordination},
+                  {"Zm", o.mechanical_coordination},
+                  {"sliding_fraction", o.sliding_fraction}};
+    if (o.has_stress) {
+        stage["p"] = analysis::mean_stress(o.stress);
+        stage["q"] = analysis::deviator_stress(o.stress);
+        stage["eta"] = analysis::stress_ratio(o.stress);
+        stage["void_ratio"] = o.void_ratio;
+    }
+    stages_.push_back(stage);
+}
+
+std::string RunSummary::complete() const {
+    json out = head_;
+    out["status"] = "complete";
+    out["stages"] = stages_;
+    out["scenario"] = echo_;
+    return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::string RunSummary::failed(std::string_view message, int exit_status,
+                               std::string_view stage) const {
+    json out = head_;
+    out["status"] = "failed";
+    out["exit_status"] = exit_status;
+    out["error"] = std::string(message);
+    if (!stage.empty()) out["failed_stage"] = std::string(stage);
+    out["stages"] = stages_;  // the stages that completed
+    out["scenario"] = echo_;
+    return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace grainlab::lab

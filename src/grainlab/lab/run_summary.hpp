@@ -1,0 +1,34 @@
+#pragma once
+// summary.json: what ran (scenario echo, version, law, time step, particle count) and what
+// came out of each stage (steps, time, final ledger, relative energy error, coordination,
+// stresses where the box is periodic), with "status": "complete" only for a finished run.
+// No wall-clock values: the same scenario and seed give the same bytes.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_runner.hpp"
+
+namespace grainlab::lab {
+
+class RunSummary {
+  public:
+    explicit RunSummary(const std::string& scenario_file);
+
+    void set_scenario(const io::Scenario& scenario);
+    void set_run(const TimeStepChoice& time_step, const engine::Simulation& sim);
+    void add_stage(const StageResult& result);
+
+    std::string complete() const;
+    std::string failed(std::string_view message, int exit_status, std::string_view stage) const;
+
+  private:
+    nlohmann::ordered_json head_ = nlohmann::ordered_json::object();
+    nlohmann::ordered_json stages_ = nlohmann::ordered_json::array();
+    nlohmann::ordered_json echo_;
+};
+
+}  // namespace grainlab::lab

@@ -1,0 +1,153 @@
+#include "grainlab/lab/sample_builder.hpp"
+
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/engine/time_step.hpp"
+#include "grainlab/io/did_you_mean.hpp"
+#include "grainlab/io/particle_csv.hpp"
+#include "grainlab/prep/overlap_check.hpp"
+#include "grainlab/prep/random_gas.hpp"
+
+namespace grainlab::lab {
+namespace {
+
+std::optional<boundary::PeriodicBox> periodic_box(const io::Scenario& s) {
+    if (s.box && s.box->any_periodic()) return s.box->periodic_box();
+    return std::nullopt;
+}
+
+contact::MaterialIndex csv_material(const io::ParticleRecord& r, const std::string& csv,
+                                    const io::CsvSample& sample,
+                                    const std::vector<contact::Material>& materials) {
+    if (r.material.empty()) return sample.material;
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < materials.size(); ++k) {
+        if (materials[k].name == r.material) return static_cast<contact::MaterialIndex>(k);
+        names.push_back(materials[k].name);
+    }
+    // A zero-based index is accepted too (packings exported by other codes carry numbers).
+    if (r.material.find_first_not_of("0123456789") == std::string::npos && r.material.size() < 6 &&
+        std::stoul(r.material) < materials.size())
+        return static_cast<contact::MaterialIndex>(std::stoul(r.material));
+    const auto guess = io::closest_match(r.material, names);
+    throw InputError(fmt::format(
+        "{}:{}: column 'material': expected a material name ({}) or an index below {}, found "
+        "'{}'{}",
+        csv, r.line, fmt::join(names, ", "), materials.size(), r.material,
+        guess ? fmt::format("; did you mean '{}'?", *guess) : std::string()));
+}
+
+ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sample) {
+    const std::string csv = sample.path.string();
+    const auto records = io::read_particle_csv(csv);
+    std::vector<Vec3> positions;
+    std::vector<double> radii;
+    for (const auto& r : records) {
+        positions.push_back(r.position);
+        radii.push_back(r.radius);
+    }
+    const std::string hint =
+        fmt::format("; set allow_overlap = true in [sample] of {} to accept it", s.file.string());
+    if (!sample.allow_overlap) {
+        if (auto o = prep::find_overlap(positions, radii, periodic_box(s)))
+            throw InputError(fmt::format(
+                "{}:{}: the particle overlaps the particle on line {} by {:.6g} m ({:.3g} of "
+                "the smaller radius){}",
+                csv, records[o->second].line, records[o->first].line, o->overlap,
+                o->overlap / std::min(radii[o->first], radii[o->second]), hint));
+        for (const auto& r : records)
+            for (const auto& w : s.walls)
+                if (w.distance(r.position) < r.radius * (1.0 - 1e-6))
+                    throw InputError(fmt::format(
+                        "{}:{}: the particle overlaps wall '{}' (its centre is {:.6g} m from the "
+                        "plane, its radius {:.6g} m){}",
+                        csv, r.line, w.name, w.distance(r.position), r.radius, hint));
+    }
+    ParticleStore p;
+    for (const auto& r : records) {
+        const auto m = csv_material(r, csv, sample, s.materials);
+        p.add_sphere(r.position, r.radius, s.materials[m].density, m, r.velocity,
+                     r.angular_velocity);
+    }
+    return p;
+}
+
+ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) {
+    prep::GasRequest q;
+    q.count = g.count;
+    q.radius_min = g.radius_min;
+    q.radius_max = g.radius_max;
+    q.region_min = g.region_min;
+    q.region_max = g.region_max;
+    q.speed = g.speed;
+    q.seed = s.simulation.seed;
+    q.box = periodic_box(s);
+    q.walls = s.walls;
+    std::vector<prep::GasParticle> gas;
+    try {
+        gas = prep::place_random_gas(q);
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: sample.gas: {}", s.file.string(), e.what()));
+    }
+    ParticleStore p;
+    const double density = s.materials[g.material].density;
+    for (const auto& particle : gas)
+        p.add_sphere(particle.position, particle.radius, density, g.material, particle.velocity);
+    return p;
+}
+
+}  // namespace
+
+ParticleStore build_particles(const io::Scenario& s) {
+    if (const auto* csv = std::get_if<io::CsvSample>(&s.sample)) return particles_from_csv(s, *csv);
+    return particles_from_gas(s, std::get<io::GasSample>(s.sample));
+}
+
+TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& particles) {
+    const auto estimate = engine::estimate_time_step(s.simulation.law, s.materials, particles);
+    TimeStepChoice c;
+    c.estimate = estimate.stable;
+    c.basis = estimate.basis;
+    c.safety = s.simulation.time_step_safety;
+    if (!s.simulation.time_step) {
+        c.value = c.safety * c.estimate;
+        c.mode = "auto";
+        return c;
+    }
+    c.value = *s.simulation.time_step;
+    c.mode = "explicit";
+    if (c.value > c.estimate) {
+        if (!s.simulation.force_time_step)
+            throw InputError(fmt::format(
+                "{}: simulation.time_step: expected at most the stability estimate {:.6g} s "
+                "({}), found {:.6g} s; set force_time_step = true to run with it anyway",
+                s.file.string(), c.estimate, c.basis, c.value));
+        c.mode = "forced";
+    }
+    return c;
+}
+
+PreparedRun prepare_run(const io::Scenario& s) {
+    ParticleStore particles = build_particles(s);
+    PreparedRun run;
+    run.time_step = choose_time_step(s, particles);
+    engine::SimulationSettings settings;
+    settings.time_step = run.time_step.value;
+    settings.skin = s.simulation.skin;
+    settings.gravity = s.simulation.gravity;
+    settings.damping = s.simulation.damping;
+    settings.failure_overlap_ratio = s.simulation.failure_overlap_ratio;
+    try {
+        run.simulation = std::make_unique<engine::Simulation>(std::move(particles), s.materials,
+                                                              s.simulation.law, settings,
+                                                              periodic_box(s), s.walls);
+    } catch (const InputError& e) {
+        // The engine checks what needs the assembled system (e.g. the periodic length
+        // against the largest diameter plus the skin); say which file it is about.
+        throw InputError(fmt::format("{}: {}", s.file.string(), e.what()));
+    }
+    return run;
+}
+
+}  // namespace grainlab::lab

@@ -1,0 +1,36 @@
+#pragma once
+// Runs one stage: advances the simulation a number of steps, writes a row of the stage's
+// time series at its first step, every output interval and at its last step (those steps
+// are observed), and prints plain progress lines.
+#include <ostream>
+#include <string>
+
+#include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/stage_series_csv.hpp"
+
+namespace grainlab::lab {
+
+struct StageResult {
+    std::string name;
+    long long steps = 0;
+    long long first_step = 0, last_step = 0;  // global step counts
+    double start_time = 0.0, end_time = 0.0;  // s
+    energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
+    engine::Observation observation;          // at the last step
+    std::size_t rows = 0;
+};
+
+// The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
+long long stage_steps(const io::Stage& stage, double time_step);
+
+// energy_error relative to the largest ledger term (signed; 0 for an empty ledger).
+double relative_energy_error(const energy::EnergyLedger& ledger);
+
+// Throws NumericalError (from the engine) when the simulation blows up; the partial time
+// series is left as <stage>.csv.partial.
+StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
+                      io::StageSeriesCsv& series, std::ostream& progress);
+
+}  // namespace grainlab::lab
