@@ -25,6 +25,7 @@ struct ContactResponse {
     Vec3 dashpot_on_i;              // the viscous part of force_on_i (its work is booked by
                                     // the integrator's kicks, see engine/integrator.hpp)
     double normal_force;            // |Fn| actually applied, >= 0 (no tension)
+    double normal_stiffness;        // dFn/dalpha of the spring (for servo gains)
     double normal_strain_energy;    // E_sn of this contact now (closed form, eq 31)
     double tangential_energy_step;  // delta E_st this step (eq 33)
     double friction_step;           // delta E_f this step (eq 29)

@@ -46,7 +46,7 @@ struct HertzMindlinLaw {
         const double kt = 8.0 * p.effective_shear * contact_radius;               // eq 3
         const double root_mass = p.damping_factor * std::sqrt(k.effective_mass);
         const NormalSpring spring{fn, 0.4 * fn * k.overlap,  // eq 31: E_sn = 2/5 Fn alpha
-                                  root_mass * std::sqrt(normal_tangent)};
+                                  root_mass * std::sqrt(normal_tangent), normal_tangent};
         return assemble_response(k, spring, history, kt, root_mass * std::sqrt(kt), p.friction);
     }
 };

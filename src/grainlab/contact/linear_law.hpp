@@ -34,7 +34,7 @@ struct LinearLaw {
         const double fn = p.normal_stiffness * k.overlap;
         const double root_mass = 2.0 * p.damping_ratio * std::sqrt(k.effective_mass);
         const NormalSpring spring{fn, 0.5 * fn * k.overlap,
-                                  root_mass * std::sqrt(p.normal_stiffness)};
+                                  root_mass * std::sqrt(p.normal_stiffness), p.normal_stiffness};
         return assemble_response(k, spring, history, p.shear_stiffness,
                                  root_mass * std::sqrt(p.shear_stiffness), p.friction);
     }

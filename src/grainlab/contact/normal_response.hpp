@@ -12,6 +12,7 @@ struct NormalSpring {
     double elastic_force;   // |Fn| of the spring alone
     double strain_energy;   // closed-form E_sn
     double damping;         // dashpot coefficient c_n (N s/m)
+    double stiffness;       // tangent stiffness dFn/dalpha
 };
 
 inline ContactResponse assemble_response(const ContactKinematics& k, const NormalSpring& spring,
@@ -23,6 +24,7 @@ inline ContactResponse assemble_response(const ContactKinematics& k, const Norma
     const double normal_force =
         std::max(0.0, spring.elastic_force + spring.damping * approach_speed);
     r.normal_force = normal_force;
+    r.normal_stiffness = spring.stiffness;
     r.normal_strain_energy = spring.strain_energy;
     const TangentialOutcome t = update_tangential_spring(history, k, tangential_stiffness,
                                                          tangential_damping, friction, normal_force);

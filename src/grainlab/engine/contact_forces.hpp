@@ -22,10 +22,19 @@ inline void release_contact(contact::ContactHistory& h, ContactTally& tally) {
     h = {};
 }
 
-template <bool Observe, class Table>
+// What a sweep must do besides forces and energies, fixed at compile time.
+struct SweepOptions {
+    bool observe;  // count contacts and sliding, per-particle contact numbers
+    bool stress;   // accumulate the Love-Weber sum and the servo stiffness
+    bool affine;   // add the affine part of a deforming cell to relative velocities
+};
+
+// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s).
+template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
-                 const std::array<Vec3, 27>& shifts, double time_step, ContactTally& tally,
-                 ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count) {
+                 const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
+                 double time_step, ContactTally& tally, ForceTorque* dashpots,
+                 std::vector<std::uint32_t>* contact_count) {
     using Law = typename Table::Law_t;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.first[k], j = pairs.second[k];
@@ -45,8 +54,11 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         const double overlap = reach - dist;
         const Vec3 n = branch * (1.0 / dist);
         const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-        const Vec3 v_rel = p.velocity[i] - p.velocity[j] +
-                           cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+        Vec3 v_rel = p.velocity[i] - p.velocity[j] +
+                     cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+        if constexpr (Options.affine)  // j moves by L l relative to i in the affine field
+            v_rel -= Vec3{velocity_gradient.x * branch.x, velocity_gradient.y * branch.y,
+                          velocity_gradient.z * branch.z};
         const double mi = p.mass[i], mj = p.mass[j];
         const contact::ContactKinematics kin{n, overlap, ri * rj / reach, mi * mj / (mi + mj),
                                              v_rel, time_step};
@@ -68,12 +80,18 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.note_overlap(overlap / std::min(ri, rj), i, j, false);
-        if constexpr (Observe) {
-            ++tally.contacts;
-            tally.sliding += r.sliding ? 1 : 0;
+        if constexpr (Options.stress) {
             const Vec3 f_on_j = -r.force_on_i;
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
+            for (int a = 0; a < 3; ++a) {
+                const double reach_a = n[a] * branch[a];
+                tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
+            }
+        }
+        if constexpr (Options.observe) {
+            ++tally.contacts;
+            tally.sliding += r.sliding ? 1 : 0;
             ++(*contact_count)[i];
             ++(*contact_count)[j];
         }
@@ -87,7 +105,7 @@ template <class Table>
 void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& contacts,
                  const std::vector<boundary::PlaneWall>& walls, double time_step,
                  ContactTally& tally, ForceTorque* dashpots, std::vector<Vec3>& wall_force,
-                 std::vector<Vec3>& wall_dashpot) {
+                 std::vector<Vec3>& wall_dashpot, bool stress) {
     using Law = typename Table::Law_t;
     wall_force.assign(walls.size(), Vec3{});
     wall_dashpot.assign(walls.size(), Vec3{});
@@ -123,6 +141,12 @@ void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& c
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.note_overlap(overlap / ri, i, contacts.wall[k], true);
+        if (stress) {
+            // Love's formula with the branch from the particle centre to the contact point.
+            const Vec3 f_on_wall = -r.force_on_i, branch = n * arm;
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
+        }
     }
 }
 

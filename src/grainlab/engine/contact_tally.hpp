@@ -17,10 +17,13 @@ struct ContactTally {
     std::uint32_t worst_first = 0, worst_second = 0;  // storage indices (second: wall index)
     bool worst_is_wall = false;
 
+    // Steps that need the stress (observed steps, deforming or servo-controlled cells).
+    std::array<double, 9> stress_sum{};  // sum of f_a l_b (force on j, branch i->j) = V sigma
+    Vec3 axis_stiffness_sum;             // sum of k n_a^2 l_a^2 (servo gains)
+
     // Observed steps only.
     std::size_t contacts = 0;
     std::size_t sliding = 0;
-    std::array<double, 9> stress_sum{};  // sum of f_a l_b (force on j, branch i->j)
 
     void note_overlap(double ratio, std::uint32_t a, std::uint32_t b, bool wall) {
         if (ratio > worst_overlap_ratio) {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "grainlab/core/errors.hpp"
+#include "grainlab/engine/cell_deformation.hpp"
 #include "grainlab/engine/contact_forces.hpp"
 #include "grainlab/engine/integrator.hpp"
 
@@ -74,6 +75,8 @@ void Simulation::reset_ledger() {
     compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
     previous_wall_force_ = wall_force_;
     previous_wall_dashpot_ = wall_dashpot_;
+    previous_stress_sum_ = tally_.stress_sum;
+    work_split_ = {};
     update_kinetic_energy(particles_, ledger_);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
@@ -96,16 +99,26 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
         dissipative_.dashpot = {};
     }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
+    const bool deforming = cell_loading_.deforms();
+    const bool stress = observe || deforming;
+    tally_has_stress_ = stress;
     std::visit(
         [&](const auto& table) {
-            if (observe)
-                pair_forces<true>(table, particles_, pairs_, shifts, kinematic_step, tally_,
-                                  dashpots, &contact_count_);
+            auto sweep = [&]<SweepOptions Options>() {
+                pair_forces<Options>(table, particles_, pairs_, shifts, velocity_gradient_,
+                                     kinematic_step, tally_, dashpots,
+                                     Options.observe ? &contact_count_ : nullptr);
+            };
+            if (observe && deforming)
+                sweep.template operator()<SweepOptions{true, true, true}>();
+            else if (observe)
+                sweep.template operator()<SweepOptions{true, true, false}>();
+            else if (deforming)
+                sweep.template operator()<SweepOptions{false, true, true}>();
             else
-                pair_forces<false>(table, particles_, pairs_, shifts, kinematic_step, tally_,
-                                   dashpots, nullptr);
+                sweep.template operator()<SweepOptions{false, false, false}>();
             engine::wall_forces(table, particles_, wall_contacts_, walls_, kinematic_step,
-                                tally_, dashpots, wall_force_, wall_dashpot_);
+                                tally_, dashpots, wall_force_, wall_dashpot_, stress);
         },
         model_);
     apply_body_damping(particles_, settings_.damping, dissipative_);
@@ -113,13 +126,22 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
 
 void Simulation::step(bool observe) {
     const double dt = settings_.time_step;
+    const bool deforming = cell_loading_.deforms();
+    if (deforming)
+        velocity_gradient_ = cell_velocity_gradient(cell_loading_, tally_.stress_sum,
+                                                    tally_.axis_stiffness_sum, box_->volume(), dt);
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
     drift(particles_, dt);
+    Vec3 stretch{1.0, 1.0, 1.0};
+    if (deforming) {
+        stretch = deform_cell(particles_, *box_, velocity_gradient_, dt);
+        strain_.add_stretch(stretch);
+    }
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         wall_step_[w] = walls_[w].velocity * dt;
         walls_[w].point += wall_step_[w];
     }
-    if (search_.needs_rebuild(particles_, walls_))
+    if (search_.needs_rebuild(particles_, box_, walls_))
         search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
     compute_forces(dt, observe);
     // Work of each wall on the sample, midpoint rule over the step. A wall dashpot also
@@ -132,6 +154,7 @@ void Simulation::step(bool observe) {
         previous_wall_force_[w] = wall_force_[w];
         previous_wall_dashpot_[w] = wall_dashpot_[w];
     }
+    if (deforming) book_cell_work(stretch);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
@@ -141,6 +164,52 @@ void Simulation::step(bool observe) {
     time_ += dt;
     check_health();
     if (observe) finish_observation();
+}
+
+void Simulation::book_cell_work(const Vec3& stretch) {
+    // Paper 002 eqs 5 and 12: dW = V sigma : d(eps), the stress at the middle of the step
+    // (mean of its two ends) and the affine strain increment the contacts felt, 1 - stretch.
+    double work = 0.0, mean_stress_sum = 0.0, volumetric_increment = 0.0;
+    for (int a = 0; a < 3; ++a) {
+        const double mid = 0.5 * (previous_stress_sum_[4 * a] + tally_.stress_sum[4 * a]);
+        const double increment = 1.0 - stretch[a];  // compression positive
+        work += mid * increment;
+        mean_stress_sum += mid / 3.0;
+        volumetric_increment += increment;
+    }
+    ledger_.W_boundary += work;
+    work_split_.W_volumetric += mean_stress_sum * volumetric_increment;   // eq 7, eq 14
+    work_split_.W_distortional += work - mean_stress_sum * volumetric_increment;  // eq 6, 13
+    previous_stress_sum_ = tally_.stress_sum;
+}
+
+void Simulation::set_cell_loading(const boundary::CellLoading& loading) {
+    for (int a = 0; a < 3; ++a) {
+        const auto& axis = loading.axes[a];
+        if (axis.mode == boundary::AxisControl::fixed) continue;
+        if (!box_ || !box_->periodic[a])
+            throw InputError(fmt::format(
+                "axis {} of the cell is loaded but the sample has no periodic box along it",
+                "xyz"[a]));
+        if (axis.mode == boundary::AxisControl::stress && !(axis.target_stress > 0.0))
+            throw InputError(fmt::format(
+                "target stress along {} must be positive (compression), found {} Pa", "xyz"[a],
+                axis.target_stress));
+    }
+    if (!(loading.servo_relaxation > 0.0 && loading.servo_relaxation <= 1.0))
+        throw InputError(fmt::format("servo relaxation must be in (0, 1], found {}",
+                                     loading.servo_relaxation));
+    if (!(loading.max_strain_rate > 0.0))
+        throw InputError(fmt::format("maximum strain rate must be positive, found {} 1/s",
+                                     loading.max_strain_rate));
+    cell_loading_ = loading;
+    velocity_gradient_ = {};
+    // The cell work needs the stress of the step before the first deformed one.
+    if (!tally_has_stress_) {
+        compute_forces(0.0, true);
+        finish_observation();
+    }
+    previous_stress_sum_ = tally_.stress_sum;
 }
 
 void Simulation::finish_observation() {
@@ -158,6 +227,7 @@ void Simulation::finish_observation() {
     o.mechanical_coordination =
         mechanical_particles > 0 ? (2.0 * tally_.contacts - n1) / mechanical_particles : 0.0;
     o.sliding_fraction = tally_.contacts ? double(tally_.sliding) / tally_.contacts : 0.0;
+    o.strain = strain_;
     if (box_ && box_->periodic[0] && box_->periodic[1] && box_->periodic[2]) {
         o.has_stress = true;
         const double volume = box_->volume();

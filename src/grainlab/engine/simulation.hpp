@@ -12,11 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/strain_measures.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/energy/work_split.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
@@ -41,6 +44,7 @@ struct Observation {
     bool has_stress = false;            // a fully periodic box gives the volume
     std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa
     double void_ratio = 0.0;
+    boundary::StrainMeasures strain;    // from the boundary motion since the start
 };
 
 class Simulation {
@@ -75,6 +79,16 @@ public:
     // contact history is kept and the new law parameters apply from the next step.
     void set_materials(std::vector<contact::Material> materials);
 
+    // Changes body damping from the next step on (e.g. none during shearing).
+    void set_damping(const DampingSettings& damping) { settings_.damping = damping; }
+
+    // Loads the periodic cell (strain-rate or stress control per axis) from the next step.
+    void set_cell_loading(const boundary::CellLoading& loading);
+    const boundary::CellLoading& cell_loading() const { return cell_loading_; }
+    const Vec3& velocity_gradient() const { return velocity_gradient_; }
+    const boundary::StrainMeasures& strain() const { return strain_; }
+    const energy::WorkSplit& work_split() const { return work_split_; }
+
     // Re-evaluates forces without advancing (e.g. after an external change) and restarts
     // the ledger from the present state.
     void reset_ledger();
@@ -82,6 +96,7 @@ public:
 private:
     void compute_forces(double kinematic_step, bool observe);
     void finish_observation();
+    void book_cell_work(const Vec3& stretch);
     void check_health() const;
 
     ParticleStore particles_;
@@ -102,6 +117,12 @@ private:
     bool contact_dashpots_ = false;
     std::vector<Vec3> wall_force_, previous_wall_force_, wall_step_;
     std::vector<Vec3> wall_dashpot_, previous_wall_dashpot_;
+    boundary::CellLoading cell_loading_;
+    Vec3 velocity_gradient_;
+    std::array<double, 9> previous_stress_sum_{};
+    bool tally_has_stress_ = false;
+    boundary::StrainMeasures strain_;
+    energy::WorkSplit work_split_;
     long long step_count_ = 0;
     double time_ = 0.0;
 };

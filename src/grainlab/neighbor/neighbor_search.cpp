@@ -6,6 +6,10 @@
 #include <numeric>
 #include <utility>
 
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+
 namespace grainlab::neighbor {
 namespace {
 
@@ -39,15 +43,33 @@ bool has_history(const contact::ContactHistory& h) {
 }  // namespace
 
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
+                                   const std::optional<boundary::PeriodicBox>& box,
                                    const std::vector<boundary::PlaneWall>& walls) const {
     if (reference_positions_.size() != particles.size() ||
         reference_wall_points_.size() != walls.size())
         return true;
+    Vec3 stretch{1.0, 1.0, 1.0};
+    double stretch_change = 0.0;
+    if (box)
+        for (int a = 0; a < 3; ++a) {
+            stretch[a] = box->length[a] / reference_lengths_[a];
+            stretch_change = std::max(stretch_change, std::abs(stretch[a] - 1.0));
+        }
     double particle_move2 = 0.0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-        particle_move2 = std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
+    if (stretch_change == 0.0) {
+        for (std::size_t i = 0; i < particles.size(); ++i)
+            particle_move2 =
+                std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
+    } else {
+        const Vec3 o = box->origin;
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            const Vec3 r = reference_positions_[i] - o;
+            const Vec3 mapped = o + Vec3{r.x * stretch.x, r.y * stretch.y, r.z * stretch.z};
+            particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
+        }
+    }
     const double particle_move = std::sqrt(particle_move2);
-    if (2.0 * particle_move > skin_) return true;
+    if (2.0 * particle_move + cutoff_ * stretch_change > skin_) return true;
     double wall_move = 0.0;
     for (std::size_t w = 0; w < walls.size(); ++w)
         wall_move = std::max(wall_move, norm(walls[w].point - reference_wall_points_[w]));
@@ -62,6 +84,14 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     const double r_max =
         n ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
     const double cutoff = std::max(2.0 * r_max + skin_, 1e-300);
+    cutoff_ = cutoff;
+    if (box)
+        for (int a = 0; a < 3; ++a)
+            if (box->periodic[a] && !(box->length[a] > 2.0 * cutoff))
+                throw NumericalError(fmt::format(
+                    "the periodic cell shrank to {:.6g} m along {}, below twice the largest "
+                    "diameter plus the skin ({:.6g} m)",
+                    box->length[a], "xyz"[a], 2.0 * cutoff));
 
     Vec3 lo{0, 0, 0}, hi{0, 0, 0};
     if (n) lo = hi = particles.position[0];
@@ -197,6 +227,7 @@ void NeighborSearch::rebuild(ParticleStore& particles,
             }
 
     reference_positions_ = particles.position;
+    if (box) reference_lengths_ = box->length;
     reference_wall_points_.clear();
     for (const auto& w : walls) reference_wall_points_.push_back(w.point);
     ++builds_;

@@ -20,7 +20,11 @@ public:
     double skin() const { return skin_; }
     std::size_t builds() const { return builds_; }
 
+    // Rebuild criterion. In a deforming cell the displacement is measured from the
+    // reference positions mapped by the cell's deformation since the build, and the affine
+    // stretch of a pair within reach counts too.
     bool needs_rebuild(const ParticleStore& particles,
+                       const std::optional<boundary::PeriodicBox>& box,
                        const std::vector<boundary::PlaneWall>& walls) const;
 
     // Wraps positions into the periodic box, sorts particles by cell, rebuilds both lists
@@ -39,6 +43,8 @@ private:
     double skin_;
     std::size_t builds_ = 0;
     std::vector<Vec3> reference_positions_;
+    Vec3 reference_lengths_;
+    double cutoff_ = 0.0;  // 2 r_max + skin at the last build
     std::vector<Vec3> reference_wall_points_;
     // Cell grid of the last build.
     double cell_size_[3] = {0, 0, 0};

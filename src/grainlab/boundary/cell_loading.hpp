@@ -1,0 +1,44 @@
+#pragma once
+// Loading of a deformable periodic cell: each normal axis is held fixed, driven at a
+// prescribed strain rate, or servo-controlled to a target stress (paper 002: sigma_x =
+// sigma_y = p0 held while eps_z is driven at a constant rate). The cell deforms
+// homogeneously: positions follow the affine field of the velocity gradient and contact
+// relative velocities include its affine part. Shear components are not supported yet.
+#include <array>
+
+namespace grainlab::boundary {
+
+enum class AxisControl { fixed, strain_rate, stress };
+
+struct AxisLoading {
+    AxisControl mode = AxisControl::fixed;
+    double strain_rate = 0.0;    // 1/s, compression positive (strain_rate mode)
+    double target_stress = 0.0;  // Pa, compression positive (stress mode)
+};
+
+struct CellLoading {
+    std::array<AxisLoading, 3> axes{};
+    // Servo rule: rate = relaxation (sigma - target) / (E dt), with E the axis stiffness of
+    // the contact network (1/V) sum k n_a^2 l_a^2; capped at max_strain_rate.
+    double servo_relaxation = 0.2;
+    double max_strain_rate = 1.0;  // 1/s
+
+    bool deforms() const {
+        for (const auto& a : axes)
+            if (a.mode != AxisControl::fixed) return true;
+        return false;
+    }
+};
+
+// Rate of one stress-controlled axis (compression-positive strain rate).
+inline double servo_strain_rate(double stress, double target, double axis_stiffness,
+                                double time_step, const CellLoading& loading) {
+    // Too little stress: compress (positive rate); too much: expand.
+    if (!(axis_stiffness > 0.0)) return stress < target ? loading.max_strain_rate : 0.0;
+    double rate = loading.servo_relaxation * (target - stress) / (axis_stiffness * time_step);
+    if (rate > loading.max_strain_rate) rate = loading.max_strain_rate;
+    if (rate < -loading.max_strain_rate) rate = -loading.max_strain_rate;
+    return rate;
+}
+
+}  // namespace grainlab::boundary

@@ -1,0 +1,158 @@
+// Issue 3 tests on the deformable periodic cell: the stress servo reaches and holds its
+// target (test 3), the cell's work V sigma : d(eps) balances the stored energy of an elastic
+// packing compressed and released (test 1), and the ledger closes under friction and damping
+// through an isotropic compression and a strain-controlled shear (test 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/time_step.hpp"
+#include "support/lattice_packing.hpp"
+
+namespace grainlab {
+namespace {
+
+using boundary::AxisControl;
+using contact::LawKind;
+
+// Softer grains than quartz (G = 1 GPa) keep the tests fast; the servo and the ledger do
+// not depend on the stiffness.
+contact::Material sand(double friction) {
+    contact::Material m;
+    m.shear_modulus = 1e9;
+    m.poisson_ratio = 0.2;
+    m.friction = friction;
+    m.normal_stiffness = 5e5;
+    m.shear_stiffness = 4e5;
+    return m;
+}
+
+engine::Simulation loose_sample(LawKind law, double friction, double local_damping) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 8;  // 512 spheres
+    spec.spacing_ratio = 2.3;
+    spec.jitter_ratio = 0.1;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<contact::Material> materials{sand(friction)};
+    engine::SimulationSettings s;
+    s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
+    s.damping.local_coefficient = local_damping;
+    return engine::Simulation(sample.particles, materials, law, s, sample.box);
+}
+
+boundary::CellLoading isotropic(double pressure, double max_rate) {
+    boundary::CellLoading c;
+    for (auto& a : c.axes) a = {AxisControl::stress, 0.0, pressure};
+    c.max_strain_rate = max_rate;
+    return c;
+}
+
+double stress(const engine::Simulation& sim, int axis) {
+    return sim.observation().stress[4 * axis];
+}
+
+// Runs until the mean stress is within 0.5% of the target with all axes within 1%.
+bool consolidate(engine::Simulation& sim, double target, long max_steps) {
+    for (long k = 0; k < max_steps; ++k) {
+        sim.step(k % 50 == 0);
+        if (k % 50 != 0) continue;
+        bool ok = true;
+        for (int a = 0; a < 3; ++a) ok = ok && std::abs(stress(sim, a) / target - 1.0) < 0.005;
+        if (ok && sim.ledger().kinetic() < 1e-4 * sim.ledger().stored()) return true;
+    }
+    return false;
+}
+
+class CellServo : public ::testing::TestWithParam<double> {};
+
+TEST_P(CellServo, ReachesAndHoldsTargetDuringAxialCompression) {
+    const double target = GetParam();
+    auto sim = loose_sample(LawKind::hertz_mindlin, 0.3, 0.3);
+    sim.set_cell_loading(isotropic(target, 20.0));
+    ASSERT_TRUE(consolidate(sim, target, 60000));
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(stress(sim, a) / target, 1.0, 0.01);
+    // Drained triaxial: z at a constant strain rate, x and y held at the target.
+    auto loading = isotropic(target, 20.0);
+    loading.axes[2] = {AxisControl::strain_rate, 0.5, 0.0};
+    sim.set_cell_loading(loading);
+    const double start = sim.strain().normal.z;
+    double worst = 0.0;
+    while (sim.strain().normal.z - start < 0.01) {
+        sim.step(true);
+        for (int a = 0; a < 2; ++a) worst = std::max(worst, std::abs(stress(sim, a) / target - 1.0));
+    }
+    EXPECT_LT(worst, 0.01);
+    EXPECT_GT(stress(sim, 2), 1.2 * target);  // the sample carries a deviator
+}
+
+// Test 1: a frictionless, undamped, elastic packing (jammed, solid fraction 0.66, settled
+// to rest) compressed isotropically at a constant rate and released back to the initial
+// cell: the cell work returns to the change of stored plus kinetic energy within 1e-6 of
+// its peak, and W_volumetric + W_distortional = W_boundary.
+TEST(CellEnergy, ElasticCompressionAndReleaseIsReversible) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 8;
+    spec.spacing_ratio = 1.86;
+    spec.jitter_ratio = 0.05;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<contact::Material> materials{sand(0.0)};
+    engine::SimulationSettings s;
+    s.time_step = 0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials,
+                                                   sample.particles).stable;
+    s.damping.local_coefficient = 0.7;
+    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
+    for (int k = 0; k < 20000; ++k) sim.step();
+    sim.set_damping({});
+    sim.reset_ledger();
+    boundary::CellLoading load;
+    for (auto& a : load.axes) a = {AxisControl::strain_rate, 0.5, 0.0};
+    sim.set_cell_loading(load);
+    double peak = 0.0;
+    for (int k = 0; k < 4000; ++k) {
+        sim.step();
+        peak = std::max(peak, std::abs(sim.ledger().W_boundary));
+    }
+    for (auto& a : load.axes) a.strain_rate = -0.5;
+    sim.set_cell_loading(load);
+    for (int k = 0; k < 4000; ++k) sim.step();
+    const auto& l = sim.ledger();
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(sim.strain().normal[a], 0.0, 1e-8);  // (1 - x)(1 + x) != 1
+    EXPECT_GT(peak, 0.3 * l.initial_energy);  // a real compression
+    EXPECT_NEAR(l.W_boundary, l.stored() + l.kinetic() - l.initial_energy, 1e-6 * peak);
+    EXPECT_LT(std::abs(l.W_boundary), 1e-3 * peak);  // and it came back
+    EXPECT_NEAR(l.W_boundary, sim.work_split().W_volumetric + sim.work_split().W_distortional,
+                1e-12 * peak);
+}
+
+// Test 2: with friction and local damping the ledger closes to 1e-6 of the boundary work
+// through an isotropic compression (p0 -> 2 p0) and a strain-controlled shear.
+TEST(CellEnergy, LedgerClosesWithFrictionAndDamping) {
+    auto sim = loose_sample(LawKind::hertz_mindlin, 0.3, 0.3);
+    sim.set_cell_loading(isotropic(1e5, 20.0));
+    ASSERT_TRUE(consolidate(sim, 1e5, 60000));
+    sim.reset_ledger();
+    sim.set_cell_loading(isotropic(2e5, 1.0));
+    double worst = 0.0;
+    auto run = [&](int steps) {
+        for (int k = 0; k < steps; ++k) {
+            sim.step();
+            const auto& l = sim.ledger();
+            if (l.W_boundary > 0) worst = std::max(worst, std::abs(l.error()) / l.W_boundary);
+        }
+    };
+    run(5000);
+    auto shear = isotropic(2e5, 1.0);
+    shear.axes[2] = {AxisControl::strain_rate, 0.5, 0.0};
+    sim.set_cell_loading(shear);
+    run(10000);
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.E_friction, 0.01 * l.W_boundary);
+    EXPECT_LT(worst, 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, CellServo, ::testing::Values(1e5, 1e6),
+                         [](const auto& info) { return info.param < 5e5 ? "100kPa" : "1MPa"; });
+
+}  // namespace
+}  // namespace grainlab
