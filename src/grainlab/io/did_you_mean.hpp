@@ -7,7 +7,8 @@
 
 namespace grainlab::io {
 
-// Levenshtein distance (insertions, deletions, substitutions), case-sensitive.
+// Edit distance (insertions, deletions, substitutions, swaps of adjacent characters),
+// case-sensitive.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
 // The closest candidate when it is close enough to be a plausible typo (distance at most

@@ -56,6 +56,7 @@ std::string TableReader::path_of(std::string_view key) const {
 }
 
 std::string TableReader::location(const toml::node* node) const {
+    if (!node && path_.empty()) return file_;  // the root table has no useful line
     const auto& source = node ? node->source() : table_.source();
     if (source.begin.line == 0) return file_;
     return fmt::format("{}:{}", file_, source.begin.line);
@@ -242,8 +243,8 @@ void TableReader::finish() const {
         std::string known_list;
         for (const auto& k : known_) known_list += (known_list.empty() ? "" : ", ") + k;
         throw InputError(fmt::format(
-            "{}: {}: unknown key{}; known keys here: {}", where, path_of(name),
-            suggestion ? fmt::format(", did you mean '{}'?", *suggestion) : std::string(),
+            "{}: {}: unknown key{}; the keys known here are {}", where, path_of(name),
+            suggestion ? fmt::format(" (did you mean '{}'?)", *suggestion) : std::string(),
             known_list));
     }
 }

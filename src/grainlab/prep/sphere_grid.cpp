@@ -19,7 +19,8 @@ SphereGrid::SphereGrid(const Vec3& lo, const Vec3& hi, std::array<bool, 3> wrap,
         if (total <= static_cast<double>(std::max<std::size_t>(max_cells, 1))) break;
         cell *= std::max(1.01, std::cbrt(total / static_cast<double>(max_cells)));
     }
-    for (int a = 0; a < 3; ++a) cell_size_[a] = length_[a] / cells_[a];
+    // A flat span (all points in one plane) is one layer of cells of any positive size.
+    for (int a = 0; a < 3; ++a) cell_size_[a] = length_[a] > 0.0 ? length_[a] / cells_[a] : 1.0;
     head_.assign(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2], -1);
 }
 
@@ -27,6 +28,7 @@ std::array<int, 3> SphereGrid::cell_of(const Vec3& x) const {
     std::array<int, 3> c{};
     for (int a = 0; a < 3; ++a) {
         double t = std::floor((x[a] - lo_[a]) / cell_size_[a]);
+        if (!std::isfinite(t)) t = t > 0 ? cells_[a] - 1 : 0;  // far away or not a number
         if (wrap_[a]) {
             t = std::fmod(t, static_cast<double>(cells_[a]));
             if (t < 0) t += cells_[a];

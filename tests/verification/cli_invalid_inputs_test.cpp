@@ -1,0 +1,137 @@
+// Every scenario in tests/verification/invalid_inputs/ is invalid in one way, stated in its
+// header as one or more "# expect: TEXT" lines. Run through the real binary, each must exit
+// with status 2, say TEXT on stderr in one message, and leave no summary.json that claims
+// to be complete, nor any finished time series. `grainlab check` must refuse it too.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path corpus_dir = fs::path(GRAINLAB_SOURCE_DIR) / "tests/verification/invalid_inputs";
+
+struct Outcome {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Runs grainlab with `args` from `cwd`, capturing its exit status, stdout and stderr.
+Outcome grainlab(const std::string& args, const fs::path& cwd, const fs::path& scratch) {
+    const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
+    const std::string command = "cd \"" + cwd.string() + "\" && \"" GRAINLAB_BINARY "\" " + args +
+                                " >\"" + out.string() + "\" 2>\"" + err.string() + "\"";
+    const int raw = std::system(command.c_str());
+    Outcome o;
+    o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    o.out = slurp(out);
+    o.err = slurp(err);
+    return o;
+}
+
+class Scratch {
+public:
+    explicit Scratch(const std::string& name)
+        : path_(fs::temp_directory_path() /
+                ("grainlab-cli-" + std::to_string(getpid()) + "-" + name)) {
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~Scratch() { fs::remove_all(path_); }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+std::vector<std::string> corpus() {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(corpus_dir))
+        if (entry.path().extension() == ".toml") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+std::vector<std::string> expectations(const fs::path& file) {
+    std::vector<std::string> expected;
+    std::ifstream in(file);
+    const std::string tag = "# expect: ";
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(tag, 0) == 0) expected.push_back(line.substr(tag.size()));
+    return expected;
+}
+
+class InvalidInput : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(InvalidInput, ExitsWithStatus2AndNamesTheProblem) {
+    const std::string name = GetParam();
+    const fs::path file = corpus_dir / (name + ".toml");
+    const auto expected = expectations(file);
+    ASSERT_FALSE(expected.empty()) << file << " has no '# expect:' line";
+
+    Scratch scratch(name);
+    const fs::path outdir = scratch.path() / "out";
+    fs::create_directories(outdir);
+    // A complete summary from an earlier run must not survive a failed one.
+    std::ofstream(outdir / "summary.json") << R"({"status": "complete"})";
+
+    const Outcome run = grainlab("run " + name + ".toml -o \"" + outdir.string() + "\"",
+                                 corpus_dir, scratch.path());
+    EXPECT_EQ(run.status, 2) << run.err;
+    for (const auto& text : expected)
+        EXPECT_NE(run.err.find(text), std::string::npos)
+            << "stderr lacks: " << text << "\nstderr: " << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one message: " << run.err;
+    EXPECT_EQ(run.err.rfind("grainlab: error: ", 0), 0u) << run.err;
+
+    ASSERT_TRUE(fs::exists(outdir / "summary.json"));
+    const auto summary = nlohmann::json::parse(slurp(outdir / "summary.json"));
+    EXPECT_EQ(summary.at("status"), "failed");
+    EXPECT_EQ(summary.at("exit_status"), 2);
+    EXPECT_NE(summary.at("error").get<std::string>().find(expected.front()), std::string::npos);
+    for (const auto& entry : fs::directory_iterator(outdir))
+        EXPECT_NE(entry.path().extension(), ".csv") << entry.path();
+
+    const Outcome check = grainlab("check " + name + ".toml", corpus_dir, scratch.path());
+    EXPECT_EQ(check.status, 2) << check.err;
+    EXPECT_NE(check.err.find(expected.front()), std::string::npos) << check.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, InvalidInput, ::testing::ValuesIn(corpus()),
+                         [](const auto& info) { return info.param; });
+
+TEST(CommandLine, VersionUsageAndMissingFiles) {
+    Scratch scratch("usage");
+    const Outcome version = grainlab("--version", scratch.path(), scratch.path());
+    EXPECT_EQ(version.status, 0);
+    EXPECT_EQ(version.out, "grainlab " GRAINLAB_VERSION "\n");
+
+    EXPECT_EQ(grainlab("", scratch.path(), scratch.path()).status, 2);
+    EXPECT_EQ(grainlab("run", scratch.path(), scratch.path()).status, 2);
+    EXPECT_EQ(grainlab("run x.toml", scratch.path(), scratch.path()).status, 2);  // no -o
+    EXPECT_EQ(grainlab("frobnicate", scratch.path(), scratch.path()).status, 2);
+
+    const Outcome absent = grainlab("run absent.toml -o out", scratch.path(), scratch.path());
+    EXPECT_EQ(absent.status, 2);
+    EXPECT_NE(absent.err.find("absent.toml: cannot open the scenario file"), std::string::npos)
+        << absent.err;
+    EXPECT_EQ(grainlab("check absent.toml", scratch.path(), scratch.path()).status, 2);
+}
+
+}  // namespace

@@ -1,0 +1,291 @@
+// `grainlab run` end to end on tiny scenarios: the time-series columns and rows, the
+// summary and its agreement with the last row, byte-identical repeat runs, the CSV sample
+// path and its final-state file, and a numerical blow-up (exit 3, nothing looks complete).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "grainlab/io/particle_csv.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+class CliRun : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("grainlab-run-" + std::to_string(getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    void write(const std::string& name, const std::string& text) {
+        std::ofstream(dir_ / name) << text;
+    }
+
+    // Runs `grainlab run NAME.toml -o OUT` in the scratch folder; returns the exit status.
+    int run(const std::string& scenario, const std::string& out) {
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
+                                    "\" run " + scenario + " -o " + out + " 2>" + out + ".log";
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+
+    std::vector<std::vector<std::string>> table(const fs::path& csv) {
+        std::vector<std::vector<std::string>> rows;
+        std::ifstream in(dir_ / csv);
+        for (std::string line; std::getline(in, line);) {
+            std::vector<std::string> cells;
+            std::stringstream s(line);
+            for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+            rows.push_back(cells);
+        }
+        return rows;
+    }
+
+    fs::path dir_;
+};
+
+// An elastic, frictional Hertz gas in a fully periodic box: stresses are reported.
+const char* periodic_gas = R"(
+[simulation]
+law = "hertz_mindlin"
+seed = 11
+[[materials]]
+name = "sand"
+density = "2650 kg/m3"
+shear_modulus = "29 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+[box]
+min = [0, 0, 0]
+max = ["8 mm", "8 mm", "8 mm"]
+[sample.gas]
+count = 60
+radius_min = "0.4 mm"
+radius_max = "0.6 mm"
+speed = "2 m/s"
+[[stages]]
+name = "first"
+steps = 300
+output_interval = 100
+[[stages]]
+name = "second"
+steps = 250
+output_interval = 100
+)";
+
+TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
+    write("gas.toml", periodic_gas);
+    ASSERT_EQ(run("gas.toml", "out"), 0) << slurp(dir_ / "out.log");
+
+    const std::vector<std::string> columns{
+        "step", "time", "sxx", "syy", "szz", "sxy", "sxz", "syz", "p", "q", "eta", "void_ratio",
+        "Z", "Zm", "sliding_fraction", "W_boundary", "W_gravity", "E_kin_t", "E_kin_r",
+        "E_strain_n", "E_strain_t", "E_friction", "E_damp_local", "E_damp_viscous",
+        "E_damp_contact", "energy_error"};
+    const auto first = table("out/first.csv"), second = table("out/second.csv");
+    ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
+    ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)
+    EXPECT_EQ(first[0], columns);
+    EXPECT_EQ(second[0], columns);
+    const char* first_steps[] = {"0", "100", "200", "300"};
+    const char* second_steps[] = {"300", "400", "500", "550"};
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_EQ(first[k + 1][0], first_steps[k]);
+        EXPECT_EQ(second[k + 1][0], second_steps[k]);
+        EXPECT_EQ(first[k + 1].size(), columns.size());
+    }
+
+    const json s = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(s.at("status"), "complete");
+    EXPECT_EQ(s.at("grainlab_version"), GRAINLAB_VERSION);
+    EXPECT_EQ(s.at("law"), "hertz_mindlin");
+    EXPECT_EQ(s.at("particle_count"), 60);
+    EXPECT_EQ(s.at("time_step").at("mode"), "auto");
+    EXPECT_DOUBLE_EQ(s.at("time_step").at("value").get<double>(),
+                     0.2 * s.at("time_step").at("estimate").get<double>());
+    EXPECT_EQ(s.at("scenario").at("sample").at("gas").at("speed"), "2 m/s");  // the echo
+    ASSERT_EQ(s.at("stages").size(), 2u);
+    const json& st = s.at("stages").at(1);
+    EXPECT_EQ(st.at("name"), "second");
+    EXPECT_EQ(st.at("steps"), 250);
+    EXPECT_EQ(st.at("rows"), 4);
+    const double dt = s.at("time_step").at("value").get<double>();
+    EXPECT_NEAR(st.at("time").get<double>(), 250 * dt, 1e-12 * 250 * dt);
+
+    // The summary's final ledger is the last row of the series, number for number.
+    const auto& last = second.back();
+    for (std::size_t c = 15; c < columns.size(); ++c)
+        EXPECT_EQ(std::stod(last[c]), st.at("ledger").at(columns[c]).get<double>()) << columns[c];
+    EXPECT_EQ(std::stod(last[12]), st.at("Z").get<double>());
+    EXPECT_EQ(std::stod(last[8]), st.at("p").get<double>());
+    // energy_error_rel = energy_error / the largest ledger term; an elastic gas closes it.
+    double largest = std::abs(st.at("ledger").at("initial_energy").get<double>());
+    for (std::size_t c = 15; c + 1 < columns.size(); ++c)
+        largest = std::max(largest, std::abs(std::stod(last[c])));
+    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last.back()) / largest);
+    EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
+    EXPECT_GT(std::stod(last[17]), 0.0);  // still moving: E_kin_t
+
+    // Stress sanity: p = trace / 3 and the void ratio of 60 spheres in the box.
+    EXPECT_NEAR(std::stod(last[8]), (std::stod(last[2]) + std::stod(last[3]) + std::stod(last[4])) / 3,
+                1e-12 * std::abs(std::stod(last[8])) + 1e-300);
+    EXPECT_GT(std::stod(last[11]), 5.0);
+}
+
+TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
+    write("gas.toml", periodic_gas);
+    ASSERT_EQ(run("gas.toml", "a"), 0);
+    ASSERT_EQ(run("gas.toml", "b"), 0);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"first.csv", "sample-first.csv",
+                                               "sample-second.csv", "second.csv",
+                                               "summary.json"}));
+    for (const auto& name : names) {
+        SCOPED_TRACE(name);
+        ASSERT_TRUE(fs::exists(dir_ / "b" / name));
+        EXPECT_TRUE(slurp(dir_ / "a" / name) == slurp(dir_ / "b" / name));
+    }
+}
+
+TEST_F(CliRun, CsvSampleInABoxOfWallsRoundTripsItsFinalState) {
+    // Two spheres on a floor under gravity, one on a named material: no periodic box, so
+    // no stress columns; a stage given as a time is rounded up to whole steps.
+    write("pair.csv",
+          "x,y,z,r,vx,vy,vz,material\n"
+          "0,0,0.00101,0.001,0.01,0,0,sand\n"
+          "0.003,0,0.00151,0.0015,0,0,0,1\n");
+    write("pair.toml", R"(
+[simulation]
+law = "linear"
+time_step = "1e-5 s"
+gravity = [0, 0, -9.81]
+[damping]
+local = 0.2
+[[materials]]
+name = "sand"
+density = 2650
+friction = 0.5
+normal_stiffness = "1e5 N/m"
+shear_stiffness = "1e5 N/m"
+[[materials]]
+name = "glass"
+density = 2500
+friction = 0.2
+normal_stiffness = 1e5
+shear_stiffness = 1e5
+[[walls]]
+name = "floor"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+[sample]
+csv = "pair.csv"
+[[stages]]
+name = "drop"
+time = "0.95 ms"
+output_interval = 40
+)");
+    ASSERT_EQ(run("pair.toml", "out"), 0) << slurp(dir_ / "out.log");
+    const auto rows = table("out/drop.csv");
+    ASSERT_GE(rows.size(), 2u);
+    EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 11u);
+    EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
+    EXPECT_EQ(rows.size(), 1u + 4u);   // 0, 40, 80, 95
+
+    const auto particles = grainlab::io::read_particle_csv((dir_ / "out/sample-drop.csv").string());
+    ASSERT_EQ(particles.size(), 2u);
+    EXPECT_EQ(particles[0].radius, 0.001);
+    EXPECT_EQ(particles[0].material, "sand");
+    EXPECT_EQ(particles[1].material, "glass");
+    EXPECT_LT(particles[0].position.z, 0.00101);  // it fell
+    EXPECT_GT(particles[0].position.x, 0.0);      // and slid
+
+    const json s = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(s.at("time_step").at("mode"), "explicit");
+    EXPECT_EQ(s.at("materials").at(2).at("name"), "sand_wall");  // the default wall material
+    EXPECT_EQ(s.at("materials").at(2).at("friction"), 0.0);
+    EXPECT_FALSE(s.at("stages").at(0).contains("p"));
+}
+
+TEST_F(CliRun, NumericalBlowUpExitsWith3AndLeavesNothingComplete) {
+    // Two spheres approaching at 100 m/s with a forced step 10x the estimate: the overlap
+    // passes the failure threshold on the first step.
+    write("crash.csv", "x,y,z,r,vx\n-0.00105,0,0,0.001,50\n0.00105,0,0,0.001,-50\n");
+    write("crash.toml", R"(
+[simulation]
+law = "hertz_mindlin"
+time_step = "1e-5 s"
+force_time_step = true
+[[materials]]
+name = "sand"
+density = 2650
+shear_modulus = 29e9
+poisson_ratio = 0.2
+friction = 0.5
+[sample]
+csv = "crash.csv"
+[[stages]]
+name = "boom"
+steps = 10
+)");
+    ASSERT_EQ(run("crash.toml", "out"), 3);
+    const std::string log = slurp(dir_ / "out.log");
+    EXPECT_NE(log.find("forced above the estimate"), std::string::npos) << log;
+    EXPECT_NE(log.find("numerical failure"), std::string::npos) << log;
+    EXPECT_NE(log.find("at step 1"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir_ / "out/boom.csv"));
+    EXPECT_TRUE(fs::exists(dir_ / "out/boom.csv.partial"));
+    const json s = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(s.at("status"), "failed");
+    EXPECT_EQ(s.at("exit_status"), 3);
+    EXPECT_EQ(s.at("failed_stage"), "boom");
+    EXPECT_EQ(s.at("stages").size(), 0u);
+}
+
+TEST_F(CliRun, CheckValidatesWithoutRunning) {
+    write("gas.toml", periodic_gas);
+    const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
+                                "\" check gas.toml >check.txt 2>&1";
+    const int raw = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(raw));
+    EXPECT_EQ(WEXITSTATUS(raw), 0);
+    const std::string text = slurp(dir_ / "check.txt");
+    EXPECT_NE(text.find("gas.toml: valid: 60 particles, hertz_mindlin law, 2 stages"),
+              std::string::npos)
+        << text;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST(Demo, ExampleScenarioIsValid) {
+    const std::string command = "\"" GRAINLAB_BINARY "\" check \"" GRAINLAB_SOURCE_DIR
+                                "/examples/demo.toml\" >/dev/null 2>&1";
+    const int raw = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(raw));
+    EXPECT_EQ(WEXITSTATUS(raw), 0);
+}
+
+}  // namespace
