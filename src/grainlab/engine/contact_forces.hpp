@@ -6,21 +6,14 @@
 #include <vector>
 
 #include "grainlab/boundary/periodic_box.hpp"
-#include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
 namespace grainlab::engine {
-
-// A contact that has opened hands its residual tangential strain energy to friction
-// (paper 002, after eq 36) and forgets its history.
-inline void release_contact(contact::ContactHistory& h, ContactTally& tally) {
-    tally.friction_step += h.tangential_strain_energy;
-    h = {};
-}
 
 // What a sweep must do besides forces and energies, fixed at compile time.
 struct SweepOptions {
@@ -94,58 +87,6 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
             tally.sliding += r.sliding ? 1 : 0;
             ++(*contact_count)[i];
             ++(*contact_count)[j];
-        }
-    }
-}
-
-// Forces between particles and plane walls. `wall_force` receives, per wall, the total
-// force the wall exerts on the particles (for its work and its reaction) and
-// `wall_dashpot` the dashpot part of it.
-template <class Table>
-void wall_forces(const Table& table, ParticleStore& p, neighbor::WallContacts& contacts,
-                 const std::vector<boundary::PlaneWall>& walls, double time_step,
-                 ContactTally& tally, ForceTorque* dashpots, std::vector<Vec3>& wall_force,
-                 std::vector<Vec3>& wall_dashpot, bool stress) {
-    using Law = typename Table::Law_t;
-    wall_force.assign(walls.size(), Vec3{});
-    wall_dashpot.assign(walls.size(), Vec3{});
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-        const std::uint32_t i = contacts.particle[k];
-        const boundary::PlaneWall& wall = walls[contacts.wall[k]];
-        contact::ContactHistory& history = contacts.history[k];
-        const double ri = p.radius[i];
-        const double gap = wall.distance(p.position[i]);
-        if (gap >= ri) {
-            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
-                release_contact(history, tally);
-            else
-                history.friction_dissipated = 0.0;
-            continue;
-        }
-        const double overlap = ri - gap;
-        const Vec3 n = -wall.normal;  // from the particle towards the wall
-        const double arm = ri - 0.5 * overlap;
-        const Vec3 v_rel = p.velocity[i] - wall.velocity + cross(p.angular_velocity[i] * arm, n);
-        const contact::ContactKinematics kin{n, overlap, ri, p.mass[i], v_rel, time_step};
-        const contact::ContactResponse r =
-            Law::evaluate(table(p.material[i], wall.material), kin, history);
-        p.force[i] += r.force_on_i;
-        p.torque[i] += cross(n, r.force_on_i) * arm;
-        wall_force[contacts.wall[k]] += r.force_on_i;
-        if (dashpots) {
-            dashpots->force[i] += r.dashpot_on_i;
-            dashpots->torque[i] += cross(n, r.dashpot_on_i) * arm;
-            wall_dashpot[contacts.wall[k]] += r.dashpot_on_i;
-        }
-        tally.strain_normal += r.normal_strain_energy;
-        tally.strain_tangential += history.tangential_strain_energy;
-        tally.friction_step += r.friction_step;
-        tally.note_overlap(overlap / ri, i, contacts.wall[k], true);
-        if (stress) {
-            // Love's formula with the branch from the particle centre to the contact point.
-            const Vec3 f_on_wall = -r.force_on_i, branch = n * arm;
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
         }
     }
 }

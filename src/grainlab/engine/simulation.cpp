@@ -10,6 +10,7 @@
 #include "grainlab/engine/cell_deformation.hpp"
 #include "grainlab/engine/contact_forces.hpp"
 #include "grainlab/engine/integrator.hpp"
+#include "grainlab/neighbor/wall_candidates.hpp"
 
 namespace grainlab::engine {
 
@@ -28,14 +29,14 @@ double mean_diameter(const ParticleStore& p) {
 Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> materials,
                        contact::LawKind law, SimulationSettings settings,
                        std::optional<boundary::PeriodicBox> box,
-                       std::vector<boundary::PlaneWall> walls)
+                       std::vector<boundary::PlaneWall> walls,
+                       std::vector<boundary::CylinderWall> cylinders)
     : particles_(std::move(particles)),
       materials_(std::move(materials)),
       law_(law),
       model_(contact::make_contact_model(law, materials_)),
       settings_(settings),
       box_(box),
-      walls_(std::move(walls)),
       search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_)) {
     settings_.skin = search_.skin();
     if (!(settings_.time_step > 0.0))
@@ -52,12 +53,11 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
                     "diameter plus the skin ({:.6g} m)",
                     "xyz"[a], box_->length[a], 2.0 * cutoff));
     }
-    for (const auto& w : walls_)
-        if (w.material >= materials_.size())
-            throw InputError(fmt::format("wall '{}' refers to an unknown material", w.name));
     contact_dashpots_ = any_dashpot(materials_);
-    previous_wall_force_.assign(walls_.size(), Vec3{});
-    wall_step_.assign(walls_.size(), Vec3{});
+    planes_.walls = std::move(walls);
+    cylinders_.walls = std::move(cylinders);
+    validate_walls();
+    initial_geometry_ = geometry();
     reset_ledger();
 }
 
@@ -71,10 +71,10 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
 }
 
 void Simulation::reset_ledger() {
-    search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
+    rebuild_lists();
     compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
-    previous_wall_force_ = wall_force_;
-    previous_wall_dashpot_ = wall_dashpot_;
+    planes_.keep_as_previous();
+    cylinders_.keep_as_previous();
     previous_stress_sum_ = tally_.stress_sum;
     work_split_ = {};
     update_kinetic_energy(particles_, ledger_);
@@ -117,8 +117,9 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
                 sweep.template operator()<SweepOptions{false, true, true}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            engine::wall_forces(table, particles_, wall_contacts_, walls_, kinematic_step,
-                                tally_, dashpots, wall_force_, wall_dashpot_, stress);
+            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0);
+            engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots, stress,
+                        static_cast<std::uint32_t>(planes_.size()));
         },
         model_);
     apply_body_damping(particles_, settings_.damping, dissipative_);
@@ -137,23 +138,12 @@ void Simulation::step(bool observe) {
         stretch = deform_cell(particles_, *box_, velocity_gradient_, dt);
         strain_.add_stretch(stretch);
     }
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        wall_step_[w] = walls_[w].velocity * dt;
-        walls_[w].point += wall_step_[w];
-    }
-    if (search_.needs_rebuild(particles_, box_, walls_))
-        search_.rebuild(particles_, box_, walls_, pairs_, wall_contacts_);
+    update_wall_servos();
+    const double wall_move = std::max(planes_.advance(dt), cylinders_.advance(dt));
+    if (search_.needs_rebuild(particles_, box_, wall_move)) rebuild_lists();
     compute_forces(dt, observe);
-    // Work of each wall on the sample, midpoint rule over the step. A wall dashpot also
-    // dissipates on the wall's side of the contact: the kicks book -F_d . dx_particle, the
-    // wall adds F_d . dx_wall, so the dashpot's total is -F_d . (relative displacement).
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-        ledger_.W_boundary += dot((previous_wall_force_[w] + wall_force_[w]) * 0.5, wall_step_[w]);
-        ledger_.E_damp_contact +=
-            dot((previous_wall_dashpot_[w] + wall_dashpot_[w]) * 0.5, wall_step_[w]);
-        previous_wall_force_[w] = wall_force_[w];
-        previous_wall_dashpot_[w] = wall_dashpot_[w];
-    }
+    planes_.book_work(ledger_);
+    cylinders_.book_work(ledger_);
     if (deforming) book_cell_work(stretch);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
@@ -164,6 +154,73 @@ void Simulation::step(bool observe) {
     time_ += dt;
     check_health();
     if (observe) finish_observation();
+}
+
+void Simulation::rebuild_lists() {
+    neighbor::SavedWallHistory saved_planes, saved_cylinders;
+    saved_planes.save(particles_, planes_.contacts);
+    saved_cylinders.save(particles_, cylinders_.contacts);
+    search_.rebuild(particles_, box_, pairs_);
+    neighbor::build_wall_candidates(particles_, planes_.walls, search_.skin(), saved_planes,
+                                    planes_.contacts);
+    neighbor::build_wall_candidates(particles_, cylinders_.walls, search_.skin(), saved_cylinders,
+                                    cylinders_.contacts);
+    planes_.mark_built();
+    cylinders_.mark_built();
+}
+
+void Simulation::validate_walls() const {
+    auto check = [&](const auto& walls) {
+        for (const auto& w : walls) {
+            if (w.material >= materials_.size())
+                throw InputError(fmt::format("wall '{}' refers to an unknown material", w.name));
+            if (w.servo.active && !(w.servo.target_stress > 0.0))
+                throw InputError(fmt::format(
+                    "wall '{}': the servo's target stress must be positive (compression), "
+                    "found {} Pa",
+                    w.name, w.servo.target_stress));
+            if (w.servo.active && !(w.servo.max_speed > 0.0 && w.servo.relaxation > 0.0 &&
+                                    w.servo.relaxation <= 1.0))
+                throw InputError(fmt::format(
+                    "wall '{}': the servo needs max_speed > 0 and relaxation in (0, 1]", w.name));
+        }
+    };
+    check(planes_.walls);
+    check(cylinders_.walls);
+    if (cylinders_.size() > 1)
+        throw InputError("at most one cylinder wall is supported");
+    const SampleGeometry g = geometry();
+    for (const auto& w : planes_.walls) {
+        int sign = 0;
+        const auto axis = aligned_axis(w.normal, sign);
+        if (w.servo.active && (!axis || !g.face_area(*axis)))
+            throw InputError(fmt::format(
+                "servo wall '{}' needs an axis-aligned normal and a sample cross-section: add "
+                "the walls (or periodic axes, or a cylinder) that bound the other two axes",
+                w.name));
+    }
+    for (const auto& c : cylinders_.walls)
+        if (c.servo.active && !g.extent[2])
+            throw InputError(fmt::format(
+                "servo cylinder '{}' needs its height: add platens (plane walls normal to z)",
+                c.name));
+}
+
+void Simulation::update_wall_servos() {
+    const SampleGeometry g = geometry();
+    const double dt = settings_.time_step;
+    update_servos(planes_, dt, [&](std::size_t w) {
+        int sign = 0;
+        return g.face_area(*aligned_axis(planes_.walls[w].normal, sign)).value_or(0.0);
+    });
+    update_servos(cylinders_, dt,
+                  [&](std::size_t w) { return cylinders_.walls[w].area(g.extent[2].value_or(0.0)); });
+}
+
+std::vector<Vec3> Simulation::wall_forces() const {
+    std::vector<Vec3> out;
+    for (const auto& f : planes_.force) out.push_back(f.force);
+    return out;
 }
 
 void Simulation::book_cell_work(const Vec3& stretch) {
@@ -228,11 +285,16 @@ void Simulation::finish_observation() {
         mechanical_particles > 0 ? (2.0 * tally_.contacts - n1) / mechanical_particles : 0.0;
     o.sliding_fraction = tally_.contacts ? double(tally_.sliding) / tally_.contacts : 0.0;
     o.strain = strain_;
-    if (box_ && box_->periodic[0] && box_->periodic[1] && box_->periodic[2]) {
+    const SampleGeometry g = geometry();
+    if (!cell_loading_.deforms())
+        for (int a = 0; a < 3; ++a)  // natural strain from the boundaries' extent
+            if (g.extent[a] && initial_geometry_.extent[a])
+                o.strain.normal[a] = std::log(*initial_geometry_.extent[a] / *g.extent[a]);
+    if (const auto volume = g.volume()) {
         o.has_stress = true;
-        const double volume = box_->volume();
-        for (int k = 0; k < 9; ++k) o.stress[k] = tally_.stress_sum[k] / volume;
-        o.void_ratio = volume / particles_.solid_volume() - 1.0;
+        o.volume = *volume;
+        for (int k = 0; k < 9; ++k) o.stress[k] = tally_.stress_sum[k] / *volume;
+        o.void_ratio = *volume / particles_.solid_volume() - 1.0;
     }
     observation_ = o;
 }
@@ -247,7 +309,10 @@ void Simulation::check_health() const {
     if (tally_.worst_overlap_ratio > settings_.failure_overlap_ratio) {
         const auto& p = particles_;
         const std::string partner =
-            tally_.worst_is_wall ? fmt::format("wall '{}'", walls_[tally_.worst_second].name)
+            tally_.worst_is_wall
+                ? fmt::format("wall '{}'", tally_.worst_second < planes_.size()
+                                               ? planes_.walls[tally_.worst_second].name
+                                               : cylinders_.walls[tally_.worst_second - planes_.size()].name)
                                  : fmt::format("particle {}", p.id[tally_.worst_second]);
         throw NumericalError(fmt::format(
             "overlap of {:.3g} x the radius between particle {} and {} at step {} "
@@ -266,8 +331,8 @@ std::size_t Simulation::bytes() const {
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes();
-    b += wall_contacts_.particle.capacity() * 6 +
-         wall_contacts_.history.capacity() * sizeof(contact::ContactHistory);
+    for (const auto* c : {&planes_.contacts, &cylinders_.contacts})
+        b += c->particle.capacity() * 6 + c->history.capacity() * sizeof(contact::ContactHistory);
     return b;
 }
 

@@ -15,6 +15,7 @@
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/strain_measures.hpp"
+#include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
@@ -23,6 +24,8 @@
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/sample_geometry.hpp"
+#include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/neighbor_search.hpp"
 
 namespace grainlab::engine {
@@ -41,7 +44,8 @@ struct Observation {
     double coordination = 0.0;          // Z = 2 Nc / Np
     double mechanical_coordination = 0.0;  // Zm (Thornton 2000)
     double sliding_fraction = 0.0;
-    bool has_stress = false;            // a fully periodic box gives the volume
+    bool has_stress = false;            // the boundaries define a volume
+    double volume = 0.0;                // m3
     std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa
     double void_ratio = 0.0;
     boundary::StrainMeasures strain;    // from the boundary motion since the start
@@ -52,7 +56,8 @@ public:
     Simulation(ParticleStore particles, std::vector<contact::Material> materials,
                contact::LawKind law, SimulationSettings settings,
                std::optional<boundary::PeriodicBox> box = std::nullopt,
-               std::vector<boundary::PlaneWall> walls = {});
+               std::vector<boundary::PlaneWall> walls = {},
+               std::vector<boundary::CylinderWall> cylinders = {});
 
     // Advances one step; when `observe` is set the step also gathers an Observation.
     void step(bool observe = false);
@@ -61,12 +66,18 @@ public:
     ParticleStore& particles() { return particles_; }
     const energy::EnergyLedger& ledger() const { return ledger_; }
     const Observation& observation() const { return observation_; }
-    const std::vector<boundary::PlaneWall>& walls() const { return walls_; }
-    std::vector<boundary::PlaneWall>& walls() { return walls_; }
-    const std::vector<Vec3>& wall_forces() const { return wall_force_; }
+    const std::vector<boundary::PlaneWall>& walls() const { return planes_.walls; }
+    std::vector<boundary::PlaneWall>& walls() { return planes_.walls; }
+    const std::vector<boundary::CylinderWall>& cylinders() const { return cylinders_.walls; }
+    std::vector<boundary::CylinderWall>& cylinders() { return cylinders_.walls; }
+    // Force each plane wall exerts on the particles in the last step.
+    std::vector<Vec3> wall_forces() const;
+    const WallSet<boundary::PlaneWall>& plane_walls() const { return planes_; }
+    const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
+    SampleGeometry geometry() const { return sample_geometry(box_, planes_.walls, cylinders_.walls); }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
-    const neighbor::WallContacts& wall_contacts() const { return wall_contacts_; }
+    const neighbor::WallContacts& wall_contacts() const { return planes_.contacts; }
     const SimulationSettings& settings() const { return settings_; }
     const std::vector<contact::Material>& materials() const { return materials_; }
     contact::LawKind law() const { return law_; }
@@ -97,6 +108,9 @@ private:
     void compute_forces(double kinematic_step, bool observe);
     void finish_observation();
     void book_cell_work(const Vec3& stretch);
+    void rebuild_lists();
+    void update_wall_servos();
+    void validate_walls() const;
     void check_health() const;
 
     ParticleStore particles_;
@@ -105,18 +119,17 @@ private:
     contact::ContactModel model_;
     SimulationSettings settings_;
     std::optional<boundary::PeriodicBox> box_;
-    std::vector<boundary::PlaneWall> walls_;
+    WallSet<boundary::PlaneWall> planes_;
+    WallSet<boundary::CylinderWall> cylinders_;
+    SampleGeometry initial_geometry_;
     neighbor::NeighborSearch search_;
     neighbor::PairContacts pairs_;
-    neighbor::WallContacts wall_contacts_;
     energy::EnergyLedger ledger_;
     ContactTally tally_;
     Observation observation_;
     std::vector<std::uint32_t> contact_count_;
     DissipativeForces dissipative_;
     bool contact_dashpots_ = false;
-    std::vector<Vec3> wall_force_, previous_wall_force_, wall_step_;
-    std::vector<Vec3> wall_dashpot_, previous_wall_dashpot_;
     boundary::CellLoading cell_loading_;
     Vec3 velocity_gradient_;
     std::array<double, 9> previous_stress_sum_{};

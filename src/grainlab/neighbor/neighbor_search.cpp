@@ -20,8 +20,6 @@ Key pair_key(ParticleId a, ParticleId b) {
     return (static_cast<Key>(lo) << 32) | hi;
 }
 
-Key wall_key(ParticleId a, std::uint16_t wall) { return (static_cast<Key>(a) << 16) | wall; }
-
 // History of the previous lists, keyed by particle ids so that it survives re-sorting.
 struct SavedHistory {
     std::vector<std::pair<Key, std::size_t>> index;  // sorted by key
@@ -44,10 +42,8 @@ bool has_history(const contact::ContactHistory& h) {
 
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                                    const std::optional<boundary::PeriodicBox>& box,
-                                   const std::vector<boundary::PlaneWall>& walls) const {
-    if (reference_positions_.size() != particles.size() ||
-        reference_wall_points_.size() != walls.size())
-        return true;
+                                   double wall_move) const {
+    if (reference_positions_.size() != particles.size()) return true;
     Vec3 stretch{1.0, 1.0, 1.0};
     double stretch_change = 0.0;
     if (box)
@@ -70,9 +66,6 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
     }
     const double particle_move = std::sqrt(particle_move2);
     if (2.0 * particle_move + cutoff_ * stretch_change > skin_) return true;
-    double wall_move = 0.0;
-    for (std::size_t w = 0; w < walls.size(); ++w)
-        wall_move = std::max(wall_move, norm(walls[w].point - reference_wall_points_[w]));
     return particle_move + wall_move > skin_;
 }
 
@@ -184,10 +177,9 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
 
 void NeighborSearch::rebuild(ParticleStore& particles,
                              const std::optional<boundary::PeriodicBox>& box,
-                             const std::vector<boundary::PlaneWall>& walls, PairContacts& pairs,
-                             WallContacts& wall_contacts) {
+                             PairContacts& pairs) {
     // Save the history that exists, keyed by ids.
-    SavedHistory saved_pairs, saved_walls;
+    SavedHistory saved_pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         if (!has_history(pairs.history[k])) continue;
         const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
@@ -195,15 +187,7 @@ void NeighborSearch::rebuild(ParticleStore& particles,
         saved_pairs.history.push_back(pairs.history[k]);
         saved_pairs.first_is_lower.push_back(a < b);
     }
-    for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
-        if (!has_history(wall_contacts.history[k])) continue;
-        const ParticleId a = particles.id[wall_contacts.particle[k]];
-        saved_walls.index.emplace_back(wall_key(a, wall_contacts.wall[k]),
-                                       saved_walls.history.size());
-        saved_walls.history.push_back(wall_contacts.history[k]);
-    }
     saved_pairs.sort();
-    saved_walls.sort();
 
     sort_by_cell(particles, box);
     build_pairs(particles, box, pairs);
@@ -216,20 +200,8 @@ void NeighborSearch::rebuild(ParticleStore& particles,
         }
     }
 
-    wall_contacts.clear();
-    for (std::size_t w = 0; w < walls.size(); ++w)
-        for (std::uint32_t i = 0; i < particles.size(); ++i)
-            if (walls[w].distance(particles.position[i]) < particles.radius[i] + skin_) {
-                wall_contacts.add(i, static_cast<std::uint16_t>(w));
-                if (const auto* hit = saved_walls.find(
-                        wall_key(particles.id[i], static_cast<std::uint16_t>(w))))
-                    wall_contacts.history.back() = saved_walls.history[hit->second];
-            }
-
     reference_positions_ = particles.position;
     if (box) reference_lengths_ = box->length;
-    reference_wall_points_.clear();
-    for (const auto& w : walls) reference_wall_points_.push_back(w.point);
     ++builds_;
 }
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "grainlab/boundary/periodic_box.hpp"
-#include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
@@ -23,15 +22,15 @@ public:
     // Rebuild criterion. In a deforming cell the displacement is measured from the
     // reference positions mapped by the cell's deformation since the build, and the affine
     // stretch of a pair within reach counts too.
+    // `wall_move` is the largest displacement of a wall surface since the last build.
     bool needs_rebuild(const ParticleStore& particles,
-                       const std::optional<boundary::PeriodicBox>& box,
-                       const std::vector<boundary::PlaneWall>& walls) const;
+                       const std::optional<boundary::PeriodicBox>& box, double wall_move) const;
 
-    // Wraps positions into the periodic box, sorts particles by cell, rebuilds both lists
-    // and migrates the contact history of pairs that persist.
+    // Wraps positions into the periodic box, sorts particles by cell, rebuilds the pair
+    // list and migrates the contact history of pairs that persist. Wall candidates are
+    // rebuilt by the caller (wall_candidates.hpp), after this re-sort.
     void rebuild(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box,
-                 const std::vector<boundary::PlaneWall>& walls, PairContacts& pairs,
-                 WallContacts& wall_contacts);
+                 PairContacts& pairs);
 
     std::size_t bytes() const;
 
@@ -45,7 +44,6 @@ private:
     std::vector<Vec3> reference_positions_;
     Vec3 reference_lengths_;
     double cutoff_ = 0.0;  // 2 r_max + skin at the last build
-    std::vector<Vec3> reference_wall_points_;
     // Cell grid of the last build.
     double cell_size_[3] = {0, 0, 0};
     int cells_[3] = {1, 1, 1};

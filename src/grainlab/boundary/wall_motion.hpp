@@ -1,0 +1,63 @@
+#pragma once
+// What every wall shares: how it moves (generalised velocities: a rigid translation and,
+// for a cylinder, a radial rate), the generalised force the particles' contacts exert
+// conjugate to that motion (so its work is force . displacement summed over the
+// coordinates), the contact point a shape reports, and the stress servo.
+#include <algorithm>
+
+#include "grainlab/core/vec3.hpp"
+
+namespace grainlab::boundary {
+
+struct WallMotion {
+    Vec3 velocity;               // m/s, rigid translation
+    double radial_velocity = 0;  // m/s, rate of the radius (cylinders)
+};
+
+// Sum over a wall's contacts of the force the wall exerts on the particles, projected on the
+// wall's coordinates: the translation part and the radial part (F . e_r at each contact).
+struct GeneralizedForce {
+    Vec3 force;
+    double radial = 0.0;
+
+    GeneralizedForce& operator+=(const GeneralizedForce& o) {
+        force += o.force;
+        radial += o.radial;
+        return *this;
+    }
+    // Work over a step with the mean of two generalised forces (midpoint rule).
+    static double work(const GeneralizedForce& a, const GeneralizedForce& b, const Vec3& shift,
+                       double radial_shift) {
+        return 0.5 * (dot(a.force + b.force, shift) + (a.radial + b.radial) * radial_shift);
+    }
+};
+
+// Geometry of one particle-wall contact, from the particle's side.
+struct WallContactPoint {
+    Vec3 normal;            // unit, from the particle centre towards the wall
+    double overlap = 0.0;   // > 0 in contact
+    Vec3 surface_velocity;  // velocity of the wall surface at the contact
+    Vec3 radial;            // unit radial direction (cylinders), zero otherwise
+};
+
+// Stress servo of a wall (PFC style, paper 000): the wall moves at
+//   speed = relaxation (F_target - F_measured) / (K dt),  |speed| <= max_speed,
+// along its compression direction, K the summed normal stiffness of its contacts, and
+// F_target = target_stress x area (the area in contact, or the whole wall face).
+struct WallServo {
+    bool active = false;
+    double target_stress = 0.0;  // Pa, compression positive
+    double relaxation = 0.2;     // 0 < relaxation <= 1
+    double max_speed = 1e-3;     // m/s (paper 000 caps the loading wall at 1 mm/s)
+    bool whole_wall_area = false;
+
+    // Compression speed (positive: towards the sample).
+    double speed(double measured_force, double target_force, double stiffness,
+                 double time_step) const {
+        if (!(stiffness > 0.0)) return measured_force < target_force ? max_speed : 0.0;
+        const double s = relaxation * (target_force - measured_force) / (stiffness * time_step);
+        return std::clamp(s, -max_speed, max_speed);
+    }
+};
+
+}  // namespace grainlab::boundary
