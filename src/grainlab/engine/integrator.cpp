@@ -9,27 +9,48 @@ double part_work(const ForceTorque& part, std::size_t i, const Vec3& v_mid, cons
 }
 }  // namespace
 
-void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
-               const DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
-    const double h = 0.5 * time_step;
-    const bool local = dissipative.local.enabled(), viscous = dissipative.viscous.enabled(),
-               dashpot = dissipative.dashpot.enabled();
+namespace {
+// The kick, compiled once per combination of active dissipative parts so that a run without
+// damping pays no branch or zero product per particle.
+template <bool Local, bool Viscous, bool Dashpot>
+void kick(ParticleStore& p, double h, const Vec3& gravity, const DissipativeForces& dissipative,
+          energy::EnergyLedger& ledger) {
     double gravity_work = 0.0, local_work = 0.0, viscous_work = 0.0, dashpot_work = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-        const double m = p.mass[i], inertia = p.inertia[i];
-        const Vec3 v_mid = p.velocity[i] + p.force[i] * (0.5 * h / m);
-        const Vec3 w_mid = p.angular_velocity[i] + p.torque[i] * (0.5 * h / inertia);
+        const double m = p.mass[i];
+        const double step_per_mass = h / m, step_per_inertia = h / p.inertia[i];
+        const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
+        const Vec3 v_mid = p.velocity[i] + dv * 0.5, w_mid = p.angular_velocity[i] + dw * 0.5;
         gravity_work += m * dot(gravity, v_mid);
-        if (local) local_work += part_work(dissipative.local, i, v_mid, w_mid);
-        if (viscous) viscous_work += part_work(dissipative.viscous, i, v_mid, w_mid);
-        if (dashpot) dashpot_work += part_work(dissipative.dashpot, i, v_mid, w_mid);
-        p.velocity[i] += p.force[i] * (h / m);
-        p.angular_velocity[i] += p.torque[i] * (h / inertia);
+        if constexpr (Local) local_work += part_work(dissipative.local, i, v_mid, w_mid);
+        if constexpr (Viscous) viscous_work += part_work(dissipative.viscous, i, v_mid, w_mid);
+        if constexpr (Dashpot) dashpot_work += part_work(dissipative.dashpot, i, v_mid, w_mid);
+        p.velocity[i] += dv;
+        p.angular_velocity[i] += dw;
     }
     ledger.W_gravity += h * gravity_work;
     ledger.E_damp_local -= h * local_work;
     ledger.E_damp_viscous -= h * viscous_work;
     ledger.E_damp_contact -= h * dashpot_work;
+}
+}  // namespace
+
+void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
+               const DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
+    const double h = 0.5 * time_step;
+    const int active = (dissipative.local.enabled() ? 1 : 0) |
+                       (dissipative.viscous.enabled() ? 2 : 0) |
+                       (dissipative.dashpot.enabled() ? 4 : 0);
+    switch (active) {
+        case 0: return kick<false, false, false>(p, h, gravity, dissipative, ledger);
+        case 1: return kick<true, false, false>(p, h, gravity, dissipative, ledger);
+        case 2: return kick<false, true, false>(p, h, gravity, dissipative, ledger);
+        case 3: return kick<true, true, false>(p, h, gravity, dissipative, ledger);
+        case 4: return kick<false, false, true>(p, h, gravity, dissipative, ledger);
+        case 5: return kick<true, false, true>(p, h, gravity, dissipative, ledger);
+        case 6: return kick<false, true, true>(p, h, gravity, dissipative, ledger);
+        default: return kick<true, true, true>(p, h, gravity, dissipative, ledger);
+    }
 }
 
 void drift(ParticleStore& p, double time_step) {
