@@ -84,7 +84,7 @@ TEST(TriangleMesh, SharedEdgeOfCoplanarTrianglesGivesOnePlaneContact) {
     // Two triangles of the unit square sharing the diagonal (0,0,0)-(1,1,0).
     const TriangleMesh mesh(TriangleMesh::rectangle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}));
     ASSERT_EQ(mesh.facets_on_edge(0, 2).size(), 2u);  // edge ca of facet 0 is the diagonal
-    const PlaneWall plane{"plane", {0, 0, 0}, {0, 0, 1}, {}, 0};
+    const PlaneWall plane{"plane", {0, 0, 0}, {0, 0, 1}, {}, 0, {}};
     const double radius = 0.1;
     const Vec3 center{0.4, 0.4, 0.093};
     const auto contacts = contacts_of(mesh, center, radius);

@@ -25,7 +25,7 @@ double measured_restitution(contact::LawKind law, double restitution, bool again
     std::vector<boundary::PlaneWall> walls;
     p.add_sphere({0, 0, 0}, r, 2650, 0, {v, 0, 0});
     if (against_wall)
-        walls.push_back({"target", {r + 1e-6, 0, 0}, {-1, 0, 0}, {}, 0});
+        walls.push_back({"target", {r + 1e-6, 0, 0}, {-1, 0, 0}, {}, 0, {}});
     else
         p.add_sphere({2 * r + 1e-6, 0, 0}, r, 2650, 0, {});
     const std::vector<contact::Material> materials{m};

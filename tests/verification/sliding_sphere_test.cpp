@@ -32,13 +32,13 @@ TEST_P(SlidingSphere, EndsRollingAtFiveSevenths) {
         engine::SimulationSettings settle = s;
         settle.damping.local_coefficient = 0.7;
         engine::Simulation pre(p, materials, GetParam(), settle, std::nullopt,
-                               {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1}});
+                               {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1, {}}});
         for (int k = 0; k < 20000; ++k) pre.step();
         p.position[0] = pre.particles().position[0];
     }
     p.velocity[0] = {v0, 0, 0};
     engine::Simulation sim(p, materials, GetParam(), s, std::nullopt,
-                           {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1}});
+                           {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1, {}}});
     const double m = sim.particles().mass[0];
     // Sliding lasts 2 v0 / (7 mu g); run three times that.
     const double sliding_time = 2.0 * v0 / (7.0 * grain.friction * g);
