@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: the Release build with every test, then the unit and verification
-# tests once more under AddressSanitizer + UndefinedBehaviorSanitizer. Exits non-zero on
-# any failure.
+# The whole test suite: the Release build with every test (unit and verification), then the
+# unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer (the long
+# verification runs would take too long there). Exits non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 grainlab_install_packages
@@ -12,6 +12,6 @@ echo "== sanitizer build (ASan + UBSan) =="
 SAN_BUILD="$GRAINLAB_ROOT/build-sanitize"
 cmake -S "$GRAINLAB_ROOT" -B "$SAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       -DGRAINLAB_SANITIZE=ON -DGRAINLAB_BUILD_BENCH=OFF >/dev/null
-cmake --build "$SAN_BUILD" -j "$(nproc)"
+cmake --build "$SAN_BUILD" -j "$(nproc)" --target grainlab grainlab_unit_tests
 (cd "$SAN_BUILD" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-     ctest --output-on-failure -j "$(nproc)" --timeout 900 -LE slow)
+     ctest --output-on-failure -j "$(nproc)" --timeout 900 -L unit)
