@@ -1,7 +1,6 @@
 // Scenario parsing: every section of a good file read into SI values, defaults, and the
 // errors that need the parsed document (the CLI corpus covers the rest through the binary).
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,7 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class ScenarioParsing : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("grainlab-scenario-" + std::to_string(getpid()) + "-" +
@@ -221,16 +220,18 @@ TEST_F(ScenarioParsing, ErrorsNameFileLineKeyExpectedAndFound) {
     std::string text = good;
     text.replace(text.find("restitution = 0.9"), 17, "restitution = 1.5");
     const std::string e = error_of(text);
-    EXPECT_NE(e.find("bad.toml:20: materials[0].restitution: expected a number in (0, 1], found 1.5"),
-              std::string::npos)
+    EXPECT_NE(
+        e.find("bad.toml:20: materials[0].restitution: expected a number in (0, 1], found 1.5"),
+        std::string::npos)
         << e;
 }
 
 TEST_F(ScenarioParsing, HertzNeedsItsElasticConstantsAndLinearItsStiffnesses) {
     std::string hertz = good;
     hertz.replace(hertz.find("law = \"linear\""), 14, "law = \"hertz_mindlin\"");
-    EXPECT_NE(error_of(hertz).find("materials[0].shear_modulus: missing; expected a pressure (Pa) > 0"),
-              std::string::npos)
+    EXPECT_NE(
+        error_of(hertz).find("materials[0].shear_modulus: missing; expected a pressure (Pa) > 0"),
+        std::string::npos)
         << error_of(hertz);
     std::string linear = good;
     linear.replace(linear.find("shear_stiffness = \"2 kN/mm\""), 27, "");

@@ -66,7 +66,11 @@ TEST(RandomGas, BoundedRegionKeepsSpheresInsideAndClearOfWalls) {
     GasRequest q = periodic_request();
     q.box.reset();
     q.region_max = {0.02, 0.02, 0.04};
-    q.walls.push_back({"slope", {0, 0, 0.01}, Vec3{0, 1, 1} * (1 / std::sqrt(2.0)), {}, 0});
+    boundary::PlaneWall slope;
+    slope.name = "slope";
+    slope.point = {0, 0, 0.01};
+    slope.normal = Vec3{0, 1, 1} * (1 / std::sqrt(2.0));
+    q.walls.push_back(slope);
     const auto gas = place_random_gas(q);
     ASSERT_EQ(gas.size(), q.count);
     EXPECT_GE(smallest_gap(gas, q), 0.0);
@@ -137,7 +141,8 @@ TEST(OverlapCheck, AgreesWithBruteForce) {
         std::vector<Vec3> x;
         std::vector<double> r;
         for (int i = 0; i < 60; ++i) {
-            x.push_back({random.uniform(0, 0.01), random.uniform(0, 0.01), random.uniform(0, 0.01)});
+            x.push_back(
+                {random.uniform(0, 0.01), random.uniform(0, 0.01), random.uniform(0, 0.01)});
             r.push_back(random.uniform(1e-4, 6e-4));
         }
         std::optional<Overlap> expected;

@@ -17,21 +17,36 @@ struct Case {
 
 TEST(UnitsParser, ConvertsToSiAndKeepsTheDimension) {
     const Case cases[] = {
-        {"500 kPa", 5e5, dim::pressure},      {"0.2 mm", 2e-4, dim::length},
-        {"29 GPa", 29e9, dim::pressure},      {"29.17 GPa", 29.17e9, dim::pressure},
-        {"2650 kg/m3", 2650, dim::density},   {"1 /s", 1.0, dim::rate},
-        {"1/s", 1.0, dim::rate},              {"2e-7 s", 2e-7, dim::time},
-        {"2E-7s", 2e-7, dim::time},           {"0.1 m/s", 0.1, dim::speed},
-        {"9.81 m/s2", 9.81, dim::acceleration}, {"-9.81 m/s^2", -9.81, dim::acceleration},
-        {"9.81 m s-2", 9.81, dim::acceleration}, {"3e6 N/m", 3e6, dim::stiffness},
-        {"20 mm/s", 0.02, dim::speed},        {"1 ms", 1e-3, dim::time},
-        {"5 um", 5e-6, dim::length},          {"5 \xC2\xB5m", 5e-6, dim::length},
-        {"1 g/cm3", 1000.0, dim::density},    {"2.65 g/cm^3", 2650.0, dim::density},
-        {"1 bar", 1e5, dim::pressure},        {"1 kN", 1e3, dim::force},
-        {"3 J", 3.0, dim::energy},            {"+3 mm", 3e-3, dim::length},
-        {".5 m", 0.5, dim::length},           {"1e-3", 1e-3, dim::none},
-        {"  42  ", 42.0, dim::none},          {"10 rad/s", 10.0, dim::rate},
-        {"50 Hz", 50.0, dim::rate},           {"1 N*m", 1.0, dim::energy},
+        {"500 kPa", 5e5, dim::pressure},
+        {"0.2 mm", 2e-4, dim::length},
+        {"29 GPa", 29e9, dim::pressure},
+        {"29.17 GPa", 29.17e9, dim::pressure},
+        {"2650 kg/m3", 2650, dim::density},
+        {"1 /s", 1.0, dim::rate},
+        {"1/s", 1.0, dim::rate},
+        {"2e-7 s", 2e-7, dim::time},
+        {"2E-7s", 2e-7, dim::time},
+        {"0.1 m/s", 0.1, dim::speed},
+        {"9.81 m/s2", 9.81, dim::acceleration},
+        {"-9.81 m/s^2", -9.81, dim::acceleration},
+        {"9.81 m s-2", 9.81, dim::acceleration},
+        {"3e6 N/m", 3e6, dim::stiffness},
+        {"20 mm/s", 0.02, dim::speed},
+        {"1 ms", 1e-3, dim::time},
+        {"5 um", 5e-6, dim::length},
+        {"5 \xC2\xB5m", 5e-6, dim::length},
+        {"1 g/cm3", 1000.0, dim::density},
+        {"2.65 g/cm^3", 2650.0, dim::density},
+        {"1 bar", 1e5, dim::pressure},
+        {"1 kN", 1e3, dim::force},
+        {"3 J", 3.0, dim::energy},
+        {"+3 mm", 3e-3, dim::length},
+        {".5 m", 0.5, dim::length},
+        {"1e-3", 1e-3, dim::none},
+        {"  42  ", 42.0, dim::none},
+        {"10 rad/s", 10.0, dim::rate},
+        {"50 Hz", 50.0, dim::rate},
+        {"1 N*m", 1.0, dim::energy},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.text);
@@ -44,9 +59,8 @@ TEST(UnitsParser, ConvertsToSiAndKeepsTheDimension) {
 }
 
 TEST(UnitsParser, RejectsMalformedText) {
-    const char* bad[] = {"",       "abc",      "kPa",       "1 kPaa",   "1 m/",    "1 m//s",
-                         "1 m^",   "1 m^x",    "1e400 m",   "1 m$",     "1 min",   "1 m^0",
-                         "- 1 m",  "1 e",      "1 sec"};
+    const char* bad[] = {"",        "abc",  "kPa",   "1 kPaa", "1 m/",  "1 m//s", "1 m^", "1 m^x",
+                         "1e400 m", "1 m$", "1 min", "1 m^0",  "- 1 m", "1 e",    "1 sec"};
     for (const char* text : bad) {
         SCOPED_TRACE(text);
         EXPECT_THROW(parse_quantity(text), QuantitySyntaxError);

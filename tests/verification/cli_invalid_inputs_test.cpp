@@ -3,16 +3,14 @@
 // with status 2, say TEXT on stderr in one message, and leave no summary.json that claims
 // to be complete, nor any finished time series. `grainlab check` must refuse it too.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 namespace {
 
@@ -46,7 +44,7 @@ Outcome grainlab(const std::string& args, const fs::path& cwd, const fs::path& s
 }
 
 class Scratch {
-public:
+  public:
     explicit Scratch(const std::string& name)
         : path_(fs::temp_directory_path() /
                 ("grainlab-cli-" + std::to_string(getpid()) + "-" + name)) {
@@ -56,7 +54,7 @@ public:
     ~Scratch() { fs::remove_all(path_); }
     const fs::path& path() const { return path_; }
 
-private:
+  private:
     fs::path path_;
 };
 
@@ -91,8 +89,8 @@ TEST_P(InvalidInput, ExitsWithStatus2AndNamesTheProblem) {
     // A complete summary from an earlier run must not survive a failed one.
     std::ofstream(outdir / "summary.json") << R"({"status": "complete"})";
 
-    const Outcome run = grainlab("run " + name + ".toml -o \"" + outdir.string() + "\"",
-                                 corpus_dir, scratch.path());
+    const Outcome run = grainlab("run " + name + ".toml -o \"" + outdir.string() + "\"", corpus_dir,
+                                 scratch.path());
     EXPECT_EQ(run.status, 2) << run.err;
     for (const auto& text : expected)
         EXPECT_NE(run.err.find(text), std::string::npos)

@@ -2,7 +2,6 @@
 // summary and its agreement with the last row, byte-identical repeat runs, the CSV sample
 // path and its final-state file, and a numerical blow-up (exit 3, nothing looks complete).
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,9 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "grainlab/io/particle_csv.hpp"
 
@@ -29,7 +27,7 @@ std::string slurp(const fs::path& p) {
 }
 
 class CliRun : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("grainlab-run-" + std::to_string(getpid()) + "-" +
@@ -45,8 +43,8 @@ protected:
 
     // Runs `grainlab run NAME.toml -o OUT` in the scratch folder; returns the exit status.
     int run(const std::string& scenario, const std::string& out) {
-        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
-                                    "\" run " + scenario + " -o " + out + " 2>" + out + ".log";
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
+                                    scenario + " -o " + out + " 2>" + out + ".log";
         const int raw = std::system(command.c_str());
         return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     }
@@ -99,11 +97,32 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
     write("gas.toml", periodic_gas);
     ASSERT_EQ(run("gas.toml", "out"), 0) << slurp(dir_ / "out.log");
 
-    const std::vector<std::string> columns{
-        "step", "time", "sxx", "syy", "szz", "sxy", "sxz", "syz", "p", "q", "eta", "void_ratio",
-        "Z", "Zm", "sliding_fraction", "W_boundary", "W_gravity", "E_kin_t", "E_kin_r",
-        "E_strain_n", "E_strain_t", "E_friction", "E_damp_local", "E_damp_viscous",
-        "E_damp_contact", "energy_error"};
+    const std::vector<std::string> columns{"step",
+                                           "time",
+                                           "sxx",
+                                           "syy",
+                                           "szz",
+                                           "sxy",
+                                           "sxz",
+                                           "syz",
+                                           "p",
+                                           "q",
+                                           "eta",
+                                           "void_ratio",
+                                           "Z",
+                                           "Zm",
+                                           "sliding_fraction",
+                                           "W_boundary",
+                                           "W_gravity",
+                                           "E_kin_t",
+                                           "E_kin_r",
+                                           "E_strain_n",
+                                           "E_strain_t",
+                                           "E_friction",
+                                           "E_damp_local",
+                                           "E_damp_viscous",
+                                           "E_damp_contact",
+                                           "energy_error"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)
@@ -149,7 +168,8 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
     EXPECT_GT(std::stod(last[17]), 0.0);  // still moving: E_kin_t
 
     // Stress sanity: p = trace / 3 and the void ratio of 60 spheres in the box.
-    EXPECT_NEAR(std::stod(last[8]), (std::stod(last[2]) + std::stod(last[3]) + std::stod(last[4])) / 3,
+    EXPECT_NEAR(std::stod(last[8]),
+                (std::stod(last[2]) + std::stod(last[3]) + std::stod(last[4])) / 3,
                 1e-12 * std::abs(std::stod(last[8])) + 1e-300);
     EXPECT_GT(std::stod(last[11]), 5.0);
 }
@@ -161,9 +181,8 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"first.csv", "sample-first.csv",
-                                               "sample-second.csv", "second.csv",
-                                               "summary.json"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"first.csv", "sample-first.csv", "sample-second.csv",
+                                               "second.csv", "summary.json"}));
     for (const auto& name : names) {
         SCOPED_TRACE(name);
         ASSERT_TRUE(fs::exists(dir_ / "b" / name));
@@ -214,7 +233,7 @@ output_interval = 40
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
     EXPECT_EQ(rows[0].size(), 2u + 3u + 11u);
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
-    EXPECT_EQ(rows.size(), 1u + 4u);   // 0, 40, 80, 95
+    EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95
 
     const auto particles = grainlab::io::read_particle_csv((dir_ / "out/sample-drop.csv").string());
     ASSERT_EQ(particles.size(), 2u);
@@ -268,8 +287,8 @@ steps = 10
 
 TEST_F(CliRun, CheckValidatesWithoutRunning) {
     write("gas.toml", periodic_gas);
-    const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
-                                "\" check gas.toml >check.txt 2>&1";
+    const std::string command =
+        "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" check gas.toml >check.txt 2>&1";
     const int raw = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(raw));
     EXPECT_EQ(WEXITSTATUS(raw), 0);
@@ -280,12 +299,19 @@ TEST_F(CliRun, CheckValidatesWithoutRunning) {
     EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
-TEST(Demo, ExampleScenarioIsValid) {
-    const std::string command = "\"" GRAINLAB_BINARY "\" check \"" GRAINLAB_SOURCE_DIR
-                                "/examples/demo.toml\" >/dev/null 2>&1";
-    const int raw = std::system(command.c_str());
-    ASSERT_TRUE(WIFEXITED(raw));
-    EXPECT_EQ(WEXITSTATUS(raw), 0);
+TEST(Examples, EveryExampleScenarioIsValid) {
+    std::size_t checked = 0;
+    for (const auto& entry : fs::directory_iterator(fs::path(GRAINLAB_SOURCE_DIR) / "examples")) {
+        if (entry.path().extension() != ".toml") continue;
+        SCOPED_TRACE(entry.path().string());
+        const std::string command = "\"" GRAINLAB_BINARY "\" check \"" + entry.path().string() +
+                                    "\" >/dev/null 2>&1";
+        const int raw = std::system(command.c_str());
+        ASSERT_TRUE(WIFEXITED(raw));
+        EXPECT_EQ(WEXITSTATUS(raw), 0);
+        ++checked;
+    }
+    EXPECT_GE(checked, 3u);
 }
 
 }  // namespace

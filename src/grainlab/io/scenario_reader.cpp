@@ -64,6 +64,9 @@ SimulationSection read_simulation(TableReader t) {
 
     if (const toml::node* n = t.node("time_step")) {
         const auto* text = n->as_string();
+        if (text && text->get().find_first_of("0123456789") == std::string::npos &&
+            text->get() != "auto")
+            t.fail("time_step", "\"auto\" or a time (s) > 0", describe_node(*n));
         if (!(text && text->get() == "auto"))
             s.time_step = t.to_quantity(*n, t.path_of("time_step"), dim::time, Bounds::positive());
     }

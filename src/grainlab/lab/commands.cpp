@@ -66,6 +66,12 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
 
         const io::Scenario scenario = io::read_scenario(scenario_file);
         summary.set_scenario(scenario);
+        // Files of an earlier run of these stages must not pass for this run's either.
+        for (const io::Stage& stage : scenario.stages)
+            for (const std::string& name : {stage.name + ".csv", "sample-" + stage.name + ".csv"}) {
+                std::filesystem::remove(outdir / name);
+                std::filesystem::remove(outdir / (name + ".partial"));
+            }
         PreparedRun run = prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
         summary.set_run(run.time_step, sim);
@@ -81,8 +87,6 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
             const std::filesystem::path final_particles =
                 outdir / ("sample-" + stage.name + ".csv");
-            std::filesystem::remove(csv);
-            std::filesystem::remove(final_particles);
             io::StageSeriesCsv series(csv, with_stress);
             const StageResult result =
                 run_stage(sim, stage, stage_steps(stage, sim.settings().time_step), series, log);
