@@ -249,6 +249,10 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     if (!valid_stage_name(s.name))
         t.fail("name", "a file-name-safe name (letters, digits, '_', '-', '.')",
                fmt::format("\"{}\"", s.name));
+    // "sample-<stage>.csv" holds a stage's final particles, so no stage may be named so.
+    if (s.name.rfind("sample-", 0) == 0)
+        t.fail("name", "a name that does not start with \"sample-\" (the prefix of particle files)",
+               fmt::format("\"{}\"", s.name));
     if (!names.insert(s.name).second)
         t.fail("name", "a name no other stage has", fmt::format("\"{}\" again", s.name));
     s.steps = t.optional_integer("steps", 1);
