@@ -6,6 +6,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -14,6 +15,17 @@
 namespace grainlab::boundary {
 
 struct CylinderWall {
+    CylinderWall() = default;
+    CylinderWall(std::string name_, const Vec3& axis_point_, double radius_,
+                 double radial_velocity_ = 0.0, contact::MaterialIndex material_ = 0,
+                 const WallServo& servo_ = {})
+        : name(std::move(name_)),
+          axis_point(axis_point_),
+          radius(radius_),
+          radial_velocity(radial_velocity_),
+          material(material_),
+          servo(servo_) {}
+
     std::string name;
     Vec3 axis_point;             // a point of the axis (its z is irrelevant)
     double radius = 0.0;         // m

@@ -6,6 +6,7 @@
 // booked in W_boundary.
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -14,6 +15,16 @@
 namespace grainlab::boundary {
 
 struct PlaneWall {
+    PlaneWall() = default;
+    PlaneWall(std::string name_, const Vec3& point_, const Vec3& normal_, const Vec3& velocity_ = {},
+              contact::MaterialIndex material_ = 0, const WallServo& servo_ = {})
+        : name(std::move(name_)),
+          point(point_),
+          normal(normal_),
+          velocity(velocity_),
+          material(material_),
+          servo(servo_) {}
+
     std::string name;
     Vec3 point;                      // a point of the plane
     Vec3 normal;                     // unit normal, pointing towards the particles
