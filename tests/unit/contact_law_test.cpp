@@ -465,13 +465,11 @@ TEST(TangentialSpring, FrictionDissipationIsNonNegativeWhileSliding) {
     expect_sliding_dissipates<LinearLaw>(linear, linear.shear_stiffness);
 }
 
-// KNOWN DEFECT, disabled until the dashpot/slip interaction is settled (see the report of
-// the property-test work): with a tangential dashpot the slip test uses spring + dashpot,
-// and on slip the stored spring is set to mu Fn along that total. On the first step of a
-// damped oblique contact the dashpot dominates, so the spring is charged to mu Fn although
-// the displacement only supplied kt d < mu Fn: the exact split then books
-// dE_f = mu Fn (kt d - mu Fn) / (2 kt) < 0, friction that creates energy.
-TEST(TangentialSpring, DISABLED_FrictionDissipationIsNonNegativeWhileSlidingWithDashpot) {
+// With a tangential dashpot, slip is decided on the spring alone: a displacement that loads
+// the spring to half the slip limit sticks, the spring holds exactly what the displacement
+// gave it (kt d), the dashpot is scaled so the applied force stays within mu Fn, and no
+// friction is booked (it would otherwise be negative: energy the displacement never gave).
+TEST(TangentialSpring, FrictionDissipationIsNonNegativeWhileSlidingWithDashpot) {
     Material m = quartz();
     m.restitution = 0.5;
     const auto p = HertzMindlinLaw::pair(m, m);
@@ -483,8 +481,19 @@ TEST(TangentialSpring, DISABLED_FrictionDissipationIsNonNegativeWhileSlidingWith
     // A tangential displacement that alone would load the spring to half the slip limit.
     k.relative_velocity = {0.5 * p.friction * fn / (kt * dt), 0, 0};
     const ContactResponse r = HertzMindlinLaw::evaluate(p, k, h);
-    ASSERT_TRUE(r.sliding);
-    EXPECT_GE(r.friction_step, 0.0);
+    EXPECT_FALSE(r.sliding);
+    EXPECT_EQ(r.friction_step, 0.0);
+    const double limit = p.friction * r.normal_force;
+    EXPECT_NEAR(norm(h.tangential_force) / (0.5 * p.friction * fn), 1.0, 1e-12);
+    const Vec3 tangential = r.force_on_i + k.normal * r.normal_force;
+    EXPECT_LE(norm(tangential), limit * (1.0 + 1e-12));
+    EXPECT_GT(norm(r.dashpot_on_i), 0.0);
+    // Far beyond the limit the spring slips and friction is positive.
+    k.relative_velocity = {4.0 * p.friction * fn / (kt * dt), 0, 0};
+    ContactHistory fresh{};
+    const ContactResponse slip = HertzMindlinLaw::evaluate(p, k, fresh);
+    EXPECT_TRUE(slip.sliding);
+    EXPECT_GT(slip.friction_step, 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // Incremental tangential spring with Coulomb slip, shared by every contact law.
 // Paper 002: eq 2 (increment), eq 4 (slip), eq 29 (friction), eq 33 (tangential strain energy).
+#include <algorithm>
 #include <cmath>
 
 #include "grainlab/contact/contact_state.hpp"
@@ -48,20 +49,28 @@ inline TangentialOutcome update_tangential_spring(ContactHistory& history,
         return out;
     }
     const Vec3 trial_spring = old_spring - displacement * tangential_stiffness;
-    const Vec3 dashpot = v_tangential * (-tangential_damping);
-    const Vec3 trial_total = trial_spring + dashpot;
     const double limit = friction * normal_force;  // eq 4
-    const double trial2 = norm2(trial_total);
+    const double trial2 = norm2(trial_spring);
     Vec3 new_spring = trial_spring;
     if (trial2 > limit * limit) {
+        // Slip is decided on the spring alone (PFC), so the spring never holds more than
+        // the displacement gave it and the friction increment is never negative.
         out.sliding = true;
-        const double scale = trial2 > 0.0 ? limit / std::sqrt(trial2) : 0.0;
-        new_spring = trial_total * scale;  // the dashpot does not act while sliding
-        out.force = new_spring;
+        new_spring = trial_spring * (limit / std::sqrt(trial2));
+        out.force = new_spring;  // the dashpot does not act while sliding
         const Vec3 mean = (old_spring + new_spring) * 0.5;
         out.friction_step = dot(mean, trial_spring - new_spring) / tangential_stiffness;
     } else {
-        out.force = trial_total;
+        // Sticking: the dashpot adds to the spring, scaled down if needed so that the
+        // applied force stays within mu Fn; its work is booked by the integrator's kicks.
+        Vec3 dashpot = v_tangential * (-tangential_damping);
+        const double total2 = norm2(trial_spring + dashpot);
+        if (total2 > limit * limit) {
+            const double b2 = norm2(dashpot), ab = dot(trial_spring, dashpot);
+            const double root = std::sqrt(std::max(0.0, ab * ab - b2 * (trial2 - limit * limit)));
+            dashpot *= b2 > 0.0 ? std::clamp((root - ab) / b2, 0.0, 1.0) : 0.0;
+        }
+        out.force = trial_spring + dashpot;
         out.dashpot = dashpot;
     }
     const Vec3 mean = (old_spring + new_spring) * 0.5;
