@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "grainlab/boundary/cell_loading.hpp"
+#include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -65,6 +67,10 @@ struct Stage {
     // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
     // walls not named keep the velocity they had.
     std::vector<std::pair<std::size_t, Vec3>> wall_velocities;
+    // Servos (re)set at the start of the stage (index into Scenario::walls).
+    std::vector<std::pair<std::size_t, boundary::WallServo>> wall_servos;
+    // Loading of the periodic cell from this stage on, if given.
+    std::optional<boundary::CellLoading> cell;
 };
 
 struct Scenario {
@@ -74,6 +80,7 @@ struct Scenario {
     std::vector<contact::Material> materials;
     std::optional<BoxSection> box;
     std::vector<boundary::PlaneWall> walls;
+    std::vector<boundary::CylinderWall> cylinders;
     std::variant<CsvSample, GasSample> sample;
     std::vector<Stage> stages;
     nlohmann::json echo;  // the TOML document as JSON, for summary.json

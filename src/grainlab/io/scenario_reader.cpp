@@ -8,6 +8,7 @@
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
+#include "grainlab/io/boundary_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/toml_json.hpp"
@@ -152,7 +153,7 @@ contact::MaterialIndex default_wall_material(std::vector<contact::Material>& mat
 boundary::PlaneWall read_wall(TableReader t, std::size_t index,
                               std::vector<contact::Material>& materials,
                               std::set<std::string>& names) {
-    t.accept_only({"name", "point", "normal", "velocity", "material"});
+    t.accept_only({"name", "point", "normal", "velocity", "material", "servo"});
     boundary::PlaneWall w;
     w.name = t.optional_string("name").value_or(fmt::format("wall{}", index));
     if (w.name.empty()) t.fail("name", "a non-empty name", "\"\"");
@@ -165,6 +166,7 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
     w.velocity = t.optional_vector("velocity", dim::speed).value_or(Vec3{});
     w.material = t.has("material") ? material_index(t, "material", materials)
                                    : default_wall_material(materials);
+    if (auto servo = t.optional_table("servo")) w.servo = read_servo(*servo);
     return w;
 }
 
@@ -242,7 +244,8 @@ bool valid_stage_name(const std::string& name) {
 
 Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
                  const std::vector<boundary::PlaneWall>& walls) {
-    t.accept_only({"name", "steps", "time", "output_interval", "wall_velocity"});
+    t.accept_only(
+        {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -267,6 +270,14 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                 s.wall_velocities.emplace_back(k, *v);
         velocities->finish();  // a key that names no wall, with the closest wall name
     }
+    if (auto servos = t.optional_table("wall_servo")) {
+        // wall_servo = { top = { stress = "100 kPa" } }: keys are wall names.
+        for (std::size_t k = 0; k < walls.size(); ++k)
+            if (auto servo = servos->optional_table(walls[k].name))
+                s.wall_servos.emplace_back(k, read_servo(*servo));
+        servos->finish();
+    }
+    if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
     return s;
 }
 
@@ -290,7 +301,8 @@ Scenario read_scenario(const std::filesystem::path& file) {
     const toml::table document = parse_toml(file);
     TableReader root(document, file.string(), "");
     root.accept_only(
-        {"simulation", "damping", "materials", "box", "walls", "sample", "stages", "output"});
+        {"simulation", "damping", "materials", "box", "walls", "cylinders", "sample", "stages",
+         "output"});
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
@@ -311,6 +323,15 @@ Scenario read_scenario(const std::filesystem::path& file) {
     std::set<std::string> wall_names;
     for (auto& t : root.array_of_tables("walls"))
         s.walls.push_back(read_wall(t, s.walls.size(), s.materials, wall_names));
+    for (auto& t : root.array_of_tables("cylinders")) {
+        t.accept_only({"name", "axis_point", "radius", "radial_velocity", "material", "servo"});
+        const auto material = t.has("material") ? material_index(t, "material", s.materials)
+                                                : default_wall_material(s.materials);
+        s.cylinders.push_back(read_cylinder(t, material));
+        if (!wall_names.insert(s.cylinders.back().name).second)
+            t.fail("name", "a name no other wall has",
+                   fmt::format("\"{}\" again", s.cylinders.back().name));
+    }
 
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
 
