@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "grainlab/engine/simulation.hpp"
+#include "support/law_param.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "support/lattice_packing.hpp"
 
@@ -121,11 +122,7 @@ TEST_P(EnergyBalance, ViolentRelaxationErrorIsSecondOrderInTheStep) {
     EXPECT_LT(coarse, 3e-3);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance,
-                         ::testing::Values(LawKind::hertz_mindlin, LawKind::linear),
-                         [](const auto& info) {
-                             return info.param == LawKind::linear ? "linear" : "hertz_mindlin";
-                         });
+INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance, testing::both_laws, testing::LawName());
 
 }  // namespace
 }  // namespace grainlab

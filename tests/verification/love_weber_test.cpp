@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "grainlab/engine/simulation.hpp"
+#include "support/law_param.hpp"
 
 namespace grainlab {
 namespace {
@@ -65,11 +66,7 @@ TEST_P(LoveWeber, CubicLatticeUnderKnownStrain) {
     EXPECT_NEAR(o.coordination, 6.0, 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothLaws, LoveWeber,
-                         ::testing::Values(contact::LawKind::hertz_mindlin, contact::LawKind::linear),
-                         [](const auto& info) {
-                             return info.param == contact::LawKind::linear ? "linear" : "hertz_mindlin";
-                         });
+INSTANTIATE_TEST_SUITE_P(BothLaws, LoveWeber, testing::both_laws, testing::LawName());
 
 }  // namespace
 }  // namespace grainlab

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "grainlab/engine/simulation.hpp"
+#include "support/law_param.hpp"
 #include "grainlab/engine/time_step.hpp"
 
 namespace grainlab {
@@ -52,11 +53,7 @@ TEST_P(SlidingSphere, EndsRollingAtFiveSevenths) {
     EXPECT_LT(std::abs(l.error()) / l.largest_term(), 1e-6);
 }
 
-INSTANTIATE_TEST_SUITE_P(BothLaws, SlidingSphere,
-                         ::testing::Values(contact::LawKind::hertz_mindlin, contact::LawKind::linear),
-                         [](const auto& info) {
-                             return info.param == contact::LawKind::linear ? "linear" : "hertz_mindlin";
-                         });
+INSTANTIATE_TEST_SUITE_P(BothLaws, SlidingSphere, testing::both_laws, testing::LawName());
 
 }  // namespace
 }  // namespace grainlab
