@@ -2,8 +2,13 @@
 // What every wall shares: how it moves (generalised velocities: a rigid translation and,
 // for a cylinder, a radial rate), the generalised force the particles' contacts exert
 // conjugate to that motion (so its work is force . displacement summed over the
-// coordinates), the contact point a shape reports, and the stress servo.
+// coordinates), the contact point a shape reports, the interface of shapes that touch a
+// sphere at several points (meshes), and the stress servo.
 #include <algorithm>
+#include <concepts>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include "grainlab/core/vec3.hpp"
 
@@ -38,6 +43,28 @@ struct WallContactPoint {
     double overlap = 0.0;   // > 0 in contact
     Vec3 surface_velocity;  // velocity of the wall surface at the contact
     Vec3 radial;            // unit radial direction (cylinders), zero otherwise
+};
+
+// A contact of a shape made of features (the facets of a mesh): the feature that owns it
+// and its geometry.
+struct FeatureContact {
+    std::uint32_t feature = 0;
+    WallContactPoint point;
+};
+
+// A shape that a sphere may touch at several points. Instead of gap() and contact() it lists
+// the features within reach of a sphere (ascending; the candidates, one per feature) and
+// resolves the contacts of a sphere with a set of candidate features (each physical contact
+// once, owned by one of them, ascending by feature); feature_area() gives the area a
+// touched feature adds to the wall's area in contact (paper 000 eq 5).
+template <class Wall>
+concept MultiContactWall = requires(const Wall& wall, const Vec3& x, double r,
+                                    std::vector<std::uint32_t>& near,
+                                    std::span<const std::uint32_t> features,
+                                    std::vector<FeatureContact>& out) {
+    wall.features_near(x, r, near);
+    wall.contacts(x, r, features, out);
+    { wall.feature_area(std::uint32_t{}) } -> std::convertible_to<double>;
 };
 
 // Stress servo of a wall (PFC style, paper 000): the wall moves at

@@ -36,21 +36,33 @@ struct PairContacts {
     }
 };
 
+// Particle-wall candidates. A wall made of features (a mesh) lists one candidate per
+// (particle, wall, facet) within reach, the candidates of one (particle, wall) contiguous and
+// ascending by feature; other shapes list feature 0.
 struct WallContacts {
     std::vector<std::uint32_t> particle;  // storage index
-    std::vector<std::uint16_t> wall;      // index into the simulation's walls
+    std::vector<std::uint16_t> wall;      // index into the simulation's walls of one shape
+    std::vector<std::uint32_t> feature;   // facet of a mesh, 0 otherwise
     std::vector<contact::ContactHistory> history;
 
     std::size_t size() const { return particle.size(); }
     void clear() {
         particle.clear();
         wall.clear();
+        feature.clear();
         history.clear();
     }
-    void add(std::uint32_t i, std::uint16_t w) {
+    void add(std::uint32_t i, std::uint16_t w, std::uint32_t f = 0) {
         particle.push_back(i);
         wall.push_back(w);
+        feature.push_back(f);
         history.push_back({});
+    }
+    std::size_t bytes() const {
+        return particle.capacity() * sizeof(std::uint32_t) +
+               wall.capacity() * sizeof(std::uint16_t) +
+               feature.capacity() * sizeof(std::uint32_t) +
+               history.capacity() * sizeof(contact::ContactHistory);
     }
 };
 
