@@ -1,7 +1,13 @@
 #pragma once
 // All walls of one shape with their contact list and the per-wall sums the ledger and the
 // servos need, and the force loop over their contacts. Shapes (plane_wall.hpp,
-// cylinder_wall.hpp) provide gap(), contact(), motion(), move() and the servo hooks.
+// cylinder_wall.hpp) provide gap(), contact(), motion(), move() and the servo hooks; shapes
+// made of features (mesh_wall.hpp) provide the MultiContactWall interface instead of gap()
+// and contact() (boundary/wall_motion.hpp).
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "grainlab/boundary/wall_motion.hpp"
@@ -29,6 +35,7 @@ struct WallSet {
     std::vector<boundary::GeneralizedForce> dashpot, previous_dashpot;  // its dashpot part
     std::vector<double> stiffness;       // sum of contact normal stiffnesses (servo gain)
     std::vector<std::size_t> contact_count;
+    std::vector<double> contact_area;    // walls of features: area of the touched ones
     std::vector<boundary::WallMotion> displacement;  // of the last step
     std::vector<Vec3> reference;         // reference_point() at the last list build
 
@@ -77,58 +84,179 @@ struct WallSet {
     }
 };
 
+// Evaluates one particle-wall contact with the law and books it: forces and torques on
+// the particle, the wall's generalised force, dashpot and stiffness sums, the tally.
+template <class Table, class Wall>
+struct WallContactEvaluation {
+    const Table& table;
+    ParticleStore& p;
+    WallSet<Wall>& set;
+    double time_step;
+    ContactTally& tally;
+    ForceTorque* dashpots;
+    bool stress;
+    std::uint32_t wall_number_offset;
+
+    void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
+                    contact::ContactHistory& history) const {
+        using Law = typename Table::Law_t;
+        const Wall& wall = set.walls[w];
+        const double ri = p.radius[i];
+        const Vec3 n_pw = point.normal;  // from the particle towards the wall
+        const double arm = ri - 0.5 * point.overlap;
+        const Vec3 v_rel =
+            p.velocity[i] - point.surface_velocity + cross(p.angular_velocity[i] * arm, n_pw);
+        const contact::ContactKinematics kin{n_pw, point.overlap, ri, p.mass[i], v_rel, time_step};
+        const contact::ContactResponse r =
+            Law::evaluate(table(p.material[i], wall.material), kin, history);
+        p.force[i] += r.force_on_i;
+        p.torque[i] += cross(n_pw, r.force_on_i) * arm;
+        set.force[w] += {r.force_on_i, dot(r.force_on_i, point.radial)};
+        set.stiffness[w] += r.normal_stiffness;
+        ++set.contact_count[w];
+        if (dashpots) {
+            dashpots->force[i] += r.dashpot_on_i;
+            dashpots->torque[i] += cross(n_pw, r.dashpot_on_i) * arm;
+            set.dashpot[w] += {r.dashpot_on_i, dot(r.dashpot_on_i, point.radial)};
+        }
+        tally.strain_normal += r.normal_strain_energy;
+        tally.strain_tangential += history.tangential_strain_energy;
+        tally.friction_step += r.friction_step;
+        tally.note_overlap(point.overlap / ri, i, wall_number_offset + w, true);
+        if (stress) {
+            // Love's formula with the branch from the particle centre to the contact point.
+            const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
+        }
+    }
+};
+
+inline bool holds_spring(const contact::ContactHistory& h) {
+    return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0;
+}
+
+// A candidate without a contact this step: an open contact releases its history, a
+// never-touching one forgets its friction count.
+inline void open_wall_candidate(contact::ContactHistory& history, ContactTally& tally) {
+    if (holds_spring(history))
+        release_contact(history, tally);
+    else
+        history.friction_dissipated = 0.0;
+}
+
+// Buffers of the feature runs, reused across particles.
+struct FeatureRunScratch {
+    static constexpr std::size_t none = ~std::size_t{0};
+    std::vector<boundary::FeatureContact> resolved;
+    std::vector<std::size_t> owner;      // candidate of each resolved contact, or none
+    std::vector<char> owns;              // per candidate of the run: it owns a contact
+    std::vector<std::uint64_t> touched;  // (wall << 32 | feature) of the step's contacts
+};
+
+// The candidates [begin, end) of one particle and one wall made of features: resolves the
+// sphere's contacts with those features and evaluates each with the history of the candidate
+// whose feature owns it; candidates left without a contact release theirs. A contact that
+// changed owner since the last step (a sphere sliding across an edge onto a neighbouring
+// facet: the only contact that lost its owner and the only new one, with the old spring
+// within 30 degrees of the new contact plane) keeps its tangential spring, so the shear
+// force stays continuous across the facets of a flat or gently curved surface; a sphere
+// that leaves one face of a corner as it reaches another starts afresh.
+template <class Table, class Wall>
+void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std::size_t begin,
+                         std::size_t end, FeatureRunScratch& s) {
+    constexpr std::size_t none = FeatureRunScratch::none;
+    auto& contacts = evaluate.set.contacts;
+    const std::uint32_t i = contacts.particle[begin];
+    const std::uint16_t w = contacts.wall[begin];
+    const std::span<const std::uint32_t> features(contacts.feature.data() + begin, end - begin);
+    evaluate.set.walls[w].contacts(evaluate.p.position[i], evaluate.p.radius[i], features,
+                                   s.resolved);
+    // Both lists ascend by feature: match each contact to its owner's candidate by a merge.
+    s.owner.assign(s.resolved.size(), none);
+    s.owns.assign(end - begin, 0);
+    std::size_t fresh = 0, fresh_contact = none, orphans = 0, orphan = none;
+    for (std::size_t j = 0, c = begin; j < s.resolved.size(); ++j) {
+        while (c < end && contacts.feature[c] < s.resolved[j].feature) ++c;
+        if (c == end || contacts.feature[c] != s.resolved[j].feature) continue;
+        s.owner[j] = c;
+        s.owns[c - begin] = 1;
+        if (!holds_spring(contacts.history[c])) {
+            ++fresh;
+            fresh_contact = j;
+        }
+    }
+    for (std::size_t c = begin; c < end; ++c)
+        if (!s.owns[c - begin] && holds_spring(contacts.history[c])) {
+            ++orphans;
+            orphan = c;
+        }
+    if (fresh == 1 && orphans == 1) {
+        const Vec3 spring = contacts.history[orphan].tangential_force;
+        const Vec3 normal = s.resolved[fresh_contact].point.normal;
+        constexpr double sin_30_degrees = 0.5;
+        if (std::abs(dot(spring, normal)) <= sin_30_degrees * norm(spring))
+            std::swap(contacts.history[s.owner[fresh_contact]], contacts.history[orphan]);
+    }
+    for (std::size_t c = begin; c < end; ++c)
+        if (!s.owns[c - begin]) open_wall_candidate(contacts.history[c], evaluate.tally);
+    for (std::size_t j = 0; j < s.resolved.size(); ++j) {
+        s.touched.push_back((std::uint64_t{w} << 32) | s.resolved[j].feature);
+        if (s.owner[j] != none) {
+            evaluate(i, w, s.resolved[j].point, contacts.history[s.owner[j]]);
+            continue;
+        }
+        // An owner that is not a candidate (only possible at the reach limit, to the mesh's
+        // coincidence tolerance): a contact that opens within the step, its spring energy
+        // handed to friction at once.
+        contact::ContactHistory once{};
+        evaluate(i, w, s.resolved[j].point, once);
+        evaluate.tally.strain_tangential -= once.tangential_strain_energy;
+        evaluate.tally.friction_step += once.tangential_strain_energy;
+    }
+}
+
 // Forces between particles and the walls of one shape.
 template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
                  ContactTally& tally, ForceTorque* dashpots, bool stress,
                  std::uint32_t wall_number_offset) {
-    using Law = typename Table::Law_t;
     const std::size_t n = set.walls.size();
     set.force.assign(n, {});
     set.dashpot.assign(n, {});
     set.stiffness.assign(n, 0.0);
     set.contact_count.assign(n, 0);
     auto& contacts = set.contacts;
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-        const std::uint32_t i = contacts.particle[k];
-        const std::uint16_t w = contacts.wall[k];
-        const Wall& wall = set.walls[w];
-        contact::ContactHistory& history = contacts.history[k];
-        const double ri = p.radius[i];
-        const auto point = wall.contact(p.position[i], ri);
-        if (!point) {
-            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
-                release_contact(history, tally);
+    const WallContactEvaluation<Table, Wall> evaluate{
+        table, p, set, time_step, tally, dashpots, stress, wall_number_offset};
+    if constexpr (boundary::MultiContactWall<Wall>) {
+        FeatureRunScratch scratch;
+        for (std::size_t begin = 0; begin < contacts.size();) {
+            std::size_t end = begin + 1;
+            while (end < contacts.size() && contacts.particle[end] == contacts.particle[begin] &&
+                   contacts.wall[end] == contacts.wall[begin])
+                ++end;
+            resolve_feature_run(evaluate, begin, end, scratch);
+            begin = end;
+        }
+        // Area in contact: each touched feature counted once (paper 000 eq 5).
+        set.contact_area.assign(n, 0.0);
+        std::sort(scratch.touched.begin(), scratch.touched.end());
+        scratch.touched.erase(std::unique(scratch.touched.begin(), scratch.touched.end()),
+                              scratch.touched.end());
+        for (const std::uint64_t t : scratch.touched) {
+            const auto w = static_cast<std::size_t>(t >> 32);
+            set.contact_area[w] += set.walls[w].feature_area(static_cast<std::uint32_t>(t));
+        }
+    } else {
+        for (std::size_t k = 0; k < contacts.size(); ++k) {
+            const std::uint32_t i = contacts.particle[k];
+            const std::uint16_t w = contacts.wall[k];
+            const auto point = set.walls[w].contact(p.position[i], p.radius[i]);
+            if (point)
+                evaluate(i, w, *point, contacts.history[k]);
             else
-                history.friction_dissipated = 0.0;
-            continue;
-        }
-        const Vec3 n_pw = point->normal;  // from the particle towards the wall
-        const double arm = ri - 0.5 * point->overlap;
-        const Vec3 v_rel =
-            p.velocity[i] - point->surface_velocity + cross(p.angular_velocity[i] * arm, n_pw);
-        const contact::ContactKinematics kin{n_pw, point->overlap, ri, p.mass[i], v_rel, time_step};
-        const contact::ContactResponse r =
-            Law::evaluate(table(p.material[i], wall.material), kin, history);
-        p.force[i] += r.force_on_i;
-        p.torque[i] += cross(n_pw, r.force_on_i) * arm;
-        set.force[w] += {r.force_on_i, dot(r.force_on_i, point->radial)};
-        set.stiffness[w] += r.normal_stiffness;
-        ++set.contact_count[w];
-        if (dashpots) {
-            dashpots->force[i] += r.dashpot_on_i;
-            dashpots->torque[i] += cross(n_pw, r.dashpot_on_i) * arm;
-            set.dashpot[w] += {r.dashpot_on_i, dot(r.dashpot_on_i, point->radial)};
-        }
-        tally.strain_normal += r.normal_strain_energy;
-        tally.strain_tangential += history.tangential_strain_energy;
-        tally.friction_step += r.friction_step;
-        tally.note_overlap(point->overlap / ri, i, wall_number_offset + w, true);
-        if (stress) {
-            // Love's formula with the branch from the particle centre to the contact point.
-            const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
+                open_wall_candidate(contacts.history[k], tally);
         }
     }
 }
