@@ -1,6 +1,7 @@
 #pragma once
 // The sample's extent as its boundaries define it: per axis the periodic length, or the gap
-// between two opposing axis-aligned plane walls, or the diameter of a cylinder wall (x, y).
+// between two opposing axis-aligned walls (plane walls, or flat mesh walls such as built-in
+// box faces), or the diameter of a cylinder wall (x, y).
 // Gives the volume (for stress and void ratio), the areas servos load, and the strains.
 #include <array>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "grainlab/boundary/cylinder_wall.hpp"
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 
@@ -46,7 +48,8 @@ inline std::optional<int> aligned_axis(const Vec3& normal, int& sign) {
 
 inline SampleGeometry sample_geometry(const std::optional<boundary::PeriodicBox>& box,
                                       const std::vector<boundary::PlaneWall>& planes,
-                                      const std::vector<boundary::CylinderWall>& cylinders) {
+                                      const std::vector<boundary::CylinderWall>& cylinders,
+                                      const std::vector<boundary::MeshWall>& meshes = {}) {
     SampleGeometry g;
     for (int a = 0; a < 3; ++a) {
         if (box && box->periodic[a]) {
@@ -59,6 +62,12 @@ inline SampleGeometry sample_geometry(const std::optional<boundary::PeriodicBox>
             if (aligned_axis(w.normal, sign) != a) continue;
             if (sign > 0) lower = w.point[a];
             else upper = w.point[a];
+        }
+        for (const auto& m : meshes) {
+            const auto face = m.aligned_face();
+            if (!face || face->axis != a) continue;
+            if (face->sign > 0) lower = face->position;
+            else upper = face->position;
         }
         if (lower && upper) g.extent[a] = *upper - *lower;
     }

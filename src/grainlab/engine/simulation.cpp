@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -30,7 +31,8 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
                        contact::LawKind law, SimulationSettings settings,
                        std::optional<boundary::PeriodicBox> box,
                        std::vector<boundary::PlaneWall> walls,
-                       std::vector<boundary::CylinderWall> cylinders)
+                       std::vector<boundary::CylinderWall> cylinders,
+                       std::vector<boundary::MeshWall> meshes)
     : particles_(std::move(particles)),
       materials_(std::move(materials)),
       law_(law),
@@ -56,6 +58,7 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
     contact_dashpots_ = any_dashpot(materials_);
     planes_.walls = std::move(walls);
     cylinders_.walls = std::move(cylinders);
+    meshes_.walls = std::move(meshes);
     validate_walls();
     initial_geometry_ = geometry();
     reset_ledger();
@@ -75,6 +78,7 @@ void Simulation::reset_ledger() {
     compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
     planes_.keep_as_previous();
     cylinders_.keep_as_previous();
+    meshes_.keep_as_previous();
     previous_stress_sum_ = tally_.stress_sum;
     work_split_ = {};
     update_kinetic_energy(particles_, ledger_);
@@ -120,6 +124,8 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
             engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0);
             engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots, stress,
                         static_cast<std::uint32_t>(planes_.size()));
+            engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots, stress,
+                                static_cast<std::uint32_t>(planes_.size() + cylinders_.size()));
         },
         model_);
     apply_body_damping(particles_, settings_.damping, dissipative_);
@@ -139,11 +145,13 @@ void Simulation::step(bool observe) {
         strain_.add_stretch(stretch);
     }
     update_wall_servos();
-    const double wall_move = std::max(planes_.advance(dt), cylinders_.advance(dt));
+    const double wall_move =
+        std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
     if (search_.needs_rebuild(particles_, box_, wall_move)) rebuild_lists();
     compute_forces(dt, observe);
     planes_.book_work(ledger_);
     cylinders_.book_work(ledger_);
+    meshes_.book_work(ledger_);
     if (deforming) book_cell_work(stretch);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
@@ -157,16 +165,20 @@ void Simulation::step(bool observe) {
 }
 
 void Simulation::rebuild_lists() {
-    neighbor::SavedWallHistory saved_planes, saved_cylinders;
+    neighbor::SavedWallHistory saved_planes, saved_cylinders, saved_meshes;
     saved_planes.save(particles_, planes_.contacts);
     saved_cylinders.save(particles_, cylinders_.contacts);
+    saved_meshes.save(particles_, meshes_.contacts);
     search_.rebuild(particles_, box_, pairs_);
     neighbor::build_wall_candidates(particles_, planes_.walls, search_.skin(), saved_planes,
                                     planes_.contacts);
     neighbor::build_wall_candidates(particles_, cylinders_.walls, search_.skin(), saved_cylinders,
                                     cylinders_.contacts);
+    neighbor::build_wall_candidates(particles_, meshes_.walls, search_.skin(), saved_meshes,
+                                    meshes_.contacts);
     planes_.mark_built();
     cylinders_.mark_built();
+    meshes_.mark_built();
 }
 
 void Simulation::validate_walls() const {
@@ -187,6 +199,10 @@ void Simulation::validate_walls() const {
     };
     check(planes_.walls);
     check(cylinders_.walls);
+    check(meshes_.walls);
+    constexpr std::size_t max_walls = std::numeric_limits<std::uint16_t>::max() + std::size_t{1};
+    if (std::max({planes_.size(), cylinders_.size(), meshes_.size()}) > max_walls)
+        throw InputError(fmt::format("at most {} walls of one kind are supported", max_walls));
     if (cylinders_.size() > 1)
         throw InputError("at most one cylinder wall is supported");
     const SampleGeometry g = geometry();
@@ -204,6 +220,13 @@ void Simulation::validate_walls() const {
             throw InputError(fmt::format(
                 "servo cylinder '{}' needs its height: add platens (plane walls normal to z)",
                 c.name));
+    for (const auto& m : meshes_.walls)
+        if (m.servo.active && !(std::abs(norm(m.servo_axis) - 1.0) < 1e-12))
+            throw InputError(fmt::format(
+                "servo mesh wall '{}' needs a unit servo axis (the direction it compresses the "
+                "sample in), found length {}; it can be left out only for a flat, axis-aligned "
+                "mesh (a box face)",
+                m.name, norm(m.servo_axis)));
 }
 
 void Simulation::update_wall_servos() {
@@ -215,6 +238,14 @@ void Simulation::update_wall_servos() {
     });
     update_servos(cylinders_, dt,
                   [&](std::size_t w) { return cylinders_.walls[w].area(g.extent[2].value_or(0.0)); });
+    // Paper 000: the target force is the target stress times the area in contact (or the
+    // whole mesh with whole_wall_area). A mesh that touches nothing aims at its whole area,
+    // so that it approaches the sample at max_speed.
+    update_servos(meshes_, dt, [&](std::size_t w) {
+        const boundary::MeshWall& m = meshes_.walls[w];
+        const double touched = w < meshes_.contact_area.size() ? meshes_.contact_area[w] : 0.0;
+        return m.servo.whole_wall_area || touched == 0.0 ? m.total_area() : touched;
+    });
 }
 
 std::vector<Vec3> Simulation::wall_forces() const {
@@ -308,12 +339,9 @@ void Simulation::check_health() const {
             step_count_, time_, kinetic, ledger_.E_strain_n, settings_.time_step));
     if (tally_.worst_overlap_ratio > settings_.failure_overlap_ratio) {
         const auto& p = particles_;
-        const std::string partner =
-            tally_.worst_is_wall
-                ? fmt::format("wall '{}'", tally_.worst_second < planes_.size()
-                                               ? planes_.walls[tally_.worst_second].name
-                                               : cylinders_.walls[tally_.worst_second - planes_.size()].name)
-                                 : fmt::format("particle {}", p.id[tally_.worst_second]);
+        const std::string partner = tally_.worst_is_wall
+                                        ? fmt::format("wall '{}'", wall_name(tally_.worst_second))
+                                        : fmt::format("particle {}", p.id[tally_.worst_second]);
         throw NumericalError(fmt::format(
             "overlap of {:.3g} x the radius between particle {} and {} at step {} "
             "(t = {:.6g} s), above the failure threshold {:.3g}; the time step {:.4g} s is too "
@@ -321,6 +349,15 @@ void Simulation::check_health() const {
             tally_.worst_overlap_ratio, p.id[tally_.worst_first], partner, step_count_, time_,
             settings_.failure_overlap_ratio, settings_.time_step));
     }
+}
+
+// Walls are numbered planes first, then cylinders, then meshes (the tally's wall numbers).
+const std::string& Simulation::wall_name(std::uint32_t wall_number) const {
+    std::size_t w = wall_number;
+    if (w < planes_.size()) return planes_.walls[w].name;
+    w -= planes_.size();
+    if (w < cylinders_.size()) return cylinders_.walls[w].name;
+    return meshes_.walls[w - cylinders_.size()].name;
 }
 
 std::size_t Simulation::bytes() const {
@@ -331,8 +368,8 @@ std::size_t Simulation::bytes() const {
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes();
-    for (const auto* c : {&planes_.contacts, &cylinders_.contacts})
-        b += c->particle.capacity() * 6 + c->history.capacity() * sizeof(contact::ContactHistory);
+    for (const auto* c : {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
+        b += c->bytes();
     return b;
 }
 

@@ -16,6 +16,7 @@
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/strain_measures.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
@@ -57,7 +58,8 @@ public:
                contact::LawKind law, SimulationSettings settings,
                std::optional<boundary::PeriodicBox> box = std::nullopt,
                std::vector<boundary::PlaneWall> walls = {},
-               std::vector<boundary::CylinderWall> cylinders = {});
+               std::vector<boundary::CylinderWall> cylinders = {},
+               std::vector<boundary::MeshWall> meshes = {});
 
     // Advances one step; when `observe` is set the step also gathers an Observation.
     void step(bool observe = false);
@@ -70,11 +72,17 @@ public:
     std::vector<boundary::PlaneWall>& walls() { return planes_.walls; }
     const std::vector<boundary::CylinderWall>& cylinders() const { return cylinders_.walls; }
     std::vector<boundary::CylinderWall>& cylinders() { return cylinders_.walls; }
+    const std::vector<boundary::MeshWall>& meshes() const { return meshes_.walls; }
+    std::vector<boundary::MeshWall>& meshes() { return meshes_.walls; }
     // Force each plane wall exerts on the particles in the last step.
     std::vector<Vec3> wall_forces() const;
     const WallSet<boundary::PlaneWall>& plane_walls() const { return planes_; }
     const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
-    SampleGeometry geometry() const { return sample_geometry(box_, planes_.walls, cylinders_.walls); }
+    // Mesh walls; contact_area holds each mesh's area in contact in the last step.
+    const WallSet<boundary::MeshWall>& mesh_walls() const { return meshes_; }
+    SampleGeometry geometry() const {
+        return sample_geometry(box_, planes_.walls, cylinders_.walls, meshes_.walls);
+    }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
     const neighbor::WallContacts& wall_contacts() const { return planes_.contacts; }
@@ -112,6 +120,7 @@ private:
     void update_wall_servos();
     void validate_walls() const;
     void check_health() const;
+    const std::string& wall_name(std::uint32_t wall_number) const;
 
     ParticleStore particles_;
     std::vector<contact::Material> materials_;
@@ -121,6 +130,7 @@ private:
     std::optional<boundary::PeriodicBox> box_;
     WallSet<boundary::PlaneWall> planes_;
     WallSet<boundary::CylinderWall> cylinders_;
+    WallSet<boundary::MeshWall> meshes_;
     SampleGeometry initial_geometry_;
     neighbor::NeighborSearch search_;
     neighbor::PairContacts pairs_;
