@@ -77,6 +77,9 @@ struct WallServo {
     double relaxation = 0.2;     // 0 < relaxation <= 1
     double max_speed = 1e-3;     // m/s (paper 000 caps the loading wall at 1 mm/s)
     bool whole_wall_area = false;
+    // For a flat axis-aligned mesh (a box face): the face of the sample box the wall closes,
+    // as for plane walls, rather than its facets' area (a coarse face overhangs the sample).
+    bool sample_face_area = false;
 
     // Compression speed (positive: towards the sample).
     double speed(double measured_force, double target_force, double stiffness,

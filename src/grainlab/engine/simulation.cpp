@@ -243,6 +243,9 @@ void Simulation::update_wall_servos() {
     // so that it approaches the sample at max_speed.
     update_servos(meshes_, dt, [&](std::size_t w) {
         const boundary::MeshWall& m = meshes_.walls[w];
+        if (m.servo.sample_face_area)
+            if (const auto face = m.aligned_face())
+                if (const auto area = g.face_area(face->axis)) return *area;
         const double touched = w < meshes_.contact_area.size() ? meshes_.contact_area[w] : 0.0;
         return m.servo.whole_wall_area || touched == 0.0 ? m.total_area() : touched;
     });

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "grainlab/io/stl_reader.hpp"
+
 namespace grainlab::io {
 
 namespace dim = dimension;
@@ -14,10 +16,13 @@ boundary::WallServo read_servo(TableReader t) {
     s.relaxation = t.quantity_or("relaxation", dim::none, s.relaxation, Bounds::open_closed(0, 1));
     s.max_speed = t.quantity_or("max_speed", dim::speed, s.max_speed, Bounds::positive());
     const std::string area = t.optional_string("area").value_or("contact");
-    if (area != "contact" && area != "wall")
-        t.fail("area", "\"contact\" (the area in contact) or \"wall\" (the whole face)",
+    if (area != "contact" && area != "wall" && area != "sample")
+        t.fail("area",
+               "\"contact\" (the area in contact), \"wall\" (the whole wall) or \"sample\" "
+               "(the face of the sample box the wall closes)",
                fmt::format("\"{}\"", area));
     s.whole_wall_area = area == "wall";
+    s.sample_face_area = area == "sample";
     return s;
 }
 
@@ -53,6 +58,41 @@ boundary::CylinderWall read_cylinder(TableReader t, contact::MaterialIndex mater
     c.material = material;
     if (auto servo = t.optional_table("servo")) c.servo = read_servo(*servo);
     return c;
+}
+
+boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& scenario_dir,
+                                  contact::MaterialIndex material) {
+    const std::string name = t.string("name");
+    std::vector<boundary::Triangle> triangles;
+    if (t.has("stl") == t.has("box_face"))
+        t.fail("stl", "exactly one of stl = \"file.stl\" and box_face = { ... }",
+               t.has("stl") ? "both" : "neither");
+    if (t.has("stl")) {
+        const double scale = t.quantity_or("scale", dimension::none, 1.0, Bounds::positive());
+        triangles = read_stl((scenario_dir / t.string("stl")).string(), scale);
+    } else {
+        TableReader face = *t.optional_table("box_face");
+        face.accept_only({"min", "max", "axis", "side"});
+        const Vec3 lo = face.vector("min", dimension::length), hi = face.vector("max", dimension::length);
+        const std::string axis = face.string("axis"), side = face.string("side");
+        const auto a = axis.size() == 1 ? std::string("xyz").find(axis[0]) : std::string::npos;
+        if (a == std::string::npos) face.fail("axis", "\"x\", \"y\" or \"z\"", fmt::format("\"{}\"", axis));
+        if (side != "low" && side != "high")
+            face.fail("side", "\"low\" or \"high\"", fmt::format("\"{}\"", side));
+        for (int k = 0; k < 3; ++k)
+            if (!(hi[k] > lo[k]))
+                face.fail("max", fmt::format("max[{0}] above min[{0}]", k), fmt::format("{} m", hi[k]));
+        triangles = boundary::TriangleMesh::box_face(
+            lo, hi, static_cast<int>(a),
+            side == "low" ? boundary::TriangleMesh::Side::low : boundary::TriangleMesh::Side::high);
+    }
+    const Vec3 velocity = t.optional_vector("velocity", dimension::speed).value_or(Vec3{});
+    boundary::WallServo servo;
+    if (auto s = t.optional_table("servo")) servo = read_servo(*s);
+    Vec3 axis = t.optional_vector("servo_axis", dimension::none).value_or(Vec3{});
+    if (norm(axis) > 0.0) axis *= 1.0 / norm(axis);
+    return boundary::MeshWall(name, boundary::TriangleMesh(std::move(triangles)), material,
+                              velocity, servo, axis);
 }
 
 }  // namespace grainlab::io

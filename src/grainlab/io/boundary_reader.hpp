@@ -1,10 +1,12 @@
 #pragma once
 // Readers of the boundary-control tables of a scenario: wall servos, cylinder walls and the
 // loading of a periodic cell (see docs/user-guide.md).
+#include <filesystem>
 #include <vector>
 
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
@@ -21,5 +23,11 @@ boundary::CellLoading read_cell_loading(TableReader t);
 // [[cylinders]] name, axis_point = [x, y, z], radius, radial_velocity, material (index
 // given by the caller), servo.
 boundary::CylinderWall read_cylinder(TableReader t, contact::MaterialIndex material);
+
+// [[meshes]] name, stl = "face.stl" (relative to the scenario, scale = 1e-3 for mm) or
+// box_face = { min = [...], max = [...], axis = "z", side = "high" }, velocity, material
+// (index given by the caller), servo, servo_axis.
+boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& scenario_dir,
+                                  contact::MaterialIndex material);
 
 }  // namespace grainlab::io

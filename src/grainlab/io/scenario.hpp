@@ -12,6 +12,7 @@
 
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -81,6 +82,7 @@ struct Scenario {
     std::optional<BoxSection> box;
     std::vector<boundary::PlaneWall> walls;
     std::vector<boundary::CylinderWall> cylinders;
+    std::vector<boundary::MeshWall> meshes;
     std::variant<CsvSample, GasSample> sample;
     std::vector<Stage> stages;
     nlohmann::json echo;  // the TOML document as JSON, for summary.json

@@ -301,8 +301,8 @@ Scenario read_scenario(const std::filesystem::path& file) {
     const toml::table document = parse_toml(file);
     TableReader root(document, file.string(), "");
     root.accept_only(
-        {"simulation", "damping", "materials", "box", "walls", "cylinders", "sample", "stages",
-         "output"});
+        {"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes", "sample",
+         "stages", "output"});
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
@@ -331,6 +331,17 @@ Scenario read_scenario(const std::filesystem::path& file) {
         if (!wall_names.insert(s.cylinders.back().name).second)
             t.fail("name", "a name no other wall has",
                    fmt::format("\"{}\" again", s.cylinders.back().name));
+    }
+
+    for (auto& t : root.array_of_tables("meshes")) {
+        t.accept_only({"name", "stl", "scale", "box_face", "velocity", "material", "servo",
+                       "servo_axis"});
+        const auto material = t.has("material") ? material_index(t, "material", s.materials)
+                                                : default_wall_material(s.materials);
+        s.meshes.push_back(read_mesh_wall(t, file.parent_path(), material));
+        if (!wall_names.insert(s.meshes.back().name).second)
+            t.fail("name", "a name no other wall has",
+                   fmt::format("\"{}\" again", s.meshes.back().name));
     }
 
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);

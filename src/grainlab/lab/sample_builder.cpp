@@ -142,7 +142,7 @@ PreparedRun prepare_run(const io::Scenario& s) {
         run.simulation = std::make_unique<engine::Simulation>(std::move(particles), s.materials,
                                                               s.simulation.law, settings,
                                                               periodic_box(s), s.walls,
-                                                              s.cylinders);
+                                                              s.cylinders, s.meshes);
     } catch (const InputError& e) {
         // The engine checks what needs the assembled system (e.g. the periodic length
         // against the largest diameter plus the skin); say which file it is about.
