@@ -18,6 +18,7 @@
 #include "support/law_param.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/test_materials.hpp"
 
 namespace grainlab {
 namespace {
@@ -25,16 +26,7 @@ namespace {
 using contact::LawKind;
 using contact::Material;
 
-Material sand(double friction) {
-    Material m;
-    m.density = 2650.0;
-    m.shear_modulus = 29e9;
-    m.poisson_ratio = 0.2;
-    m.friction = friction;
-    m.normal_stiffness = 2e5;
-    m.shear_stiffness = 1.5e5;
-    return m;
-}
+Material sand(double friction) { return testing::grain({.friction = friction}); }
 
 double worst_balance(engine::Simulation& sim, int steps) {
     double worst = 0.0;

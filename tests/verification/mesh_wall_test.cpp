@@ -18,6 +18,7 @@
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/stl_reader.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/test_materials.hpp"
 
 namespace grainlab {
 namespace {
@@ -309,19 +310,9 @@ TEST(MeshWall, SphereRollingAcrossAnEdgeKeepsItsSpring) {
 
 // A cube of six built-in box faces (two triangles each): fixed at the low sides, servos at
 // the high sides (paper 000), around the jittered lattice gas of servo_walls_test.cpp.
-contact::Material soft_grain() {
-    contact::Material m;
-    m.shear_modulus = 1e9;
-    m.poisson_ratio = 0.2;
-    m.friction = 0.3;
-    return m;
-}
-
+contact::Material soft_grain() { return testing::grain({.shear_modulus = 1e9}); }
 std::vector<contact::Material> soft_materials() {
-    contact::Material wall = soft_grain();
-    wall.name = "wall";
-    wall.friction = 0.0;  // paper 000: frictionless walls
-    return {soft_grain(), wall};
+    return testing::grain_and_frictionless_wall({.shear_modulus = 1e9});  // paper 000 walls
 }
 
 struct MeshCube {

@@ -9,6 +9,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/test_materials.hpp"
 
 namespace grainlab {
 namespace {
@@ -19,13 +20,8 @@ using contact::LawKind;
 // Softer grains than quartz (G = 1 GPa) keep the tests fast; the servo and the ledger do
 // not depend on the stiffness.
 contact::Material sand(double friction) {
-    contact::Material m;
-    m.shear_modulus = 1e9;
-    m.poisson_ratio = 0.2;
-    m.friction = friction;
-    m.normal_stiffness = 5e5;
-    m.shear_stiffness = 4e5;
-    return m;
+    return testing::grain({.shear_modulus = 1e9, .friction = friction, .normal_stiffness = 5e5,
+                           .shear_stiffness = 4e5});
 }
 
 engine::Simulation loose_sample(LawKind law, double friction, double local_damping) {

@@ -9,6 +9,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/test_materials.hpp"
 
 namespace grainlab {
 namespace {
@@ -17,20 +18,10 @@ using boundary::CylinderWall;
 using boundary::PlaneWall;
 
 // Walls are frictionless, as in paper 000, so each one carries only normal stress.
-contact::Material grains() {
-    contact::Material m;
-    m.shear_modulus = 1e9;  // soft grains keep the test short; the servo does not care
-    m.poisson_ratio = 0.2;
-    m.friction = 0.3;
-    return m;
-}
-
-std::vector<contact::Material> materials() {
-    contact::Material wall = grains();
-    wall.name = "wall";
-    wall.friction = 0.0;
-    return {grains(), wall};
-}
+// Soft grains (G = 1 GPa) keep the test short; the servo does not care.
+const testing::GrainSpec soft{.shear_modulus = 1e9};
+contact::Material grains() { return testing::grain(soft); }
+std::vector<contact::Material> materials() { return testing::grain_and_frictionless_wall(soft); }
 
 boundary::WallServo servo(double target) {
     boundary::WallServo s;
