@@ -98,6 +98,10 @@ public:
     // contact history is kept and the new law parameters apply from the next step.
     void set_materials(std::vector<contact::Material> materials);
 
+    // Checks the walls after their servos or materials were changed: unknown materials,
+    // servo targets, and that every active servo has an area to load (InputError).
+    void validate_walls() const;
+
     // Changes body damping from the next step on (e.g. none during shearing).
     void set_damping(const DampingSettings& damping) { settings_.damping = damping; }
 
@@ -118,7 +122,7 @@ private:
     void book_cell_work(const Vec3& stretch);
     void rebuild_lists();
     void update_wall_servos();
-    void validate_walls() const;
+
     void check_health() const;
     const std::string& wall_name(std::uint32_t wall_number) const;
 

@@ -68,8 +68,11 @@ struct Stage {
     // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
     // walls not named keep the velocity they had.
     std::vector<std::pair<std::size_t, Vec3>> wall_velocities;
-    // Servos (re)set at the start of the stage (index into Scenario::walls).
+    std::vector<std::pair<std::size_t, Vec3>> mesh_velocities;  // index into Scenario::meshes
+    // Servos (re)set at the start of the stage (index into walls, cylinders, meshes).
     std::vector<std::pair<std::size_t, boundary::WallServo>> wall_servos;
+    std::vector<std::pair<std::size_t, boundary::WallServo>> cylinder_servos;
+    std::vector<std::pair<std::size_t, boundary::WallServo>> mesh_servos;
     // Loading of the periodic cell from this stage on, if given.
     std::optional<boundary::CellLoading> cell;
 };

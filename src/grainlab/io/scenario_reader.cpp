@@ -243,7 +243,8 @@ bool valid_stage_name(const std::string& name) {
 }
 
 Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
-                 const std::vector<boundary::PlaneWall>& walls) {
+                 const Scenario& scenario) {
+    const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell"});
     Stage s;
@@ -268,6 +269,9 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         for (std::size_t k = 0; k < walls.size(); ++k)
             if (auto v = velocities->optional_vector(walls[k].name, dim::speed))
                 s.wall_velocities.emplace_back(k, *v);
+        for (std::size_t k = 0; k < scenario.meshes.size(); ++k)
+            if (auto v = velocities->optional_vector(scenario.meshes[k].name, dim::speed))
+                s.mesh_velocities.emplace_back(k, *v);
         velocities->finish();  // a key that names no wall, with the closest wall name
     }
     if (auto servos = t.optional_table("wall_servo")) {
@@ -275,6 +279,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         for (std::size_t k = 0; k < walls.size(); ++k)
             if (auto servo = servos->optional_table(walls[k].name))
                 s.wall_servos.emplace_back(k, read_servo(*servo));
+        for (std::size_t k = 0; k < scenario.cylinders.size(); ++k)
+            if (auto servo = servos->optional_table(scenario.cylinders[k].name))
+                s.cylinder_servos.emplace_back(k, read_servo(*servo));
+        for (std::size_t k = 0; k < scenario.meshes.size(); ++k)
+            if (auto servo = servos->optional_table(scenario.meshes[k].name))
+                s.mesh_servos.emplace_back(k, read_servo(*servo));
         servos->finish();
     }
     if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
@@ -353,7 +363,7 @@ Scenario read_scenario(const std::filesystem::path& file) {
     }
     std::set<std::string> stage_names;
     for (auto& t : root.array_of_tables("stages"))
-        s.stages.push_back(read_stage(t, interval, stage_names, s.walls));
+        s.stages.push_back(read_stage(t, interval, stage_names, s));
     if (s.stages.empty())
         root.fail_missing("stages", "at least one [[stages]] table (name and steps or time)");
     return s;

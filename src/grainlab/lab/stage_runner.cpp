@@ -30,7 +30,11 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     r.start_time = sim.time();
     for (const auto& [wall, velocity] : stage.wall_velocities)
         sim.walls()[wall].velocity = velocity;
+    for (const auto& [wall, velocity] : stage.mesh_velocities) sim.meshes()[wall].velocity = velocity;
     for (const auto& [wall, servo] : stage.wall_servos) sim.walls()[wall].servo = servo;
+    for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
+    for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
+    sim.validate_walls();  // a servo switched on here must have an area to load
     if (stage.cell) sim.set_cell_loading(*stage.cell);
     // The observation of the last observed step (or of the set-up) describes this state.
     series.write_row(sim.step_count(), sim.time(), sim.observation(), sim.ledger());
