@@ -99,6 +99,12 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
 
     const std::vector<std::string> columns{"step",
                                            "time",
+                                           "axial_strain",
+                                           "eps_x",
+                                           "eps_y",
+                                           "eps_z",
+                                           "eps_v",
+                                           "eps_q",
                                            "sxx",
                                            "syy",
                                            "szz",
@@ -155,23 +161,30 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
 
     // The summary's final ledger is the last row of the series, number for number.
     const auto& last = second.back();
-    for (std::size_t c = 15; c < columns.size(); ++c)
+    auto column = [&](const std::string& name) {
+        return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
+                                        columns.begin());
+    };
+    for (std::size_t c = column("W_boundary"); c < columns.size(); ++c)
         EXPECT_EQ(std::stod(last[c]), st.at("ledger").at(columns[c]).get<double>()) << columns[c];
-    EXPECT_EQ(std::stod(last[12]), st.at("Z").get<double>());
-    EXPECT_EQ(std::stod(last[8]), st.at("p").get<double>());
+    EXPECT_EQ(std::stod(last[column("Z")]), st.at("Z").get<double>());
+    EXPECT_EQ(std::stod(last[column("p")]), st.at("p").get<double>());
     // energy_error_rel = energy_error / the largest ledger term; an elastic gas closes it.
     double largest = std::abs(st.at("ledger").at("initial_energy").get<double>());
-    for (std::size_t c = 15; c + 1 < columns.size(); ++c)
+    for (std::size_t c = column("W_boundary"); c + 1 < columns.size(); ++c)
         largest = std::max(largest, std::abs(std::stod(last[c])));
     EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last.back()) / largest);
     EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
-    EXPECT_GT(std::stod(last[17]), 0.0);  // still moving: E_kin_t
+    EXPECT_GT(std::stod(last[column("E_kin_t")]), 0.0);  // still moving
 
     // Stress sanity: p = trace / 3 and the void ratio of 60 spheres in the box.
-    EXPECT_NEAR(std::stod(last[8]),
-                (std::stod(last[2]) + std::stod(last[3]) + std::stod(last[4])) / 3,
-                1e-12 * std::abs(std::stod(last[8])) + 1e-300);
-    EXPECT_GT(std::stod(last[11]), 5.0);
+    const double p = std::stod(last[column("p")]);
+    EXPECT_NEAR(p,
+                (std::stod(last[column("sxx")]) + std::stod(last[column("syy")]) +
+                 std::stod(last[column("szz")])) / 3,
+                1e-12 * std::abs(p) + 1e-300);
+    EXPECT_GT(std::stod(last[column("void_ratio")]), 5.0);
+    EXPECT_EQ(std::stod(last[column("eps_v")]), 0.0);  // a fixed box does not strain
 }
 
 TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {

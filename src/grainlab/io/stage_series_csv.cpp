@@ -16,9 +16,11 @@ StageSeriesCsv::StageSeriesCsv(const std::filesystem::path& path, bool with_stre
 
 std::vector<std::string> StageSeriesCsv::columns(bool with_stress) {
     std::vector<std::string> c{"step", "time"};
+    // Where the boundaries define the sample's volume: strains (compression positive, z the
+    // axial direction; docs/theory/boundaries.md) and the Love-Weber stress.
     if (with_stress)
-        c.insert(c.end(),
-                 {"sxx", "syy", "szz", "sxy", "sxz", "syz", "p", "q", "eta", "void_ratio"});
+        c.insert(c.end(), {"axial_strain", "eps_x", "eps_y", "eps_z", "eps_v", "eps_q", "sxx",
+                           "syy", "szz", "sxy", "sxz", "syz", "p", "q", "eta", "void_ratio"});
     c.insert(c.end(), {"Z", "Zm", "sliding_fraction"});
     for (auto name : energy::EnergyLedger::column_names) c.emplace_back(name);
     return c;
@@ -30,6 +32,9 @@ void StageSeriesCsv::write_row(long long step, double time, const engine::Observ
     fmt::memory_buffer row;
     fmt::format_to(std::back_inserter(row), "{},{}", step, time);
     if (with_stress_) {
+        const auto& e = o.strain;
+        fmt::format_to(std::back_inserter(row), ",{},{},{},{},{},{}", e.normal.z, e.normal.x,
+                       e.normal.y, e.normal.z, e.volumetric(), e.deviatoric());
         const auto& s = o.stress;
         using analysis::shear;
         fmt::format_to(std::back_inserter(row), ",{},{},{},{},{},{},{},{},{},{}", s[0], s[4], s[8],
