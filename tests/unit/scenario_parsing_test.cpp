@@ -8,27 +8,15 @@
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace grainlab::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-class ScenarioParsing : public ::testing::Test {
+class ScenarioParsing : public testing::ScratchDirTest {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("grainlab-scenario-" + std::to_string(getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    fs::path write(const std::string& name, const std::string& text) {
-        std::ofstream(dir_ / name) << text;
-        return dir_ / name;
-    }
-
     std::string error_of(const std::string& text) {
         try {
             read_scenario(write("bad.toml", text));
@@ -37,8 +25,6 @@ class ScenarioParsing : public ::testing::Test {
         }
         return "no error";
     }
-
-    fs::path dir_;
 };
 
 const char* good = R"(

@@ -13,34 +13,15 @@
 #include <sstream>
 
 #include "grainlab/io/particle_csv.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-class CliRun : public ::testing::Test {
+class CliRun : public grainlab::testing::ScratchDirTest {
   protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("grainlab-run-" + std::to_string(getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    void write(const std::string& name, const std::string& text) {
-        std::ofstream(dir_ / name) << text;
-    }
-
     // Runs `grainlab run NAME.toml -o OUT` in the scratch folder; returns the exit status.
     int run(const std::string& scenario, const std::string& out) {
         const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
@@ -60,8 +41,6 @@ class CliRun : public ::testing::Test {
         }
         return rows;
     }
-
-    fs::path dir_;
 };
 
 // An elastic, frictional Hertz gas in a fully periodic box: stresses are reported.
