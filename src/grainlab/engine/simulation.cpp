@@ -230,6 +230,11 @@ void Simulation::validate_walls() const {
 }
 
 void Simulation::update_wall_servos() {
+    auto any_active = [](const auto& set) {
+        return std::any_of(set.walls.begin(), set.walls.end(),
+                           [](const auto& w) { return w.servo.active; });
+    };
+    if (!any_active(planes_) && !any_active(cylinders_) && !any_active(meshes_)) return;
     const SampleGeometry g = geometry();
     const double dt = settings_.time_step;
     update_servos(planes_, dt, [&](std::size_t w) {
