@@ -21,8 +21,18 @@ if(GRAINLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# No -ffast-math: the energy ledger relies on IEEE round-off behaviour.
+# No -ffast-math: the energy ledger relies on IEEE round-off behaviour. -fno-math-errno only
+# lets std::sqrt compile to the bare instruction (no errno call on a negative argument); the
+# results are the same IEEE values.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-fno-math-errno)
+
+# Shared-memory parallelism over particles and contacts. Results do not depend on the number
+# of threads (see docs/ARCHITECTURE.md, Determinism).
+option(GRAINLAB_OPENMP "Build the engine with OpenMP" ON)
+if(GRAINLAB_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
 
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -34,6 +44,9 @@ add_library(grainlab_core STATIC ${GRAINLAB_SOURCES})
 target_include_directories(grainlab_core PUBLIC src)
 target_compile_definitions(grainlab_core PUBLIC GRAINLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(grainlab_core PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+if(GRAINLAB_OPENMP)
+  target_link_libraries(grainlab_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
 
 add_executable(grainlab apps/grainlab/main.cpp)
 target_link_libraries(grainlab PRIVATE grainlab_core CLI11::CLI11)

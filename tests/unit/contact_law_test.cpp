@@ -392,7 +392,6 @@ void expect_coulomb_limit_and_exact_split(const typename Law::PairParams& p, boo
         // The history accumulates exactly the returned increments.
         EXPECT_EQ(s.after.tangential_strain_energy,
                   s.before.tangential_strain_energy + r.tangential_energy_step);
-        EXPECT_EQ(s.after.friction_dissipated, s.before.friction_dissipated + r.friction_step);
         // Rotation into the new plane keeps the magnitude and removes the normal part.
         EXPECT_NEAR(norm(old_spring), norm(s.before.tangential_force),
                     1e-14 * norm(s.before.tangential_force));

@@ -91,8 +91,6 @@ void expect_law_is_swap_antisymmetric() {
                   1e-14 * norm(h_ij.tangential_force) + 1e-300);
         EXPECT_NEAR(h_ij.tangential_strain_energy, h_ji.tangential_strain_energy,
                     1e-14 * std::abs(h_ij.tangential_strain_energy) + 1e-300);
-        EXPECT_NEAR(h_ij.friction_dissipated, h_ji.friction_dissipated,
-                    1e-14 * std::abs(h_ij.friction_dissipated) + 1e-300);
         sliding += a.sliding;
     }
     EXPECT_GT(sliding, 20u);

@@ -512,7 +512,7 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
     // A history that identifies its pair, given as the force on the lower id. Only pairs
     // with even id sums get one; the others must come back empty.
     auto history_of = [](ParticleId lo, ParticleId hi) {
-        return contact::ContactHistory{{lo + 1.0, -(hi + 1.0), 0.25 * lo}, 1.0 + lo, 2.0 + hi};
+        return contact::ContactHistory{{lo + 1.0, -(hi + 1.0), 0.25 * lo}, 1.0 + lo + 0.5 * hi};
     };
     std::map<std::pair<ParticleId, ParticleId>, bool> first_was_lower;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -525,7 +525,7 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
     }
     for (std::size_t k = 0; k < walls.size(); ++k) {
         const ParticleId a = c.particles.id[walls.particle[k]];
-        walls.history[k] = {{1.0 * a, 2.0 * walls.wall[k], 3.0}, 0.5 * a, 1.5 * a};
+        walls.history[k] = {{1.0 * a, 2.0 * walls.wall[k], 3.0}, 0.5 * a};
     }
     const std::size_t old_pairs = pairs.size(), old_walls = walls.size();
 
@@ -548,7 +548,6 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
         if ((a + b) % 2) {
             EXPECT_EQ(h.tangential_force, Vec3{});
             EXPECT_EQ(h.tangential_strain_energy, 0.0);
-            EXPECT_EQ(h.friction_dissipated, 0.0);
             continue;
         }
         contact::ContactHistory expected = history_of(key.first, key.second);
@@ -556,7 +555,6 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
         // A copy and a negation: exact.
         EXPECT_EQ(h.tangential_force, expected.tangential_force) << a << ", " << b;
         EXPECT_EQ(h.tangential_strain_energy, expected.tangential_strain_energy);
-        EXPECT_EQ(h.friction_dissipated, expected.friction_dissipated);
     }
     EXPECT_GT(flipped, 100u);
     EXPECT_GT(kept, 100u);
@@ -565,7 +563,6 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
         const contact::ContactHistory& h = walls.history[k];
         EXPECT_EQ(h.tangential_force, (Vec3{1.0 * a, 2.0 * walls.wall[k], 3.0}));
         EXPECT_EQ(h.tangential_strain_energy, 0.5 * a);
-        EXPECT_EQ(h.friction_dissipated, 1.5 * a);
     }
 }
 

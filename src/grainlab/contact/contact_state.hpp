@@ -14,10 +14,11 @@ struct ContactKinematics {
     double time_step;
 };
 
+// Only what the next step needs: the ledger sums the friction of each step (eq 29) as it is
+// booked, so no per-contact friction total is kept.
 struct ContactHistory {
     Vec3 tangential_force;            // elastic shear spring force on body i (paper 002, eq 2)
     double tangential_strain_energy;  // E_st of this contact (eq 32)
-    double friction_dissipated;       // accumulated E_f of this contact (eq 30)
 };
 
 struct ContactResponse {

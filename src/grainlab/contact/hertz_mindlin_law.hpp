@@ -20,6 +20,11 @@ struct HertzMindlinLaw {
         double effective_shear;  // G*
         double friction;
         double damping_factor;   // 2 sqrt(5/6) beta
+        // The dashpots c = damping_factor sqrt(m* k) with k = 2 E* a (normal) and 8 G* a
+        // (tangential) share sqrt(m* a); these are the remaining factors, so that a contact
+        // takes one square root for both.
+        double normal_damping_scale;      // damping_factor sqrt(2 E*)
+        double tangential_damping_scale;  // damping_factor sqrt(8 G*)
     };
 
     static constexpr const char* name = "hertz_mindlin";
@@ -29,8 +34,10 @@ struct HertzMindlinLaw {
                              (1.0 - b.poisson_ratio * b.poisson_ratio) / b.young_modulus();
         const double inv_g =
             (2.0 - a.poisson_ratio) / a.shear_modulus + (2.0 - b.poisson_ratio) / b.shear_modulus;
-        return {1.0 / inv_e, 1.0 / inv_g, std::min(a.friction, b.friction),
-                hertz_damping_factor(std::min(a.restitution, b.restitution))};
+        const double young = 1.0 / inv_e, shear = 1.0 / inv_g;
+        const double damping = hertz_damping_factor(std::min(a.restitution, b.restitution));
+        return {young, shear, std::min(a.friction, b.friction), damping,
+                damping * std::sqrt(2.0 * young), damping * std::sqrt(8.0 * shear)};
     }
 
     static double normal_force(const PairParams& p, double effective_radius, double overlap) {
@@ -38,16 +45,17 @@ struct HertzMindlinLaw {
                std::sqrt(overlap);  // eq 1
     }
 
-    static ContactResponse evaluate(const PairParams& p, const ContactKinematics& k,
+    [[gnu::always_inline]] static ContactResponse evaluate(const PairParams& p, const ContactKinematics& k,
                                     ContactHistory& history) {
         const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // sqrt(R* a)
         const double normal_tangent = 2.0 * p.effective_young * contact_radius;   // dFn/dalpha
         const double fn = 4.0 / 3.0 * p.effective_young * contact_radius * k.overlap;
         const double kt = 8.0 * p.effective_shear * contact_radius;               // eq 3
-        const double root_mass = p.damping_factor * std::sqrt(k.effective_mass);
+        const double root_mass_radius = std::sqrt(k.effective_mass * contact_radius);
         const NormalSpring spring{fn, 0.4 * fn * k.overlap,  // eq 31: E_sn = 2/5 Fn alpha
-                                  root_mass * std::sqrt(normal_tangent), normal_tangent};
-        return assemble_response(k, spring, history, kt, root_mass * std::sqrt(kt), p.friction);
+                                  p.normal_damping_scale * root_mass_radius, normal_tangent};
+        return assemble_response(k, spring, history, kt,
+                                 p.tangential_damping_scale * root_mass_radius, p.friction);
     }
 };
 

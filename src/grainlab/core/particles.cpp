@@ -21,33 +21,27 @@ std::size_t ParticleStore::add_sphere(const Vec3& x, double r, double density,
 }
 
 namespace {
+// A fresh array per field, so that every field keeps exactly its size as capacity (a reused
+// scratch buffer would carry the spare capacity of push_back growth from field to field).
 template <class T>
-void apply_order(std::vector<T>& values, std::span<const std::size_t> order, std::vector<T>& scratch) {
-    scratch.resize(values.size());
-    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[order[k]];
-    values.swap(scratch);
+void apply_order(std::vector<T>& values, std::span<const std::size_t> order) {
+    std::vector<T> reordered(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) reordered[k] = values[order[k]];
+    values.swap(reordered);
 }
 }  // namespace
 
 void ParticleStore::permute(std::span<const std::size_t> order) {
-    {
-        std::vector<ParticleId> s;
-        apply_order(id, order, s);
-    }
-    {
-        std::vector<std::uint16_t> s;
-        apply_order(material, order, s);
-    }
-    std::vector<double> sd;
-    apply_order(radius, order, sd);
-    apply_order(mass, order, sd);
-    apply_order(inertia, order, sd);
-    std::vector<Vec3> sv;
-    apply_order(position, order, sv);
-    apply_order(velocity, order, sv);
-    apply_order(angular_velocity, order, sv);
-    apply_order(force, order, sv);
-    apply_order(torque, order, sv);
+    apply_order(id, order);
+    apply_order(material, order);
+    apply_order(radius, order);
+    apply_order(mass, order);
+    apply_order(inertia, order);
+    apply_order(position, order);
+    apply_order(velocity, order);
+    apply_order(angular_velocity, order);
+    apply_order(force, order);
+    apply_order(torque, order);
 }
 
 double ParticleStore::solid_volume() const {

@@ -22,14 +22,16 @@ struct SweepOptions {
     bool affine;   // add the affine part of a deforming cell to relative velocities
 };
 
+// The pairs [begin, end) in list order, booked into `tally`.
 // `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s).
 template <SweepOptions Options, class Table>
-void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
-                 const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
-                 double time_step, ContactTally& tally, ForceTorque* dashpots,
-                 std::vector<std::uint32_t>* contact_count) {
+void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
+                          std::size_t begin, std::size_t end, const std::array<Vec3, 27>& shifts,
+                          const Vec3& velocity_gradient, double time_step, ContactTally& out,
+                          ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count) {
     using Law = typename Table::Law_t;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
+    ContactTally tally;  // a local, so that its sums can stay in registers
+    for (std::size_t k = begin; k < end; ++k) {
         const std::uint32_t i = pairs.first[k], j = pairs.second[k];
         contact::ContactHistory& history = pairs.history[k];
         const Vec3 branch = p.position[j] + shifts[pairs.image[k]] - p.position[i];
@@ -39,8 +41,6 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         if (dist2 >= reach * reach) {
             if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
                 release_contact(history, tally);
-            else
-                history.friction_dissipated = 0.0;
             continue;
         }
         const double dist = std::sqrt(dist2);
@@ -53,7 +53,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
             v_rel -= Vec3{velocity_gradient.x * branch.x, velocity_gradient.y * branch.y,
                           velocity_gradient.z * branch.z};
         const double mi = p.mass[i], mj = p.mass[j];
-        const contact::ContactKinematics kin{n, overlap, ri * rj / reach, mi * mj / (mi + mj),
+        const contact::ContactKinematics kin{n,     overlap,  ri * rj / reach, mi * mj / (mi + mj),
                                              v_rel, time_step};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], p.material[j]), kin, history);
@@ -72,7 +72,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
-        tally.note_overlap(overlap / std::min(ri, rj), i, j, false);
+        tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
         if constexpr (Options.stress) {
             const Vec3 f_on_j = -r.force_on_i;
             for (int a = 0; a < 3; ++a)
@@ -89,6 +89,34 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
             ++(*contact_count)[j];
         }
     }
+    out.add(tally);
+}
+
+// All pairs, chunk by chunk in the colour order of neighbor/pair_chunks.hpp: the chunks of
+// one colour in parallel, each into its own tally, then the tallies summed in chunk order.
+// Forces, torques and ledger terms are the same for any number of threads.
+// `chunk_tallies` is scratch, kept by the caller so that a step allocates nothing.
+template <SweepOptions Options, class Table>
+void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
+                 const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
+                 double time_step, ContactTally& tally, ForceTorque* dashpots,
+                 std::vector<std::uint32_t>* contact_count,
+                 std::vector<ContactTally>& chunk_tallies) {
+    const neighbor::PairChunks& chunks = pairs.chunks;
+    const std::size_t count = chunks.count();
+    chunk_tallies.assign(count, ContactTally{});
+    constexpr std::size_t colours = neighbor::PairChunks::colours;
+    for (std::size_t colour = 0; colour < std::min(colours, count); ++colour) {
+        const std::size_t members = (count - colour + colours - 1) / colours;
+#pragma omp parallel for schedule(dynamic, 1) if (members > 1)
+        for (std::size_t m = 0; m < members; ++m) {
+            const std::size_t c = colour + colours * m;
+            pair_forces_in_range<Options>(table, p, pairs, chunks.start[c], chunks.start[c + 1],
+                                          shifts, velocity_gradient, time_step, chunk_tallies[c],
+                                          dashpots, contact_count);
+        }
+    }
+    for (const ContactTally& t : chunk_tallies) tally.add(t);
 }
 
 }  // namespace grainlab::engine

@@ -25,13 +25,37 @@ struct ContactTally {
     std::size_t contacts = 0;
     std::size_t sliding = 0;
 
-    void note_overlap(double ratio, std::uint32_t a, std::uint32_t b, bool wall) {
+    // Keeps the largest overlap / radius. The division is only done for a candidate: an
+    // overlap below the present worst times the radius (with a margin wider than the
+    // round-off of either side) cannot beat it, so the outcome is that of dividing always.
+    void note_overlap(double overlap, double radius, std::uint32_t a, std::uint32_t b,
+                      bool wall) {
+        if (overlap < worst_overlap_ratio * radius * (1.0 - 1e-12)) return;
+        const double ratio = overlap / radius;
         if (ratio > worst_overlap_ratio) {
             worst_overlap_ratio = ratio;
             worst_first = a;
             worst_second = b;
             worst_is_wall = wall;
         }
+    }
+
+    // Adds the tally of a later part of the same sweep (chunks are added in list order, so
+    // the worst overlap is the first of the largest, as in one serial sweep).
+    void add(const ContactTally& o) {
+        strain_normal += o.strain_normal;
+        strain_tangential += o.strain_tangential;
+        friction_step += o.friction_step;
+        if (o.worst_overlap_ratio > worst_overlap_ratio) {
+            worst_overlap_ratio = o.worst_overlap_ratio;
+            worst_first = o.worst_first;
+            worst_second = o.worst_second;
+            worst_is_wall = o.worst_is_wall;
+        }
+        for (std::size_t k = 0; k < stress_sum.size(); ++k) stress_sum[k] += o.stress_sum[k];
+        axis_stiffness_sum += o.axis_stiffness_sum;
+        contacts += o.contacts;
+        sliding += o.sliding;
     }
 };
 

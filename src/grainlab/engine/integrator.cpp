@@ -1,5 +1,7 @@
 #include "grainlab/engine/integrator.hpp"
 
+#include "grainlab/engine/fixed_chunk_sum.hpp"
+
 namespace grainlab::engine {
 
 namespace {
@@ -12,26 +14,36 @@ double part_work(const ForceTorque& part, std::size_t i, const Vec3& v_mid, cons
 namespace {
 // The kick, compiled once per combination of active dissipative parts so that a run without
 // damping pays no branch or zero product per particle.
+struct KickWork {
+    double gravity = 0.0, local = 0.0, viscous = 0.0, dashpot = 0.0;
+    KickWork& operator+=(const KickWork& o) {
+        gravity += o.gravity;
+        local += o.local;
+        viscous += o.viscous;
+        dashpot += o.dashpot;
+        return *this;
+    }
+};
+
 template <bool Local, bool Viscous, bool Dashpot>
 void kick(ParticleStore& p, double h, const Vec3& gravity, const DissipativeForces& dissipative,
           energy::EnergyLedger& ledger) {
-    double gravity_work = 0.0, local_work = 0.0, viscous_work = 0.0, dashpot_work = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    const KickWork work = fixed_chunk_sum<KickWork>(p.size(), [&](std::size_t i, KickWork& w) {
         const double m = p.mass[i];
         const double step_per_mass = h / m, step_per_inertia = h / p.inertia[i];
         const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
         const Vec3 v_mid = p.velocity[i] + dv * 0.5, w_mid = p.angular_velocity[i] + dw * 0.5;
-        gravity_work += m * dot(gravity, v_mid);
-        if constexpr (Local) local_work += part_work(dissipative.local, i, v_mid, w_mid);
-        if constexpr (Viscous) viscous_work += part_work(dissipative.viscous, i, v_mid, w_mid);
-        if constexpr (Dashpot) dashpot_work += part_work(dissipative.dashpot, i, v_mid, w_mid);
+        w.gravity += m * dot(gravity, v_mid);
+        if constexpr (Local) w.local += part_work(dissipative.local, i, v_mid, w_mid);
+        if constexpr (Viscous) w.viscous += part_work(dissipative.viscous, i, v_mid, w_mid);
+        if constexpr (Dashpot) w.dashpot += part_work(dissipative.dashpot, i, v_mid, w_mid);
         p.velocity[i] += dv;
         p.angular_velocity[i] += dw;
-    }
-    ledger.W_gravity += h * gravity_work;
-    ledger.E_damp_local -= h * local_work;
-    ledger.E_damp_viscous -= h * viscous_work;
-    ledger.E_damp_contact -= h * dashpot_work;
+    });
+    ledger.W_gravity += h * work.gravity;
+    ledger.E_damp_local -= h * work.local;
+    ledger.E_damp_viscous -= h * work.viscous;
+    ledger.E_damp_contact -= h * work.dashpot;
 }
 }  // namespace
 
@@ -54,17 +66,29 @@ void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
 }
 
 void drift(ParticleStore& p, double time_step) {
+#pragma omp parallel for schedule(static) if (p.size() > 4096)
     for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += p.velocity[i] * time_step;
 }
 
-void update_kinetic_energy(const ParticleStore& p, energy::EnergyLedger& ledger) {
+namespace {
+struct KineticSums {
     double translational = 0.0, rotational = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        translational += p.mass[i] * norm2(p.velocity[i]);
-        rotational += p.inertia[i] * norm2(p.angular_velocity[i]);
+    KineticSums& operator+=(const KineticSums& o) {
+        translational += o.translational;
+        rotational += o.rotational;
+        return *this;
     }
-    ledger.E_kin_t = 0.5 * translational;  // eq 27
-    ledger.E_kin_r = 0.5 * rotational;     // eq 28
+};
+}  // namespace
+
+void update_kinetic_energy(const ParticleStore& p, energy::EnergyLedger& ledger) {
+    const KineticSums sums =
+        fixed_chunk_sum<KineticSums>(p.size(), [&](std::size_t i, KineticSums& s) {
+            s.translational += p.mass[i] * norm2(p.velocity[i]);
+            s.rotational += p.inertia[i] * norm2(p.angular_velocity[i]);
+        });
+    ledger.E_kin_t = 0.5 * sums.translational;  // eq 27
+    ledger.E_kin_r = 0.5 * sums.rotational;     // eq 28
 }
 
 }  // namespace grainlab::engine

@@ -89,6 +89,7 @@ void Simulation::reset_ledger() {
 }
 
 void Simulation::compute_forces(double kinematic_step, bool observe) {
+#pragma omp parallel for schedule(static) if (particles_.size() > 4096)
     for (std::size_t i = 0; i < particles_.size(); ++i) {
         particles_.force[i] = settings_.gravity * particles_.mass[i];
         particles_.torque[i] = {};
@@ -111,7 +112,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
             auto sweep = [&]<SweepOptions Options>() {
                 pair_forces<Options>(table, particles_, pairs_, shifts, velocity_gradient_,
                                      kinematic_step, tally_, dashpots,
-                                     Options.observe ? &contact_count_ : nullptr);
+                                     Options.observe ? &contact_count_ : nullptr, chunk_tallies_);
             };
             if (observe && deforming)
                 sweep.template operator()<SweepOptions{true, true, true}>();

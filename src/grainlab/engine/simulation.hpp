@@ -140,6 +140,7 @@ private:
     neighbor::PairContacts pairs_;
     energy::EnergyLedger ledger_;
     ContactTally tally_;
+    std::vector<ContactTally> chunk_tallies_;  // scratch of the parallel pair loop
     Observation observation_;
     std::vector<std::uint32_t> contact_count_;
     DissipativeForces dissipative_;

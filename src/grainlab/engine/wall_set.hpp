@@ -122,7 +122,7 @@ struct WallContactEvaluation {
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
-        tally.note_overlap(point.overlap / ri, i, wall_number_offset + w, true);
+        tally.note_overlap(point.overlap, ri, i, wall_number_offset + w, true);
         if (stress) {
             // Love's formula with the branch from the particle centre to the contact point.
             const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
@@ -136,13 +136,9 @@ inline bool holds_spring(const contact::ContactHistory& h) {
     return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0;
 }
 
-// A candidate without a contact this step: an open contact releases its history, a
-// never-touching one forgets its friction count.
+// A candidate without a contact this step: an open contact releases its history.
 inline void open_wall_candidate(contact::ContactHistory& history, ContactTally& tally) {
-    if (holds_spring(history))
-        release_contact(history, tally);
-    else
-        history.friction_dissipated = 0.0;
+    if (holds_spring(history)) release_contact(history, tally);
 }
 
 // Buffers of the feature runs, reused across particles.

@@ -2,19 +2,25 @@
 // Verlet lists that keep the contact history next to each candidate pair, in
 // structure-of-arrays form. A pair is listed when its gap is below the skin; its history is
 // zero until the bodies touch and is reset when they separate.
+//
+// The pairs are ordered by `first` and cut into chunks of whole layers of the cell grid
+// (pair_chunks.hpp) so that the force loop can run chunks in parallel without two threads
+// ever writing the same particle.
 #include <cstdint>
 #include <vector>
 
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/contact/contact_state.hpp"
+#include "grainlab/neighbor/pair_chunks.hpp"
 
 namespace grainlab::neighbor {
 
 struct PairContacts {
-    std::vector<std::uint32_t> first;   // storage index of body i
-    std::vector<std::uint32_t> second;  // storage index of body j
+    std::vector<std::uint32_t> first;        // storage index of body i
+    std::vector<std::uint32_t> second;       // storage index of body j
     std::vector<boundary::ImageCode> image;  // periodic image of j relative to i
     std::vector<contact::ContactHistory> history;
+    PairChunks chunks;
 
     std::size_t size() const { return first.size(); }
     void clear() {
@@ -22,6 +28,14 @@ struct PairContacts {
         second.clear();
         image.clear();
         history.clear();
+        chunks = {};
+    }
+    // Releases spare capacity after a build: the lists are sized exactly until the next one.
+    void shrink_to_fit() {
+        first.shrink_to_fit();
+        second.shrink_to_fit();
+        image.shrink_to_fit();
+        history.shrink_to_fit();
     }
     void add(std::uint32_t i, std::uint32_t j, boundary::ImageCode c) {
         first.push_back(i);
@@ -32,7 +46,7 @@ struct PairContacts {
     std::size_t bytes() const {
         return first.capacity() * sizeof(std::uint32_t) * 2 +
                image.capacity() * sizeof(boundary::ImageCode) +
-               history.capacity() * sizeof(contact::ContactHistory);
+               history.capacity() * sizeof(contact::ContactHistory) + chunks.bytes();
     }
 };
 

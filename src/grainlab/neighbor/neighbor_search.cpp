@@ -1,14 +1,16 @@
 #include "grainlab/neighbor/neighbor_search.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <utility>
 
-#include <fmt/format.h>
-
 #include "grainlab/core/errors.hpp"
+#include "grainlab/neighbor/cell_size.hpp"
 
 namespace grainlab::neighbor {
 namespace {
@@ -34,8 +36,7 @@ struct SavedHistory {
 };
 
 bool has_history(const contact::ContactHistory& h) {
-    return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0 ||
-           h.friction_dissipated != 0.0;
+    return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0;
 }
 
 }  // namespace
@@ -52,12 +53,17 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
             stretch_change = std::max(stretch_change, std::abs(stretch[a] - 1.0));
         }
     double particle_move2 = 0.0;
+    // A maximum is exact in any order, so these loops are parallel as they stand.
     if (stretch_change == 0.0) {
+#pragma omp parallel for schedule(static) reduction(max \
+                                                    : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i)
             particle_move2 =
                 std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
     } else {
         const Vec3 o = box->origin;
+#pragma omp parallel for schedule(static) reduction(max \
+                                                    : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i) {
             const Vec3 r = reference_positions_[i] - o;
             const Vec3 mapped = o + Vec3{r.x * stretch.x, r.y * stretch.y, r.z * stretch.z};
@@ -78,6 +84,7 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
         n ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
     const double cutoff = std::max(2.0 * r_max + skin_, 1e-300);
     cutoff_ = cutoff;
+    cell_target_ = std::max(2.0 * grid_radius(particles.radius) + skin_, 1e-300);
     if (box)
         for (int a = 0; a < 3; ++a)
             if (box->periodic[a] && !(box->length[a] > 2.0 * cutoff))
@@ -98,7 +105,7 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
         const bool periodic = box && box->periodic[a];
         lower_[a] = periodic ? box->origin[a] : lo[a];
         extent[a] = periodic ? box->length[a] : hi[a] - lo[a];
-        cells_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cutoff)));
+        cells_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cell_target_)));
     }
     // A sparse gas in a large box must not allocate a huge grid: coarsen the longest axis.
     const std::size_t cell_limit = 4 * n + 64;
@@ -110,14 +117,15 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     for (int a = 0; a < 3; ++a) {
         // A periodic axis with fewer than three cells is searched as one cell by nearest image.
         if (box && box->periodic[a] && cells_[a] < 3) cells_[a] = 1;
-        cell_size_[a] = extent[a] > 0.0 ? extent[a] / cells_[a] : cutoff;
+        cell_size_[a] = extent[a] > 0.0 ? extent[a] / cells_[a] : cell_target_;
     }
 
     std::vector<std::uint32_t> cell_of(n);
     for (std::size_t i = 0; i < n; ++i) {
         int c[3];
         for (int a = 0; a < 3; ++a) {
-            c[a] = static_cast<int>(std::floor((particles.position[i][a] - lower_[a]) / cell_size_[a]));
+            c[a] = static_cast<int>(
+                std::floor((particles.position[i][a] - lower_[a]) / cell_size_[a]));
             c[a] = std::clamp(c[a], 0, cells_[a] - 1);
         }
         cell_of[i] = static_cast<std::uint32_t>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
@@ -132,52 +140,152 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     particles.permute(order);
 }
 
+namespace {
+// Stable counting sort of a freshly built list (no history yet) by its first body, the order
+// the force loop's chunks need (pair_chunks.hpp).
+void sort_by_first(PairContacts& pairs, std::size_t particles) {
+    std::vector<std::uint32_t> start(particles + 1, 0);
+    for (std::uint32_t i : pairs.first) ++start[i + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    PairContacts sorted;
+    sorted.first.resize(pairs.size());
+    sorted.second.resize(pairs.size());
+    sorted.image.resize(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+        const std::uint32_t slot = start[pairs.first[k]]++;
+        sorted.first[slot] = pairs.first[k];
+        sorted.second[slot] = pairs.second[k];
+        sorted.image[slot] = pairs.image[k];
+    }
+    sorted.history.resize(pairs.size());
+    pairs = std::move(sorted);
+}
+}  // namespace
+
 void NeighborSearch::build_pairs(const ParticleStore& particles,
                                  const std::optional<boundary::PeriodicBox>& box,
-                                 PairContacts& pairs) const {
+                                 PairContacts& pairs) {
     pairs.clear();
-    int reach[3];
-    for (int a = 0; a < 3; ++a) reach[a] = cells_[a] == 1 ? 0 : 1;
+    const std::size_t n = particles.size();
+    // Search class of each particle: how many cells its search reaches along each axis. A
+    // particle within the cell's design radius reaches one cell; a larger one as many as its
+    // reach 2 r + skin needs (wide gradings, cell_size.hpp).
+    double smallest_cell = cell_size_[0];
+    for (int a = 1; a < 3; ++a) smallest_cell = std::min(smallest_cell, cell_size_[a]);
+    std::vector<int> search_class(n, 1);
+    max_search_class_ = 1;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double reach = 2.0 * particles.radius[i] + skin_;
+        if (reach <= cell_target_) continue;
+        search_class[i] = std::max(1, static_cast<int>(std::ceil(reach / smallest_cell)));
+        max_search_class_ = std::max(max_search_class_, search_class[i]);
+    }
+    const bool uniform = max_search_class_ == 1;
+
+    // The cells along one axis within `reach` of `home`, each once.
+    std::array<std::vector<int>, 3> axis_cells;
+    auto list_axis_cells = [&](int a, int home, int reach) {
+        std::vector<int>& out = axis_cells[a];
+        out.clear();
+        const bool periodic = box && box->periodic[a];
+        if (cells_[a] == 1) {
+            out.push_back(0);
+        } else if (periodic && 2 * reach + 1 > cells_[a]) {
+            for (int c = 0; c < cells_[a]; ++c) out.push_back(c);
+        } else {
+            for (int o = -reach; o <= reach; ++o) {
+                const int c = home + o;
+                if (c >= 0 && c < cells_[a])
+                    out.push_back(c);
+                else if (periodic)
+                    out.push_back((c + cells_[a]) % cells_[a]);
+            }
+        }
+    };
+
     for (int cz = 0; cz < cells_[2]; ++cz)
         for (int cy = 0; cy < cells_[1]; ++cy)
             for (int cx = 0; cx < cells_[0]; ++cx) {
                 const int home = (cz * cells_[1] + cy) * cells_[0] + cx;
                 for (std::uint32_t i = cell_start_[home]; i < cell_start_[home + 1]; ++i) {
-                    const Vec3 xi = particles.position[i];
                     const double ri = particles.radius[i];
-                    for (int oz = -reach[2]; oz <= reach[2]; ++oz)
-                        for (int oy = -reach[1]; oy <= reach[1]; ++oy)
-                            for (int ox = -reach[0]; ox <= reach[0]; ++ox) {
-                                int c[3] = {cx + ox, cy + oy, cz + oz};
-                                bool inside = true;
-                                for (int a = 0; a < 3; ++a) {
-                                    if (c[a] >= 0 && c[a] < cells_[a]) continue;
-                                    if (box && box->periodic[a])
-                                        c[a] = (c[a] + cells_[a]) % cells_[a];
-                                    else
-                                        inside = false;
-                                }
-                                if (!inside) continue;
-                                const int other = (c[2] * cells_[1] + c[1]) * cells_[0] + c[0];
-                                for (std::uint32_t j = std::max(cell_start_[other], i + 1);
-                                     j < cell_start_[other + 1]; ++j) {
+                    const int class_i = search_class[i];
+                    list_axis_cells(0, cx, class_i);
+                    list_axis_cells(1, cy, class_i);
+                    list_axis_cells(2, cz, class_i);
+                    for (int oz : axis_cells[2])
+                        for (int oy : axis_cells[1])
+                            for (int ox : axis_cells[0]) {
+                                const int other = (oz * cells_[1] + oy) * cells_[0] + ox;
+                                // Each pair is listed once, by the particle of the higher
+                                // class (its search covers the other), else by the lower
+                                // index.
+                                const std::uint32_t from = uniform
+                                                               ? std::max(cell_start_[other], i + 1)
+                                                               : cell_start_[other];
+                                for (std::uint32_t j = from; j < cell_start_[other + 1]; ++j) {
+                                    if (!uniform && (search_class[j] > class_i ||
+                                                     (search_class[j] == class_i && j <= i)))
+                                        continue;
+                                    // Stored as (lower index, higher index), as a
+                                    // uniform search finds them.
+                                    const std::uint32_t lo = std::min(i, j), hi = std::max(i, j);
                                     Vec3 d;
                                     boundary::ImageCode code = boundary::no_image;
                                     if (box)
-                                        code = box->nearest_image(xi, particles.position[j], d);
+                                        code = box->nearest_image(particles.position[lo],
+                                                                  particles.position[hi], d);
                                     else
-                                        d = particles.position[j] - xi;
+                                        d = particles.position[hi] - particles.position[lo];
                                     const double reach_ij = ri + particles.radius[j] + skin_;
-                                    if (norm2(d) < reach_ij * reach_ij) pairs.add(i, j, code);
+                                    if (norm2(d) < reach_ij * reach_ij) pairs.add(lo, hi, code);
                                 }
                             }
                 }
             }
+    if (!uniform) sort_by_first(pairs, n);
+}
+
+void NeighborSearch::build_chunks(PairContacts& pairs) const {
+    std::vector<std::uint32_t>& start = pairs.chunks.start;
+    start.clear();
+    if (pairs.size() == 0) return;
+    const std::size_t layers = static_cast<std::size_t>(cells_[2]);
+    const std::size_t cells_per_layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
+    const std::size_t layers_per_chunk = static_cast<std::size_t>(max_search_class_);
+    constexpr std::size_t colours = PairChunks::colours;
+    // Too few layers to colour: one chunk, run serially.
+    std::size_t count = layers >= 2 * colours * layers_per_chunk
+                            ? colours * (layers / (colours * layers_per_chunk))
+                            : 1;
+    std::vector<std::uint32_t> particle_start(count + 1);
+    for (std::size_t c = 0; c < count; ++c)
+        particle_start[c] = cell_start_[c * layers / count * cells_per_layer];
+    particle_start[count] = cell_start_.back();
+
+    // Every pair must join neighbouring chunks (see pair_chunks.hpp); a grid that does not
+    // give that order falls back to one chunk.
+    std::vector<std::uint32_t> chunk_of(particle_start[count]);
+    for (std::size_t c = 0; c < count; ++c)
+        std::fill(chunk_of.begin() + particle_start[c], chunk_of.begin() + particle_start[c + 1],
+                  static_cast<std::uint32_t>(c));
+    for (std::size_t k = 0; k < pairs.size() && count > 1; ++k) {
+        const std::size_t a = chunk_of[pairs.first[k]], b = chunk_of[pairs.second[k]];
+        const std::size_t apart = std::min((a + count - b) % count, (b + count - a) % count);
+        if (apart > 1) count = 1;
+    }
+    if (count == 1) particle_start = {0, particle_start.back()};
+
+    start.resize(count + 1);
+    for (std::size_t c = 0; c < count; ++c)
+        start[c] = static_cast<std::uint32_t>(
+            std::lower_bound(pairs.first.begin(), pairs.first.end(), particle_start[c]) -
+            pairs.first.begin());
+    start[count] = static_cast<std::uint32_t>(pairs.size());
 }
 
 void NeighborSearch::rebuild(ParticleStore& particles,
-                             const std::optional<boundary::PeriodicBox>& box,
-                             PairContacts& pairs) {
+                             const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) {
     // Save the history that exists, keyed by ids.
     SavedHistory saved_pairs;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -191,11 +299,14 @@ void NeighborSearch::rebuild(ParticleStore& particles,
 
     sort_by_cell(particles, box);
     build_pairs(particles, box, pairs);
+    pairs.shrink_to_fit();
+    build_chunks(pairs);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
         if (const auto* hit = saved_pairs.find(pair_key(a, b))) {
             contact::ContactHistory h = saved_pairs.history[hit->second];
-            if (saved_pairs.first_is_lower[hit->second] != (a < b)) h.tangential_force = -h.tangential_force;
+            if (saved_pairs.first_is_lower[hit->second] != (a < b))
+                h.tangential_force = -h.tangential_force;
             pairs.history[k] = h;
         }
     }

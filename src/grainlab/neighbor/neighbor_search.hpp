@@ -13,7 +13,7 @@
 namespace grainlab::neighbor {
 
 class NeighborSearch {
-public:
+  public:
     explicit NeighborSearch(double skin) : skin_(skin) {}
 
     double skin() const { return skin_; }
@@ -34,16 +34,19 @@ public:
 
     std::size_t bytes() const;
 
-private:
+  private:
     void sort_by_cell(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box);
     void build_pairs(const ParticleStore& particles,
-                     const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) const;
+                     const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs);
+    void build_chunks(PairContacts& pairs) const;
 
     double skin_;
     std::size_t builds_ = 0;
     std::vector<Vec3> reference_positions_;
     Vec3 reference_lengths_;
-    double cutoff_ = 0.0;  // 2 r_max + skin at the last build
+    double cutoff_ = 0.0;       // 2 r_max + skin at the last build
+    double cell_target_ = 0.0;  // 2 r + skin for the grid's design radius (cell_size.hpp)
+    int max_search_class_ = 1;  // cells the widest search reaches along an axis
     // Cell grid of the last build.
     double cell_size_[3] = {0, 0, 0};
     int cells_[3] = {1, 1, 1};

@@ -15,16 +15,15 @@
 namespace grainlab::neighbor {
 
 class SavedWallHistory {
-public:
+  public:
     void save(const ParticleStore& particles, const WallContacts& contacts) {
         entries_.clear();
         for (std::size_t k = 0; k < contacts.size(); ++k) {
             const auto& h = contacts.history[k];
-            if (h.tangential_force == Vec3{} && h.tangential_strain_energy == 0.0 &&
-                h.friction_dissipated == 0.0)
-                continue;
+            if (h.tangential_force == Vec3{} && h.tangential_strain_energy == 0.0) continue;
             entries_.push_back(
-                {key(particles.id[contacts.particle[k]], contacts.wall[k], contacts.feature[k]), h});
+                {key(particles.id[contacts.particle[k]], contacts.wall[k], contacts.feature[k]),
+                 h});
         }
         std::sort(entries_.begin(), entries_.end(),
                   [](const Entry& a, const Entry& b) { return a.key < b.key; });
@@ -37,7 +36,7 @@ public:
         return (it != entries_.end() && it->key == k) ? &it->history : nullptr;
     }
 
-private:
+  private:
     struct Key {
         std::uint64_t particle_wall;
         std::uint32_t feature;

@@ -1,0 +1,32 @@
+#pragma once
+// Sums over particles that come out the same for any number of threads: [0, n) is cut into
+// chunks whose size depends on n alone, each chunk is summed in index order (by whichever
+// thread), and the chunk sums are added in chunk order. Up to one chunk (n <= 2048) this is
+// the plain serial sum.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+namespace grainlab::engine {
+
+// `term(i, sum)` adds particle i's terms to `sum`; Sum is a value type with += and a zero
+// default.
+template <class Sum, class Term>
+Sum fixed_chunk_sum(std::size_t n, const Term& term) {
+    constexpr std::size_t max_chunks = 64, min_chunk = 2048;
+    const std::size_t chunk = std::max(min_chunk, (n + max_chunks - 1) / max_chunks);
+    const std::size_t count = (n + chunk - 1) / chunk;
+    std::array<Sum, max_chunks> partial{};
+#pragma omp parallel for schedule(static) if (count > 1)
+    for (std::size_t c = 0; c < count; ++c) {
+        Sum s{};
+        const std::size_t end = std::min(n, (c + 1) * chunk);
+        for (std::size_t i = c * chunk; i < end; ++i) term(i, s);
+        partial[c] = s;
+    }
+    Sum total{};
+    for (std::size_t c = 0; c < count; ++c) total += partial[c];
+    return total;
+}
+
+}  // namespace grainlab::engine

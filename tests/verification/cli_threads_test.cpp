@@ -1,0 +1,86 @@
+// `grainlab run --threads N` gives the same output files, byte for byte, whatever N: a
+// periodic Hertz gas large enough for the parallel loops to split the work (several pair
+// chunks, several particle chunks), with contact dashpots, local damping and a stress-servo
+// cell stage.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* parallel_gas = R"(
+[simulation]
+law = "hertz_mindlin"
+seed = 5
+[damping]
+local = 0.1
+[[materials]]
+name = "sand"
+density = "2650 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+restitution = 0.5
+[box]
+min = [0, 0, 0]
+max = ["18 mm", "18 mm", "18 mm"]
+[sample.gas]
+count = 3000
+radius_min = "0.4 mm"
+radius_max = "0.6 mm"
+speed = "2 m/s"
+[[stages]]
+name = "gas"
+steps = 200
+output_interval = 50
+[[stages]]
+name = "squeeze"
+steps = 200
+output_interval = 50
+[stages.cell]
+x = { stress = "100 kPa" }
+y = { stress = "100 kPa" }
+z = { strain_rate = "20 /s" }
+max_strain_rate = "50 /s"
+)";
+
+class CliThreads : public grainlab::testing::ScratchDirTest {
+  protected:
+    int run(const std::string& out, int threads) {
+        const std::string command = "cd \"" + dir_.string() +
+                                    "\" && \"" GRAINLAB_BINARY "\" run gas.toml -o " + out +
+                                    " --threads " + std::to_string(threads) + " 2>" + out + ".log";
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+};
+
+TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFiles) {
+    write("gas.toml", parallel_gas);
+    ASSERT_EQ(run("one", 1), 0) << slurp(dir_ / "one.log");
+    ASSERT_EQ(run("two", 2), 0) << slurp(dir_ / "two.log");
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "one")) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    ASSERT_EQ(names.size(), 5u);
+    for (const auto& name : names) {
+        SCOPED_TRACE(name);
+        ASSERT_TRUE(fs::exists(dir_ / "two" / name));
+        EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
+    }
+}
+
+TEST_F(CliThreads, ThreadCountMustBePositive) {
+    write("gas.toml", parallel_gas);
+    EXPECT_EQ(run("zero", 0), 2);
+}
+
+}  // namespace
