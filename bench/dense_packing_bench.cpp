@@ -7,6 +7,7 @@
 //
 // usage: grainlab_bench [N | PREFIX] [--packings DIR] [--untimed S] [--timed S]
 //                       [--replicate K | KXxKYxKZ] [--repeat R] [--threads T]
+//                       [--grading-ratio Q [--particles M]]
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -25,13 +27,11 @@
 #include <vector>
 
 #include "dense_packing.hpp"
+#include "graded_assembly.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/threads.hpp"
 #include "grainlab/engine/time_step.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace fs = std::filesystem;
 using namespace grainlab;
@@ -49,7 +49,11 @@ constexpr std::string_view usage =
     "  --replicate K     tile the periodic packing K x K x K times; KXxKYxKZ for a\n"
     "                    non-cubic tiling (e.g. 2x2x1 of the 50k packing = 200,000)\n"
     "  --repeat R        independent runs, each from the packing file state (default 1)\n"
-    "  --threads T       OpenMP threads (only when the engine is built with OpenMP)\n";
+    "  --threads T       OpenMP threads (only when the engine is built with OpenMP)\n"
+    "  --grading-ratio Q instead of the packing: random assemblies (graded_assembly.hpp) of\n"
+    "                    size ratio Q and of a narrow grading, same material, skin 0.1 d_min;\n"
+    "                    prints the cost per contact of each and their ratio (GRADING lines)\n"
+    "  --particles M     particles of those assemblies (default 20000)\n";
 
 struct Options {
     std::string packing = "10000";
@@ -58,6 +62,8 @@ struct Options {
     std::array<int, 3> copies{1, 1, 1};
     int repeat = 1;
     std::optional<int> threads;
+    std::optional<double> grading_ratio;
+    std::size_t graded_particles = 20000;
 };
 
 long parse_integer(std::string_view text, std::string_view flag, long minimum) {
@@ -110,6 +116,10 @@ Options parse_options(int argc, char** argv) {
             o.repeat = static_cast<int>(parse_integer(value(), arg, 1));
         } else if (arg == "--threads") {
             o.threads = static_cast<int>(parse_integer(value(), arg, 1));
+        } else if (arg == "--grading-ratio") {
+            o.grading_ratio = static_cast<double>(parse_integer(value(), arg, 1));
+        } else if (arg == "--particles") {
+            o.graded_particles = static_cast<std::size_t>(parse_integer(value(), arg, 100));
         } else if (!arg.starts_with("-") && !have_packing) {
             o.packing = std::string(arg);
             have_packing = true;
@@ -167,17 +177,12 @@ std::string copies_text(const std::array<int, 3>& c) {
 }
 
 int active_threads(const Options& o) {
-#ifdef _OPENMP
-    if (o.threads) omp_set_num_threads(*o.threads);
-    return omp_get_max_threads();
-#else
-    if (o.threads && *o.threads != 1)
+    if (!engine::built_with_openmp() && o.threads && *o.threads != 1)
         std::fprintf(stderr,
                      "grainlab_bench: built without OpenMP, the engine runs on one thread; "
                      "--threads %d ignored\n",
                      *o.threads);
-    return 1;
-#endif
+    return engine::set_thread_count(engine::choose_thread_count(o.threads));
 }
 
 double relative_balance_error(const energy::EnergyLedger& l) {
@@ -185,8 +190,17 @@ double relative_balance_error(const energy::EnergyLedger& l) {
     return scale > 0.0 ? std::abs(l.error()) / scale : 0.0;
 }
 
-void run_once(const bench::DensePacking& packing, const std::string& source, const Options& o,
-              long untimed, long timed, int threads) {
+struct RunFigures {
+    double wall = 0.0;  // s, timed stage
+    std::size_t timed_builds = 0, builds = 0;
+    double worst_error = 0.0, final_error = 0.0;
+    engine::Observation observation;
+    double pressure = 0.0;
+    std::size_t bytes = 0, pair_bytes = 0, pairs = 0;
+    double rebuild = 0.0;  // s, one neighbour-list build with its force evaluation (best of 3)
+};
+
+RunFigures measure(const bench::DensePacking& packing, long untimed, long timed) {
     const std::vector<contact::Material> materials{packing.material};
     engine::SimulationSettings settings;
     settings.time_step = packing.time_step;
@@ -197,30 +211,50 @@ void run_once(const bench::DensePacking& packing, const std::string& source, con
 
     // The worst balance error over the whole run, not only at its end; reading the ledger
     // is a handful of flops per step, invisible next to the force loop.
-    double worst_error = relative_balance_error(sim.ledger());
+    RunFigures f;
+    f.worst_error = relative_balance_error(sim.ledger());
     for (long s = 0; s < untimed; ++s) {
         sim.step();
-        worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
+        f.worst_error = std::max(f.worst_error, relative_balance_error(sim.ledger()));
     }
     const std::size_t builds_before = sim.neighbor_builds();
 
     const auto start = std::chrono::steady_clock::now();
     for (long s = 0; s < timed; ++s) {
         sim.step();
-        worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
+        f.worst_error = std::max(f.worst_error, relative_balance_error(sim.ledger()));
     }
     const auto stop = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(stop - start).count();
-    const std::size_t timed_builds = sim.neighbor_builds() - builds_before;
+    f.wall = std::chrono::duration<double>(stop - start).count();
+    f.timed_builds = sim.neighbor_builds() - builds_before;
 
     // One extra, untimed, observed step for the contact statistics: observing gathers
     // per-particle counts and the stress, which is not part of the figure of merit.
     sim.step(true);
-    worst_error = std::max(worst_error, relative_balance_error(sim.ledger()));
-    const engine::Observation& obs = sim.observation();
-    const double pressure =
+    f.worst_error = std::max(f.worst_error, relative_balance_error(sim.ledger()));
+    f.final_error = relative_balance_error(sim.ledger());
+    f.observation = sim.observation();
+    const engine::Observation& obs = f.observation;
+    f.pressure =
         obs.has_stress ? (obs.stress[0] + obs.stress[4] + obs.stress[8]) / 3.0 : std::nan("");
+    f.builds = sim.neighbor_builds();
+    f.bytes = sim.bytes();
+    f.pair_bytes = sim.pair_contacts().bytes();
+    f.pairs = sim.pair_contacts().size();
+    f.rebuild = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) {
+        const auto before = std::chrono::steady_clock::now();
+        sim.reset_ledger();  // rebuilds the lists; last, since it restarts the ledger
+        f.rebuild = std::min(
+            f.rebuild,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count());
+    }
+    return f;
+}
 
+void run_once(const bench::DensePacking& packing, const std::string& source, const Options& o,
+              long untimed, long timed, int threads) {
+    const RunFigures f = measure(packing, untimed, timed);
     const double n = static_cast<double>(packing.size());
     fmt::print(
         "RESULT N={} source={} replicate={} threads={} untimed_steps={} steps={} wall_s={:.4f} "
@@ -228,12 +262,52 @@ void run_once(const bench::DensePacking& packing, const std::string& source, con
         "pair_list_bytes_per_particle={:.1f} Z={:.4f} pairs_per_particle={:.3f} "
         "pressure_Pa={:.4e} neighbor_builds={} timed_builds={} energy_error_rel={:.3e} "
         "energy_error_rel_max={:.3e}\n",
-        packing.size(), source, copies_text(o.copies), threads, untimed, timed, wall,
-        n * static_cast<double>(timed) / wall, static_cast<double>(sim.bytes()) / n,
-        static_cast<double>(sim.pair_contacts().bytes()) / n, obs.coordination,
-        static_cast<double>(sim.pair_contacts().size()) / n, pressure, sim.neighbor_builds(),
-        timed_builds, relative_balance_error(sim.ledger()), worst_error);
+        packing.size(), source, copies_text(o.copies), threads, untimed, timed, f.wall,
+        n * static_cast<double>(timed) / f.wall, static_cast<double>(f.bytes) / n,
+        static_cast<double>(f.pair_bytes) / n, f.observation.coordination,
+        static_cast<double>(f.pairs) / n, f.pressure, f.builds, f.timed_builds, f.final_error,
+        f.worst_error);
     std::fflush(stdout);
+}
+
+// Cost per contact of a wide grading against a narrow one, both random assemblies made the
+// same way (graded_assembly.hpp), timed steps including the list rebuilds they need.
+void run_grading(const bench::DensePacking& reference, const Options& o, long untimed, long timed,
+                 int threads) {
+    double narrow_cost = 0.0, narrow_rebuild = 0.0;
+    for (const double ratio : {1.0, *o.grading_ratio}) {
+        bench::GradedAssemblySpec spec;
+        spec.particles = o.graded_particles;
+        spec.size_ratio = ratio;
+        const double skin = 0.2 * spec.smallest_radius;  // 0.1 d_min, as the peers' 0.1 d
+        const bench::DensePacking packing = bench::graded_assembly(spec, reference.material, skin);
+        const RunFigures f = measure(packing, untimed, timed);
+        const double contacts = static_cast<double>(f.observation.contacts);
+        const double cost = f.wall / (static_cast<double>(timed) * contacts) * 1e9;
+        const double rebuild = f.rebuild / contacts * 1e9;
+        if (ratio == 1.0) {
+            narrow_cost = cost;
+            narrow_rebuild = rebuild;
+        }
+        double r_min = packing.radius[0], r_max = packing.radius[0];
+        for (double r : packing.radius) {
+            r_min = std::min(r_min, r);
+            r_max = std::max(r_max, r);
+        }
+        fmt::print(
+            "GRADING size_ratio={:.1f} N={} threads={} dt={:.3e} steps={} wall_s={:.4f} "
+            "contacts={} Z={:.3f} solid_fraction={:.3f} pressure_Pa={:.3e} "
+            "pairs_per_contact={:.3f} timed_builds={} "
+            "ns_per_contact_step={:.2f} cost_vs_narrow={:.3f} rebuild_ns_per_contact={:.1f} "
+            "rebuild_vs_narrow={:.3f} bytes_per_particle={:.1f} energy_error_rel_max={:.3e}\n",
+            r_max / r_min, packing.size(), threads, packing.time_step, timed, f.wall,
+            f.observation.contacts, f.observation.coordination,
+            1.0 / (1.0 + f.observation.void_ratio), f.pressure,
+            static_cast<double>(f.pairs) / contacts, f.timed_builds, cost, cost / narrow_cost,
+            rebuild, rebuild / narrow_rebuild,
+            static_cast<double>(f.bytes) / static_cast<double>(packing.size()), f.worst_error);
+        std::fflush(stdout);
+    }
 }
 
 }  // namespace
@@ -263,7 +337,12 @@ int main(int argc, char** argv) {
             estimate.basis, packing.skin);
         std::fflush(stdout);
         const std::string source = prefix.filename().string();
-        for (int r = 0; r < o.repeat; ++r) run_once(packing, source, o, untimed, timed, threads);
+        for (int r = 0; r < o.repeat; ++r) {
+            if (o.grading_ratio)
+                run_grading(packing, o, o.untimed.value_or(100), o.timed.value_or(500), threads);
+            else
+                run_once(packing, source, o, untimed, timed, threads);
+        }
     } catch (const InputError& e) {
         std::fprintf(stderr, "grainlab_bench: %s\n", e.what());
         return exit_input_error;
