@@ -68,15 +68,16 @@ for n in $SIZES; do
 done
 
 # Cost per particle-step against size: the 10k packing tiled (the same contact network per
-# particle at every size), few timed steps for the large tilings.
+# particle at every size), few timed steps for the large tilings, median of REPS runs.
 for t in $THREADS; do
     smallest=""
     for tiling in $FLAT; do
-        line=$(OMP_NUM_THREADS=$t "$bench" 10000 --packings "$PEERS_DIR/packings" --threads "$t" \
-                   --replicate "$tiling" --untimed 20 --timed "$FLAT_STEPS" | grep '^RESULT')
-        echo "$line" >> "$OUT/grainlab.log"
-        n=$(echo "$line" | field N)
-        ns=$(echo "$line" | field particle_steps_per_s | awk '{printf "%.2f", 1e9 / $1}')
+        lines=$(OMP_NUM_THREADS=$t "$bench" 10000 --packings "$PEERS_DIR/packings" --threads "$t" \
+                    --replicate "$tiling" --untimed 20 --timed "$FLAT_STEPS" --repeat "$REPS" |
+                    grep '^RESULT')
+        echo "$lines" >> "$OUT/grainlab.log"
+        n=$(echo "$lines" | head -n 1 | field N)
+        ns=$(echo "$lines" | field particle_steps_per_s | median | awk '{printf "%.2f", 1e9 / $1}')
         [ -n "$smallest" ] || smallest=$ns
         awk -v n="$n" -v t="$t" -v ns="$ns" -v s="$smallest" \
             'BEGIN{printf "FLAT N=%s threads=%s ns_per_particle_step=%s vs_smallest=%.3f\n", n, t, ns, ns / s}'

@@ -105,7 +105,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
     const neighbor::PairChunks& chunks = pairs.chunks;
     const std::size_t count = chunks.count();
     chunk_tallies.assign(count, ContactTally{});
-    constexpr std::size_t colours = neighbor::PairChunks::colours;
+    const std::size_t colours = chunks.colours;
     for (std::size_t colour = 0; colour < std::min(colours, count); ++colour) {
         const std::size_t members = (count - colour + colours - 1) / colours;
 #pragma omp parallel for schedule(dynamic, 1) if (members > 1)

@@ -1,7 +1,7 @@
 #pragma once
 // Sums over particles that come out the same for any number of threads: [0, n) is cut into
 // chunks whose size depends on n alone, each chunk is summed in index order (by whichever
-// thread), and the chunk sums are added in chunk order. Up to one chunk (n <= 2048) this is
+// thread), and the chunk sums are added in chunk order. Up to one chunk (n <= 1024) this is
 // the plain serial sum.
 #include <algorithm>
 #include <array>
@@ -13,7 +13,7 @@ namespace grainlab::engine {
 // default.
 template <class Sum, class Term>
 Sum fixed_chunk_sum(std::size_t n, const Term& term) {
-    constexpr std::size_t max_chunks = 64, min_chunk = 2048;
+    constexpr std::size_t max_chunks = 256, min_chunk = 1024;
     const std::size_t chunk = std::max(min_chunk, (n + max_chunks - 1) / max_chunks);
     const std::size_t count = (n + chunk - 1) / chunk;
     std::array<Sum, max_chunks> partial{};

@@ -89,19 +89,21 @@ void Simulation::reset_ledger() {
 }
 
 void Simulation::compute_forces(double kinematic_step, bool observe) {
-#pragma omp parallel for schedule(static) if (particles_.size() > 4096)
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-        particles_.force[i] = settings_.gravity * particles_.mass[i];
-        particles_.torque[i] = {};
-    }
     tally_ = {};
     if (observe) contact_count_.assign(particles_.size(), 0);
     ForceTorque* dashpots = nullptr;
     if (contact_dashpots_) {
-        dissipative_.dashpot.reset(particles_.size());
+        dissipative_.dashpot.force.resize(particles_.size());
+        dissipative_.dashpot.torque.resize(particles_.size());
         dashpots = &dissipative_.dashpot;
     } else {
         dissipative_.dashpot = {};
+    }
+#pragma omp parallel for schedule(static) if (particles_.size() > 4096)
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        particles_.force[i] = settings_.gravity * particles_.mass[i];
+        particles_.torque[i] = {};
+        if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
     }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     const bool deforming = cell_loading_.deforms();

@@ -252,12 +252,22 @@ void NeighborSearch::build_chunks(PairContacts& pairs) const {
     if (pairs.size() == 0) return;
     const std::size_t layers = static_cast<std::size_t>(cells_[2]);
     const std::size_t cells_per_layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
-    const std::size_t layers_per_chunk = static_cast<std::size_t>(max_search_class_);
-    constexpr std::size_t colours = PairChunks::colours;
-    // Too few layers to colour: one chunk, run serially.
-    std::size_t count = layers >= 2 * colours * layers_per_chunk
-                            ? colours * (layers / (colours * layers_per_chunk))
-                            : 1;
+    // Slabs as thin as the widest search allows. Too few to colour: one chunk, run serially.
+    // Otherwise one chunk per slab when some 3 <= colours <= 8 divides their number into an
+    // even number of chunks per colour (two threads then share every colour evenly), else
+    // three colours over a multiple of three chunks.
+    const std::size_t slabs = layers / static_cast<std::size_t>(max_search_class_);
+    std::size_t count = 1, colours = 1;
+    if (slabs >= 6) {
+        count = 3 * (slabs / 3);
+        colours = 3;
+        for (std::size_t k = 3; k <= 8; ++k)
+            if (slabs % k == 0 && (slabs / k) % 2 == 0) {
+                count = slabs;
+                colours = k;
+                break;
+            }
+    }
     std::vector<std::uint32_t> particle_start(count + 1);
     for (std::size_t c = 0; c < count; ++c)
         particle_start[c] = cell_start_[c * layers / count * cells_per_layer];
@@ -274,7 +284,11 @@ void NeighborSearch::build_chunks(PairContacts& pairs) const {
         const std::size_t apart = std::min((a + count - b) % count, (b + count - a) % count);
         if (apart > 1) count = 1;
     }
-    if (count == 1) particle_start = {0, particle_start.back()};
+    if (count == 1) {
+        particle_start = {0, particle_start.back()};
+        colours = 1;
+    }
+    pairs.chunks.colours = colours;
 
     start.resize(count + 1);
     for (std::size_t c = 0; c < count; ++c)
