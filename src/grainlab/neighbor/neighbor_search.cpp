@@ -252,13 +252,15 @@ void NeighborSearch::build_chunks(PairContacts& pairs) const {
     if (pairs.size() == 0) return;
     const std::size_t layers = static_cast<std::size_t>(cells_[2]);
     const std::size_t cells_per_layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
-    // Slabs as thin as the widest search allows. Too few to colour: one chunk, run serially.
-    // Otherwise one chunk per slab when some 3 <= colours <= 8 divides their number into an
+    // Slabs as thin as the widest search allows. Fewer than 12 (a small sample, where two
+    // threads gain little): one chunk, run serially, every sum in list order. Otherwise one
+    // chunk per slab when some 3 <= colours <= 8 divides their number into an
     // even number of chunks per colour (two threads then share every colour evenly), else
     // three colours over a multiple of three chunks.
     const std::size_t slabs = layers / static_cast<std::size_t>(max_search_class_);
     std::size_t count = 1, colours = 1;
-    if (slabs >= 6) {
+    constexpr std::size_t min_parallel_slabs = 12;
+    if (slabs >= min_parallel_slabs) {
         count = 3 * (slabs / 3);
         colours = 3;
         for (std::size_t k = 3; k <= 8; ++k)
