@@ -32,6 +32,8 @@ add_compile_options(-fno-math-errno)
 option(GRAINLAB_OPENMP "Build the engine with OpenMP" ON)
 if(GRAINLAB_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+else()
+  add_compile_options(-Wno-unknown-pragmas)  # the omp pragmas then simply do nothing
 endif()
 
 find_package(fmt REQUIRED)
