@@ -32,7 +32,7 @@ inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
     if (local) dissipative.local.reset(p.size());
     if (viscous) dissipative.viscous.reset(p.size());
     if (!local && !viscous) return;
-#pragma omp parallel for schedule(static) if (p.size() > 4096)
+#pragma omp parallel for schedule(dynamic, 1024) if (p.size() > 4096)
     for (std::size_t i = 0; i < p.size(); ++i) {
         Vec3 f{}, t{};
         if (local) {
