@@ -45,8 +45,9 @@ struct HertzMindlinLaw {
                std::sqrt(overlap);  // eq 1
     }
 
-    [[gnu::always_inline]] static ContactResponse evaluate(const PairParams& p, const ContactKinematics& k,
-                                    ContactHistory& history) {
+    [[gnu::always_inline]] static ContactResponse evaluate(const PairParams& p,
+                                                           const ContactKinematics& k,
+                                                           ContactHistory& history) {
         const double contact_radius = std::sqrt(k.effective_radius * k.overlap);  // sqrt(R* a)
         const double normal_tangent = 2.0 * p.effective_young * contact_radius;   // dFn/dalpha
         const double fn = 4.0 / 3.0 * p.effective_young * contact_radius * k.overlap;

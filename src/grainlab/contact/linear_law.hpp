@@ -29,8 +29,9 @@ struct LinearLaw {
                 linear_damping_ratio(e)};
     }
 
-    [[gnu::always_inline]] static ContactResponse evaluate(const PairParams& p, const ContactKinematics& k,
-                                    ContactHistory& history) {
+    [[gnu::always_inline]] static ContactResponse evaluate(const PairParams& p,
+                                                           const ContactKinematics& k,
+                                                           ContactHistory& history) {
         const double fn = p.normal_stiffness * k.overlap;
         const double root_mass = 2.0 * p.damping_ratio * std::sqrt(k.effective_mass);
         const NormalSpring spring{fn, 0.5 * fn * k.overlap,
