@@ -306,4 +306,50 @@ TEST(Examples, EveryExampleScenarioIsValid) {
     EXPECT_GE(checked, 3u);
 }
 
+
+// Issue 3, bad input: a servo with no contacts to measure. The only sphere flies away from
+// the servo floor faster than the servo may follow; once the floor has moved farther than
+// the particles and the wall extend, the run stops with status 2 naming the stage and the
+// wall, and the summary says it failed.
+TEST_F(CliRun, ServoThatNeverTouchesAParticleIsAnError) {
+    write("fleeing.csv", "x,y,z,r,vz\n0.005,0.005,0.005,0.0005,2.0\n");
+    write("fleeing.toml", R"(
+[simulation]
+law = "hertz_mindlin"
+
+[[materials]]
+name = "soft"
+density = "2650 kg/m3"
+shear_modulus = "1 MPa"
+poisson_ratio = 0.2
+friction = 0.3
+
+[box]
+min = [0, 0, 0]
+max = ["10 mm", "10 mm", "10 mm"]
+periodic = [true, true, false]
+
+[sample]
+csv = "fleeing.csv"
+
+[[walls]]
+name = "floor"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+servo = { stress = "100 kPa", max_speed = "1 m/s" }
+
+[[stages]]
+name = "approach"
+time = "0.1 s"
+)");
+    EXPECT_EQ(run("fleeing.toml", "out"), 2);
+    const std::string log = slurp(dir_ / "out.log");
+    EXPECT_NE(log.find("fleeing.toml: stages[0] ('approach'): servo wall 'floor' has moved"),
+              std::string::npos)
+        << log;
+    const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(summary.at("status"), "failed");
+    EXPECT_FALSE(fs::exists(dir_ / "out/approach.csv"));
+}
+
 }  // namespace

@@ -237,12 +237,28 @@ void Simulation::update_wall_servos() {
     if (!any_active(planes_) && !any_active(cylinders_) && !any_active(meshes_)) return;
     const SampleGeometry g = geometry();
     const double dt = settings_.time_step;
-    update_servos(planes_, dt, [&](std::size_t w) {
-        int sign = 0;
-        return g.face_area(*aligned_axis(planes_.walls[w].normal, sign)).value_or(0.0);
-    });
-    update_servos(cylinders_, dt,
-                  [&](std::size_t w) { return cylinders_.walls[w].area(g.extent[2].value_or(0.0)); });
+    // How far an idle servo may travel: the diagonal of the box around the particles and
+    // its wall (a cylinder's reference point lies on its surface, so this covers the radius).
+    auto reach_of = [&](const auto& wall) {
+        Vec3 lo = wall.reference_point(), hi = lo;
+        for (std::size_t i = 0; i < particles_.size(); ++i)
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], particles_.position[i][a] - particles_.radius[i]);
+                hi[a] = std::max(hi[a], particles_.position[i][a] + particles_.radius[i]);
+            }
+        return norm(hi - lo);
+    };
+    update_servos(
+        planes_, dt,
+        [&](std::size_t w) {
+            int sign = 0;
+            return g.face_area(*aligned_axis(planes_.walls[w].normal, sign)).value_or(0.0);
+        },
+        reach_of);
+    update_servos(
+        cylinders_, dt,
+        [&](std::size_t w) { return cylinders_.walls[w].area(g.extent[2].value_or(0.0)); },
+        reach_of);
     // Paper 000: the target force is the target stress times the area in contact (or the
     // whole mesh with whole_wall_area). A mesh that touches nothing aims at its whole area,
     // so that it approaches the sample at max_speed.
@@ -253,7 +269,7 @@ void Simulation::update_wall_servos() {
                 if (const auto area = g.face_area(face->axis)) return *area;
         const double touched = w < meshes_.contact_area.size() ? meshes_.contact_area[w] : 0.0;
         return m.servo.whole_wall_area || touched == 0.0 ? m.total_area() : touched;
-    });
+    }, reach_of);
 }
 
 std::vector<Vec3> Simulation::wall_forces() const {

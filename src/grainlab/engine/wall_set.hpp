@@ -10,7 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "grainlab/boundary/wall_motion.hpp"
+#include "grainlab/core/errors.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
@@ -38,6 +41,9 @@ struct WallSet {
     std::vector<double> contact_area;    // walls of features: area of the touched ones
     std::vector<boundary::WallMotion> displacement;  // of the last step
     std::vector<Vec3> reference;         // reference_point() at the last list build
+    // Servos: distance moved since the wall last touched a particle, and how far it may go
+    // so (the extent of the particles and the wall when it lost contact).
+    std::vector<double> idle_travel, idle_reach;
 
     std::size_t size() const { return walls.size(); }
 
@@ -263,14 +269,32 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
 
 // Servo update of the walls of one shape: each active servo sets its wall's compression
 // speed from the last step's force and stiffness; `area_of(w)` gives the loaded area.
-template <class Wall, class AreaOf>
-void update_servos(WallSet<Wall>& set, double time_step, AreaOf&& area_of) {
+// A servo that touches nothing closes in at max_speed; once it has moved farther than
+// `reach_of(wall)` (the extent of the particles and the wall) without a contact, nothing can
+// ever load it and the run stops with an InputError instead of driving the wall on.
+template <class Wall, class AreaOf, class ReachOf>
+void update_servos(WallSet<Wall>& set, double time_step, AreaOf&& area_of, ReachOf&& reach_of) {
+    set.idle_travel.resize(set.walls.size(), 0.0);
+    set.idle_reach.resize(set.walls.size(), 0.0);
     for (std::size_t w = 0; w < set.walls.size(); ++w) {
         Wall& wall = set.walls[w];
         if (!wall.servo.active) continue;
         const double target = wall.servo.target_stress * area_of(w);
         const double measured = wall.compression_force(set.force[w]);
-        wall.set_compression_speed(wall.servo.speed(measured, target, set.stiffness[w], time_step));
+        const double speed = wall.servo.speed(measured, target, set.stiffness[w], time_step);
+        wall.set_compression_speed(speed);
+        if (set.contact_count[w] > 0) {
+            set.idle_travel[w] = 0.0;
+            continue;
+        }
+        if (set.idle_travel[w] == 0.0) set.idle_reach[w] = reach_of(wall);
+        set.idle_travel[w] += std::abs(speed) * time_step;
+        if (set.idle_travel[w] > set.idle_reach[w])
+            throw InputError(fmt::format(
+                "servo wall '{}' has moved {:.4g} m without touching a particle, farther than "
+                "the particles and the wall extend ({:.4g} m): nothing can load it to its target "
+                "of {:.6g} Pa; place the wall against the sample or switch its servo off",
+                wall.name, set.idle_travel[w], set.idle_reach[w], wall.servo.target_stress));
     }
 }
 

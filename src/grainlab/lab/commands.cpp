@@ -82,14 +82,24 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
         describe_time_step(log, run.time_step);
 
         const bool with_stress = sim.observation().has_stress;
-        for (const io::Stage& stage : scenario.stages) {
+        for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+            const io::Stage& stage = scenario.stages[k];
             current_stage = stage.name;
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
             const std::filesystem::path final_particles =
                 outdir / ("sample-" + stage.name + ".csv");
             io::StageSeriesCsv series(csv, with_stress);
-            const StageResult result =
-                run_stage(sim, stage, stage_steps(stage, sim.settings().time_step), series, log);
+            // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
+            // servo is found unloadable only while it runs: name the stage that asked for it.
+            const StageResult result = [&] {
+                try {
+                    return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
+                                     series, log);
+                } catch (const InputError& e) {
+                    throw InputError(fmt::format("{}: stages[{}] ('{}'): {}",
+                                                 scenario_file.string(), k, stage.name, e.what()));
+                }
+            }();
             series.commit();
             io::AtomicFile particles(final_particles);
             io::write_particle_csv(particles.stream(), sim.particles(), sim.materials());
