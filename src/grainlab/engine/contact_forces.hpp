@@ -85,6 +85,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         if constexpr (Options.observe) {
             ++tally.contacts;
             tally.sliding += r.sliding ? 1 : 0;
+            tally.normal_force_sum += r.normal_force;
             ++(*contact_count)[i];
             ++(*contact_count)[j];
         }

@@ -24,6 +24,7 @@ struct ContactTally {
     // Observed steps only.
     std::size_t contacts = 0;
     std::size_t sliding = 0;
+    double normal_force_sum = 0.0;  // sum of |Fn| over particle pairs
 
     void note_overlap(double ratio, std::uint32_t a, std::uint32_t b, bool wall) {
         if (ratio > worst_overlap_ratio) {

@@ -339,6 +339,17 @@ void Simulation::finish_observation() {
     o.mechanical_coordination =
         mechanical_particles > 0 ? (2.0 * tally_.contacts - n1) / mechanical_particles : 0.0;
     o.sliding_fraction = tally_.contacts ? double(tally_.sliding) / tally_.contacts : 0.0;
+    o.mean_normal_force = tally_.contacts ? tally_.normal_force_sum / tally_.contacts : 0.0;
+    double unbalanced = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec3 f = particles_.force[i];  // contacts, walls, gravity and body damping
+        if (dissipative_.local.enabled()) f -= dissipative_.local.force[i];
+        if (dissipative_.viscous.enabled()) f -= dissipative_.viscous.force[i];
+        unbalanced += norm(f);
+    }
+    o.unbalanced_force_ratio = o.mean_normal_force > 0.0
+                                   ? unbalanced / double(n) / o.mean_normal_force
+                                   : std::numeric_limits<double>::infinity();
     o.strain = strain_;
     const SampleGeometry g = geometry();
     if (!cell_loading_.deforms())

@@ -45,6 +45,10 @@ struct Observation {
     double coordination = 0.0;          // Z = 2 Nc / Np
     double mechanical_coordination = 0.0;  // Zm (Thornton 2000)
     double sliding_fraction = 0.0;
+    // Static equilibrium: the mean resultant of the non-damping forces on a particle over
+    // the mean normal contact force (infinite without contacts).
+    double mean_normal_force = 0.0;   // N, particle pairs
+    double unbalanced_force_ratio = 0.0;
     bool has_stress = false;            // the boundaries define a volume
     double volume = 0.0;                // m3
     std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa

@@ -60,6 +60,27 @@ struct GasSample {
     contact::MaterialIndex material = 0;
 };
 
+// [stages.consolidate]: isotropic consolidation to a mean stress by the servo walls or the
+// periodic cell, with a preparation friction, until static equilibrium; then the test
+// friction and equilibrium again (paper 002). With target_void_ratio, the preparation
+// friction is searched for (docs/theory/sample-preparation.md).
+struct EquilibriumCriteria {
+    double stress_tolerance = 0.01;    // |p - p0| / p0
+    double isotropy_tolerance = 0.02;  // max |sigma_aa - p| / p over the axes
+    double unbalanced_force_ratio = 0.01;
+    double kinetic_ratio = 1e-4;       // (E_kin_t + E_kin_r) / (E_strain_n + E_strain_t)
+};
+
+struct Consolidation {
+    double pressure = 0.0;                   // p0, Pa
+    std::optional<double> friction;          // mu_prep for the particles' materials
+    EquilibriumCriteria criteria;
+    std::optional<double> target_void_ratio;  // e0 at p0
+    double void_ratio_tolerance = 0.005;
+    std::array<double, 2> friction_range{0.0, 1.0};  // where mu_prep is searched
+    int max_trials = 10;
+};
+
 struct Stage {
     std::string name;
     std::optional<long long> steps;  // exactly one of steps and duration is set
@@ -75,6 +96,8 @@ struct Stage {
     std::vector<std::pair<std::size_t, boundary::WallServo>> mesh_servos;
     // Loading of the periodic cell from this stage on, if given.
     std::optional<boundary::CellLoading> cell;
+    // A consolidation stage: `steps` (or time) is then the most each equilibrium may take.
+    std::optional<Consolidation> consolidate;
 };
 
 struct Scenario {

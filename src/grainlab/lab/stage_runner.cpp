@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "grainlab/lab/consolidation.hpp"
+
 namespace grainlab::lab {
 
 long long stage_steps(const io::Stage& stage, double time_step) {
@@ -20,12 +22,37 @@ double relative_energy_error(const energy::EnergyLedger& ledger) {
     return scale > 0.0 ? ledger.error() / scale : 0.0;
 }
 
+long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
+                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  std::ostream& progress) {
+    using clock = std::chrono::steady_clock;
+    const long long progress_stride = std::max(1LL, max_steps / 10);
+    const auto started = clock::now();
+    for (long long k = 1; k <= max_steps; ++k) {
+        const bool row = k % interval == 0 || k == max_steps;
+        sim.step(row);
+        const bool stop = row && observed(sim);
+        if (k % progress_stride == 0 || k == max_steps || stop) {
+            // Wall-clock figures go to the terminal only, never into the output files.
+            const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
+            const double eta = elapsed / k * (max_steps - k);
+            fmt::print(progress,
+                       "  [{}] step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel = {:+.2e}  "
+                       "elapsed {:.1f} s  ETA {:.1f} s{}\n",
+                       label, k, max_steps, 100.0 * k / max_steps, sim.time(),
+                       relative_energy_error(sim.ledger()), elapsed, stop ? 0.0 : eta,
+                       stop && k < max_steps ? "  (done)" : "");
+            progress.flush();
+        }
+        if (stop) return k;
+    }
+    return max_steps;
+}
+
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
                       io::StageSeriesCsv& series, std::ostream& progress) {
-    using clock = std::chrono::steady_clock;
     StageResult r;
     r.name = stage.name;
-    r.steps = steps;
     r.first_step = sim.step_count();
     r.start_time = sim.time();
     for (const auto& [wall, velocity] : stage.wall_velocities)
@@ -35,31 +62,32 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
-    if (stage.cell) sim.set_cell_loading(*stage.cell);
-    // The observation of the last observed step (or of the set-up) describes this state.
-    series.write_row(sim.step_count(), sim.time(), sim.observation(), sim.ledger());
+    if (stage.cell && !stage.consolidate) sim.set_cell_loading(*stage.cell);
 
+    auto write = [&](const SeriesRow& row) {
+        series.write_row(row.step, row.time, row.observation, row.ledger);
+    };
     const long long interval = stage.output_interval;
-    const long long progress_stride = std::max(1LL, steps / 10);
-    const auto started = clock::now();
-    fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n", stage.name,
-               steps, sim.settings().time_step, interval);
-    for (long long k = 1; k <= steps; ++k) {
-        const bool row = k % interval == 0 || k == steps;
-        sim.step(row);
-        if (row) series.write_row(sim.step_count(), sim.time(), sim.observation(), sim.ledger());
-        if (k % progress_stride == 0 || k == steps) {
-            // Wall-clock figures go to the terminal only, never into the output files.
-            const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
-            const double eta = elapsed / k * (steps - k);
-            fmt::print(progress,
-                       "  [{}] step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel = {:+.2e}  "
-                       "elapsed {:.1f} s  ETA {:.1f} s\n",
-                       stage.name, k, steps, 100.0 * k / steps, sim.time(),
-                       relative_energy_error(sim.ledger()), elapsed, eta);
-            progress.flush();
-        }
+    if (stage.consolidate) {
+        fmt::print(progress, "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
+                             "equilibrium, checked every {} steps\n",
+                   stage.name, stage.consolidate->pressure, steps, interval);
+        ConsolidationRun c = consolidate(sim, stage, steps, progress);
+        for (const auto& row : c.rows) write(row);
+        r.results = std::move(c.report);
+    } else {
+        // The observation of the last observed step (or of the set-up) describes this state.
+        write(SeriesRow::of(sim));
+        fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n",
+                   stage.name, steps, sim.settings().time_step, interval);
+        advance(sim, stage.name, steps, interval,
+                [&](const engine::Simulation& s) {
+                    write(SeriesRow::of(s));
+                    return false;
+                },
+                progress);
     }
+    r.steps = sim.step_count() - r.first_step;
     r.last_step = sim.step_count();
     r.end_time = sim.time();
     r.ledger = sim.ledger();

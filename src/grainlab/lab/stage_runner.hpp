@@ -1,9 +1,13 @@
 #pragma once
-// Runs one stage: advances the simulation a number of steps, writes a row of the stage's
-// time series at its first step, every output interval and at its last step (those steps
-// are observed), and prints plain progress lines.
+// Runs one stage: applies what the stage sets (wall velocities and servos, cell loading),
+// advances the simulation a number of steps (or, for a consolidation, until equilibrium),
+// writes a row of the stage's time series at its first step, every output interval and at
+// its last step (those steps are observed), and prints plain progress lines.
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/simulation.hpp"
@@ -20,6 +24,19 @@ struct StageResult {
     energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
     engine::Observation observation;          // at the last step
     std::size_t rows = 0;
+    nlohmann::ordered_json results = nlohmann::ordered_json::object();  // stage-specific
+};
+
+// One row of a time series, kept in memory while the run it belongs to may be discarded.
+struct SeriesRow {
+    long long step = 0;
+    double time = 0.0;
+    engine::Observation observation;
+    energy::EnergyLedger ledger;
+
+    static SeriesRow of(const engine::Simulation& sim) {
+        return {sim.step_count(), sim.time(), sim.observation(), sim.ledger()};
+    }
 };
 
 // The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
@@ -27,6 +44,13 @@ long long stage_steps(const io::Stage& stage, double time_step);
 
 // energy_error relative to the largest ledger term (signed; 0 for an empty ledger).
 double relative_energy_error(const energy::EnergyLedger& ledger);
+
+// Advances at most `max_steps` steps, observing every `interval` steps and the last one;
+// `observed(sim)` is called after each observed step and returns true to stop there.
+// Prints a progress line every tenth of `max_steps`. Returns the steps taken.
+long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
+                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  std::ostream& progress);
 
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
 // series is left as <stage>.csv.partial.

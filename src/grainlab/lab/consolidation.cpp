@@ -1,0 +1,187 @@
+#include "grainlab/lab/consolidation.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+
+#include <cmath>
+#include <set>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/lab/equilibrium.hpp"
+
+namespace grainlab::lab {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+bool fully_periodic_without_walls(const engine::Simulation& sim) {
+    const auto& box = sim.box();
+    return box && box->periodic[0] && box->periodic[1] && box->periodic[2] && sim.walls().empty() &&
+           sim.cylinders().empty() && sim.meshes().empty();
+}
+
+// Sets every servo's target (or the cell's three axes) to p0.
+void load_isotropically(engine::Simulation& sim, const io::Stage& stage, double pressure) {
+    if (fully_periodic_without_walls(sim)) {
+        boundary::CellLoading loading = stage.cell.value_or(boundary::CellLoading{});
+        for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
+        sim.set_cell_loading(loading);
+        return;
+    }
+    auto target = [&](auto& walls) {
+        for (auto& w : walls)
+            if (w.servo.active) w.servo.target_stress = pressure;
+    };
+    target(sim.walls());
+    target(sim.cylinders());
+    target(sim.meshes());
+    sim.validate_walls();
+}
+
+// The materials with the particles' friction set to `friction` (walls keep theirs).
+std::vector<contact::Material> with_particle_friction(const engine::Simulation& sim,
+                                                      double friction) {
+    std::vector<contact::Material> m = sim.materials();
+    std::set<std::uint16_t> used(sim.particles().material.begin(), sim.particles().material.end());
+    for (std::uint16_t k : used) m[k].friction = friction;
+    return m;
+}
+
+json describe(const EquilibriumState& s) {
+    return {{"stress_error", s.stress_error},
+            {"anisotropy", s.anisotropy},
+            {"unbalanced_force_ratio", s.unbalanced_force_ratio},
+            {"kinetic_ratio", s.kinetic_ratio}};
+}
+
+// Advances until equilibrium at p0; returns the steps it took.
+long long equilibrate(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
+                      const std::string& label, std::vector<SeriesRow>& rows,
+                      std::ostream& progress, EquilibriumState& state) {
+    const io::Consolidation& c = *stage.consolidate;
+    bool reached = false;
+    const long long steps = advance(
+        sim, label, max_steps, stage.output_interval,
+        [&](const engine::Simulation& s) {
+            rows.push_back(SeriesRow::of(s));
+            state = equilibrium_state(s.observation(), s.ledger(), c.pressure);
+            reached = state.meets(c.criteria);
+            return reached;
+        },
+        progress);
+    if (!reached)
+        throw NumericalError(fmt::format(
+            "stage '{}' ({}): no static equilibrium at {:.6g} Pa within {} steps: stress error "
+            "{:.3g} (limit {}), anisotropy {:.3g} (limit {}), unbalanced force ratio {:.3g} "
+            "(limit {}), kinetic/strain energy {:.3g} (limit {}); allow more steps or relax the "
+            "criteria in [stages.consolidate]",
+            stage.name, label, c.pressure, max_steps, state.stress_error,
+            c.criteria.stress_tolerance, state.anisotropy, c.criteria.isotropy_tolerance,
+            state.unbalanced_force_ratio, c.criteria.unbalanced_force_ratio, state.kinetic_ratio,
+            c.criteria.kinetic_ratio));
+    return steps;
+}
+
+struct Trial {
+    std::vector<SeriesRow> rows;
+    json report;
+    double void_ratio = 0.0;
+};
+
+// One consolidation of `sim`: to equilibrium with mu_prep (when given), then with the test
+// friction.
+Trial consolidate_once(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
+                       std::optional<double> mu_prep, std::ostream& progress) {
+    const io::Consolidation& c = *stage.consolidate;
+    Trial t;
+    t.rows.push_back(SeriesRow::of(sim));
+    load_isotropically(sim, stage, c.pressure);
+    const std::vector<contact::Material> test_materials = sim.materials();
+    EquilibriumState state;
+    json phases = json::array();
+    if (mu_prep) {
+        sim.set_materials(with_particle_friction(sim, *mu_prep));
+        const long long n = equilibrate(sim, stage, max_steps, fmt::format("mu_prep {:.4g}", *mu_prep),
+                                        t.rows, progress, state);
+        phases.push_back({{"friction", *mu_prep}, {"steps", n}, {"equilibrium", describe(state)}});
+        sim.set_materials(test_materials);
+    }
+    const long long n = equilibrate(sim, stage, max_steps, "test friction", t.rows, progress, state);
+    phases.push_back({{"friction", "test"}, {"steps", n}, {"equilibrium", describe(state)}});
+    const auto& o = sim.observation();
+    t.void_ratio = o.void_ratio;
+    t.report = {{"pressure", c.pressure},
+                {"friction_prep", mu_prep ? json(*mu_prep) : json(nullptr)},
+                {"phases", phases},
+                {"void_ratio", o.void_ratio},
+                {"porosity", o.void_ratio / (1.0 + o.void_ratio)},
+                {"Z", o.coordination},
+                {"Zm", o.mechanical_coordination}};
+    return t;
+}
+
+}  // namespace
+
+ConsolidationRun consolidate(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
+                             std::ostream& progress) {
+    const io::Consolidation& c = *stage.consolidate;
+    if (!c.target_void_ratio) {
+        Trial t = consolidate_once(sim, stage, max_steps, c.friction, progress);
+        return {std::move(t.rows), std::move(t.report)};
+    }
+    // Density control: e(mu_prep) rises with mu_prep; bisect on mu_prep from the two ends of
+    // the range, each trial from the state the stage started in.
+    const double target = *c.target_void_ratio, tolerance = c.void_ratio_tolerance;
+    const engine::Simulation start = sim;
+    json trials = json::array();
+    auto run_trial = [&](double mu, engine::Simulation& into) {
+        into = start;
+        fmt::print(progress, "stage '{}': trial {} with mu_prep = {:.6g}\n", stage.name,
+                   trials.size() + 1, mu);
+        Trial t = consolidate_once(into, stage, max_steps, mu, progress);
+        trials.push_back({{"friction_prep", mu}, {"void_ratio", t.void_ratio}});
+        fmt::print(progress, "stage '{}': mu_prep = {:.6g} gives e = {:.5f} (target {:.5f})\n",
+                   stage.name, mu, t.void_ratio, target);
+        return t;
+    };
+    auto accept = [&](Trial t, engine::Simulation& state) {
+        sim = std::move(state);
+        t.report["target_void_ratio"] = target;
+        t.report["void_ratio_tolerance"] = tolerance;
+        t.report["trials"] = trials;
+        return ConsolidationRun{std::move(t.rows), std::move(t.report)};
+    };
+    double lo = c.friction_range[0], hi = c.friction_range[1];
+    engine::Simulation dense = start, loose = start;
+    Trial at_lo = run_trial(lo, dense);
+    if (std::abs(at_lo.void_ratio - target) <= tolerance) return accept(std::move(at_lo), dense);
+    Trial at_hi = run_trial(hi, loose);
+    if (std::abs(at_hi.void_ratio - target) <= tolerance) return accept(std::move(at_hi), loose);
+    const double e_min = std::min(at_lo.void_ratio, at_hi.void_ratio);
+    const double e_max = std::max(at_lo.void_ratio, at_hi.void_ratio);
+    if (target < e_min || target > e_max)
+        throw InputError(fmt::format(
+            "stages.{}.consolidate.target_void_ratio: expected a void ratio this grading reaches "
+            "at {:.6g} Pa, found {}: mu_prep from {} to {} gives e from {:.4f} to {:.4f} "
+            "(tolerance {}); widen friction_range, or change the grading or the pressure",
+            stage.name, c.pressure, target, lo, hi, e_min, e_max, tolerance));
+    // e(lo) below the target and e(hi) above it, as lower friction packs denser.
+    bool increasing = at_lo.void_ratio < at_hi.void_ratio;
+    for (int trial = 2; trial < c.max_trials; ++trial) {
+        const double mid = 0.5 * (lo + hi);
+        engine::Simulation state = start;
+        Trial t = run_trial(mid, state);
+        if (std::abs(t.void_ratio - target) <= tolerance) return accept(std::move(t), state);
+        if ((t.void_ratio < target) == increasing)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    throw NumericalError(fmt::format(
+        "stage '{}': target void ratio {} not reached within {} of it in {} trials (mu_prep "
+        "narrowed to [{:.6g}, {:.6g}]): e does not vary smoothly enough with mu_prep for this "
+        "sample; raise max_trials, the tolerance, or the number of particles",
+        stage.name, target, tolerance, c.max_trials, lo, hi));
+}
+
+}  // namespace grainlab::lab

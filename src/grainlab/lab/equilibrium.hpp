@@ -1,0 +1,46 @@
+#pragma once
+// Static equilibrium of a sample under an isotropic target stress p0, by the criteria users
+// of PFC and YADE apply (paper 002 prepares its samples to such a state): the mean stress
+// within a tolerance of p0, the principal stresses within a tolerance of each other, the
+// unbalanced force ratio small, and the kinetic energy small against the strain energy.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/io/scenario.hpp"
+
+namespace grainlab::lab {
+
+struct EquilibriumState {
+    double stress_error = std::numeric_limits<double>::infinity();  // |p - p0| / p0
+    double anisotropy = std::numeric_limits<double>::infinity();    // max_a |s_aa - p| / p
+    double unbalanced_force_ratio = std::numeric_limits<double>::infinity();
+    double kinetic_ratio = std::numeric_limits<double>::infinity();  // E_kin / E_strain
+
+    bool meets(const io::EquilibriumCriteria& c) const {
+        return stress_error <= c.stress_tolerance && anisotropy <= c.isotropy_tolerance &&
+               unbalanced_force_ratio <= c.unbalanced_force_ratio && kinetic_ratio <= c.kinetic_ratio;
+    }
+};
+
+// The normal stresses are those of the Love-Weber tensor (compression positive); the sample
+// needs boundaries that define its volume.
+inline EquilibriumState equilibrium_state(const engine::Observation& o,
+                                          const energy::EnergyLedger& ledger, double target) {
+    EquilibriumState s;
+    if (!o.has_stress) return s;
+    const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    s.stress_error = std::abs(p / target - 1.0);
+    s.anisotropy = 0.0;
+    for (int a = 0; a < 3; ++a)
+        s.anisotropy = p > 0.0 ? std::max(s.anisotropy, std::abs(o.stress[4 * a] / p - 1.0))
+                               : std::numeric_limits<double>::infinity();
+    s.unbalanced_force_ratio = o.unbalanced_force_ratio;
+    const double strain = ledger.E_strain_n + ledger.E_strain_t;
+    s.kinetic_ratio = strain > 0.0 ? ledger.kinetic() / strain : std::numeric_limits<double>::infinity();
+    return s;
+}
+
+}  // namespace grainlab::lab
