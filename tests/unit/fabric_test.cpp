@@ -80,6 +80,19 @@ TEST(Fabric, SlidingFabricUsesOnlySlidingContacts) {
     EXPECT_NEAR(sliding_fraction(sliding), 0.5, 1e-15);
 }
 
+TEST(Fabric, EigenvaluesDoNotDependOnRotationOrStorageOrder) {
+    // An anisotropic set, rigidly rotated by 90 degrees about x (y -> z, z -> -y) and stored in
+    // reverse order: same eigenvalues; the tensor's yy and zz entries swap.
+    const std::vector<Vec3> dirs{
+        {0.2, 0.1, 1.0}, {0.5, -0.3, 0.8}, {1.0, 0.0, 0.1}, {-0.4, 0.9, 0.3}, {0.0, 0.3, -1.0}};
+    std::vector<Vec3> turned;
+    for (auto it = dirs.rbegin(); it != dirs.rend(); ++it) turned.push_back({it->x, -it->z, it->y});
+    const Fabric a = fabric(dirs), b = fabric(turned);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.eigenvalues[k], b.eigenvalues[k], 1e-14);
+    EXPECT_NEAR(a.tensor[4], b.tensor[8], 1e-15);
+    EXPECT_NEAR(a.tensor[8], b.tensor[4], 1e-15);
+}
+
 TEST(PrincipalValues, RecoverTheEigenvaluesOfARotatedDiagonalTensor) {
     // T = R diag(3e5, 2e5, 1e5) R^T with R a rotation by 0.3 rad about (1, 2, 2)/3.
     const double d[3] = {3e5, 2e5, 1e5};

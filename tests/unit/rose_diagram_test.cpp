@@ -86,6 +86,28 @@ TEST(RoseDiagram, BinMeansSlidingAndDissipation) {
     EXPECT_NEAR(xz.bins[12].sliding_fraction, 1.0, 1e-15);
 }
 
+TEST(RoseDiagram, BinsDoNotDependOnStorageOrder) {
+    Contacts forward, reverse;
+    for (int j = 0; j < 40; ++j) {
+        const double a = 7.3 * j * deg, b = 3.1 * j * deg;
+        forward.add({std::cos(a) * std::cos(b), std::sin(b), std::sin(a)}, 1.0 + 0.1 * j, 0.02 * j,
+                    j % 3 == 0, 1e-4 * j);
+    }
+    for (int j = 39; j >= 0; --j)
+        reverse.add(forward.direction[j], forward.fn[j], forward.ft[j], forward.sliding[j] != 0,
+                    forward.dissipation[j]);
+    const auto a = rose_diagrams(forward.set()), b = rose_diagrams(reverse.set());
+    for (int plane = 0; plane < 3; ++plane)
+        for (std::size_t k = 0; k < RoseDiagram::bin_count; ++k) {
+            const RoseBin &x = a[plane].bins[k], &y = b[plane].bins[k];
+            EXPECT_EQ(x.contacts, y.contacts);
+            EXPECT_EQ(x.sliding, y.sliding);
+            EXPECT_NEAR(x.mean_normal_force, y.mean_normal_force, 1e-14);
+            EXPECT_NEAR(x.mean_force_ratio, y.mean_force_ratio, 1e-14);
+            EXPECT_NEAR(x.friction_dissipation, y.friction_dissipation, 1e-17);
+        }
+}
+
 TEST(RoseDiagram, UniformBinsHaveZeroCoefficientOfVariation) {
     // Directions (cos a, cos a, sin a) sit at angle a in both x-z and y-z: one contact per bin
     // in each plane, each with the same dissipation.
