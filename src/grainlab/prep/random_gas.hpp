@@ -2,7 +2,8 @@
 // A random non-overlapping gas by random sequential addition: radii drawn uniformly in
 // [radius_min, radius_max] and placed largest first, each at uniformly random positions
 // until one overlaps neither a placed sphere (through periodic images too) nor a wall.
-// A cell grid keeps it O(N). The same request and seed give the same gas on any platform.
+// A cell grid keeps it O(N) (random_sequential_addition.hpp). The same request and seed give
+// the same gas on any platform.
 #include <cstdint>
 #include <optional>
 #include <vector>
