@@ -2,6 +2,8 @@
 // within 3 % of the requested curve; the requested characteristic diameters match values
 // computed by hand; statistics of small sets are checked step by step; invalid curves are
 // refused with a message; the draws are reproducible to the bit.
+#include "grainlab/prep/grading.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <string>
 
 #include "grainlab/core/errors.hpp"
-#include "grainlab/prep/grading.hpp"
 #include "grainlab/prep/portable_math.hpp"
 
 namespace grainlab::prep {
@@ -35,8 +36,7 @@ GradingStatistics drawn(const GradingSpec& spec, std::size_t count, std::uint64_
 }
 
 // d10, d30 and d60 of the sample within `tolerance` (relative) of the requested curve.
-void expect_follows_curve(const GradingSpec& spec, const GradingStatistics& s,
-                          double tolerance) {
+void expect_follows_curve(const GradingSpec& spec, const GradingStatistics& s, double tolerance) {
     const CharacteristicDiameters want = requested_diameters(spec);
     EXPECT_NEAR(s.sizes.d10 / want.d10, 1.0, tolerance);
     EXPECT_NEAR(s.sizes.d30 / want.d30, 1.0, tolerance);
@@ -68,8 +68,8 @@ TEST(Grading, MonodisperseStatisticsAreExact) {
     const GradingSpec spec{MonodisperseGrading{0.4 * mm}};
     const GradingStatistics s = drawn(spec, 5000);
     EXPECT_EQ(s.count, 5000u);
-    for (double d : {s.sizes.d10, s.sizes.d30, s.sizes.d50, s.sizes.d60, s.sizes.d_min,
-                     s.sizes.d_max})
+    for (double d :
+         {s.sizes.d10, s.sizes.d30, s.sizes.d50, s.sizes.d60, s.sizes.d_min, s.sizes.d_max})
         EXPECT_EQ(d, 0.4 * mm);
     EXPECT_EQ(s.sizes.coefficient_of_uniformity, 1.0);
     EXPECT_EQ(s.sizes.coefficient_of_curvature, 1.0);
@@ -89,8 +89,7 @@ TEST(Grading, UniformByNumberFollowsItsMassCurve) {
     const CharacteristicDiameters want = requested_diameters(spec);
     EXPECT_NEAR(want.d10, quartic_root(0.1), 1e-15);
     EXPECT_NEAR(want.d60, quartic_root(0.6), 1e-15);
-    EXPECT_NEAR(percent_passing(spec, 0.5 * mm), 100 * (0.0625 - 0.0016) / (0.1296 - 0.0016),
-                1e-9);
+    EXPECT_NEAR(percent_passing(spec, 0.5 * mm), 100 * (0.0625 - 0.0016) / (0.1296 - 0.0016), 1e-9);
     RandomStream random(5);
     const auto diameters = draw_diameters(spec, 5000, random);
     double mean = 0.0;

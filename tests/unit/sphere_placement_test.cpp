@@ -1,6 +1,8 @@
 // Random placement of graded spheres: no overlaps (brute force, periodic images included),
 // every sphere inside its region, the solid fraction it reports, the reduced-size placement,
 // reproducibility, and clear failures.
+#include "grainlab/prep/sphere_placement.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,7 +13,6 @@
 #include "grainlab/core/errors.hpp"
 #include "grainlab/prep/grading.hpp"
 #include "grainlab/prep/overlap_check.hpp"
-#include "grainlab/prep/sphere_placement.hpp"
 
 namespace grainlab::prep {
 namespace {
@@ -101,10 +102,11 @@ TEST(SpherePlacement, PeriodicCellHasNoOverlapThroughImages) {
 TEST(SpherePlacement, BoxAtHalfSizeForLaterGrowth) {
     RandomStream random(4);
     const BoxRegion box{{0, 0, 0}, {14 * mm, 14 * mm, 14 * mm}};
-    PlacementRequest q{graded_radii(GradingSpec{TabulatedGrading{{{0.8 * mm, 0}, {1.6 * mm, 30},
-                                                                  {2.4 * mm, 100}}}},
-                                    1500, random),
-                       box};
+    PlacementRequest q{
+        graded_radii(
+            GradingSpec{TabulatedGrading{{{0.8 * mm, 0}, {1.6 * mm, 30}, {2.4 * mm, 100}}}}, 1500,
+            random),
+        box};
     q.radius_factor = 0.5;
     const Placement p = place_spheres(q, random);
     expect_all_placed(q, p);
@@ -138,8 +140,7 @@ TEST(SpherePlacement, WideGradingIsPlacedOnAFineGrid) {
         x.push_back(s.position);
         r.push_back(s.radius);
     }
-    EXPECT_GT(*std::max_element(r.begin(), r.end()) / *std::min_element(r.begin(), r.end()),
-              15.0);
+    EXPECT_GT(*std::max_element(r.begin(), r.end()) / *std::min_element(r.begin(), r.end()), 15.0);
     EXPECT_FALSE(find_overlap(x, r, box, 0.0).has_value());
 }
 
@@ -193,7 +194,8 @@ TEST(SpherePlacement, RefusesInvalidRequests) {
          "narrower than the largest diameter");
     says(refusal({radii, CylinderRegion{{0, 0, 0}, 0.0, 0, 10 * mm}}), "radius must be a positive");
     says(refusal({radii, BoxRegion{{0, 0, 0}, {1, -1, 1}}}), "expected y_min < y_max");
-    says(refusal({radii, PeriodicRegion{{{0, 0, 0}, {1, 1, 0}}}}), "length along z must be positive");
+    says(refusal({radii, PeriodicRegion{{{0, 0, 0}, {1, 1, 0}}}}),
+         "length along z must be positive");
     says(refusal({{1 * mm, -1 * mm}, BoxRegion{{0, 0, 0}, {1, 1, 1}}}), "radius 2 must be");
     PlacementRequest shrunk{radii, BoxRegion{{0, 0, 0}, {1, 1, 1}}};
     shrunk.radius_factor = 0.0;

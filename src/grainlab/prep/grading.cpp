@@ -42,9 +42,8 @@ double log_linear_passing(const LogLinearCurve& curve, double d) {
     const auto& p = curve.points;
     if (d < p.front().diameter) return 0.0;
     if (d >= p.back().diameter) return 100.0;
-    const auto above = std::upper_bound(p.begin(), p.end(), d, [](double x, const PassingPoint& q) {
-        return x < q.diameter;
-    });
+    const auto above = std::upper_bound(
+        p.begin(), p.end(), d, [](double x, const PassingPoint& q) { return x < q.diameter; });
     const PassingPoint& below = *(above - 1);
     return below.percent_passing + (above->percent_passing - below.percent_passing) *
                                        portable_log(d / below.diameter) /
@@ -56,9 +55,9 @@ LogLinearCurve tabulated_curve(const TabulatedGrading& table) {
     if (s.empty()) throw InputError("grading curve: expected at least one sieve, found none");
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (!(s[k].size > 0.0) || !std::isfinite(s[k].size))
-            throw InputError(fmt::format(
-                "grading curve: sieve {} size must be a positive length in m, found {}", k + 1,
-                s[k].size));
+            throw InputError(
+                fmt::format("grading curve: sieve {} size must be a positive length in m, found {}",
+                            k + 1, s[k].size));
         if (!(s[k].percent_passing >= 0.0 && s[k].percent_passing <= 100.0))
             throw InputError(fmt::format(
                 "grading curve: sieve {} ({} m) percent passing must lie in [0, 100], found {}",
@@ -118,9 +117,8 @@ LogLinearCurve capped(LogLinearCurve curve, double ratio) {
 CurveShape shape_of(const GradingSpec& spec) {
     const auto& ratio = spec.max_size_ratio;
     if (ratio && !(*ratio >= 1.0 && std::isfinite(*ratio)))
-        throw InputError(
-            fmt::format("grading: max_size_ratio (d_max/d_min) must be at least 1, found {}",
-                        *ratio));
+        throw InputError(fmt::format(
+            "grading: max_size_ratio (d_max/d_min) must be at least 1, found {}", *ratio));
     const auto capped_if_asked = [&](LogLinearCurve c) -> CurveShape {
         return ratio ? capped(std::move(c), *ratio) : c;
     };
@@ -188,10 +186,9 @@ class LogLinearSampler {
 
     // The diameter at number fraction u in [0, 1].
     double diameter(double u) const {
-        const auto k = static_cast<std::size_t>(
-            std::min<std::ptrdiff_t>(std::upper_bound(cumulative_.begin(), cumulative_.end(), u) -
-                                         cumulative_.begin(),
-                                     static_cast<std::ptrdiff_t>(cumulative_.size()) - 1));
+        const auto k = static_cast<std::size_t>(std::min<std::ptrdiff_t>(
+            std::upper_bound(cumulative_.begin(), cumulative_.end(), u) - cumulative_.begin(),
+            static_cast<std::ptrdiff_t>(cumulative_.size()) - 1));
         if (k == 0) return points_.front().diameter;
         const double a = points_[k - 1].diameter, b = points_[k].diameter;
         const double f =
@@ -210,13 +207,12 @@ class LogLinearSampler {
 void validate(const GradingSpec& spec) { shape_of(spec); }
 
 double percent_passing(const GradingSpec& spec, double diameter) {
-    return std::visit(Overloaded{
-                          [&](const LogLinearCurve& c) { return log_linear_passing(c, diameter); },
-                          [&](const UniformNumberRange& u) {
-                              return uniform_number_passing(u, diameter);
-                          },
-                      },
-                      shape_of(spec));
+    return std::visit(
+        Overloaded{
+            [&](const LogLinearCurve& c) { return log_linear_passing(c, diameter); },
+            [&](const UniformNumberRange& u) { return uniform_number_passing(u, diameter); },
+        },
+        shape_of(spec));
 }
 
 double diameter_at_passing(const GradingSpec& spec, double percent) {

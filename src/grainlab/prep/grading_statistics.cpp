@@ -28,9 +28,8 @@ GradingStatistics grading_statistics(std::span<const double> diameters) {
     std::vector<double> sorted(diameters.begin(), diameters.end());
     std::sort(sorted.begin(), sorted.end());
     if (!(sorted.front() > 0.0) || !std::isfinite(sorted.back()))
-        throw InputError(fmt::format(
-            "diameters must be positive and finite, found {} to {} m", sorted.front(),
-            sorted.back()));
+        throw InputError(fmt::format("diameters must be positive and finite, found {} to {} m",
+                                     sorted.front(), sorted.back()));
 
     // Masses in units of the density times pi/6: d^3 per particle, summed per distinct size.
     struct SizeFraction {
@@ -58,8 +57,8 @@ GradingStatistics grading_statistics(std::span<const double> diameters) {
     }
     s.passing_by_mass.back().percent_passing = 100.0;  // exactly, whatever the round-off
     s.sizes = characteristic_diameters(
-        [&](double percent) { return diameter_at_passing(step_middles, percent); },
-        sorted.front(), sorted.back());
+        [&](double percent) { return diameter_at_passing(step_middles, percent); }, sorted.front(),
+        sorted.back());
     return s;
 }
 

@@ -105,7 +105,8 @@ Placement place_spheres(const PlacementRequest& request, RandomStream& random) {
         return request.radii[a] > request.radii[b];
     });
     std::vector<double> placed_radii(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) placed_radii[k] = factor * request.radii[order[k]];
+    for (std::size_t k = 0; k < order.size(); ++k)
+        placed_radii[k] = factor * request.radii[order[k]];
 
     const std::vector<Vec3> centres =
         add_spheres_at_random(domain, placed_radii, request.attempts_per_sphere, random);

@@ -29,8 +29,8 @@ struct BoxRegion {
 // The inside of a vertical cylinder (axis along z) between two heights: spheres lie wholly
 // inside its inner surface and between the planes z = z_min and z = z_max.
 struct CylinderRegion {
-    Vec3 axis_point;  // a point of the axis (its z is irrelevant), as in boundary::CylinderWall
-    double radius = 0.0;            // m
+    Vec3 axis_point;      // a point of the axis (its z is irrelevant), as in boundary::CylinderWall
+    double radius = 0.0;  // m
     double z_min = 0.0, z_max = 0.0;  // m
 };
 
@@ -45,7 +45,7 @@ using PlacementRegion = std::variant<BoxRegion, CylinderRegion, PeriodicRegion>;
 struct PlacementRequest {
     std::vector<double> radii;  // m, full size, any order
     PlacementRegion region;
-    double radius_factor = 1.0;              // spheres are placed at radius_factor x radius
+    double radius_factor = 1.0;               // spheres are placed at radius_factor x radius
     std::size_t attempts_per_sphere = 10000;  // failed tries in a row before giving up
 };
 
