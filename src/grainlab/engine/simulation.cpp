@@ -342,6 +342,10 @@ void Simulation::finish_observation() {
     o.mean_normal_force = tally_.contacts ? tally_.normal_force_sum / tally_.contacts : 0.0;
     double unbalanced = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
+        if (i < contact_count_.size() && contact_count_[i] >= 2)
+            o.kinetic_energy_mechanical +=
+                0.5 * (particles_.mass[i] * norm2(particles_.velocity[i]) +
+                       particles_.inertia[i] * norm2(particles_.angular_velocity[i]));
         Vec3 f = particles_.force[i];  // contacts, walls, gravity and body damping
         if (dissipative_.local.enabled()) f -= dissipative_.local.force[i];
         if (dissipative_.viscous.enabled()) f -= dissipative_.viscous.force[i];

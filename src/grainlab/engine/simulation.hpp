@@ -49,6 +49,10 @@ struct Observation {
     // the mean normal contact force (infinite without contacts).
     double mean_normal_force = 0.0;   // N, particle pairs
     double unbalanced_force_ratio = 0.0;
+    // Kinetic energy of the particles with two or more particle contacts (the mechanically
+    // active ones, as for Zm): rattlers caged in the pores, which no local damping slows,
+    // do not keep a sample from equilibrium.
+    double kinetic_energy_mechanical = 0.0;  // J
     bool has_stress = false;            // the boundaries define a volume
     double volume = 0.0;                // m3
     std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa

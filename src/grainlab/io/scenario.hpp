@@ -19,6 +19,7 @@
 #include "grainlab/contact/material.hpp"
 #include "grainlab/core/vec3.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/prep/grading.hpp"
 
 namespace grainlab::io {
 
@@ -55,6 +56,9 @@ struct CsvSample {
 struct GasSample {
     std::size_t count = 0;
     double radius_min = 0.0, radius_max = 0.0;  // uniform in [min, max]
+    // Or diameters drawn from a grading by mass, placed in the box region, the cylinder
+    // wall (when there is one) or the periodic cell.
+    std::optional<prep::GradingSpec> grading;
     Vec3 region_min, region_max;
     double speed = 0.0;  // every particle moves at this speed in a random direction
     contact::MaterialIndex material = 0;
@@ -68,7 +72,7 @@ struct EquilibriumCriteria {
     double stress_tolerance = 0.01;    // |p - p0| / p0
     double isotropy_tolerance = 0.02;  // max |sigma_aa - p| / p over the axes
     double unbalanced_force_ratio = 0.01;
-    double kinetic_ratio = 1e-4;       // (E_kin_t + E_kin_r) / (E_strain_n + E_strain_t)
+    double kinetic_ratio = 1e-3;  // E_kin of particles with >= 2 contacts / (E_strain_n + E_strain_t)
 };
 
 struct Consolidation {

@@ -10,6 +10,7 @@
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/boundary_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
+#include "grainlab/io/grading_reader.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/toml_json.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -172,8 +173,8 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 
 GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    const std::vector<contact::Material>& materials) {
-    t.accept_only({"count", "radius", "radius_min", "radius_max", "region_min", "region_max",
-                   "speed", "material"});
+    t.accept_only({"count", "radius", "radius_min", "radius_max", "grading", "region_min",
+                   "region_max", "speed", "material"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
     if (!count) t.fail_missing("count", "an integer >= 1");
@@ -181,7 +182,11 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
     const auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
     const bool range = t.has("radius_min") || t.has("radius_max");
     if (radius && range) t.fail("radius", "either radius or radius_min and radius_max", "both");
-    if (radius) {
+    if (t.has("grading") && (radius || range))
+        t.fail("grading", "either a grading or radius (or radius_min and radius_max)", "both");
+    if (t.has("grading")) {
+        g.grading = read_grading(t.table("grading"));
+    } else if (radius) {
         g.radius_min = g.radius_max = *radius;
     } else if (range) {
         g.radius_min = t.quantity("radius_min", dim::length, Bounds::positive());
@@ -190,7 +195,7 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
             t.fail("radius_max", fmt::format("a length >= radius_min = {} m", g.radius_min),
                    fmt::format("{} m", g.radius_max));
     } else {
-        t.fail_missing("radius", "a length > 0 (or radius_min and radius_max)");
+        t.fail_missing("radius", "a length > 0 (or radius_min and radius_max, or a grading)");
     }
     const auto lo = t.optional_vector("region_min", dim::length);
     const auto hi = t.optional_vector("region_max", dim::length);

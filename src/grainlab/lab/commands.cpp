@@ -74,7 +74,7 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
             }
         PreparedRun run = prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
-        summary.set_run(run.time_step, sim);
+        summary.set_run(run.time_step, sim, run.sample);
         fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{})\n", GRAINLAB_VERSION,
                    scenario_file.string(), sim.particles().size(),
                    io::law_name(scenario.simulation.law), scenario.stages.size(),

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -129,8 +130,9 @@ ConsolidationRun consolidate(engine::Simulation& sim, const io::Stage& stage, lo
         Trial t = consolidate_once(sim, stage, max_steps, c.friction, progress);
         return {std::move(t.rows), std::move(t.report)};
     }
-    // Density control: e(mu_prep) rises with mu_prep; bisect on mu_prep from the two ends of
-    // the range, each trial from the state the stage started in.
+    // Density control: e(mu_prep) rises with mu_prep. Both ends of the range are tried, then
+    // mu_prep is narrowed down, each trial from the state the stage started in.
+
     const double target = *c.target_void_ratio, tolerance = c.void_ratio_tolerance;
     const engine::Simulation start = sim;
     json trials = json::array();
@@ -165,17 +167,33 @@ ConsolidationRun consolidate(engine::Simulation& sim, const io::Stage& stage, lo
             "at {:.6g} Pa, found {}: mu_prep from {} to {} gives e from {:.4f} to {:.4f} "
             "(tolerance {}); widen friction_range, or change the grading or the pressure",
             stage.name, c.pressure, target, lo, hi, e_min, e_max, tolerance));
-    // e(lo) below the target and e(hi) above it, as lower friction packs denser.
-    bool increasing = at_lo.void_ratio < at_hi.void_ratio;
+    // Regula falsi on f = e - target as a function of s = sqrt(mu_prep), Illinois variant (an
+    // end kept twice in a row has its f halved, so a curved f cannot stall the bracket). e
+    // rises steeply at small friction and flattens later; in sqrt(mu_prep) it is close to a
+    // straight line, so the first interpolation usually lands within the tolerance.
+    double s_lo = std::sqrt(lo), s_hi = std::sqrt(hi);
+    double f_lo = at_lo.void_ratio - target, f_hi = at_hi.void_ratio - target;
+    int kept = 0;  // +1: hi was kept last time, -1: lo was
     for (int trial = 2; trial < c.max_trials; ++trial) {
-        const double mid = 0.5 * (lo + hi);
+        const double s_mid = s_lo + f_lo / (f_lo - f_hi) * (s_hi - s_lo);
+        const double mu = s_mid * s_mid;
         engine::Simulation state = start;
-        Trial t = run_trial(mid, state);
-        if (std::abs(t.void_ratio - target) <= tolerance) return accept(std::move(t), state);
-        if ((t.void_ratio < target) == increasing)
-            lo = mid;
-        else
-            hi = mid;
+        Trial t = run_trial(mu, state);
+        const double f = t.void_ratio - target;
+        if (std::abs(f) <= tolerance) return accept(std::move(t), state);
+        if ((f < 0.0) == (f_lo < 0.0)) {  // replaces lo, keeps hi
+            s_lo = s_mid;
+            f_lo = f;
+            if (kept == 1) f_hi *= 0.5;
+            kept = 1;
+        } else {
+            s_hi = s_mid;
+            f_hi = f;
+            if (kept == -1) f_lo *= 0.5;
+            kept = -1;
+        }
+        lo = s_lo * s_lo;
+        hi = s_hi * s_hi;
     }
     throw NumericalError(fmt::format(
         "stage '{}': target void ratio {} not reached within {} of it in {} trials (mu_prep "

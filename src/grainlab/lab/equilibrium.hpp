@@ -2,7 +2,8 @@
 // Static equilibrium of a sample under an isotropic target stress p0, by the criteria users
 // of PFC and YADE apply (paper 002 prepares its samples to such a state): the mean stress
 // within a tolerance of p0, the principal stresses within a tolerance of each other, the
-// unbalanced force ratio small, and the kinetic energy small against the strain energy.
+// unbalanced force ratio small, and the kinetic energy of the particles that carry load
+// (two contacts or more, as Zm counts them) small against the strain energy.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,7 +18,8 @@ struct EquilibriumState {
     double stress_error = std::numeric_limits<double>::infinity();  // |p - p0| / p0
     double anisotropy = std::numeric_limits<double>::infinity();    // max_a |s_aa - p| / p
     double unbalanced_force_ratio = std::numeric_limits<double>::infinity();
-    double kinetic_ratio = std::numeric_limits<double>::infinity();  // E_kin / E_strain
+    // Kinetic energy of the mechanically active particles over the strain energy.
+    double kinetic_ratio = std::numeric_limits<double>::infinity();
 
     bool meets(const io::EquilibriumCriteria& c) const {
         return stress_error <= c.stress_tolerance && anisotropy <= c.isotropy_tolerance &&
@@ -39,7 +41,7 @@ inline EquilibriumState equilibrium_state(const engine::Observation& o,
                                : std::numeric_limits<double>::infinity();
     s.unbalanced_force_ratio = o.unbalanced_force_ratio;
     const double strain = ledger.E_strain_n + ledger.E_strain_t;
-    s.kinetic_ratio = strain > 0.0 ? ledger.kinetic() / strain : std::numeric_limits<double>::infinity();
+    s.kinetic_ratio = strain > 0.0 ? o.kinetic_energy_mechanical / strain : std::numeric_limits<double>::infinity();
     return s;
 }
 

@@ -33,7 +33,8 @@ void RunSummary::set_scenario(const io::Scenario& s) {
     echo_ = s.echo;
 }
 
-void RunSummary::set_run(const TimeStepChoice& dt, const engine::Simulation& sim) {
+void RunSummary::set_run(const TimeStepChoice& dt, const engine::Simulation& sim,
+                         const nlohmann::ordered_json& sample) {
     head_["particle_count"] = sim.particles().size();
     head_["time_step"] = {{"value", dt.value},
                           {"estimate", dt.estimate},
@@ -41,6 +42,7 @@ void RunSummary::set_run(const TimeStepChoice& dt, const engine::Simulation& sim
                           {"mode", dt.mode},
                           {"basis", dt.basis}};
     head_["skin"] = sim.settings().skin;
+    head_["sample"] = sample;
 }
 
 void RunSummary::add_stage(const StageResult& r) {
@@ -70,7 +72,9 @@ void RunSummary::add_stage(const StageResult& r) {
         stage["q"] = analysis::deviator_stress(o.stress);
         stage["eta"] = analysis::stress_ratio(o.stress);
         stage["void_ratio"] = o.void_ratio;
+        stage["porosity"] = o.void_ratio / (1.0 + o.void_ratio);
     }
+    if (!r.results.empty()) stage["results"] = r.results;
     stages_.push_back(stage);
 }
 

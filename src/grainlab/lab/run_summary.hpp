@@ -19,7 +19,8 @@ class RunSummary {
     explicit RunSummary(const std::string& scenario_file);
 
     void set_scenario(const io::Scenario& scenario);
-    void set_run(const TimeStepChoice& time_step, const engine::Simulation& sim);
+    void set_run(const TimeStepChoice& time_step, const engine::Simulation& sim,
+                 const nlohmann::ordered_json& sample);
     void add_stage(const StageResult& result);
 
     std::string complete() const;

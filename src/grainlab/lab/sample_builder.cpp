@@ -8,6 +8,8 @@
 #include "grainlab/io/particle_csv.hpp"
 #include "grainlab/prep/overlap_check.hpp"
 #include "grainlab/prep/random_gas.hpp"
+#include "grainlab/prep/grading_statistics.hpp"
+#include "grainlab/prep/sphere_placement.hpp"
 
 namespace grainlab::lab {
 namespace {
@@ -73,7 +75,35 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
     return p;
 }
 
+// Diameters drawn from the grading, then placed (largest first) in the periodic cell, the
+// cylinder wall, or the gas region between the walls; one stream (the seed) fixes both.
+ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSample& g) {
+    prep::RandomStream random(s.simulation.seed);
+    prep::PlacementRequest q;
+    q.radii = prep::radii_of(prep::draw_diameters(*g.grading, g.count, random));
+    if (const auto box = periodic_box(s))
+        q.region = prep::PeriodicRegion{*box};
+    else if (!s.cylinders.empty())
+        q.region = prep::CylinderRegion{s.cylinders.front().axis_point, s.cylinders.front().radius,
+                                        g.region_min.z, g.region_max.z};
+    else
+        q.region = prep::BoxRegion{g.region_min, g.region_max};
+    prep::Placement placed;
+    try {
+        placed = prep::place_spheres(q, random);
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: sample.gas: {}", s.file.string(), e.what()));
+    }
+    ParticleStore p;
+    const double density = s.materials[g.material].density;
+    for (const auto& sphere : placed.spheres)
+        p.add_sphere(sphere.position, sphere.radius, density, g.material,
+                     g.speed > 0.0 ? random.direction() * g.speed : Vec3{});
+    return p;
+}
+
 ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) {
+    if (g.grading) return particles_from_graded_gas(s, g);
     prep::GasRequest q;
     q.count = g.count;
     q.radius_min = g.radius_min;
@@ -128,9 +158,28 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
     return c;
 }
 
+nlohmann::ordered_json sample_report(const io::Scenario& s, const ParticleStore& particles) {
+    auto sizes_json = [](const prep::CharacteristicDiameters& d) {
+        return nlohmann::ordered_json{{"d10", d.d10}, {"d30", d.d30}, {"d50", d.d50},
+                                      {"d60", d.d60}, {"Cu", d.coefficient_of_uniformity},
+                                      {"Cc", d.coefficient_of_curvature}, {"d_min", d.d_min},
+                                      {"d_max", d.d_max}, {"size_ratio", d.size_ratio}};
+    };
+    std::vector<double> diameters;
+    for (double r : particles.radius) diameters.push_back(2.0 * r);
+    nlohmann::ordered_json report = {{"particles", particles.size()},
+                                     {"solid_volume", particles.solid_volume()}};
+    if (diameters.empty()) return report;
+    report["grading"] = sizes_json(prep::grading_statistics(diameters).sizes);
+    if (const auto* gas = std::get_if<io::GasSample>(&s.sample); gas && gas->grading)
+        report["grading_requested"] = sizes_json(prep::requested_diameters(*gas->grading));
+    return report;
+}
+
 PreparedRun prepare_run(const io::Scenario& s) {
     ParticleStore particles = build_particles(s);
     PreparedRun run;
+    run.sample = sample_report(s, particles);
     run.time_step = choose_time_step(s, particles);
     engine::SimulationSettings settings;
     settings.time_step = run.time_step.value;

@@ -1,0 +1,204 @@
+// Issue 4, tests 2-4: isotropic consolidation through the binary. The periodic cell and a
+// cube of servo walls reach p0 within 1% with principal stresses within 2% of each other;
+// a lower preparation friction gives a denser sample; a target void ratio inside the
+// reachable range is hit within its tolerance, and one outside it (denser than random close
+// packing for equal spheres) stops with status 2 and the range found.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+// Soft grains (G = 1 GPa) keep the steps few; the density control does not depend on it.
+const char* materials = R"(
+[simulation]
+law = "hertz_mindlin"
+seed = 3
+
+[damping]
+local = 0.3
+
+[[materials]]
+name = "sand"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+)";
+
+std::string periodic_sample(int count, double side_mm, const std::string& grading) {
+    std::ostringstream s;
+    s << "\n[box]\nmin = [0, 0, 0]\nmax = [\"" << side_mm << " mm\", \"" << side_mm << " mm\", \""
+      << side_mm << " mm\"]\n\n[sample.gas]\ncount = " << count << "\ngrading = " << grading
+      << "\n";
+    return s.str();
+}
+
+std::string consolidation(const std::string& extra) {
+    return R"(
+[[stages]]
+name = "consolidate"
+steps = 100000
+output_interval = 500
+[stages.cell]
+max_strain_rate = "40 /s"
+[stages.consolidate]
+pressure = "100 kPa"
+)" + extra;
+}
+
+class Consolidation : public grainlab::testing::ScratchDirTest {
+  protected:
+    struct Outcome {
+        int status = -1;
+        std::string log;
+        json summary;
+    };
+
+    Outcome run(const std::string& name, const std::string& scenario) {
+        write(name + ".toml", scenario);
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
+                                    name + ".toml -o " + name + " 2>" + name + ".log";
+        const int raw = std::system(command.c_str());
+        Outcome o;
+        o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        o.log = slurp(dir_ / (name + ".log"));
+        if (fs::exists(dir_ / name / "summary.json"))
+            o.summary = json::parse(slurp(dir_ / name / "summary.json"));
+        return o;
+    }
+
+    static const json& stage(const Outcome& o) { return o.summary.at("stages").at(0); }
+
+    // Mean and principal stresses at the end, from the stage's last time-series row.
+    void expect_isotropic_at(const Outcome& o, const std::string& name, double p0) {
+        ASSERT_EQ(o.status, 0) << o.log;
+        std::ifstream csv(dir_ / name / "consolidate.csv");
+        std::string header, line, last;
+        std::getline(csv, header);
+        while (std::getline(csv, line)) last = line;
+        std::map<std::string, double> row;
+        std::stringstream names(header), values(last);
+        for (std::string n, v; std::getline(names, n, ',') && std::getline(values, v, ',');)
+            row[n] = std::stod(v);
+        EXPECT_NEAR(row.at("p") / p0, 1.0, 0.01);
+        for (const char* axis : {"sxx", "syy", "szz"})
+            EXPECT_NEAR(row.at(axis) / row.at("p"), 1.0, 0.02) << axis;
+        const json& eq = stage(o).at("results").at("phases").back().at("equilibrium");
+        EXPECT_LE(eq.at("stress_error").get<double>(), 0.01);
+        EXPECT_LE(eq.at("anisotropy").get<double>(), 0.02);
+        EXPECT_LE(eq.at("unbalanced_force_ratio").get<double>(), 0.01);
+    }
+};
+
+const std::string narrow_grading = R"({ d50 = "1.2 mm", cu = 1.5 })";
+
+TEST_F(Consolidation, PeriodicCellReachesP0Isotropically) {
+    const auto o = run("cell", std::string(materials) + periodic_sample(500, 14, narrow_grading) +
+                                   consolidation("friction = 0.1\n"));
+    expect_isotropic_at(o, "cell", 1e5);
+    // Both phases are reported: mu_prep, then the test friction.
+    const json& phases = stage(o).at("results").at("phases");
+    ASSERT_EQ(phases.size(), 2u);
+    EXPECT_EQ(phases[0].at("friction"), 0.1);
+    EXPECT_EQ(phases[1].at("friction"), "test");
+    // The sample report carries the generated grading.
+    EXPECT_NEAR(o.summary.at("sample").at("grading").at("Cu").get<double>(), 1.5, 0.05);
+}
+
+TEST_F(Consolidation, ServoWallsReachP0Isotropically) {
+    std::string walls = R"(
+[box]
+min = [0, 0, 0]
+max = ["14 mm", "14 mm", "14 mm"]
+periodic = [false, false, false]
+
+[sample.gas]
+count = 500
+grading = { d50 = "1.2 mm", cu = 1.5 }
+
+[[materials]]
+name = "wall"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.0
+)";
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a) {
+        std::string lo = "[0, 0, 0]", hi = "[\"14 mm\", \"14 mm\", \"14 mm\"]";
+        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
+        n[1 + 3 * a] = '1';
+        m.replace(1 + 3 * a, 1, "-1");
+        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] + "\"\npoint = " + lo +
+                 "\nnormal = " + n + "\nmaterial = \"wall\"\n";
+        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] + "\"\npoint = " + hi +
+                 "\nnormal = " + m +
+                 "\nmaterial = \"wall\"\nservo = { stress = \"100 kPa\", max_speed = \"0.2 m/s\" }\n";
+    }
+    const auto o = run("walls", std::string(materials) + walls + R"(
+[[stages]]
+name = "consolidate"
+steps = 200000
+output_interval = 500
+[stages.consolidate]
+pressure = "100 kPa"
+friction = 0.1
+)");
+    expect_isotropic_at(o, "walls", 1e5);
+}
+
+TEST_F(Consolidation, LowerPreparationFrictionGivesADenserSample) {
+    double previous = 0.0;
+    for (double mu : {0.3, 0.2, 0.1, 0.0}) {
+        const std::string name = "mu" + std::to_string(static_cast<int>(mu * 10));
+        const auto o = run(name, std::string(materials) + periodic_sample(500, 14, narrow_grading) +
+                                     consolidation("friction = " + std::to_string(mu) + "\n"));
+        ASSERT_EQ(o.status, 0) << o.log;
+        const double e = stage(o).at("void_ratio").get<double>();
+        if (mu < 0.3) {
+            EXPECT_LT(e, previous) << "mu_prep " << mu;
+        }
+        previous = e;
+    }
+}
+
+TEST_F(Consolidation, TargetVoidRatioIsHitWithinTolerance) {
+    // The range starts above 0: a frictionless sample is slow to come to rest.
+    const auto o = run("target", std::string(materials) + periodic_sample(2000, 18, narrow_grading) +
+                                     consolidation("target_void_ratio = 0.62\n"
+                                                   "friction_range = [0.05, 0.3]\n"));
+    ASSERT_EQ(o.status, 0) << o.log;
+    const json& results = stage(o).at("results");
+    EXPECT_NEAR(stage(o).at("void_ratio").get<double>(), 0.62, 0.005);
+    EXPECT_NEAR(results.at("void_ratio").get<double>(), 0.62, 0.005);
+    EXPECT_GE(results.at("trials").size(), 2u);  // the ends of the range, at least
+    EXPECT_GT(results.at("friction_prep").get<double>(), 0.05);
+    EXPECT_LT(results.at("friction_prep").get<double>(), 0.3);
+}
+
+TEST_F(Consolidation, TargetDenserThanRandomClosePackingIsRefused) {
+    const auto o = run("rcp", std::string(materials) +
+                                  periodic_sample(500, 14, R"({ diameter = "1.2 mm" })") +
+                                  consolidation("target_void_ratio = 0.40\n"
+                                                "friction_range = [0, 0.3]\n"));
+    EXPECT_EQ(o.status, 2) << o.log;
+    EXPECT_NE(o.log.find("target_void_ratio: expected a void ratio this grading reaches"),
+              std::string::npos)
+        << o.log;
+    EXPECT_NE(o.log.find("gives e from"), std::string::npos) << o.log;
+    EXPECT_EQ(o.summary.at("status"), "failed");
+}
+
+}  // namespace
