@@ -1,6 +1,8 @@
 #include "grainlab/core/particles.hpp"
 
+#include <algorithm>
 #include <numbers>
+#include <numeric>
 
 namespace grainlab {
 
@@ -54,6 +56,14 @@ double ParticleStore::solid_volume() const {
     double v = 0.0;
     for (double r : radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
     return v;
+}
+
+std::vector<std::size_t> ParticleStore::id_order() const {
+    std::vector<std::size_t> order(size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return id[a] < id[b]; });
+    return order;
 }
 
 }  // namespace grainlab

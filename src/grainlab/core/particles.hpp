@@ -33,6 +33,9 @@ struct ParticleStore {
     // Reorders every array so that new index k holds the particle previously at order[k].
     void permute(std::span<const std::size_t> order);
 
+    // Storage indices in ascending id order (the order of output files).
+    std::vector<std::size_t> id_order() const;
+
     double solid_volume() const;
 };
 

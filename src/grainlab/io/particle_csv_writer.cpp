@@ -2,22 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <iterator>
-#include <numeric>
 
 namespace grainlab::io {
 
 void write_particle_csv(std::ostream& out, const ParticleStore& p,
                         const std::vector<contact::Material>& materials) {
-    // Storage order changes with spatial sorting; id order does not.
-    std::vector<std::size_t> order(p.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
     fmt::memory_buffer text;
     fmt::format_to(std::back_inserter(text), "x,y,z,r,vx,vy,vz,wx,wy,wz,material\n");
-    for (std::size_t i : order) {
+    // Storage order changes with spatial sorting; id order does not.
+    for (std::size_t i : p.id_order()) {
         const Vec3 &x = p.position[i], &v = p.velocity[i], &w = p.angular_velocity[i];
         fmt::format_to(std::back_inserter(text), "{},{},{},{},{},{},{},{},{},{},{}\n", x.x, x.y,
                        x.z, p.radius[i], v.x, v.y, v.z, w.x, w.y, w.z,
