@@ -1,0 +1,49 @@
+#pragma once
+// The geometry and kinematics of a particle pair as a contact law sees them: branch vector to
+// j's periodic image, unit normal, overlap, lever arms and the relative velocity of the
+// contact points (with the affine part of a deforming cell). Shared by the readers of the
+// present contact state; it mirrors the force sweep (contact_forces.hpp).
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+#include "grainlab/contact/contact_state.hpp"
+#include "grainlab/core/particles.hpp"
+
+namespace grainlab::engine {
+
+struct PairGeometry {
+    Vec3 branch;  // x_j + shift - x_i: from i's centre to the centre of j's image
+    Vec3 normal;  // unit, from i towards j
+    double overlap = 0.0;
+    double arm_i = 0.0, arm_j = 0.0;  // centre to contact point (radius less half the overlap)
+};
+
+// The geometry of i and j's image shifted by `shift`; empty when they do not touch.
+inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::uint32_t i,
+                                                 std::uint32_t j, const Vec3& shift) {
+    const Vec3 branch = p.position[j] + shift - p.position[i];
+    const double reach = p.radius[i] + p.radius[j];
+    const double dist2 = norm2(branch);
+    if (dist2 >= reach * reach) return std::nullopt;
+    const double dist = std::sqrt(dist2);
+    const double overlap = reach - dist;
+    return PairGeometry{branch, branch * (1.0 / dist), overlap, p.radius[i] - 0.5 * overlap,
+                        p.radius[j] - 0.5 * overlap};
+}
+
+// `velocity_gradient` is the diagonal of the cell's velocity gradient, or null when the cell
+// does not deform.
+inline contact::ContactKinematics pair_kinematics(const ParticleStore& p, std::uint32_t i,
+                                                  std::uint32_t j, const PairGeometry& g,
+                                                  const Vec3* velocity_gradient, double time_step) {
+    Vec3 v_rel = p.velocity[i] - p.velocity[j] +
+                 cross(p.angular_velocity[i] * g.arm_i + p.angular_velocity[j] * g.arm_j, g.normal);
+    if (velocity_gradient)  // j moves by L l relative to i in the affine field
+        v_rel -= Vec3{velocity_gradient->x * g.branch.x, velocity_gradient->y * g.branch.y,
+                      velocity_gradient->z * g.branch.z};
+    const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
+    return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
+}
+
+}  // namespace grainlab::engine
