@@ -86,6 +86,7 @@ struct Stage {
     std::optional<long long> steps;  // exactly one of steps and duration is set
     std::optional<double> duration;  // s
     long long output_interval = 100;
+    long long vtk_interval = 0;  // steps between VTK snapshots ([output]); 0 = none
     // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
     // walls not named keep the velocity they had.
     std::vector<std::pair<std::size_t, Vec3>> wall_velocities;

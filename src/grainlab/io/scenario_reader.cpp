@@ -426,13 +426,26 @@ Scenario read_scenario(const std::filesystem::path& file) {
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
 
     long long interval = default_output_interval;
-    if (auto out = root.optional_table("output")) {
-        out->accept_only({"interval"});
+    std::optional<TableReader> out = root.optional_table("output");
+    std::optional<long long> vtk_interval;
+    if (out) {
+        out->accept_only({"interval", "vtk_interval"});
         interval = out->optional_integer("interval", 1).value_or(interval);
+        vtk_interval = out->optional_integer("vtk_interval", 1);
     }
     std::set<std::string> stage_names;
     for (auto& t : root.array_of_tables("stages"))
         s.stages.push_back(read_stage(t, interval, stage_names, s));
+    // Snapshots are taken on observed steps, so that each one has its row in the time series.
+    for (std::size_t k = 0; k < s.stages.size() && vtk_interval; ++k) {
+        Stage& stage = s.stages[k];
+        if (!stage.consolidate && *vtk_interval % stage.output_interval != 0)
+            out->fail("vtk_interval",
+                      fmt::format("a multiple of stages[{}].output_interval ({})", k,
+                                  stage.output_interval),
+                      std::to_string(*vtk_interval));
+        stage.vtk_interval = *vtk_interval;
+    }
     if (s.stages.empty())
         root.fail_missing("stages", "at least one [[stages]] table (name and steps or time)");
     return s;

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <optional>
+
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
@@ -10,6 +12,7 @@
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
 #include "grainlab/lab/stage_runner.hpp"
+#include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
 namespace {
@@ -72,6 +75,8 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 std::filesystem::remove(outdir / name);
                 std::filesystem::remove(outdir / (name + ".partial"));
             }
+        for (const io::Stage& stage : scenario.stages)
+            remove_vtk_snapshots(outdir / "vtk", stage.name);
         PreparedRun run = prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
         summary.set_run(run.time_step, sim);
@@ -89,12 +94,15 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
             const std::filesystem::path final_particles =
                 outdir / ("sample-" + stage.name + ".csv");
             io::StageSeriesCsv series(csv, with_stress);
+            std::optional<VtkSnapshots> snapshots;
+            if (stage.vtk_interval > 0)
+                snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
             const StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
-                                     series, log);
+                                     series, log, snapshots ? &*snapshots : nullptr);
                 } catch (const InputError& e) {
                     throw InputError(fmt::format("{}: stages[{}] ('{}'): {}",
                                                  scenario_file.string(), k, stage.name, e.what()));

@@ -50,7 +50,7 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
 }
 
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress) {
+                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots) {
     StageResult r;
     r.name = stage.name;
     r.first_step = sim.step_count();
@@ -68,6 +68,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         series.write_row(row.step, row.time, row.observation, row.ledger);
     };
     const long long interval = stage.output_interval;
+    if (snapshots) snapshots->take(sim);
     if (stage.consolidate) {
         fmt::print(progress, "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
                              "equilibrium, checked every {} steps\n",
@@ -83,10 +84,12 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         advance(sim, stage.name, steps, interval,
                 [&](const engine::Simulation& s) {
                     write(SeriesRow::of(s));
+                    if (snapshots) snapshots->at_observed_step(s);
                     return false;
                 },
                 progress);
     }
+    if (snapshots) snapshots->take(sim);
     r.steps = sim.step_count() - r.first_step;
     r.last_step = sim.step_count();
     r.end_time = sim.time();

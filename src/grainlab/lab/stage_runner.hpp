@@ -13,6 +13,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/stage_series_csv.hpp"
+#include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
 
@@ -53,8 +54,11 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
                   std::ostream& progress);
 
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
-// series is left as <stage>.csv.partial.
+// series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the
+// first step, on the observed steps the snapshots ask for and at the last step (only the
+// first and last of a consolidation, whose trials may be discarded).
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress);
+                      io::StageSeriesCsv& series, std::ostream& progress,
+                      VtkSnapshots* snapshots = nullptr);
 
 }  // namespace grainlab::lab
