@@ -71,7 +71,8 @@ void remove_vtk_snapshots(const std::filesystem::path& folder, const std::string
     if (!std::filesystem::is_directory(folder, ec)) return;
     std::vector<std::filesystem::path> stale;
     for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-        std::string_view name = entry.path().filename().native();
+        const std::string file_name = entry.path().filename().string();
+        std::string_view name = file_name;
         if (name.ends_with(".partial")) name.remove_suffix(std::string_view(".partial").size());
         if (!name.starts_with(stage)) continue;
         const std::string_view rest = name.substr(stage.size());
