@@ -38,6 +38,15 @@ target_link_libraries(grainlab_core PUBLIC fmt::fmt tomlplusplus::tomlplusplus n
 add_executable(grainlab apps/grainlab/main.cpp)
 target_link_libraries(grainlab PRIVATE grainlab_core CLI11::CLI11)
 
+# `grainlab report` runs share/grainlab/report.py (matplotlib) with the system Python: from
+# PREFIX/share/grainlab when installed, else from this source tree.
+include(GNUInstallDirs)
+set(GRAINLAB_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib, for grainlab report")
+set_source_files_properties(src/grainlab/report/report_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GRAINLAB_REPORT_SCRIPT_SOURCE=\"${CMAKE_SOURCE_DIR}/share/grainlab/report.py\";GRAINLAB_REPORT_SCRIPT_INSTALLED=\"${CMAKE_INSTALL_DATADIR}/grainlab/report.py\";GRAINLAB_PYTHON=\"${GRAINLAB_PYTHON}\"")
+install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
+
 enable_testing()
 find_package(GTest REQUIRED)
 include(GoogleTest)

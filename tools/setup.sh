@@ -7,7 +7,7 @@ GRAINLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
 GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
                    nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-                   libomp-dev python3 python3-numpy)
+                   libomp-dev python3 python3-numpy python3-matplotlib)
 
 grainlab_install_packages() {
     local missing=()

@@ -1,13 +1,18 @@
 // The grainlab command line: parses arguments and hands over to grainlab::lab.
-//   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical)
+//   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical),
+//                                          then the report of OUTDIR unless --no-report
+//   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
 //   grainlab --version
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/commands.hpp"
+#include "grainlab/report/report_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
@@ -18,8 +23,15 @@ int main(int argc, char** argv) {
     CLI::App* run = app.add_subcommand("run", "run every stage of a scenario");
     run->add_option("scenario", run_scenario, "scenario file (TOML)")->required();
     run->add_option("-o,--output", run_outdir, "output folder")->required();
+    bool no_report = false;
+    run->add_flag("--no-report", no_report, "do not write report.html and the figures");
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
     check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
+    std::vector<std::string> report_folders;
+    std::string report_outdir;
+    CLI::App* report = app.add_subcommand("report", "figures and report.html of run folders");
+    report->add_option("folders", report_folders, "run folders (several: overlaid)")->required();
+    report->add_option("-o,--output", report_outdir, "report folder (default: the one folder)");
 
     try {
         app.parse(argc, argv);
@@ -27,6 +39,15 @@ int main(int argc, char** argv) {
         const int status = app.exit(e);  // prints help, version or the usage error
         return status == 0 ? 0 : grainlab::exit_input_error;
     }
-    if (*run) return grainlab::lab::run_command(run_scenario, run_outdir, std::cerr);
+    if (*run) {
+        const int status = grainlab::lab::run_command(run_scenario, run_outdir, std::cerr);
+        if (status == 0 && !no_report) grainlab::report::report_after_run(run_outdir, std::cerr);
+        return status;
+    }
+    if (*report) {
+        const std::vector<std::filesystem::path> folders(report_folders.begin(),
+                                                         report_folders.end());
+        return grainlab::report::report_command(folders, report_outdir, std::cerr);
+    }
     return grainlab::lab::check_command(check_scenario, std::cout, std::cerr);
 }

@@ -1,0 +1,705 @@
+#!/usr/bin/python3
+"""Figures of grainlab run folders and a self-contained HTML report that embeds them.
+
+    report.py FOLDER [FOLDER ...] [-o OUTDIR]
+
+OUTDIR (FOLDER when there is one folder and no -o) receives report.html, the figures as
+report/<stage>-<figure>.png and report/manifest.json (per figure: its file, stage, size in bytes
+and the number of distinct colours drawn). With several folders the curves of the
+stages of the same name are overlaid and the critical-state line is fitted to the end points
+of the folders whose last shear stage ends at a steady state (OUTDIR/critical_state.json).
+
+What each figure shows, and the definitions behind it, is in docs/report.md.
+Exit status: 0; 2 for bad arguments (a folder or its summary.json missing or unreadable);
+4 when matplotlib or numpy is not installed.
+"""
+import argparse
+import base64
+import csv
+import html
+import json
+import math
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+
+try:
+    import numpy as np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError as missing:
+    print(f"grainlab report: {missing.name} is not installed "
+          "(Debian: apt-get install python3-matplotlib)", file=sys.stderr)
+    sys.exit(4)
+
+EXIT_BAD_INPUT = 2
+DPI = 100
+FIGURE_SIZE = (6.4, 3.3)
+LEDGER_TERMS = ["W_boundary", "W_gravity", "E_kin_t", "E_kin_r", "E_strain_n", "E_strain_t",
+                "E_friction", "E_damp_local", "E_damp_viscous", "E_damp_contact"]
+# Where |W_boundary| is below this fraction of its largest value the error is not divided by
+# it (it starts at zero), paper 002 Fig 5.
+ERROR_DENOMINATOR_FLOOR = 1e-3
+# Steady state at the end of a shear stage, as analysis/steady_state.hpp defines it.
+STEADY_WINDOW_AXIAL_STRAIN = 0.05
+STEADY_MAX_STRESS_RATIO_CHANGE = 0.02
+STEADY_MAX_DILATANCY_RATE = 0.02
+SHEAR_MIN_STRESS_RATIO = 0.1  # a stage reaching this eta is a shear stage
+REFERENCE_PRESSURE = 1000.0  # Pa, p_ref of Gamma (analysis/critical_state_line.hpp)
+LINE_STYLES = ["-", "--", ":", "-."]
+
+
+class BadInput(Exception):
+    """An argument the report cannot use; the message names the path."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading run folders
+
+@dataclass
+class Series:
+    """The time series of one stage of one run: named columns of equal length."""
+    columns: dict
+    partial: bool
+
+    def has(self, name):
+        return name in self.columns and np.isfinite(self.columns[name]).any()
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def __len__(self):
+        return len(self.columns.get("step", []))
+
+
+@dataclass
+class Run:
+    folder: Path
+    label: str
+    summary: dict
+    series: dict = field(default_factory=dict)   # stage name -> Series, in stage order
+    results: dict = field(default_factory=dict)  # stage name -> summary stage entry
+    notes: list = field(default_factory=list)
+
+    @property
+    def complete(self):
+        return self.summary.get("status") == "complete" and not any(
+            s.partial for s in self.series.values())
+
+
+def read_table(path):
+    """Columns of a CSV as float arrays; a row cut short by an interrupted write is dropped."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    if not rows:
+        return {}
+    header, values = rows[0], []
+    for row in rows[1:]:
+        try:
+            if len(row) == len(header):
+                values.append([float(cell) for cell in row])
+        except ValueError:
+            continue
+    data = np.array(values, dtype=float).reshape(len(values), len(header))
+    return {name: data[:, k] for k, name in enumerate(header)}
+
+
+def stage_names(summary, folder):
+    """Stage names in run order: completed, scheduled (scenario echo), then stray partials."""
+    names = [s.get("name") for s in summary.get("stages", [])]
+    names += [s.get("name") for s in summary.get("scenario", {}).get("stages", [])
+              if isinstance(s, dict)]
+    names.append(summary.get("failed_stage"))
+    names += sorted(p.name[:-len(".csv.partial")] for p in folder.glob("*.csv.partial")
+                    if not p.name.startswith("sample-"))
+    return [n for k, n in enumerate(names) if isinstance(n, str) and n and n not in names[:k]]
+
+
+def read_run(folder, label):
+    if not folder.is_dir():
+        raise BadInput(f"{folder}: no such folder")
+    summary_path = folder / "summary.json"
+    if not summary_path.is_file():
+        raise BadInput(f"{summary_path}: no summary.json (is this a grainlab run folder?)")
+    try:
+        summary = json.loads(summary_path.read_text())
+    except (OSError, ValueError) as e:
+        raise BadInput(f"{summary_path}: cannot read it: {e}") from e
+    if not isinstance(summary, dict):
+        raise BadInput(f"{summary_path}: not a grainlab summary (expected a JSON object)")
+    run = Run(folder, label, summary)
+    run.results = {s["name"]: s for s in summary.get("stages", []) if isinstance(s, dict)
+                   and "name" in s}
+    if summary.get("status") != "complete":
+        reason = summary.get("error", "the run did not finish")
+        run.notes.append(f"run status '{summary.get('status', 'unknown')}': {reason}")
+    for name in stage_names(summary, folder):
+        add_stage_series(run, name)
+    return run
+
+
+def add_stage_series(run, name):
+    complete, partial = run.folder / f"{name}.csv", run.folder / f"{name}.csv.partial"
+    path = complete if complete.is_file() else partial if partial.is_file() else None
+    if path is None:
+        run.notes.append(f"stage '{name}': no time series (the stage did not start)")
+        return
+    try:
+        columns = read_table(path)
+    except (OSError, ValueError) as e:
+        run.notes.append(f"stage '{name}': {path.name} unreadable ({e})")
+        return
+    run.series[name] = Series(columns, partial=path is partial)
+    if path is partial:
+        run.notes.append(f"stage '{name}': partial time series ({path.name}, "
+                         f"{len(run.series[name])} rows), the stage did not finish")
+
+
+def run_labels(folders):
+    """Folder names, or their full paths where two names clash."""
+    names = [f.resolve().name or str(f) for f in folders]
+    return [n if names.count(n) == 1 else str(f) for n, f in zip(names, folders)]
+
+
+# ---------------------------------------------------------------------------------------------
+# Figures. Each takes the series of one stage from every run ([(label, Series)]) and returns a
+# matplotlib figure, or a string saying why there is nothing to draw.
+
+def abscissa(entries):
+    """Axial strain in % where every run has it (and it moves), else time; both from the
+    start of the stage (the columns count from the start of the run)."""
+    if all(s.has("axial_strain") and np.ptp(s["axial_strain"]) > 0 for _, s in entries):
+        return "axial_strain", "axial strain ε_a in the stage (%)", 100.0
+    return "time", "time in the stage (s)", 1.0
+
+
+def accumulates(column):
+    """Strain, work, dissipation and the balance error are counted from the start of the run;
+    the figures show what the stage added (stored and kinetic energies are states: as is)."""
+    return column in ("eps_v", "energy_error", "E_friction") or column.startswith(("W_", "E_damp_"))
+
+
+def from_stage_start(values):
+    return values - values[0]
+
+
+def stage_values(s, column):
+    return from_stage_start(s[column]) if accumulates(column) else s[column]
+
+
+def draw(ax, entries, quantities, x, y_scale=1.0):
+    """Curves of `quantities` ([(column, legend)]) against x, one per run and quantity.
+
+    One quantity: a colour per run. Several: a colour per quantity, a line style per run."""
+    x_column, _, x_scale = x
+    one = len(quantities) == 1
+    drawn = False
+    for r, (label, s) in enumerate(entries):
+        for k, (column, legend) in enumerate(quantities):
+            if not s.has(column):
+                continue
+            name = label if one else (legend if len(entries) == 1 else f"{legend} ({label})")
+            ax.plot(from_stage_start(s[x_column]) * x_scale, stage_values(s, column) * y_scale,
+                    color=f"C{r if one else k}",
+                    linestyle="-" if one else LINE_STYLES[r % len(LINE_STYLES)],
+                    marker="." if len(s) < 30 else None, label=name)
+            drawn = True
+    if drawn and (len(entries) > 1 or len(quantities) > 1):
+        ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+    return drawn
+
+
+def with_column(entries, name, compute):
+    """The entries with one more column, compute(series) (None leaves it out)."""
+    extended = []
+    for label, s in entries:
+        values = compute(s)
+        columns = s.columns if values is None else {**s.columns, name: values}
+        extended.append((label, Series(columns, s.partial)))
+    return extended
+
+
+def panels(rows, columns=1, width=FIGURE_SIZE[0], row_height=2.4, sharex=True, **subplot_kw):
+    """A figure of rows x columns axes with margins fixed in inches (a layout engine would
+    cost more than the drawing)."""
+    height = rows * row_height + 0.9
+    fig, axes = plt.subplots(rows, columns, figsize=(width, height), dpi=DPI, squeeze=False,
+                             sharex=sharex, subplot_kw=subplot_kw or None)
+    fig.subplots_adjust(left=0.85 / width, right=1 - 0.3 / width, bottom=0.55 / height,
+                        top=1 - 0.35 / height, hspace=0.45 if subplot_kw else 0.12,
+                        wspace=0.35)
+    return fig, list(axes.flat)
+
+
+def figure_stress(entries):
+    if not any(s.has("q") for _, s in entries):
+        return "no stress columns (the boundaries do not define the sample's volume)"
+    x = abscissa(entries)
+    fig, (top, bottom) = panels(2)
+    draw(top, entries, [("eta", "η = q/p′")], x)
+    top.set_ylabel("stress ratio η = q/p′")
+    draw(bottom, entries, [("q", "q")], x, y_scale=1e-3)
+    bottom.set_ylabel("deviator stress q (kPa)")
+    bottom.set_xlabel(x[1])
+    return fig
+
+
+def figure_volumetric(entries):
+    if not any(s.has("eps_v") for _, s in entries):
+        return "no strain columns (the boundaries do not define the sample's volume)"
+    x = abscissa(entries)
+    fig, (ax,) = panels(1)
+    draw(ax, entries, [("eps_v", "ε_v")], x, y_scale=100.0)
+    ax.set_ylabel("volumetric strain ε_v in the stage (%), compression +")
+    ax.set_xlabel(x[1])
+    return fig
+
+
+def figure_energy(entries):
+    terms = [t for t in LEDGER_TERMS
+             if any(s.has(t) and np.abs(stage_values(s, t)).max() > 0 for _, s in entries)]
+    if not terms:
+        return "no energy ledger columns"
+    x = abscissa(entries)
+    fig, (ax,) = panels(1)
+    draw(ax, entries, [(t, t) for t in terms], x)
+    ax.set_ylabel("energy (J)")
+    ax.set_xlabel(x[1])
+    return fig
+
+
+def error_percent(s):
+    """100 x the stage's energy_error / the stage's W_boundary where that is not ~0 (it starts
+    at zero), else NaN; with no boundary work at all, the largest ledger term of each row."""
+    if not s.has("energy_error"):
+        return None
+    error = stage_values(s, "energy_error")
+    reference = np.abs(stage_values(s, "W_boundary")) if s.has("W_boundary") else 0 * error
+    if reference.max() <= 0:
+        present = [np.abs(stage_values(s, t)) for t in LEDGER_TERMS if s.has(t)]
+        reference = np.max(present, axis=0) if present else reference
+    floor = ERROR_DENOMINATOR_FLOOR * reference.max()
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(reference > floor, 100.0 * error / reference, np.nan)
+
+
+def figure_energy_error(entries):
+    if not any(s.has("energy_error") for _, s in entries):
+        return "no energy_error column"
+    x = abscissa(entries)
+    fig, (ax,) = panels(1)
+    entries = with_column(entries, "error_percent", error_percent)
+    if not draw(ax, entries, [("error_percent", "error")], x):
+        plt.close(fig)
+        return "the ledger terms are all zero: no energy balance to check"
+    uses_boundary = all(s.has("W_boundary") and np.ptp(s["W_boundary"]) > 0 for _, s in entries)
+    ax.set_ylabel("energy_error (% of " +
+                  ("W_boundary)" if uses_boundary else "the largest ledger term)"))
+    ax.set_xlabel(x[1])
+    return fig
+
+
+def figure_coordination(entries):
+    if not any(s.has("Z") for _, s in entries):
+        return "no coordination columns"
+    x = abscissa(entries)
+    fig, (top, bottom) = panels(2)
+    draw(top, entries, [("Z", "Z"), ("Zm", "Z_m")], x)
+    top.set_ylabel("coordination Z, Z_m")
+    draw(bottom, entries, [("sliding_fraction", "sliding")], x)
+    bottom.set_ylabel("sliding fraction")
+    bottom.set_xlabel(x[1])
+    return fig
+
+
+def figure_fabric(entries):
+    if not any(s.has("fabric_dev") for _, s in entries):
+        return ("no deviatoric fabric columns (fabric_dev, fabric_dev_sliding) in the time "
+                "series")
+    x = abscissa(entries)
+    fig, (ax,) = panels(1)
+    draw(ax, entries, [("fabric_dev", "all contacts"), ("fabric_dev_sliding", "sliding")], x)
+    ax.set_ylabel("deviatoric fabric λ_max − λ_min")
+    ax.set_xlabel(x[1])
+    return fig
+
+
+def work_columns(entries):
+    """Work-equation and work-split columns: any W_* beyond the ledger's."""
+    names = []
+    for _, s in entries:
+        names += [c for c in s.columns if c.startswith("W_") and c not in LEDGER_TERMS
+                  and c not in names and s.has(c)]
+    return names
+
+
+def split_sum(s):
+    if s.has("W_volumetric") and s.has("W_distortional"):
+        return s["W_volumetric"] + s["W_distortional"]
+    return None
+
+
+def figure_work(entries):
+    extra = work_columns(entries)
+    if not extra:
+        return ("no work columns (W_volumetric, W_distortional or work equations) in the time "
+                "series")
+    x = abscissa(entries)
+    fig, (ax,) = panels(1)
+    entries = with_column(entries, "W_split_sum", split_sum)
+    quantities = [(c, c) for c in ["W_boundary"] + extra + ["E_friction"]]
+    quantities.append(("W_split_sum", "W_volumetric + W_distortional"))
+    draw(ax, entries, quantities, x)
+    ax.set_ylabel("work (J) in the stage")
+    ax.set_xlabel(x[1])
+    return fig
+
+
+FIGURES = [
+    ("stress", figure_stress, "Stress ratio η = q/p′ and deviator stress q (paper 002 Fig 3a)"),
+    ("volumetric", figure_volumetric, "Volumetric strain ε_v (paper 002 Fig 3b)"),
+    ("energy", figure_energy, "Energy ledger terms (paper 002 Fig 6)"),
+    ("energy-error", figure_energy_error,
+     "Energy balance error as a percentage of the boundary work (paper 002 Fig 5)"),
+    ("coordination", figure_coordination,
+     "Coordination number Z, mechanical coordination number Z_m and sliding fraction "
+     "(paper 002 Fig 4)"),
+    ("fabric", figure_fabric, "Deviatoric fabric of all and of sliding contacts "
+     "(paper 002 Fig 12)"),
+    ("work", figure_work, "Boundary work, its volumetric and distortional parts and the work "
+     "equations, with frictional dissipation (paper 002 Figs 7 and 15)"),
+]
+
+
+# ---------------------------------------------------------------------------------------------
+# Rose diagrams: <stage>-rose.csv or rose-<stage>.csv with columns plane (xy, xz, yz), bin
+# (0..17, 10 degrees each) and one column per quantity.
+
+ROSE_QUANTITIES = [("friction_dissipation", "frictional dissipation (J), Fig 8"),
+                   ("contacts", "contacts, Fig 10"),
+                   ("mean_normal_force", "mean |F_n| (N), Fig 10"),
+                   ("sliding_fraction", "sliding fraction, Fig 11")]
+ROSE_PLANES = ["xy", "xz", "yz"]
+
+
+def rose_file(run, stage):
+    for name in (f"{stage}-rose.csv", f"rose-{stage}.csv"):
+        if (run.folder / name).is_file():
+            return run.folder / name
+    return None
+
+
+def read_rose(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    table = {}
+    for row in rows:
+        plane, k = row.get("plane", "").strip(), int(float(row["bin"]))
+        for column, _ in ROSE_QUANTITIES:
+            if row.get(column) not in (None, ""):
+                table.setdefault(column, {}).setdefault(plane, {})[k] = float(row[column])
+    return table
+
+
+def figure_rose(path):
+    table = read_rose(path)
+    quantities = [(c, legend) for c, legend in ROSE_QUANTITIES if c in table]
+    if not quantities:
+        return f"{path.name}: none of the columns {', '.join(c for c, _ in ROSE_QUANTITIES)}"
+    fig, axes = panels(len(quantities), 3, width=7.5, sharex=False, projection="polar")
+    width = math.pi / 18
+    for k, (column, legend) in enumerate(quantities):
+        for ax, plane in zip(axes[3 * k:3 * k + 3], ROSE_PLANES):
+            bins = table[column].get(plane, {})
+            theta = np.array([(k + 0.5) * width for k in bins] * 2)
+            theta[len(bins):] += math.pi  # a direction and its opposite: the rose is symmetric
+            ax.bar(theta, list(bins.values()) * 2, width=width, color="C0", edgecolor="k",
+                   linewidth=0.3)
+            ax.set_title(f"{plane[0]}–{plane[1]}: {legend}", fontsize="small")
+            ax.set_yticklabels([])
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Critical state: end points of the last shear stage of each run, and the fitted line.
+
+def last_shear_stage(run):
+    for name in reversed(list(run.series)):
+        s = run.series[name]
+        if s.has("eta") and s.has("axial_strain") and np.nanmax(np.abs(s["eta"])) >= \
+                SHEAR_MIN_STRESS_RATIO:
+            return name
+    return None
+
+
+def fitted_slope(x, y):
+    if np.ptp(x) <= 0:
+        return math.inf
+    return float(np.polyfit(x, y, 1)[0])
+
+
+def end_point(run):
+    """(stage, {p, q, e, steady, ...}) at the end of the run's last shear stage, or None."""
+    stage = last_shear_stage(run)
+    if stage is None:
+        return None
+    s = run.series[stage]
+    ea = s["axial_strain"]
+    window = ea >= ea[-1] - STEADY_WINDOW_AXIAL_STRAIN
+    long_enough = np.ptp(ea) >= STEADY_WINDOW_AXIAL_STRAIN and window.sum() >= 2
+    stress_change = fitted_slope(ea[window], s["eta"][window]) * STEADY_WINDOW_AXIAL_STRAIN
+    dilatancy = fitted_slope(ea[window], s["eps_v"][window]) if s.has("eps_v") else math.inf
+    steady = bool(long_enough and not s.partial
+                  and abs(stress_change) <= STEADY_MAX_STRESS_RATIO_CHANGE
+                  and abs(dilatancy) <= STEADY_MAX_DILATANCY_RATE)
+    point = {"folder": str(run.folder), "stage": stage, "steady_state": steady,
+             "stress_ratio_change": stress_change, "dilatancy_rate": dilatancy,
+             "p": float(np.mean(s["p"][window])), "q": float(np.mean(s["q"][window]))}
+    if s.has("void_ratio"):
+        point["void_ratio"] = float(np.mean(s["void_ratio"][window]))
+    return point
+
+
+def fit_critical_state(points):
+    """q = M p' through the origin; e = Gamma - lambda ln(p'/p_ref) by least squares."""
+    p = np.array([pt["p"] for pt in points])
+    q = np.array([pt["q"] for pt in points])
+    e = np.array([pt["void_ratio"] for pt in points])
+    log_p = np.log(p / REFERENCE_PRESSURE)
+    slope, intercept = np.polyfit(log_p, e, 1)
+    residual = e - (intercept + slope * log_p)
+    spread = np.sum((e - e.mean()) ** 2)
+    return {"M": float(np.dot(p, q) / np.dot(p, p)), "Gamma": float(intercept),
+            "lambda": float(-slope), "reference_pressure": REFERENCE_PRESSURE,
+            "r_squared_void_ratio": float(1 - np.sum(residual ** 2) / spread) if spread > 0
+            else 1.0}
+
+
+def critical_state(runs):
+    points, excluded = [], []
+    for run in runs:
+        point = end_point(run)
+        if point is None:
+            excluded.append({"folder": str(run.folder), "reason": "no shear stage"})
+        elif not point["steady_state"] or "void_ratio" not in point or point["p"] <= 0:
+            excluded.append({**point, "reason": "the last shear stage does not end at a "
+                             "steady state" if not point["steady_state"] else "no void ratio"})
+        else:
+            points.append(point)
+    result = {"points": points, "excluded": excluded, "fitted": False}
+    if len({round(pt["p"], 6) for pt in points}) < 2:
+        result["reason"] = "fewer than two steady end points at distinct p′"
+        return result
+    result.update(fit_critical_state(points), fitted=True)
+    return result
+
+
+def figure_critical_state(result):
+    pts = result["points"]
+    p = np.array([pt["p"] for pt in pts])
+    fig, (left, right) = panels(1, 2, width=FIGURE_SIZE[0] * 1.4, row_height=3.1, sharex=False)
+    line_p = np.geomspace(p.min() / 1.5, p.max() * 1.5, 50)
+    left.semilogx(p * 1e-3, [pt["void_ratio"] for pt in pts], "o", color="C0")
+    left.semilogx(line_p * 1e-3, result["Gamma"] - result["lambda"] *
+                  np.log(line_p / REFERENCE_PRESSURE), "-", color="C1", label="CSL")
+    left.set(xlabel="p′ (kPa)", ylabel="void ratio e", title="e – ln p′ (paper 002 Fig 2a)")
+    right.plot(p * 1e-3, [pt["q"] * 1e-3 for pt in pts], "o", color="C0")
+    right.plot([0, line_p.max() * 1e-3], [0, result["M"] * line_p.max() * 1e-3], "-",
+               color="C1", label=f"q = {result['M']:.3f} p′")
+    right.set(xlabel="p′ (kPa)", ylabel="q (kPa)", title="q – p′ (paper 002 Fig 2b)")
+    for ax in (left, right):
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Output: PNG files, the manifest and the HTML page.
+
+@dataclass
+class Figure:
+    file: str
+    stage: str
+    caption: str
+    png: bytes
+    colours: int
+
+
+def save(fig, path, stage, caption):
+    """Writes the PNG and measures how many distinct colours its canvas holds."""
+    fig.savefig(path, dpi=DPI, metadata={"Software": None})
+    # savefig drew the canvas at the figure's own dpi: its buffer is the image just written.
+    pixels = np.ascontiguousarray(fig.canvas.buffer_rgba()).reshape(-1, 4)
+    colours = len(np.unique(pixels.view(np.uint32)))
+    plt.close(fig)
+    return Figure(path.name, stage, caption, path.read_bytes(), colours)
+
+
+def stage_order(runs):
+    names = []
+    for run in runs:
+        names += [n for n in run.series if n not in names]
+    return names
+
+
+def render_stage(runs, stage, figure_dir, notes):
+    entries = [(run.label, run.series[stage]) for run in runs if stage in run.series]
+    figures = []
+    for key, make, caption in FIGURES:
+        fig = make(entries)
+        if isinstance(fig, str):
+            notes.append(f"{key}: {fig}")
+            continue
+        figures.append(save(fig, figure_dir / f"{stage}-{key}.png", stage, caption))
+    for run in runs:
+        path = rose_file(run, stage)
+        if path is None:
+            continue
+        fig = figure_rose(path)
+        suffix = "" if len(runs) == 1 else f"-{len(figures)}"
+        if isinstance(fig, str):
+            notes.append(f"rose diagrams: {fig}")
+        else:
+            figures.append(save(fig, figure_dir / f"{stage}-rose{suffix}.png", stage,
+                                f"Rose diagrams of {run.label} (paper 002 Figs 8, 10, 11)"))
+    if not any(rose_file(run, stage) for run in runs):
+        notes.append(f"rose diagrams: no {stage}-rose.csv in the run folder")
+    return figures
+
+
+def table_html(rows):
+    cells = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(format_value(v))}"
+                    "</td></tr>" for k, v in rows)
+    return f"<table>{cells}</table>"
+
+
+def format_value(v):
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    if isinstance(v, (dict, list)):
+        return json.dumps(v)
+    return str(v)
+
+
+SUMMARY_KEYS = ["steps", "rows", "Z", "Zm", "sliding_fraction", "p", "q", "eta", "void_ratio",
+                "energy_error_rel"]
+
+
+def stage_table(run, stage):
+    entry = run.results.get(stage)
+    if entry is None:
+        return f"<p class=note>{html.escape(run.label)}: stage not in summary.json " \
+               "(it did not finish).</p>"
+    rows = [(k, entry[k]) for k in SUMMARY_KEYS if k in entry]
+    rows += [(f"results.{k}", v) for k, v in entry.get("results", {}).items()]
+    return f"<h4>{html.escape(run.label)}</h4>" + table_html(rows)
+
+
+def figure_html(fig):
+    data = base64.b64encode(fig.png).decode("ascii")
+    return (f"<figure><img alt='{html.escape(fig.file)}' src='data:image/png;base64,{data}'>"
+            f"<figcaption>{html.escape(fig.caption)} — <code>report/{html.escape(fig.file)}"
+            "</code></figcaption></figure>")
+
+
+def notes_html(notes):
+    if not notes:
+        return ""
+    items = "".join(f"<li>{html.escape(n)}</li>" for n in notes)
+    return f"<ul class=note>{items}</ul>"
+
+
+def critical_state_html(result, figure):
+    if not result["fitted"]:
+        return (f"<h2>Critical state</h2><p class=note>No critical-state line: "
+                f"{html.escape(result['reason'])}.</p>" + excluded_html(result))
+    rows = [("M", result["M"]), ("Gamma (p_ref = 1 kPa)", result["Gamma"]),
+            ("lambda", result["lambda"]), ("R² of e – ln p′", result["r_squared_void_ratio"]),
+            ("end points", len(result["points"]))]
+    return ("<h2>Critical state</h2>" + table_html(rows) + figure_html(figure) +
+            excluded_html(result))
+
+
+def excluded_html(result):
+    return notes_html([f"{pt['folder']}: left out, {pt['reason']}" for pt in result["excluded"]])
+
+
+STYLE = ("body{font-family:sans-serif;max-width:60em;margin:auto;padding:1em}"
+         "img{max-width:100%}table{border-collapse:collapse;margin:.5em 0}"
+         "th,td{border:1px solid #ccc;padding:2px 8px;text-align:left}"
+         ".note{color:#8a4b00}.partial{background:#fff3cd;padding:.5em;border:1px solid #e0b000}")
+
+
+def page_html(runs, sections, header_notes):
+    title = "grainlab report: " + ", ".join(run.label for run in runs)
+    rows = [(run.label, f"{run.summary.get('status', 'unknown')}, grainlab "
+             f"{run.summary.get('grainlab_version', '?')}, {run.summary.get('scenario_file', '')}")
+            for run in runs]
+    banner = "" if all(run.complete for run in runs) else (
+        "<p class=partial>Partial results: at least one run did not finish; its figures show "
+        "what was written before it stopped.</p>")
+    return ("<!DOCTYPE html><html><head><meta charset='utf-8'>"
+            f"<title>{html.escape(title)}</title><style>{STYLE}</style></head><body>"
+            f"<h1>{html.escape(title)}</h1>{banner}{table_html(rows)}{notes_html(header_notes)}"
+            + "".join(sections) + "</body></html>\n")
+
+
+def write_report(runs, outdir):
+    figure_dir = outdir / "report"
+    figure_dir.mkdir(parents=True, exist_ok=True)
+    for old in figure_dir.glob("*.png"):
+        old.unlink()
+    figures, sections = [], []
+    header_notes = [f"{run.label}: {n}" for run in runs for n in run.notes]
+    for stage in stage_order(runs):
+        notes = []
+        stage_figures = render_stage(runs, stage, figure_dir, notes)
+        figures += stage_figures
+        sections.append(f"<h2>Stage '{html.escape(stage)}'</h2>" +
+                        "".join(stage_table(run, stage) for run in runs) +
+                        "".join(figure_html(f) for f in stage_figures) + notes_html(notes))
+    if not figures:
+        header_notes.append("no stage wrote a time series: nothing to plot")
+    manifest = {"partial": not all(run.complete for run in runs)}
+    if len(runs) > 1:
+        result = critical_state(runs)
+        figure = None
+        if result["fitted"]:
+            figure = save(figure_critical_state(result), figure_dir / "critical_state.png",
+                          "", "Critical-state line (paper 002 Fig 2)")
+            figures.append(figure)
+        sections.append(critical_state_html(result, figure))
+        (outdir / "critical_state.json").write_text(json.dumps(result, indent=2) + "\n")
+    manifest["figures"] = [{"file": f.file, "stage": f.stage, "colours": f.colours,
+                            "bytes": len(f.png)} for f in figures]
+    (figure_dir / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+    (outdir / "report.html").write_text(page_html(runs, sections, header_notes))
+    return figures
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(prog="grainlab report", description=__doc__.split("\n")[0])
+    parser.add_argument("folders", nargs="+", type=Path, help="run folders (grainlab run -o)")
+    parser.add_argument("-o", "--output", type=Path, help="report folder")
+    args = parser.parse_args(argv)
+    if len(args.folders) > 1 and args.output is None:
+        print("grainlab report: several folders need -o DIR for the combined report",
+              file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        runs = [read_run(f, label) for f, label in zip(args.folders, run_labels(args.folders))]
+    except BadInput as e:
+        print(f"grainlab report: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    outdir = args.output or args.folders[0]
+    figures = write_report(runs, outdir)
+    partial = "" if all(run.complete for run in runs) else " (partial run)"
+    print(f"report: {outdir / 'report.html'}, {len(figures)} figures{partial}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
