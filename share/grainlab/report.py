@@ -4,8 +4,8 @@
     report.py FOLDER [FOLDER ...] [-o OUTDIR]
 
 OUTDIR (FOLDER when there is one folder and no -o) receives report.html, the figures as
-report/<stage>-<figure>.png and report/manifest.json (per figure: its file, stage, size in bytes
-and the number of distinct colours drawn). With several folders the curves of the
+report/<stage>-<figure>.png and report/manifest.json (per figure: its file, stage, size in bytes,
+the number of distinct colours drawn and of curves). With several folders the curves of the
 stages of the same name are overlaid and the critical-state line is fitted to the end points
 of the folders whose last shear stage ends at a steady state (OUTDIR/critical_state.json).
 
@@ -23,18 +23,33 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+EXIT_BAD_INPUT = 2
+EXIT_NO_MATPLOTLIB = 4
+
+
+def missing_module(error):
+    print(f"grainlab report: {error.name} is not installed (Debian: apt-get install "
+          "python3-matplotlib)", file=sys.stderr)
+    sys.exit(EXIT_NO_MATPLOTLIB)
+
+
 try:
     import numpy as np
-    import matplotlib
+except ImportError as error:
+    missing_module(error)
+plt = None  # matplotlib.pyplot, imported once the arguments are known to be good (~1 s)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-except ImportError as missing:
-    print(f"grainlab report: {missing.name} is not installed "
-          "(Debian: apt-get install python3-matplotlib)", file=sys.stderr)
-    sys.exit(4)
 
-EXIT_BAD_INPUT = 2
+def import_pyplot():
+    global plt
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot
+    except ImportError as error:
+        missing_module(error)
+    plt = matplotlib.pyplot
+
 DPI = 100
 FIGURE_SIZE = (6.4, 3.3)
 LEDGER_TERMS = ["W_boundary", "W_gravity", "E_kin_t", "E_kin_r", "E_strain_n", "E_strain_t",
@@ -178,7 +193,8 @@ def abscissa(entries):
 def accumulates(column):
     """Strain, work, dissipation and the balance error are counted from the start of the run;
     the figures show what the stage added (stored and kinetic energies are states: as is)."""
-    return column in ("eps_v", "energy_error", "E_friction") or column.startswith(("W_", "E_damp_"))
+    return column in ("eps_v", "energy_error", "E_friction") or column.startswith(
+        ("W_", "E_damp_"))
 
 
 def from_stage_start(values):
@@ -195,21 +211,36 @@ def draw(ax, entries, quantities, x, y_scale=1.0):
     One quantity: a colour per run. Several: a colour per quantity, a line style per run."""
     x_column, _, x_scale = x
     one = len(quantities) == 1
-    drawn = False
+    drawn = set()  # indices of the quantities drawn
     for r, (label, s) in enumerate(entries):
         for k, (column, legend) in enumerate(quantities):
             if not s.has(column):
                 continue
-            name = label if one else (legend if len(entries) == 1 else f"{legend} ({label})")
             ax.plot(from_stage_start(s[x_column]) * x_scale, stage_values(s, column) * y_scale,
                     color=f"C{r if one else k}",
                     linestyle="-" if one else LINE_STYLES[r % len(LINE_STYLES)],
-                    marker="." if len(s) < 30 else None, label=name)
-            drawn = True
-    if drawn and (len(entries) > 1 or len(quantities) > 1):
-        ax.legend(fontsize="small")
+                    marker="." if len(s) < 30 else None)
+            drawn.add(k)
+    if drawn:
+        add_legend(ax, [label for label, _ in entries],
+                   {k: quantities[k][1] for k in sorted(drawn)})
     ax.grid(True, alpha=0.3)
     return drawn
+
+
+def add_legend(ax, runs, quantities):
+    """One entry per colour and per line style (not per curve, which grows as their product);
+    `quantities` maps the colour index of each quantity drawn to its legend."""
+    from matplotlib.lines import Line2D
+    if len(quantities) == 1:
+        names, handles = runs, [Line2D([], [], color=f"C{r}") for r in range(len(runs))]
+    else:
+        names = list(quantities.values()) + (runs if len(runs) > 1 else [])
+        handles = [Line2D([], [], color=f"C{k}") for k in quantities]
+        handles += [Line2D([], [], color="k", linestyle=LINE_STYLES[r % len(LINE_STYLES)])
+                    for r in range(len(runs)) if len(runs) > 1]
+    if len(names) > 1:
+        ax.legend(handles, names, fontsize="x-small")
 
 
 def with_column(entries, name, compute):
@@ -491,7 +522,7 @@ def critical_state(runs):
             points.append(point)
     result = {"points": points, "excluded": excluded, "fitted": False}
     if len({round(pt["p"], 6) for pt in points}) < 2:
-        result["reason"] = "fewer than two steady end points at distinct p′"
+        result["reason"] = "fewer than two steady end points at distinct p'"
         return result
     result.update(fit_critical_state(points), fitted=True)
     return result
@@ -526,6 +557,7 @@ class Figure:
     caption: str
     png: bytes
     colours: int
+    curves: int
 
 
 def save(fig, path, stage, caption):
@@ -534,8 +566,9 @@ def save(fig, path, stage, caption):
     # savefig drew the canvas at the figure's own dpi: its buffer is the image just written.
     pixels = np.ascontiguousarray(fig.canvas.buffer_rgba()).reshape(-1, 4)
     colours = len(np.unique(pixels.view(np.uint32)))
+    curves = sum(len(ax.lines) + len(ax.patches) for ax in fig.axes)
     plt.close(fig)
-    return Figure(path.name, stage, caption, path.read_bytes(), colours)
+    return Figure(path.name, stage, caption, path.read_bytes(), colours, curves)
 
 
 def stage_order(runs):
@@ -674,7 +707,7 @@ def write_report(runs, outdir):
         sections.append(critical_state_html(result, figure))
         (outdir / "critical_state.json").write_text(json.dumps(result, indent=2) + "\n")
     manifest["figures"] = [{"file": f.file, "stage": f.stage, "colours": f.colours,
-                            "bytes": len(f.png)} for f in figures]
+                            "curves": f.curves, "bytes": len(f.png)} for f in figures]
     (figure_dir / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
     (outdir / "report.html").write_text(page_html(runs, sections, header_notes))
     return figures
@@ -686,7 +719,7 @@ def main(argv):
     parser.add_argument("-o", "--output", type=Path, help="report folder")
     args = parser.parse_args(argv)
     if len(args.folders) > 1 and args.output is None:
-        print("grainlab report: several folders need -o DIR for the combined report",
+        print("grainlab report: error: several folders need -o DIR for the combined report",
               file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
@@ -695,6 +728,7 @@ def main(argv):
         print(f"grainlab report: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     outdir = args.output or args.folders[0]
+    import_pyplot()
     figures = write_report(runs, outdir)
     partial = "" if all(run.complete for run in runs) else " (partial run)"
     print(f"report: {outdir / 'report.html'}, {len(figures)} figures{partial}", file=sys.stderr)

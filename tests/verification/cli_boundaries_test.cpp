@@ -38,8 +38,8 @@ fs::path run_example(const std::string& example) {
                          ("grainlab-boundaries-" + std::to_string(getpid()) + "-" + example);
     fs::remove_all(out);
     const std::string command = "\"" GRAINLAB_BINARY "\" run \"" GRAINLAB_SOURCE_DIR
-                                "/examples/" + example + ".toml\" -o \"" + out.string() +
-                                "\" >/dev/null 2>&1";
+                                "/examples/" + example + ".toml\" --no-report -o \"" +
+                                out.string() + "\" >/dev/null 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;
     return out;
 }

@@ -25,7 +25,7 @@ class CliRun : public grainlab::testing::ScratchDirTest {
     // Runs `grainlab run NAME.toml -o OUT` in the scratch folder; returns the exit status.
     int run(const std::string& scenario, const std::string& out) {
         const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
-                                    scenario + " -o " + out + " 2>" + out + ".log";
+                                    scenario + " --no-report -o " + out + " 2>" + out + ".log";
         const int raw = std::system(command.c_str());
         return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     }

@@ -1,0 +1,262 @@
+// `grainlab report` end to end: the figures of a tiny periodic-cell consolidation and shear
+// (each a valid, non-blank PNG embedded in report.html), the report `run` makes at its end,
+// an interrupted run, two runs overlaid, the critical-state line fitted to synthetic steady
+// end points (M, Gamma, lambda exact), and bad folders (exit 2 naming the path).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+// 60 Hertz spheres consolidated by the periodic cell's servo to P, then sheared at constant
+// axial strain rate with the lateral stresses held (examples/periodic_triaxial.toml, tiny).
+std::string tiny_triaxial(const std::string& pressure) {
+    const std::string cell = "x = { stress = \"" + pressure + "\" }\ny = { stress = \"" +
+                             pressure + "\" }\n";
+    return R"([simulation]
+law = "hertz_mindlin"
+seed = 3
+[damping]
+local = 0.3
+[[materials]]
+name = "sand"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+[box]
+min = [0, 0, 0]
+max = ["5.6 mm", "5.6 mm", "5.6 mm"]
+[sample.gas]
+count = 60
+radius_min = "0.5 mm"
+radius_max = "0.7 mm"
+[[stages]]
+name = "consolidate"
+steps = 6000
+output_interval = 200
+[stages.cell]
+)" + cell + "z = { stress = \"" + pressure + R"(" }
+max_strain_rate = "100 /s"
+[[stages]]
+name = "shear"
+steps = 4000
+output_interval = 200
+[stages.cell]
+)" + cell + "z = { strain_rate = \"10 /s\" }\n";
+}
+
+// The figures every stage with stresses gets (docs/report.md).
+const std::vector<std::string> figure_kinds{"stress", "volumetric", "energy", "energy-error",
+                                            "coordination"};
+
+std::string base64(const std::string& bytes) {
+    static const char* alphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+        unsigned value = 0;
+        for (std::size_t k = 0; k < 3; ++k)
+            value = (value << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+        for (std::size_t k = 0; k < 4; ++k)
+            out += k <= n ? alphabet[(value >> (18 - 6 * k)) & 63] : '=';
+    }
+    return out;
+}
+
+unsigned big_endian(const std::string& bytes, std::size_t at) {
+    unsigned v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(bytes[at + k]);
+    return v;
+}
+
+class Report : public grainlab::testing::ScratchDirTest {
+  protected:
+    void SetUp() override {
+        ScratchDirTest::SetUp();
+        static const bool matplotlib =
+            std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+        if (!matplotlib)
+            GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (Debian: python3-matplotlib)";
+    }
+
+    // Runs `grainlab ARGS` in the scratch folder, stderr to LOG; returns the exit status.
+    int grainlab(const std::string& args, const std::string& log = "log") {
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" " +
+                                    args + " >/dev/null 2>" + log;
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+
+    void run_tiny(const std::string& name, const std::string& pressure,
+                  const std::string& flags = "--no-report") {
+        write(name + ".toml", tiny_triaxial(pressure));
+        ASSERT_EQ(grainlab("run " + name + ".toml -o " + name + " " + flags), 0)
+            << slurp(dir_ / "log");
+    }
+
+    json manifest(const fs::path& outdir) {
+        return json::parse(slurp(dir_ / outdir / "report/manifest.json"));
+    }
+
+    // Each figure of each stage is a PNG (signature, IHDR, sensible size), is not blank (the
+    // manifest counts the distinct colours drawn; a blank canvas has one) and is embedded,
+    // byte for byte, in report.html. Returns the manifest's curves per file.
+    std::map<std::string, int> expect_figures(const fs::path& outdir,
+                                              const std::vector<std::string>& stages) {
+        const std::string html = slurp(dir_ / outdir / "report.html");
+        const json m = manifest(outdir);
+        std::map<std::string, int> curves;
+        for (const json& f : m.at("figures")) curves[f.at("file")] = f.at("curves").get<int>();
+        for (const auto& stage : stages)
+            for (const auto& kind : figure_kinds) {
+                const std::string name = stage + "-" + kind + ".png";
+                SCOPED_TRACE(name);
+                const std::string png = slurp(dir_ / outdir / "report" / name);
+                if (png.size() < 33) {
+                    ADD_FAILURE() << "missing or shorter than a PNG header: " << png.size();
+                    continue;
+                }
+                EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n");
+                EXPECT_EQ(png.substr(12, 4), "IHDR");
+                EXPECT_GE(big_endian(png, 16), 300u);  // width, pixels
+                EXPECT_GE(big_endian(png, 20), 200u);  // height
+                EXPECT_GT(png.size(), 4000u);          // a blank figure compresses to ~2 kB
+                EXPECT_NE(html.find("data:image/png;base64," + base64(png)), std::string::npos);
+                bool listed = false;
+                for (const json& f : m.at("figures"))
+                    if (f.at("file") == name) {
+                        listed = true;
+                        EXPECT_GT(f.at("colours").get<int>(), 2);
+                        EXPECT_GE(f.at("curves").get<int>(), 1);
+                    }
+                EXPECT_TRUE(listed);
+            }
+        return curves;
+    }
+};
+
+TEST_F(Report, RunEndsWithAReportOfEveryStage) {
+    run_tiny("dense", "500 kPa", "");
+    expect_figures("dense", {"consolidate", "shear"});
+    EXPECT_FALSE(manifest("dense").at("partial").get<bool>());
+    const std::string html = slurp(dir_ / "dense/report.html");
+    EXPECT_EQ(html.find("Partial results"), std::string::npos);
+    // Data not written yet by the run are named as absent, not drawn.
+    EXPECT_NE(html.find("no deviatoric fabric columns"), std::string::npos);
+    EXPECT_NE(html.find("rose diagrams: no shear-rose.csv"), std::string::npos);
+    EXPECT_EQ(slurp(dir_ / "log").find("warning"), std::string::npos) << slurp(dir_ / "log");
+}
+
+TEST_F(Report, AnInterruptedRunIsReportedAsPartial) {
+    run_tiny("cut", "500 kPa");
+    // As a run killed during 'shear' leaves it: the summary not complete, shear.csv.partial
+    // cut mid-row.
+    json summary = json::parse(slurp(dir_ / "cut/summary.json"));
+    summary["status"] = "failed";
+    summary["failed_stage"] = "shear";
+    summary["stages"].erase(1);
+    std::ofstream(dir_ / "cut/summary.json") << summary.dump();
+    const std::string series = slurp(dir_ / "cut/shear.csv");
+    fs::remove(dir_ / "cut/shear.csv");
+    std::ofstream(dir_ / "cut/shear.csv.partial") << series.substr(0, series.size() / 2);
+
+    ASSERT_EQ(grainlab("report cut"), 0) << slurp(dir_ / "log");
+    expect_figures("cut", {"consolidate", "shear"});
+    EXPECT_TRUE(manifest("cut").at("partial").get<bool>());
+    const std::string html = slurp(dir_ / "cut/report.html");
+    EXPECT_NE(html.find("Partial results"), std::string::npos);
+    EXPECT_NE(html.find("partial time series (shear.csv.partial"), std::string::npos);
+}
+
+TEST_F(Report, SeveralRunsOverlayTheirStages) {
+    run_tiny("a", "500 kPa");
+    run_tiny("b", "300 kPa");
+    ASSERT_EQ(grainlab("report a -o single"), 0) << slurp(dir_ / "log");
+    ASSERT_EQ(grainlab("report a b -o both"), 0) << slurp(dir_ / "log");
+    const auto single = expect_figures("single", {"consolidate", "shear"});
+    const auto both = expect_figures("both", {"consolidate", "shear"});
+    for (const auto& kind : figure_kinds) {
+        const std::string name = "shear-" + kind + ".png";
+        EXPECT_EQ(both.at(name), 2 * single.at(name)) << name;
+    }
+    // Neither tiny shear reaches a steady state: no line, and the reason is given.
+    const json csl = json::parse(slurp(dir_ / "both/critical_state.json"));
+    EXPECT_FALSE(csl.at("fitted").get<bool>());
+    EXPECT_EQ(csl.at("excluded").size(), 2u);
+    EXPECT_NE(slurp(dir_ / "both/report.html").find("No critical-state line"), std::string::npos);
+}
+
+// Synthetic drained tests at critical state from the last 10% of axial strain: q = M p',
+// e = Gamma - lambda ln(p' / 1 kPa), constant volume.
+void write_steady_test(const fs::path& folder, double p, double e, double final_eta) {
+    fs::create_directories(folder);
+    std::ofstream(folder / "summary.json")
+        << R"({"status": "complete", "stages": [{"name": "shear", "rows": 21}]})";
+    std::ofstream csv(folder / "shear.csv");
+    csv.precision(17);
+    csv << "step,time,axial_strain,eps_v,p,q,eta,void_ratio\n";
+    for (int k = 0; k <= 20; ++k) {
+        const double ea = 0.01 * k, ramp = std::min(1.0, ea / 0.1);
+        const double eta = final_eta * ramp;
+        csv << k * 100 << ',' << k * 1e-3 << ',' << ea << ',' << 0.01 * ramp << ',' << p << ','
+            << eta * p << ',' << eta << ',' << e << '\n';
+    }
+}
+
+TEST_F(Report, FitsTheCriticalStateLineToSteadyEndPoints) {
+    const double M = 1.2, Gamma = 0.9, lambda = 0.03;
+    std::string folders;
+    for (const auto& [name, p] : {std::pair{"p100", 100e3}, {"p300", 300e3}, {"p1000", 1000e3}}) {
+        write_steady_test(dir_ / name, p, Gamma - lambda * std::log(p / 1e3), M);
+        folders.append(name).append(" ");
+    }
+    // Still hardening at the end: left out of the fit.
+    write_steady_test(dir_ / "rising", 200e3, 0.5, 0.0);
+    {
+        std::ofstream csv(dir_ / "rising/shear.csv", std::ios::app);
+        csv << "2100,0.021,0.21,0.01,200000,400000,2,0.5\n";
+    }
+    ASSERT_EQ(grainlab("report " + folders + "rising -o csl"), 0) << slurp(dir_ / "log");
+    const json csl = json::parse(slurp(dir_ / "csl/critical_state.json"));
+    ASSERT_TRUE(csl.at("fitted").get<bool>()) << csl.dump(2);
+    EXPECT_NEAR(csl.at("M").get<double>(), M, 1e-12);
+    EXPECT_NEAR(csl.at("Gamma").get<double>(), Gamma, 1e-12);
+    EXPECT_NEAR(csl.at("lambda").get<double>(), lambda, 1e-12);
+    EXPECT_DOUBLE_EQ(csl.at("reference_pressure").get<double>(), 1000.0);
+    EXPECT_EQ(csl.at("points").size(), 3u);
+    ASSERT_EQ(csl.at("excluded").size(), 1u);
+    EXPECT_EQ(fs::path(csl.at("excluded")[0].at("folder").get<std::string>()).filename(),
+              "rising");
+    const std::string html = slurp(dir_ / "csl/report.html");
+    EXPECT_NE(html.find("<th>M</th><td>1.2</td>"), std::string::npos);
+    EXPECT_TRUE(fs::exists(dir_ / "csl/report/critical_state.png"));
+}
+
+TEST_F(Report, BadFoldersExitWithStatusTwoNamingThePath) {
+    fs::create_directories(dir_ / "empty");
+    EXPECT_EQ(grainlab("report missing"), 2);
+    EXPECT_NE(slurp(dir_ / "log").find("missing: no such folder"), std::string::npos)
+        << slurp(dir_ / "log");
+    EXPECT_EQ(grainlab("report empty"), 2);
+    EXPECT_NE(slurp(dir_ / "log").find("empty/summary.json: no summary.json"), std::string::npos)
+        << slurp(dir_ / "log");
+    EXPECT_EQ(grainlab("report empty missing"), 2);  // several folders need -o
+    EXPECT_FALSE(fs::exists(dir_ / "empty/report.html"));
+}
+
+}  // namespace
