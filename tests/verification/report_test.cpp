@@ -247,6 +247,41 @@ TEST_F(Report, FitsTheCriticalStateLineToSteadyEndPoints) {
     EXPECT_TRUE(fs::exists(dir_ / "csl/report/critical_state.png"));
 }
 
+TEST_F(Report, DrawsFabricWorkAndRoseDiagramsWhereTheRunHasThem) {
+    fs::create_directories(dir_ / "micro");
+    std::ofstream(dir_ / "micro/summary.json")
+        << R"({"status": "complete", "stages": [{"name": "shear"}]})";
+    std::ofstream csv(dir_ / "micro/shear.csv");
+    csv << "step,time,axial_strain,fabric_dev,fabric_dev_sliding,W_boundary,W_volumetric,"
+           "W_distortional,E_friction\n";
+    for (int k = 0; k <= 10; ++k)
+        csv << k << ',' << k << ',' << 0.01 * k << ',' << 0.02 * k << ',' << 0.05 * k << ','
+            << 3.0 * k << ',' << 1.0 * k << ',' << 2.0 * k << ',' << 2.5 * k << '\n';
+    csv.close();
+    std::ofstream rose(dir_ / "micro/shear-rose.csv");
+    rose << "plane,bin,contacts,friction_dissipation\n";
+    for (const char* plane : {"xy", "xz", "yz"})
+        for (int k = 0; k < 18; ++k) rose << plane << ',' << k << ',' << 10 + k << ",0.5\n";
+    rose.close();
+
+    ASSERT_EQ(grainlab("report micro"), 0) << slurp(dir_ / "log");
+    std::map<std::string, json> figures;
+    const json m = manifest("micro");
+    for (const json& f : m.at("figures")) figures[f.at("file")] = f;
+    ASSERT_EQ(figures.count("shear-fabric.png"), 1u);
+    ASSERT_EQ(figures.count("shear-work.png"), 1u);
+    ASSERT_EQ(figures.count("shear-rose.png"), 1u);
+    EXPECT_EQ(figures["shear-fabric.png"].at("curves"), 2);  // all and sliding contacts
+    // W_boundary, W_volumetric, W_distortional, their sum and E_friction.
+    EXPECT_EQ(figures["shear-work.png"].at("curves"), 5);
+    // Two quantities x three planes x 36 bars (18 bins and their opposites).
+    EXPECT_EQ(figures["shear-rose.png"].at("curves"), 2 * 3 * 36);
+    for (const auto& [name, f] : figures) EXPECT_GT(f.at("colours").get<int>(), 2) << name;
+    // No stresses in this series: said, not drawn.
+    EXPECT_EQ(figures.count("shear-stress.png"), 0u);
+    EXPECT_NE(slurp(dir_ / "micro/report.html").find("no stress columns"), std::string::npos);
+}
+
 TEST_F(Report, BadFoldersExitWithStatusTwoNamingThePath) {
     fs::create_directories(dir_ / "empty");
     EXPECT_EQ(grainlab("report missing"), 2);
