@@ -24,8 +24,8 @@ using json = nlohmann::json;
 // 60 Hertz spheres consolidated by the periodic cell's servo to P, then sheared at constant
 // axial strain rate with the lateral stresses held (examples/periodic_triaxial.toml, tiny).
 std::string tiny_triaxial(const std::string& pressure) {
-    const std::string cell = "x = { stress = \"" + pressure + "\" }\ny = { stress = \"" +
-                             pressure + "\" }\n";
+    const std::string cell =
+        "x = { stress = \"" + pressure + "\" }\ny = { stress = \"" + pressure + "\" }\n";
     return R"([simulation]
 law = "hertz_mindlin"
 seed = 3
@@ -49,7 +49,8 @@ name = "consolidate"
 steps = 6000
 output_interval = 200
 [stages.cell]
-)" + cell + "z = { stress = \"" + pressure + R"(" }
+)" + cell + "z = { stress = \"" +
+           pressure + R"(" }
 max_strain_rate = "100 /s"
 [[stages]]
 name = "shear"
@@ -240,8 +241,7 @@ TEST_F(Report, FitsTheCriticalStateLineToSteadyEndPoints) {
     EXPECT_DOUBLE_EQ(csl.at("reference_pressure").get<double>(), 1000.0);
     EXPECT_EQ(csl.at("points").size(), 3u);
     ASSERT_EQ(csl.at("excluded").size(), 1u);
-    EXPECT_EQ(fs::path(csl.at("excluded")[0].at("folder").get<std::string>()).filename(),
-              "rising");
+    EXPECT_EQ(fs::path(csl.at("excluded")[0].at("folder").get<std::string>()).filename(), "rising");
     const std::string html = slurp(dir_ / "csl/report.html");
     EXPECT_NE(html.find("<th>M</th><td>1.2</td>"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir_ / "csl/report/critical_state.png"));

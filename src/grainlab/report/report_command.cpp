@@ -37,8 +37,8 @@ fs::path find_script() {
     std::error_code ec;
     const fs::path binary = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
-        const fs::path installed = binary.parent_path().parent_path() /
-                                   GRAINLAB_REPORT_SCRIPT_INSTALLED;
+        const fs::path installed =
+            binary.parent_path().parent_path() / GRAINLAB_REPORT_SCRIPT_INSTALLED;
         if (fs::is_regular_file(installed, ec)) return installed;
     }
     const fs::path source = GRAINLAB_REPORT_SCRIPT_SOURCE;
@@ -66,8 +66,9 @@ int report_command(const std::vector<fs::path>& folders, const fs::path& outdir,
                    std::ostream& log) {
     const fs::path script = find_script();
     if (script.empty()) {
-        fmt::print(log, "grainlab: error: the report script is not installed (looked for {} "
-                        "next to the binary and in {})\n",
+        fmt::print(log,
+                   "grainlab: error: the report script is not installed (looked for {} "
+                   "next to the binary and in {})\n",
                    GRAINLAB_REPORT_SCRIPT_INSTALLED, GRAINLAB_REPORT_SCRIPT_SOURCE);
         return 1;
     }
@@ -77,8 +78,7 @@ int report_command(const std::vector<fs::path>& folders, const fs::path& outdir,
     log.flush();
     const int status = spawn_and_wait(arguments);
     if (status < 0) {
-        fmt::print(log, "grainlab: error: could not run {} {}\n", GRAINLAB_PYTHON,
-                   script.string());
+        fmt::print(log, "grainlab: error: could not run {} {}\n", GRAINLAB_PYTHON, script.string());
         return 1;
     }
     return status;
@@ -87,11 +87,13 @@ int report_command(const std::vector<fs::path>& folders, const fs::path& outdir,
 void report_after_run(const fs::path& outdir, std::ostream& log) {
     const int status = report_command({outdir}, {}, log);
     if (status == exit_no_matplotlib)
-        fmt::print(log, "grainlab: no report (matplotlib is not installed); the results are "
-                        "complete\n");
+        fmt::print(log,
+                   "grainlab: no report (matplotlib is not installed); the results are "
+                   "complete\n");
     else if (status != 0)
-        fmt::print(log, "grainlab: warning: the report failed (status {}); the results are "
-                        "complete, retry with: grainlab report {}\n",
+        fmt::print(log,
+                   "grainlab: warning: the report failed (status {}); the results are "
+                   "complete, retry with: grainlab report {}\n",
                    status, outdir.string());
 }
 
