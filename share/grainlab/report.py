@@ -587,12 +587,12 @@ def render_stage(runs, stage, figure_dir, notes):
             notes.append(f"{key}: {fig}")
             continue
         figures.append(save(fig, figure_dir / f"{stage}-{key}.png", stage, caption))
-    for run in runs:
+    for index, run in enumerate(runs):
         path = rose_file(run, stage)
         if path is None:
             continue
         fig = figure_rose(path)
-        suffix = "" if len(runs) == 1 else f"-{len(figures)}"
+        suffix = "" if len(runs) == 1 else f"-{index + 1}"
         if isinstance(fig, str):
             notes.append(f"rose diagrams: {fig}")
         else:
