@@ -68,7 +68,7 @@ class Consolidation : public grainlab::testing::ScratchDirTest {
 
     Outcome run(const std::string& name, const std::string& scenario) {
         write(name + ".toml", scenario);
-        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run --no-report " +
                                     name + ".toml -o " + name + " 2>" + name + ".log";
         const int raw = std::system(command.c_str());
         Outcome o;

@@ -60,6 +60,7 @@ class MeshWall {
     WallMotion motion() const { return {velocity, 0.0}; }
     void move(const WallMotion& displacement) { mesh_.translate(displacement.velocity); }
     Vec3 reference_point() const { return mesh_.offset(); }
+    void place_at(const Vec3& offset) { mesh_.place_at(offset); }  // e.g. from a saved state
 
     // Servo: the measured force is the component along servo_axis of the force the wall
     // exerts on the particles (positive in compression).

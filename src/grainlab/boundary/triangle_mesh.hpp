@@ -78,6 +78,7 @@ class TriangleMesh {
     // Rigid motion: the mesh stores its vertices in its own frame and an offset, so a
     // translation is O(1) and the search grid is never rebuilt.
     void translate(const Vec3& displacement) { offset_ += displacement; }
+    void place_at(const Vec3& offset) { offset_ = offset; }  // e.g. from a saved state
     Vec3 offset() const { return offset_; }
     Vec3 bounds_lo() const { return bounds_lo_ + offset_; }
     Vec3 bounds_hi() const { return bounds_hi_ + offset_; }

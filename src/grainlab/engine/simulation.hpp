@@ -8,7 +8,9 @@
 //      body damping from those forces and the drift velocities
 //   5. half kick with the new forces; kinetic energy
 //   6. health check (finite values, overlap below the failure threshold)
+#include <istream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -124,7 +126,21 @@ public:
     // the ledger from the present state.
     void reset_ledger();
 
+    // The whole dynamic state (engine/simulation_state.cpp): particles with their last
+    // forces, contact lists with their history in list order, walls' positions, velocities
+    // and servos, the cell and its loading, ledger, strains and step count, so that a
+    // restored simulation continues bit for bit as this one would.
+    void save_state(std::ostream& out) const;
+    // Restores a state into a simulation built from the same boundaries (names and kinds)
+    // and law; the materials, gravity and damping stay this simulation's. Throws
+    // InputError naming `source` when the state does not fit.
+    void restore_state(std::istream& in, const std::string& source);
+    // The particles of a saved state (to build the simulation it is restored into).
+    static ParticleStore particles_of_state(std::istream& in, const std::string& source);
+
 private:
+    template <class Io>
+    void transfer_state(Io& io);
     void compute_forces(double kinematic_step, bool observe);
     void finish_observation();
     void book_cell_work(const Vec3& stretch);

@@ -85,6 +85,13 @@ struct Consolidation {
     int max_trials = 10;
 };
 
+// [sample] state = "...": the saved state of an earlier run's stage (sample-<stage>.state),
+// continued bit for bit; the scenario must have the same boundaries and law.
+struct StateSample {
+    std::filesystem::path path;  // resolved against the scenario's folder
+    std::string path_as_written;
+};
+
 struct Stage {
     std::string name;
     std::optional<long long> steps;  // exactly one of steps and duration is set
@@ -114,7 +121,7 @@ struct Scenario {
     std::vector<boundary::PlaneWall> walls;
     std::vector<boundary::CylinderWall> cylinders;
     std::vector<boundary::MeshWall> meshes;
-    std::variant<CsvSample, GasSample> sample;
+    std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
     nlohmann::json echo;  // the TOML document as JSON, for summary.json
 };

@@ -213,27 +213,43 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
     return g;
 }
 
-std::variant<CsvSample, GasSample> read_sample(TableReader t, const std::filesystem::path& file,
-                                               const std::optional<BoxSection>& box,
-                                               const std::vector<contact::Material>& materials) {
-    t.accept_only({"csv", "allow_overlap", "material", "gas"});
-    const bool csv = t.has("csv"), gas = t.has("gas");
-    if (csv && gas) t.fail("gas", "exactly one of sample.csv and [sample.gas]", "both");
-    if (!csv && !gas)
-        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\" and [sample.gas]");
-    if (gas) {
+// A file named by key `key` of [sample], resolved against the scenario's folder.
+std::filesystem::path sample_file(TableReader& t, std::string_view key,
+                                  const std::filesystem::path& file, std::string& as_written) {
+    as_written = t.string(key);
+    const auto path = file.parent_path() / as_written;
+    if (!std::filesystem::is_regular_file(path))
+        t.fail(key, key == "csv" ? "an existing particle file (relative to the scenario)"
+                          : "an existing state file (relative to the scenario)",
+               fmt::format("\"{}\" (no file at {})", as_written, path.string()));
+    return path;
+}
+
+std::variant<CsvSample, GasSample, StateSample> read_sample(
+    TableReader t, const std::filesystem::path& file, const std::optional<BoxSection>& box,
+    const std::vector<contact::Material>& materials) {
+    t.accept_only({"csv", "allow_overlap", "material", "gas", "state"});
+    const int kinds = int(t.has("csv")) + int(t.has("gas")) + int(t.has("state"));
+    if (kinds > 1)
+        t.fail(t.has("gas") ? "gas" : "state",
+               "exactly one of sample.csv, [sample.gas] and sample.state", "more than one");
+    if (kinds == 0)
+        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\", [sample.gas] and "
+                              "sample.state = \"FILE\"");
+    if (!t.has("csv"))
         for (const char* key : {"allow_overlap", "material"})
             if (t.has(key))
-                t.fail(key, "no such key with [sample.gas] (it applies to csv samples)",
+                t.fail(key, "no such key with [sample.gas] or sample.state (it applies to csv "
+                            "samples)",
                        describe_node(*t.node(key)));
-        return read_gas(t.table("gas"), box, materials);
+    if (t.has("gas")) return read_gas(t.table("gas"), box, materials);
+    if (t.has("state")) {
+        StateSample s;
+        s.path = sample_file(t, "state", file, s.path_as_written);
+        return s;
     }
     CsvSample c;
-    c.path_as_written = t.string("csv");
-    c.path = file.parent_path() / c.path_as_written;
-    if (!std::filesystem::is_regular_file(c.path))
-        t.fail("csv", "an existing particle file (relative to the scenario)",
-               fmt::format("\"{}\" (no file at {})", c.path_as_written, c.path.string()));
+    c.path = sample_file(t, "csv", file, c.path_as_written);
     c.allow_overlap = t.boolean_or("allow_overlap", false);
     c.material = t.has("material") ? material_index(t, "material", materials) : 0;
     return c;

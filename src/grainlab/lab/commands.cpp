@@ -24,7 +24,9 @@ void describe_time_step(std::ostream& log, const TimeStepChoice& dt) {
                    dt.value, dt.safety, dt.estimate, dt.basis);
     else
         fmt::print(log, "time step {:.6g} s, {}{}; stability estimate {:.6g} s ({})\n", dt.value,
-                   dt.mode == "forced" ? "forced above the estimate" : "set explicitly",
+                   dt.mode == "forced"     ? "forced above the estimate"
+                   : dt.mode == "explicit" ? "set explicitly"
+                                           : dt.mode,
                    dt.mode == "forced" ? " (results may be unstable)" : "", dt.estimate, dt.basis);
 }
 
@@ -50,6 +52,18 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     return status;
 }
 
+// The sample at the end of a stage: its particles (sample-<stage>.csv) and its whole state
+// (sample-<stage>.state), from which a later scenario continues bit for bit.
+void write_stage_sample(const std::filesystem::path& outdir, const std::string& stage,
+                        const engine::Simulation& sim) {
+    io::AtomicFile particles(outdir / ("sample-" + stage + ".csv"));
+    io::write_particle_csv(particles.stream(), sim.particles(), sim.materials());
+    particles.commit();
+    io::AtomicFile state(outdir / ("sample-" + stage + ".state"));
+    sim.save_state(state.stream());
+    state.commit();
+}
+
 }  // namespace
 
 int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
@@ -71,7 +85,8 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
         summary.set_scenario(scenario);
         // Files of an earlier run of these stages must not pass for this run's either.
         for (const io::Stage& stage : scenario.stages)
-            for (const std::string& name : {stage.name + ".csv", "sample-" + stage.name + ".csv"}) {
+            for (const std::string& name : {stage.name + ".csv", "sample-" + stage.name + ".csv",
+                                            "sample-" + stage.name + ".state"}) {
                 std::filesystem::remove(outdir / name);
                 std::filesystem::remove(outdir / (name + ".partial"));
             }
@@ -91,8 +106,6 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
             const io::Stage& stage = scenario.stages[k];
             current_stage = stage.name;
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
-            const std::filesystem::path final_particles =
-                outdir / ("sample-" + stage.name + ".csv");
             io::StageSeriesCsv series(csv, with_stress);
             std::optional<VtkSnapshots> snapshots;
             if (stage.vtk_interval > 0)
@@ -109,9 +122,7 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 }
             }();
             series.commit();
-            io::AtomicFile particles(final_particles);
-            io::write_particle_csv(particles.stream(), sim.particles(), sim.materials());
-            particles.commit();
+            write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
             fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",
                        stage.name, result.steps, result.observation.coordination,

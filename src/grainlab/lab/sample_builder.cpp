@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/did_you_mean.hpp"
@@ -131,6 +133,10 @@ ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) 
 
 ParticleStore build_particles(const io::Scenario& s) {
     if (const auto* csv = std::get_if<io::CsvSample>(&s.sample)) return particles_from_csv(s, *csv);
+    if (const auto* state = std::get_if<io::StateSample>(&s.sample)) {
+        std::ifstream in(state->path, std::ios::binary);
+        return engine::Simulation::particles_of_state(in, state->path.string());
+    }
     return particles_from_gas(s, std::get<io::GasSample>(s.sample));
 }
 
@@ -196,6 +202,19 @@ PreparedRun prepare_run(const io::Scenario& s) {
         // The engine checks what needs the assembled system (e.g. the periodic length
         // against the largest diameter plus the skin); say which file it is about.
         throw InputError(fmt::format("{}: {}", s.file.string(), e.what()));
+    }
+    if (const auto* state = std::get_if<io::StateSample>(&s.sample)) {
+        // The saved state carries its time step: the run goes on with it, bit for bit.
+        std::ifstream in(state->path, std::ios::binary);
+        run.simulation->restore_state(in, state->path.string());
+        const double saved = run.simulation->settings().time_step;
+        if (s.simulation.time_step && *s.simulation.time_step != saved)
+            throw InputError(fmt::format(
+                "{}: simulation.time_step: expected the step of the saved state {} ({:.9g} s) or "
+                "\"auto\", found {:.9g} s",
+                s.file.string(), state->path_as_written, saved, *s.simulation.time_step));
+        run.time_step.value = saved;
+        run.time_step.mode = "from the saved state";
     }
     return run;
 }

@@ -34,6 +34,17 @@ public:
 
     std::size_t bytes() const;
 
+    // What the rebuild criterion remembers of the last build (engine/state_archive.hpp);
+    // the cell grid is recomputed at every build and needs no saving.
+    template <class Io>
+    void transfer_state(Io& io) {
+        io(builds_);
+        io(reference_positions_);
+        io(reference_lengths_);
+        io(cutoff_);
+        io(skin_);
+    }
+
 private:
     void sort_by_cell(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box);
     void build_pairs(const ParticleStore& particles,

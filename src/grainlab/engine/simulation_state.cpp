@@ -1,0 +1,267 @@
+// Saving and restoring a Simulation's dynamic state (see Simulation::save_state). The file
+// is a header (format, build, the sizes of the stored records, the particle count, the law
+// and the walls by name) then every field, in the order transfer_state() lists them.
+#include <fmt/format.h>
+
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/state_archive.hpp"
+
+namespace grainlab::engine {
+namespace {
+
+constexpr char format_tag[] = "grainlab-state-1";
+
+// What must agree between the writing and the reading build for raw records to be read.
+std::string layout_signature() {
+    return fmt::format("{} Vec3:{} history:{} ledger:{} tally:{} observation:{} loading:{}",
+                       GRAINLAB_VERSION, sizeof(Vec3), sizeof(contact::ContactHistory),
+                       sizeof(energy::EnergyLedger), sizeof(ContactTally), sizeof(Observation),
+                       sizeof(boundary::CellLoading));
+}
+
+template <class Io>
+void transfer_particles(Io& io, ParticleStore& p) {
+    io(p.id);
+    io(p.material);
+    io(p.radius);
+    io(p.mass);
+    io(p.inertia);
+    io(p.position);
+    io(p.velocity);
+    io(p.angular_velocity);
+    io(p.force);
+    io(p.torque);
+}
+
+// The header: the format, the layout, and what the restoring simulation must match.
+template <class Io>
+void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
+                     std::vector<std::string>& wall_names) {
+    std::string tag = format_tag, layout = layout_signature();
+    io(tag);
+    if (tag != format_tag) {
+        if constexpr (Io::reading) io.fail(fmt::format("it starts with '{}'", tag.substr(0, 40)));
+    }
+    io(layout);
+    if constexpr (Io::reading)
+        if (layout != layout_signature())
+            io.fail(fmt::format("it was written by '{}', this is '{}'", layout, layout_signature()));
+    io(particles);
+    io(law);
+    std::uint64_t walls = wall_names.size();
+    io(walls);
+    if constexpr (Io::reading) wall_names.resize(walls);
+    for (auto& name : wall_names) io(name);
+}
+
+// Records with padding between their members are written member by member, so that a file
+// holds no indeterminate bytes and the same state always gives the same file.
+template <class Io>
+void transfer(Io& io, boundary::WallServo& s) {
+    io(s.active);
+    io(s.target_stress);
+    io(s.relaxation);
+    io(s.max_speed);
+    io(s.whole_wall_area);
+    io(s.sample_face_area);
+}
+
+template <class Io>
+void transfer(Io& io, std::optional<double>& value) {
+    bool has = value.has_value();
+    double v = value.value_or(0.0);
+    io(has);
+    io(v);
+    if constexpr (Io::reading) value = has ? std::optional<double>(v) : std::nullopt;
+}
+
+template <class Io>
+void transfer(Io& io, SampleGeometry& g) {
+    for (auto& e : g.extent) transfer(io, e);
+    transfer(io, g.cylinder_radius);
+}
+
+template <class Io>
+void transfer(Io& io, boundary::CellLoading& c) {
+    for (auto& a : c.axes) {
+        io(a.mode);
+        io(a.strain_rate);
+        io(a.target_stress);
+    }
+    io(c.servo_relaxation);
+    io(c.max_strain_rate);
+}
+
+template <class Io>
+void transfer(Io& io, ContactTally& t) {
+    io(t.strain_normal);
+    io(t.strain_tangential);
+    io(t.friction_step);
+    io(t.worst_overlap_ratio);
+    io(t.worst_first);
+    io(t.worst_second);
+    io(t.worst_is_wall);
+    io(t.stress_sum);
+    io(t.axis_stiffness_sum);
+    io(t.contacts);
+    io(t.sliding);
+    io(t.normal_force_sum);
+}
+
+template <class Io>
+void transfer(Io& io, Observation& o) {
+    io(o.contacts);
+    io(o.coordination);
+    io(o.mechanical_coordination);
+    io(o.sliding_fraction);
+    io(o.mean_normal_force);
+    io(o.unbalanced_force_ratio);
+    io(o.kinetic_energy_mechanical);
+    io(o.has_stress);
+    io(o.volume);
+    io(o.stress);
+    io(o.void_ratio);
+    io(o.strain);
+}
+
+template <class Io>
+void transfer_wall(Io& io, boundary::PlaneWall& w) {
+    io(w.point);
+    io(w.normal);
+    io(w.velocity);
+    transfer(io, w.servo);
+}
+
+template <class Io>
+void transfer_wall(Io& io, boundary::CylinderWall& w) {
+    io(w.axis_point);
+    io(w.radius);
+    io(w.radial_velocity);
+    transfer(io, w.servo);
+}
+
+template <class Io>
+void transfer_wall(Io& io, boundary::MeshWall& w) {
+    Vec3 offset = w.reference_point();
+    io(offset);
+    if constexpr (Io::reading) w.place_at(offset);
+    io(w.velocity);
+    transfer(io, w.servo);
+    io(w.servo_axis);
+}
+
+template <class Io, class Wall>
+void transfer_walls(Io& io, WallSet<Wall>& set) {
+    for (auto& w : set.walls) transfer_wall(io, w);
+    io(set.contacts.particle);
+    io(set.contacts.wall);
+    io(set.contacts.feature);
+    io(set.contacts.history);
+    io(set.force);
+    io(set.previous_force);
+    io(set.dashpot);
+    io(set.previous_dashpot);
+    io(set.stiffness);
+    io(set.contact_count);
+    io(set.contact_area);
+    io(set.displacement);
+    io(set.reference);
+    io(set.idle_travel);
+    io(set.idle_reach);
+}
+
+template <class Io>
+void transfer_forces(Io& io, ForceTorque& f) {
+    io(f.force);
+    io(f.torque);
+}
+
+}  // namespace
+
+template <class Io>
+void Simulation::transfer_state(Io& io) {
+    std::uint64_t particles = particles_.size();
+    auto law = static_cast<std::uint32_t>(law_);
+    std::vector<std::string> names;
+    for (const auto& w : planes_.walls) names.push_back("plane " + w.name);
+    for (const auto& w : cylinders_.walls) names.push_back("cylinder " + w.name);
+    for (const auto& w : meshes_.walls) names.push_back("mesh " + w.name);
+    const std::vector<std::string> own_names = names;
+    transfer_header(io, particles, law, names);
+    if constexpr (Io::reading) {
+        if (law != static_cast<std::uint32_t>(law_))
+            io.fail("it was saved with another contact law");
+        if (names != own_names)
+            io.fail(fmt::format("its walls are [{}], the scenario's [{}]", fmt::join(names, ", "),
+                                fmt::join(own_names, ", ")));
+    }
+    transfer_particles(io, particles_);
+    if constexpr (Io::reading)
+        if (particles_.size() != particles) io.fail("its particle arrays disagree with its header");
+    io(settings_.time_step);
+    bool has_box = box_.has_value();
+    io(has_box);
+    if constexpr (Io::reading)
+        if (has_box != box_.has_value())
+            io.fail(has_box ? "it has a periodic box, the scenario none"
+                            : "it has no periodic box, the scenario has one");
+    if (box_) {
+        io(box_->origin);
+        io(box_->length);
+        io(box_->periodic);
+    }
+    transfer_walls(io, planes_);
+    transfer_walls(io, cylinders_);
+    transfer_walls(io, meshes_);
+    transfer(io, initial_geometry_);
+    search_.transfer_state(io);
+    settings_.skin = search_.skin();
+    io(pairs_.first);
+    io(pairs_.second);
+    io(pairs_.image);
+    io(pairs_.history);
+    io(ledger_);
+    transfer(io, tally_);
+    transfer(io, observation_);
+    io(contact_count_);
+    transfer_forces(io, dissipative_.local);
+    transfer_forces(io, dissipative_.viscous);
+    transfer_forces(io, dissipative_.dashpot);
+    transfer(io, cell_loading_);
+    io(velocity_gradient_);
+    io(previous_stress_sum_);
+    io(tally_has_stress_);
+    io(strain_);
+    io(work_split_);
+    io(step_count_);
+    io(time_);
+}
+
+void Simulation::save_state(std::ostream& out) const {
+    StateWriter writer(out);
+    // The writer only reads the fields; transfer_state is shared with the reader.
+    const_cast<Simulation*>(this)->transfer_state(writer);
+}
+
+void Simulation::restore_state(std::istream& in, const std::string& source) {
+    StateReader reader(in, source);
+    transfer_state(reader);
+    set_materials(materials_);  // the law tables and dashpot flag, from this scenario
+    for (std::uint16_t m : particles_.material)
+        if (m >= materials_.size())
+            reader.fail(fmt::format("a particle has material {}, the scenario has {} materials", m,
+                                    materials_.size()));
+}
+
+ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source) {
+    StateReader reader(in, source);
+    std::uint64_t particles = 0;
+    std::uint32_t law = 0;
+    std::vector<std::string> names;
+    transfer_header(reader, particles, law, names);
+    ParticleStore p;
+    transfer_particles(reader, p);
+    return p;
+}
+
+}  // namespace grainlab::engine

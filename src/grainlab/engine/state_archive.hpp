@@ -1,0 +1,87 @@
+#pragma once
+// Binary archives of the engine's state, for samples saved to file and checkpoints: each
+// value or array is written as its native bytes, so a state read back is bit for bit the
+// one written (same build and platform; the header names both). One visitor lists the
+// fields for both directions (Simulation::transfer_state), so writing and reading cannot
+// drift apart.
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "grainlab/core/errors.hpp"
+
+namespace grainlab::engine {
+
+class StateWriter {
+  public:
+    static constexpr bool reading = false;
+    explicit StateWriter(std::ostream& out) : out_(out) {}
+
+    template <class T>
+        requires std::is_trivially_copyable_v<T>
+    void operator()(const T& value) {
+        out_.write(reinterpret_cast<const char*>(&value), sizeof(T));
+    }
+    template <class T>
+        requires std::is_trivially_copyable_v<T>
+    void operator()(const std::vector<T>& values) {
+        (*this)(static_cast<std::uint64_t>(values.size()));
+        out_.write(reinterpret_cast<const char*>(values.data()),
+                   static_cast<std::streamsize>(values.size() * sizeof(T)));
+    }
+    void operator()(const std::string& text) {
+        (*this)(static_cast<std::uint64_t>(text.size()));
+        out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+    }
+
+  private:
+    std::ostream& out_;
+};
+
+class StateReader {
+  public:
+    static constexpr bool reading = true;
+    // `source` names the file in messages.
+    StateReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+
+    template <class T>
+        requires std::is_trivially_copyable_v<T>
+    void operator()(T& value) {
+        read(reinterpret_cast<char*>(&value), sizeof(T));
+    }
+    template <class T>
+        requires std::is_trivially_copyable_v<T>
+    void operator()(std::vector<T>& values) {
+        std::uint64_t n = 0;
+        (*this)(n);
+        if (n > (std::uint64_t{1} << 40) / sizeof(T)) fail("an array of implausible size");
+        values.resize(n);
+        read(reinterpret_cast<char*>(values.data()), n * sizeof(T));
+    }
+    void operator()(std::string& text) {
+        std::uint64_t n = 0;
+        (*this)(n);
+        if (n > (1u << 20)) fail("a string of implausible size");
+        text.resize(n);
+        read(text.data(), n);
+    }
+
+    [[noreturn]] void fail(const std::string& what) const {
+        throw InputError(source_ + ": not a state file this build can read: " + what);
+    }
+    const std::string& source() const { return source_; }
+
+  private:
+    void read(char* data, std::size_t n) {
+        in_.read(data, static_cast<std::streamsize>(n));
+        if (static_cast<std::size_t>(in_.gcount()) != n) fail("it ends early (truncated?)");
+    }
+
+    std::istream& in_;
+    std::string source_;
+};
+
+}  // namespace grainlab::engine

@@ -1,0 +1,154 @@
+// Issue 4 test 5, "save and reload reproduces the run exactly": a scenario run in one go
+// (consolidate, then shear) and the same run split in two (consolidate; then a scenario that
+// starts from sample-consolidate.state and shears) write byte-identical shear time series,
+// final particles and final states, for the periodic cell and for a cube of servo walls.
+// A state that does not fit the scenario, or is cut short, is refused with status 2.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <string>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string head = R"(
+[simulation]
+law = "hertz_mindlin"
+seed = 3
+
+[damping]
+local = 0.3
+
+[[materials]]
+name = "sand"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+
+[[materials]]
+name = "wall"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.0
+)";
+
+const std::string gas = R"(
+[sample.gas]
+count = 300
+grading = { d50 = "1.2 mm", cu = 1.5 }
+)";
+
+const std::string from_state = R"(
+[sample]
+state = "first/sample-consolidate.state"
+)";
+
+const std::string consolidate = R"(
+[[stages]]
+name = "consolidate"
+steps = 100000
+output_interval = 500
+[stages.cell]
+max_strain_rate = "40 /s"
+[stages.consolidate]
+pressure = "100 kPa"
+friction = 0.1
+)";
+
+const std::string cell = R"(
+[box]
+min = [0, 0, 0]
+max = ["12 mm", "12 mm", "12 mm"]
+)";
+
+const std::string cell_shear = R"(
+[[stages]]
+name = "shear"
+steps = 4000
+output_interval = 500
+[stages.cell]
+x = { stress = "100 kPa" }
+y = { stress = "100 kPa" }
+z = { strain_rate = "1 /s" }
+)";
+
+// A cube of plane walls, servo-controlled on the three upper faces.
+std::string cube_walls() {
+    std::string walls = "\n[box]\nmin = [0, 0, 0]\nmax = [\"12 mm\", \"12 mm\", \"12 mm\"]\n"
+                        "periodic = [false, false, false]\n";
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a) {
+        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
+        n[1 + 3 * a] = '1';
+        m.replace(1 + 3 * a, 1, "-1");
+        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] +
+                 "\"\npoint = [0, 0, 0]\nnormal = " + n + "\nmaterial = \"wall\"\n";
+        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] +
+                 "\"\npoint = [\"12 mm\", \"12 mm\", \"12 mm\"]\nnormal = " + m +
+                 "\nmaterial = \"wall\"\nservo = { stress = \"100 kPa\", max_speed = \"0.2 m/s\" }\n";
+    }
+    return walls;
+}
+
+const std::string wall_shear = R"(
+[[stages]]
+name = "shear"
+steps = 4000
+output_interval = 500
+wall_servo = { maxz = { stress = "100 kPa", active = false } }
+wall_velocity = { maxz = [0, 0, "-0.01 m/s"] }
+)";
+
+class SampleState : public grainlab::testing::ScratchDirTest {
+  protected:
+    int run(const std::string& name, const std::string& scenario) {
+        write(name + ".toml", scenario);
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
+                                    "\" run --no-report " + name + ".toml -o " + name + " 2>" +
+                                    name + ".log";
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+    std::string log(const std::string& name) { return slurp(dir_ / (name + ".log")); }
+
+    void expect_split_run_identical(const std::string& boundaries, const std::string& shear) {
+        ASSERT_EQ(run("whole", head + boundaries + gas + consolidate + shear), 0) << log("whole");
+        ASSERT_EQ(run("first", head + boundaries + gas + consolidate), 0) << log("first");
+        ASSERT_EQ(run("second", head + boundaries + from_state + shear), 0) << log("second");
+        for (const char* file : {"shear.csv", "sample-shear.csv", "sample-shear.state"}) {
+            const std::string whole = slurp(dir_ / "whole" / file);
+            ASSERT_FALSE(whole.empty()) << file;
+            EXPECT_TRUE(whole == slurp(dir_ / "second" / file)) << file << " differs";
+        }
+        EXPECT_TRUE(slurp(dir_ / "whole/sample-consolidate.state") ==
+                    slurp(dir_ / "first/sample-consolidate.state"));
+    }
+};
+
+TEST_F(SampleState, PeriodicCellRestartsBitForBit) { expect_split_run_identical(cell, cell_shear); }
+
+TEST_F(SampleState, ServoWallCubeRestartsBitForBit) {
+    expect_split_run_identical(cube_walls(), wall_shear);
+}
+
+TEST_F(SampleState, StateThatDoesNotFitTheScenarioIsRefused) {
+    ASSERT_EQ(run("first", head + cell + gas + consolidate), 0) << log("first");
+    // The cell's state into a scenario with walls.
+    EXPECT_EQ(run("walls", head + cube_walls() + from_state + wall_shear), 2);
+    EXPECT_NE(log("walls").find("sample-consolidate.state: not a state file this build can read"),
+              std::string::npos)
+        << log("walls");
+    // A state cut short.
+    const std::string state = slurp(dir_ / "first/sample-consolidate.state");
+    write("first/sample-consolidate.state", state.substr(0, state.size() / 2));
+    EXPECT_EQ(run("cut", head + cell + from_state + cell_shear), 2);
+    EXPECT_NE(log("cut").find("it ends early"), std::string::npos) << log("cut");
+}
+
+}  // namespace
