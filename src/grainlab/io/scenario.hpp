@@ -92,8 +92,22 @@ struct StateSample {
     std::string path_as_written;
 };
 
+// The laboratory test a stage runs (lab/protocols); `generic` runs the boundary controls
+// the stage states (wall velocities and servos, cell loading) for its steps.
+enum class Protocol {
+    generic,
+    consolidation,       // [stages.consolidate]
+    isotropic,           // isotropic loading/unloading to given mean stresses
+    drained_triaxial,    // lateral stress held, axial strain driven
+    undrained_triaxial,  // constant volume, axial strain driven
+    oedometer,           // no lateral strain, axial strain driven
+    shear_probe,         // small deviatoric probe: G
+    isotropic_probe,     // small isotropic load-unload: kappa
+};
+
 struct Stage {
     std::string name;
+    Protocol protocol = Protocol::generic;
     std::optional<long long> steps;  // exactly one of steps and duration is set
     std::optional<double> duration;  // s
     long long output_interval = 100;

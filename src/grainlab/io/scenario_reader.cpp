@@ -371,6 +371,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
+        s.protocol = Protocol::consolidation;
         if (s.cell)
             for (const auto& axis : s.cell->axes)
                 if (axis.mode != boundary::AxisControl::fixed)
