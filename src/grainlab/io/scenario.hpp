@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "grainlab/analysis/steady_state.hpp"
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/mesh_wall.hpp"
@@ -105,6 +106,25 @@ enum class Protocol {
     isotropic_probe,     // small isotropic load-unload: kappa
 };
 
+// [stages.loading] of a protocol stage (lab/axial_test.hpp, lab/isotropic_test.hpp). The
+// axial direction is z; compression positive.
+struct ProtocolLoading {
+    double confining = 0.0;          // Pa, lateral stress held in a drained test
+    double axial_strain_rate = 0.0;  // 1/s (> 0), natural strain rate along z
+    bool extension = false;          // triaxial extension: stretched along z instead
+    std::optional<double> max_platen_speed;  // m/s cap on the platen (paper 000: 1 mm/s)
+    std::vector<double> pressures;   // isotropic: mean stresses reached in turn, Pa
+    double probe_amplitude = 1e-4;   // shear_probe: axial strain; isotropic_probe: dp / p
+    EquilibriumCriteria criteria;    // isotropic protocols: equilibrium at each pressure
+};
+
+// [stages.stop]: a protocol stage ends at the first criterion met, or after its steps.
+struct StopCriteria {
+    std::optional<double> axial_strain;  // |eps_a| reached since the stage start
+    std::optional<double> peak_drop;     // q fallen by this fraction below its peak
+    std::optional<analysis::SteadyStateCriteria> steady_state;
+};
+
 struct Stage {
     std::string name;
     Protocol protocol = Protocol::generic;
@@ -124,6 +144,9 @@ struct Stage {
     std::optional<boundary::CellLoading> cell;
     // A consolidation stage: `steps` (or time) is then the most each equilibrium may take.
     std::optional<Consolidation> consolidate;
+    // A protocol stage: `steps` (or time) is then the most it may take.
+    std::optional<ProtocolLoading> loading;
+    StopCriteria stop;
 };
 
 struct Scenario {
@@ -141,6 +164,7 @@ struct Scenario {
 };
 
 const char* law_name(contact::LawKind law);
+const char* protocol_name(Protocol protocol);
 
 // Reads and validates a scenario. Throws InputError naming the file, the key path, what was
 // expected and what was found; malformed TOML is reported with toml++'s line and column.

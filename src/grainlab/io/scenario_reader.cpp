@@ -11,6 +11,7 @@
 #include "grainlab/io/boundary_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/grading_reader.hpp"
+#include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/toml_json.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -327,7 +328,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate"});
+         "consolidate", "protocol", "loading", "stop"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -379,6 +380,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                                    "(it loads the cell to its pressure on every axis)",
                            "an axis control");
     }
+    read_protocol(t, s);
     return s;
 }
 

@@ -8,36 +8,12 @@
 #include <set>
 
 #include "grainlab/core/errors.hpp"
-#include "grainlab/lab/equilibrium.hpp"
+#include "grainlab/lab/isotropic_loading.hpp"
 
 namespace grainlab::lab {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-bool fully_periodic_without_walls(const engine::Simulation& sim) {
-    const auto& box = sim.box();
-    return box && box->periodic[0] && box->periodic[1] && box->periodic[2] && sim.walls().empty() &&
-           sim.cylinders().empty() && sim.meshes().empty();
-}
-
-// Sets every servo's target (or the cell's three axes) to p0.
-void load_isotropically(engine::Simulation& sim, const io::Stage& stage, double pressure) {
-    if (fully_periodic_without_walls(sim)) {
-        boundary::CellLoading loading = stage.cell.value_or(boundary::CellLoading{});
-        for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
-        sim.set_cell_loading(loading);
-        return;
-    }
-    auto target = [&](auto& walls) {
-        for (auto& w : walls)
-            if (w.servo.active) w.servo.target_stress = pressure;
-    };
-    target(sim.walls());
-    target(sim.cylinders());
-    target(sim.meshes());
-    sim.validate_walls();
-}
 
 // The materials with the particles' friction set to `friction` (walls keep theirs).
 std::vector<contact::Material> with_particle_friction(const engine::Simulation& sim,
@@ -46,41 +22,6 @@ std::vector<contact::Material> with_particle_friction(const engine::Simulation& 
     std::set<std::uint16_t> used(sim.particles().material.begin(), sim.particles().material.end());
     for (std::uint16_t k : used) m[k].friction = friction;
     return m;
-}
-
-json describe(const EquilibriumState& s) {
-    return {{"stress_error", s.stress_error},
-            {"anisotropy", s.anisotropy},
-            {"unbalanced_force_ratio", s.unbalanced_force_ratio},
-            {"kinetic_ratio", s.kinetic_ratio}};
-}
-
-// Advances until equilibrium at p0; returns the steps it took.
-long long equilibrate(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
-                      const std::string& label, std::vector<SeriesRow>& rows,
-                      std::ostream& progress, EquilibriumState& state) {
-    const io::Consolidation& c = *stage.consolidate;
-    bool reached = false;
-    const long long steps = advance(
-        sim, label, max_steps, stage.output_interval,
-        [&](const engine::Simulation& s) {
-            rows.push_back(SeriesRow::of(s));
-            state = equilibrium_state(s.observation(), s.ledger(), c.pressure);
-            reached = state.meets(c.criteria);
-            return reached;
-        },
-        progress);
-    if (!reached)
-        throw NumericalError(fmt::format(
-            "stage '{}' ({}): no static equilibrium at {:.6g} Pa within {} steps: stress error "
-            "{:.3g} (limit {}), anisotropy {:.3g} (limit {}), unbalanced force ratio {:.3g} "
-            "(limit {}), kinetic/strain energy {:.3g} (limit {}); allow more steps or relax the "
-            "criteria in [stages.consolidate]",
-            stage.name, label, c.pressure, max_steps, state.stress_error,
-            c.criteria.stress_tolerance, state.anisotropy, c.criteria.isotropy_tolerance,
-            state.unbalanced_force_ratio, c.criteria.unbalanced_force_ratio, state.kinetic_ratio,
-            c.criteria.kinetic_ratio));
-    return steps;
 }
 
 struct Trial {
@@ -96,19 +37,19 @@ Trial consolidate_once(engine::Simulation& sim, const io::Stage& stage, long lon
     const io::Consolidation& c = *stage.consolidate;
     Trial t;
     t.rows.push_back(SeriesRow::of(sim));
-    load_isotropically(sim, stage, c.pressure);
+    load_isotropically(sim, stage.cell, c.pressure);
     const std::vector<contact::Material> test_materials = sim.materials();
-    EquilibriumState state;
     json phases = json::array();
     if (mu_prep) {
         sim.set_materials(with_particle_friction(sim, *mu_prep));
-        const long long n = equilibrate(sim, stage, max_steps, fmt::format("mu_prep {:.4g}", *mu_prep),
-                                        t.rows, progress, state);
-        phases.push_back({{"friction", *mu_prep}, {"steps", n}, {"equilibrium", describe(state)}});
+        const EquilibriumRun r = equilibrate(sim, stage, c.criteria, c.pressure, max_steps,
+                                             fmt::format("mu_prep {:.4g}", *mu_prep), t.rows, progress);
+        phases.push_back({{"friction", *mu_prep}, {"steps", r.steps}, {"equilibrium", describe(r.state)}});
         sim.set_materials(test_materials);
     }
-    const long long n = equilibrate(sim, stage, max_steps, "test friction", t.rows, progress, state);
-    phases.push_back({{"friction", "test"}, {"steps", n}, {"equilibrium", describe(state)}});
+    const EquilibriumRun r =
+        equilibrate(sim, stage, c.criteria, c.pressure, max_steps, "test friction", t.rows, progress);
+    phases.push_back({{"friction", "test"}, {"steps", r.steps}, {"equilibrium", describe(r.state)}});
     const auto& o = sim.observation();
     t.void_ratio = o.void_ratio;
     t.report = {{"pressure", c.pressure},

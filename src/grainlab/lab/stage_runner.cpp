@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "grainlab/lab/consolidation.hpp"
+#include "grainlab/lab/protocol_stage.hpp"
 
 namespace grainlab::lab {
 
@@ -24,12 +25,14 @@ double relative_energy_error(const energy::EnergyLedger& ledger) {
 
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
                   long long interval, const std::function<bool(const engine::Simulation&)>& observed,
-                  std::ostream& progress) {
+                  std::ostream& progress,
+                  const std::function<void(engine::Simulation&)>& before_step) {
     using clock = std::chrono::steady_clock;
     const long long progress_stride = std::max(1LL, max_steps / 10);
     const auto started = clock::now();
     for (long long k = 1; k <= max_steps; ++k) {
         const bool row = k % interval == 0 || k == max_steps;
+        if (before_step) before_step(sim);
         sim.step(row);
         const bool stop = row && observed(sim);
         if (k % progress_stride == 0 || k == max_steps || stop) {
@@ -62,10 +65,14 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
-    if (stage.cell && !stage.consolidate) sim.set_cell_loading(*stage.cell);
+    // A consolidation or a protocol sets the cell's axes itself (with these rates).
+    if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
 
     auto write = [&](const SeriesRow& row) {
         series.write_row(row.step, row.time, row.observation, row.ledger);
+        // Rows of the present state (not of a buffered trial) may carry a snapshot.
+        if (snapshots && row.step == sim.step_count() && row.step != r.first_step)
+            snapshots->at_observed_step(sim);
     };
     const long long interval = stage.output_interval;
     if (snapshots) snapshots->take(sim);
@@ -76,6 +83,18 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         ConsolidationRun c = consolidate(sim, stage, steps, progress);
         for (const auto& row : c.rows) write(row);
         r.results = std::move(c.report);
+    } else if (stage.loading) {
+        fmt::print(progress, "stage '{}': {} test, at most {} steps{}, a row every {} steps\n",
+                   stage.name, io::protocol_name(stage.protocol), steps,
+                   stage.protocol == io::Protocol::isotropic ||
+                           stage.protocol == io::Protocol::isotropic_probe
+                       ? " per equilibrium"
+                       : "",
+                   interval);
+        const bool isotropic = stage.protocol == io::Protocol::isotropic ||
+                               stage.protocol == io::Protocol::isotropic_probe;
+        r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
+                              : run_axial_test(sim, stage, steps, write, progress);
     } else {
         // The observation of the last observed step (or of the set-up) describes this state.
         write(SeriesRow::of(sim));
@@ -84,7 +103,6 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         advance(sim, stage.name, steps, interval,
                 [&](const engine::Simulation& s) {
                     write(SeriesRow::of(s));
-                    if (snapshots) snapshots->at_observed_step(s);
                     return false;
                 },
                 progress);

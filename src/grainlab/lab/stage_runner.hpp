@@ -47,11 +47,13 @@ long long stage_steps(const io::Stage& stage, double time_step);
 double relative_energy_error(const energy::EnergyLedger& ledger);
 
 // Advances at most `max_steps` steps, observing every `interval` steps and the last one;
-// `observed(sim)` is called after each observed step and returns true to stop there.
-// Prints a progress line every tenth of `max_steps`. Returns the steps taken.
+// `observed(sim)` is called after each observed step and returns true to stop there;
+// `before_step(sim)`, when given, before every step (boundary controls). Prints a progress
+// line every tenth of `max_steps`. Returns the steps taken.
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
                   long long interval, const std::function<bool(const engine::Simulation&)>& observed,
-                  std::ostream& progress);
+                  std::ostream& progress,
+                  const std::function<void(engine::Simulation&)>& before_step = {});
 
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
 // series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the

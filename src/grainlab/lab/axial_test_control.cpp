@@ -1,0 +1,136 @@
+#include "grainlab/lab/axial_test_control.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/lab/isotropic_loading.hpp"
+
+namespace grainlab::lab {
+namespace {
+
+bool holds_volume(io::Protocol p) {
+    return p == io::Protocol::undrained_triaxial || p == io::Protocol::shear_probe;
+}
+
+}  // namespace
+
+AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& stage) {
+    const io::ProtocolLoading& l = *stage.loading;
+    rate_ = l.extension ? -l.axial_strain_rate : l.axial_strain_rate;
+    max_platen_speed_ = l.max_platen_speed;
+    lateral_follows_volume_ = holds_volume(stage.protocol);
+    const bool drained = stage.protocol == io::Protocol::drained_triaxial;
+
+    if (fully_periodic_without_walls(sim)) {
+        cell_ = true;
+        boundary::CellLoading loading = stage.cell.value_or(boundary::CellLoading{});
+        // The lateral servo must outrun the axial drive (the sample bulges at up to half the
+        // axial rate, and more as it dilates) unless the stage sets its own cap.
+        if (!stage.cell) loading.max_strain_rate = std::max(loading.max_strain_rate, 10.0 * l.axial_strain_rate);
+        loading.axes[2] = {boundary::AxisControl::strain_rate, rate_, 0.0};
+        for (int a = 0; a < 2; ++a) {
+            if (drained)
+                loading.axes[a] = {boundary::AxisControl::stress, 0.0, l.confining};
+            else if (lateral_follows_volume_)  // natural strains: eps_v = 0 exactly in rate
+                loading.axes[a] = {boundary::AxisControl::strain_rate, -0.5 * rate_, 0.0};
+            else
+                loading.axes[a] = {boundary::AxisControl::fixed, 0.0, 0.0};
+        }
+        sim.set_cell_loading(loading);
+        return;
+    }
+
+    // The platen: the z-normal wall with a servo, else the upper one (normal -z).
+    std::optional<WallRef> upper;
+    for (std::size_t k = 0; k < sim.walls().size(); ++k) {
+        const auto& w = sim.walls()[k];
+        int sign = 0;
+        const auto axis = engine::aligned_axis(w.normal, sign);
+        if (!axis) continue;
+        const WallRef ref{Kind::plane, k, *axis};
+        if (*axis == 2) {
+            if (w.servo.active && !platen_) platen_ = ref;
+            if (sign < 0) upper = ref;
+        } else if (w.servo.active) {
+            lateral_.push_back(ref);
+        }
+    }
+    for (std::size_t k = 0; k < sim.meshes().size(); ++k) {
+        const auto& m = sim.meshes()[k];
+        const auto face = m.aligned_face();
+        if (!face) continue;
+        const WallRef ref{Kind::mesh, k, face->axis};
+        if (face->axis == 2) {
+            if (m.servo.active && !platen_) platen_ = ref;
+            if (face->sign < 0) upper = ref;
+        } else if (m.servo.active) {
+            lateral_.push_back(ref);
+        }
+    }
+    for (std::size_t k = 0; k < sim.cylinders().size(); ++k)
+        lateral_.push_back({Kind::cylinder, k, -1});
+    if (!platen_) platen_ = upper;
+    if (!platen_)
+        throw InputError("an axial test needs a platen: a plane wall (or box-face mesh) normal to "
+                         "z, or a periodic box on every axis");
+    if (lateral_.empty())
+        throw InputError("an axial test needs lateral boundaries that can follow the test: "
+                         "plane walls (or box-face meshes) normal to x and y with a servo, or a "
+                         "cylinder wall, or a periodic box on every axis");
+
+    auto servo_of = [&](const WallRef& w) -> boundary::WallServo& {
+        switch (w.kind) {
+            case Kind::plane: return sim.walls()[w.index].servo;
+            case Kind::mesh: return sim.meshes()[w.index].servo;
+            default: return sim.cylinders()[w.index].servo;
+        }
+    };
+    servo_of(*platen_).active = false;
+    for (const WallRef& w : lateral_) {
+        boundary::WallServo& s = servo_of(w);
+        if (drained) {
+            s.active = true;
+            s.target_stress = l.confining;
+        } else {
+            s.active = false;
+            set_compression_speed(sim, w, 0.0);
+        }
+        if (w.axis >= 0) ++lateral_per_axis_[w.axis];
+    }
+    sim.validate_walls();
+    before_step(sim);
+}
+
+void AxialTestControl::set_compression_speed(engine::Simulation& sim, const WallRef& w,
+                                             double speed) const {
+    switch (w.kind) {
+        case Kind::plane: sim.walls()[w.index].set_compression_speed(speed); break;
+        case Kind::mesh: sim.meshes()[w.index].set_compression_speed(speed); break;
+        case Kind::cylinder: sim.cylinders()[w.index].set_compression_speed(speed); break;
+    }
+}
+
+void AxialTestControl::before_step(engine::Simulation& sim) const {
+    if (cell_) return;
+    const engine::SampleGeometry g = sim.geometry();
+    const double height = g.extent[2].value_or(0.0);
+    double platen = rate_ * height;  // a constant natural strain rate: dH/dt = -rate H
+    if (max_platen_speed_) platen = std::clamp(platen, -*max_platen_speed_, *max_platen_speed_);
+    set_compression_speed(sim, *platen_, platen);
+    if (!lateral_follows_volume_) return;
+    // Constant volume: the cross-section grows as the height shrinks, each lateral length
+    // (or the radius) at half the axial rate, shared between the moving walls of an axis.
+    const double axial_rate = height > 0.0 ? platen / height : 0.0;
+    for (const WallRef& w : lateral_) {
+        if (w.kind == Kind::cylinder) {
+            set_compression_speed(sim, w, -0.5 * axial_rate * sim.cylinders()[w.index].radius);
+            continue;
+        }
+        const double length = g.extent[w.axis].value_or(0.0);
+        set_compression_speed(sim, w, -0.5 * axial_rate * length / lateral_per_axis_[w.axis]);
+    }
+}
+
+}  // namespace grainlab::lab

@@ -1,0 +1,68 @@
+#include "grainlab/lab/isotropic_loading.hpp"
+
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+
+namespace grainlab::lab {
+
+bool fully_periodic_without_walls(const engine::Simulation& sim) {
+    const auto& box = sim.box();
+    return box && box->periodic[0] && box->periodic[1] && box->periodic[2] && sim.walls().empty() &&
+           sim.cylinders().empty() && sim.meshes().empty();
+}
+
+void load_isotropically(engine::Simulation& sim, const std::optional<boundary::CellLoading>& cell_rates,
+                        double pressure) {
+    if (fully_periodic_without_walls(sim)) {
+        boundary::CellLoading loading = cell_rates.value_or(boundary::CellLoading{});
+        for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
+        sim.set_cell_loading(loading);
+        return;
+    }
+    auto target = [&](auto& walls) {
+        for (auto& w : walls)
+            if (w.servo.active) w.servo.target_stress = pressure;
+    };
+    target(sim.walls());
+    target(sim.cylinders());
+    target(sim.meshes());
+    sim.validate_walls();
+}
+
+EquilibriumRun equilibrate(engine::Simulation& sim, const io::Stage& stage,
+                           const io::EquilibriumCriteria& criteria, double pressure,
+                           long long max_steps, const std::string& label,
+                           std::vector<SeriesRow>& rows, std::ostream& progress) {
+    EquilibriumRun run;
+    bool reached = false;
+    run.steps = advance(
+        sim, label, max_steps, stage.output_interval,
+        [&](const engine::Simulation& s) {
+            rows.push_back(SeriesRow::of(s));
+            run.state = equilibrium_state(s.observation(), s.ledger(), pressure);
+            reached = run.state.meets(criteria);
+            return reached;
+        },
+        progress);
+    if (!reached)
+        throw NumericalError(fmt::format(
+            "stage '{}' ({}): no static equilibrium at {:.6g} Pa within {} steps: stress error "
+            "{:.3g} (limit {}), anisotropy {:.3g} (limit {}), unbalanced force ratio {:.3g} "
+            "(limit {}), kinetic/strain energy {:.3g} (limit {}); allow more steps or relax the "
+            "equilibrium criteria",
+            stage.name, label, pressure, max_steps, run.state.stress_error,
+            criteria.stress_tolerance, run.state.anisotropy, criteria.isotropy_tolerance,
+            run.state.unbalanced_force_ratio, criteria.unbalanced_force_ratio,
+            run.state.kinetic_ratio, criteria.kinetic_ratio));
+    return run;
+}
+
+nlohmann::ordered_json describe(const EquilibriumState& s) {
+    return {{"stress_error", s.stress_error},
+            {"anisotropy", s.anisotropy},
+            {"unbalanced_force_ratio", s.unbalanced_force_ratio},
+            {"kinetic_ratio", s.kinetic_ratio}};
+}
+
+}  // namespace grainlab::lab

@@ -1,0 +1,42 @@
+#pragma once
+// Isotropic loading to a mean stress and waiting for static equilibrium there: the building
+// block of consolidation (lab/consolidation.hpp) and of the isotropic loading, unloading and
+// probe protocols. The sample is loaded by its servo walls (their targets become p) or, in
+// a periodic cell without walls, by servo control of the cell on all three axes.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "grainlab/boundary/cell_loading.hpp"
+#include "grainlab/engine/simulation.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/equilibrium.hpp"
+#include "grainlab/lab/stage_runner.hpp"
+
+namespace grainlab::lab {
+
+bool fully_periodic_without_walls(const engine::Simulation& sim);
+
+// Sets every active servo's target to `pressure`, or the cell's three axes to stress control
+// at `pressure` (with the relaxation and rate cap of `cell_rates` when given).
+void load_isotropically(engine::Simulation& sim, const std::optional<boundary::CellLoading>& cell_rates,
+                        double pressure);
+
+struct EquilibriumRun {
+    long long steps = 0;
+    EquilibriumState state;
+};
+
+// Advances (observing every stage.output_interval steps, each observed row appended to
+// `rows`) until the sample is in equilibrium at `pressure`; throws NumericalError naming
+// the stage and `label` with every criterion's value when `max_steps` do not suffice.
+EquilibriumRun equilibrate(engine::Simulation& sim, const io::Stage& stage,
+                           const io::EquilibriumCriteria& criteria, double pressure,
+                           long long max_steps, const std::string& label,
+                           std::vector<SeriesRow>& rows, std::ostream& progress);
+
+nlohmann::ordered_json describe(const EquilibriumState& state);
+
+}  // namespace grainlab::lab
