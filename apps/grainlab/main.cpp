@@ -1,6 +1,8 @@
 // The grainlab command line: parses arguments and hands over to grainlab::lab.
-//   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical),
-//                                          then the report of OUTDIR unless --no-report
+//   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical,
+//                                          128 + signal when interrupted), then the report of
+//                                          OUTDIR unless --no-report
+//   grainlab run --resume OUTDIR           continue a run interrupted by Ctrl-C or SIGTERM
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
 //   grainlab --version
@@ -19,10 +21,17 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", std::string("grainlab ") + GRAINLAB_VERSION);
     app.require_subcommand(1);
 
-    std::string run_scenario, run_outdir, check_scenario;
+    std::string run_scenario, run_outdir, check_scenario, resume_outdir;
     CLI::App* run = app.add_subcommand("run", "run every stage of a scenario");
-    run->add_option("scenario", run_scenario, "scenario file (TOML)")->required();
-    run->add_option("-o,--output", run_outdir, "output folder")->required();
+    auto* scenario_option = run->add_option("scenario", run_scenario, "scenario file (TOML)");
+    auto* output_option = run->add_option("-o,--output", run_outdir, "output folder");
+    auto* resume_option = run->add_option(
+        "--resume", resume_outdir, "continue the interrupted run in this output folder");
+    resume_option->excludes(scenario_option)->excludes(output_option);
+    run->callback([&] {
+        if (resume_outdir.empty() && (run_scenario.empty() || run_outdir.empty()))
+            throw CLI::RequiredError("a scenario and -o OUTDIR (or --resume OUTDIR)");
+    });
     bool no_report = false;
     run->add_flag("--no-report", no_report, "do not write report.html and the figures");
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
@@ -40,8 +49,11 @@ int main(int argc, char** argv) {
         return status == 0 ? 0 : grainlab::exit_input_error;
     }
     if (*run) {
-        const int status = grainlab::lab::run_command(run_scenario, run_outdir, std::cerr);
-        if (status == 0 && !no_report) grainlab::report::report_after_run(run_outdir, std::cerr);
+        const bool resuming = !resume_outdir.empty();
+        const std::string outdir = resuming ? resume_outdir : run_outdir;
+        const int status = resuming ? grainlab::lab::resume_command(outdir, std::cerr)
+                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr);
+        if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
         return status;
     }
     if (*report) {

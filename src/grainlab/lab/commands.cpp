@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <fstream>
+#include <optional>
+
 #include <optional>
 
 #include "grainlab/core/errors.hpp"
@@ -12,6 +15,7 @@
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
 #include "grainlab/lab/stage_runner.hpp"
+#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
@@ -37,6 +41,9 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     int status = 0;
     try {
         return body();
+    } catch (const Interrupted& e) {
+        message = e.what();
+        status = e.exit_status();
     } catch (const InputError& e) {
         message = e.what();
         status = exit_input_error;
@@ -64,11 +71,29 @@ void write_stage_sample(const std::filesystem::path& outdir, const std::string& 
     state.commit();
 }
 
-}  // namespace
+// Where an interrupted run goes on: the first stage not completed, the summary entries of
+// those that were, and the state the stage starts from.
+struct ResumePoint {
+    std::size_t first_stage = 0;
+    nlohmann::ordered_json completed_stages;
+    std::filesystem::path checkpoint;
+    nlohmann::json scenario_echo;
+    std::string scenario_as_written;  // as the interrupted run's summary names it
+};
 
-int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
-                std::ostream& log) {
-    RunSummary summary(scenario_file.string());
+// Removes the files a stage writes, so that an earlier run's never pass for this one's.
+void remove_stage_outputs(const std::filesystem::path& outdir, const std::string& stage) {
+    for (const std::string& name : {stage + ".csv", "sample-" + stage + ".csv",
+                                    "sample-" + stage + ".state"}) {
+        std::filesystem::remove(outdir / name);
+        std::filesystem::remove(outdir / (name + ".partial"));
+    }
+    remove_vtk_snapshots(outdir / "vtk", stage);
+}
+
+int run_scenario(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
+                 std::ostream& log, const std::optional<ResumePoint>& resume) {
+    RunSummary summary(resume ? resume->scenario_as_written : scenario_file.string());
     std::string current_stage;
     bool outdir_ready = false;
     auto body = [&]() -> int {
@@ -82,27 +107,39 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
         std::filesystem::remove(outdir / "summary.json");
 
         const io::Scenario scenario = io::read_scenario(scenario_file);
+        if (resume && nlohmann::json(scenario.echo) != resume->scenario_echo)
+            throw InputError(fmt::format(
+                "{}: the scenario has changed since the interrupted run in {}; run it afresh "
+                "(without --resume)",
+                scenario_file.string(), outdir.string()));
         summary.set_scenario(scenario);
-        // Files of an earlier run of these stages must not pass for this run's either.
-        for (const io::Stage& stage : scenario.stages)
-            for (const std::string& name : {stage.name + ".csv", "sample-" + stage.name + ".csv",
-                                            "sample-" + stage.name + ".state"}) {
-                std::filesystem::remove(outdir / name);
-                std::filesystem::remove(outdir / (name + ".partial"));
-            }
-        for (const io::Stage& stage : scenario.stages)
-            remove_vtk_snapshots(outdir / "vtk", stage.name);
+        const std::size_t first_stage = resume ? resume->first_stage : 0;
+        for (std::size_t k = first_stage; k < scenario.stages.size(); ++k)
+            remove_stage_outputs(outdir, scenario.stages[k].name);
         PreparedRun run = prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
+        if (resume) {
+            std::ifstream in(resume->checkpoint, std::ios::binary);
+            sim.restore_state(in, resume->checkpoint.string());
+            summary.add_completed_stages(resume->completed_stages);
+        } else {
+            io::AtomicFile checkpoint(outdir / "checkpoint-start.state");
+            sim.save_state(checkpoint.stream());
+            checkpoint.commit();
+        }
         summary.set_run(run.time_step, sim, run.sample);
-        fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{})\n", GRAINLAB_VERSION,
+        fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
                    scenario_file.string(), sim.particles().size(),
                    io::law_name(scenario.simulation.law), scenario.stages.size(),
-                   scenario.stages.size() == 1 ? "" : "s");
+                   scenario.stages.size() == 1 ? "" : "s",
+                   resume ? fmt::format(", resumed at stage '{}'",
+                                        scenario.stages[first_stage].name)
+                          : "");
         describe_time_step(log, run.time_step);
+        watch_for_interruption();
 
         const bool with_stress = sim.observation().has_stress;
-        for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
+        for (std::size_t k = first_stage; k < scenario.stages.size(); ++k) {
             const io::Stage& stage = scenario.stages[k];
             current_stage = stage.name;
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
@@ -116,6 +153,10 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr);
+                } catch (const Interrupted&) {
+                    fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
+                               stage.name, sim.step_count(), sim.time());
+                    throw;
                 } catch (const InputError& e) {
                     throw InputError(fmt::format("{}: stages[{}] ('{}'): {}",
                                                  scenario_file.string(), k, stage.name, e.what()));
@@ -136,13 +177,68 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
     auto on_failure = [&](const std::string& message, int status) {
         if (!outdir_ready) return;
         try {
-            io::write_file_atomically(outdir / "summary.json",
-                                      summary.failed(message, status, current_stage));
+            const bool interrupted = status > 128;
+            io::write_file_atomically(
+                outdir / "summary.json",
+                interrupted ? summary.interrupted(message, status, current_stage,
+                                                  std::filesystem::absolute(scenario_file).string())
+                            : summary.failed(message, status, current_stage));
+            if (interrupted)
+                fmt::print(log, "grainlab: continue with: grainlab run --resume {}\n",
+                           outdir.string());
         } catch (const std::exception& e) {
             fmt::print(log, "grainlab: could not write the failed summary either: {}\n", e.what());
         }
     };
     return guarded(log, body, on_failure);
+}
+
+
+}  // namespace
+
+int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
+                std::ostream& log) {
+    return run_scenario(scenario_file, outdir, log, std::nullopt);
+}
+
+int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
+    std::filesystem::path scenario_file;
+    ResumePoint point;
+    const int status = guarded(
+        log,
+        [&]() -> int {
+            const std::filesystem::path file = outdir / "summary.json";
+            std::ifstream in(file);
+            if (!in) throw InputError(fmt::format("{}: no summary.json of a run to resume", outdir.string()));
+            nlohmann::ordered_json summary;
+            try {
+                summary = nlohmann::ordered_json::parse(in);
+            } catch (const std::exception& e) {
+                throw InputError(fmt::format("{}: not a summary: {}", file.string(), e.what()));
+            }
+            if (summary.value("status", "") != "interrupted")
+                throw InputError(fmt::format(
+                    "{}: status: expected \"interrupted\" (a run stopped by Ctrl-C or SIGTERM), "
+                    "found \"{}\"",
+                    file.string(), summary.value("status", "")));
+            scenario_file = summary.at("scenario_path").get<std::string>();
+            point.scenario_as_written = summary.at("scenario_file").get<std::string>();
+            point.completed_stages = summary.at("stages");
+            point.first_stage = point.completed_stages.size();
+            point.checkpoint =
+                point.first_stage == 0
+                    ? outdir / "checkpoint-start.state"
+                    : outdir / ("sample-" + point.completed_stages.back().at("name").get<std::string>() +
+                                ".state");
+            point.scenario_echo = nlohmann::json::parse(summary.at("scenario").dump());
+            if (!std::filesystem::is_regular_file(point.checkpoint))
+                throw InputError(fmt::format("{}: the checkpoint to resume from is missing",
+                                             point.checkpoint.string()));
+            return 0;
+        },
+        [](const std::string&, int) {});
+    if (status != 0) return status;
+    return run_scenario(scenario_file, outdir, log, point);
 }
 
 int check_command(const std::filesystem::path& scenario_file, std::ostream& out,

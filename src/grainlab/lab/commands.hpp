@@ -1,7 +1,7 @@
 #pragma once
 // The `run` and `check` commands behind the command line: they turn every failure into one
-// message on `log` and an exit status (0 ok, 2 invalid input, 3 numerical failure, 1 an
-// unexpected error such as a full disk).
+// message on `log` and an exit status (0 ok, 2 invalid input, 3 numerical failure, 128 + the
+// signal when interrupted, 1 an unexpected error such as a full disk).
 #include <filesystem>
 #include <ostream>
 
@@ -12,6 +12,12 @@ namespace grainlab::lab {
 // complete, and a failed run leaves a summary.json with "status": "failed".
 int run_command(const std::filesystem::path& scenario, const std::filesystem::path& outdir,
                 std::ostream& log);
+
+// Continues the run in OUTDIR that a signal interrupted ("status": "interrupted" in its
+// summary.json): the completed stages are kept, the interrupted one is run again from the
+// checkpoint at its start (the previous stage's sample-<stage>.state, or
+// checkpoint-start.state), then the rest; the results are those of an uninterrupted run.
+int resume_command(const std::filesystem::path& outdir, std::ostream& log);
 
 // Validates the scenario as `run` would (including building the sample and choosing the
 // time step) without running it; prints a short description on `out`.

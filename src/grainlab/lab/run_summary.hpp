@@ -25,6 +25,12 @@ class RunSummary {
 
     std::string complete() const;
     std::string failed(std::string_view message, int exit_status, std::string_view stage) const;
+    // A run stopped by a signal: "status": "interrupted", the stage to resume and the
+    // scenario's absolute path (for grainlab run --resume).
+    std::string interrupted(std::string_view message, int exit_status, std::string_view stage,
+                            const std::string& scenario_path) const;
+    // The entries of stages an interrupted run completed (when it is resumed).
+    void add_completed_stages(const nlohmann::ordered_json& stages);
 
   private:
     nlohmann::ordered_json head_ = nlohmann::ordered_json::object();

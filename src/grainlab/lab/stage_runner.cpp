@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "grainlab/lab/consolidation.hpp"
+#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/protocol_stage.hpp"
 
 namespace grainlab::lab {
@@ -34,6 +35,7 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
         const bool row = k % interval == 0 || k == max_steps;
         if (before_step) before_step(sim);
         sim.step(row);
+        stop_if_interrupted();  // at the end of a whole step
         const bool stop = row && observed(sim);
         if (k % progress_stride == 0 || k == max_steps || stop) {
             // Wall-clock figures go to the terminal only, never into the output files.

@@ -1,0 +1,112 @@
+// Issue 5 test 6: Ctrl-C (SIGINT) stops a run at the end of a step with a consistent
+// summary ("status": "interrupted", exit status 130) and no time series that looks
+// complete; `grainlab run --resume OUTDIR` then gives the same files as an uninterrupted
+// run, whether the signal came in the first stage or a later one.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string scenario = R"(
+[simulation]
+law = "hertz_mindlin"
+seed = 3
+
+[damping]
+local = 0.3
+
+[[materials]]
+name = "sand"
+density = "2670 kg/m3"
+shear_modulus = "1 GPa"
+poisson_ratio = 0.2
+friction = 0.3
+
+[box]
+min = [0, 0, 0]
+max = ["12 mm", "12 mm", "12 mm"]
+
+[sample.gas]
+count = 300
+grading = { d50 = "1.2 mm", cu = 1.5 }
+
+[[stages]]
+name = "consolidate"
+steps = 100000
+output_interval = 500
+[stages.cell]
+max_strain_rate = "40 /s"
+[stages.consolidate]
+pressure = "100 kPa"
+friction = 0.1
+
+[[stages]]
+name = "shear"
+protocol = "drained_triaxial"
+steps = 400000
+output_interval = 500
+[stages.loading]
+confining = "100 kPa"
+axial_strain_rate = "4 /s"
+[stages.stop]
+axial_strain = 0.04
+)";
+
+class InterruptResume : public grainlab::testing::ScratchDirTest {
+  protected:
+    int shell(const std::string& command) {
+        const int raw = std::system(("cd \"" + dir_.string() + "\" && " + command).c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+
+    // Runs into `out`, sends SIGINT once the log shows `marker` (and a moment more), and
+    // returns the run's exit status.
+    int run_and_interrupt(const std::string& out, const std::string& marker) {
+        return shell("(\"" GRAINLAB_BINARY "\" run --no-report s.toml -o " + out + " 2>" + out +
+                     ".log & pid=$!; while kill -0 $pid 2>/dev/null && ! grep -qF \"" + marker + "\" " + out +
+                     ".log 2>/dev/null; do sleep 0.02; done; sleep 0.2; kill -INT $pid; wait "
+                     "$pid; exit $?)");
+    }
+
+    void expect_same_as_uninterrupted(const std::string& out) {
+        for (const char* file : {"consolidate.csv", "shear.csv", "sample-shear.csv",
+                                 "sample-shear.state"})
+            EXPECT_TRUE(slurp(dir_ / "whole" / file) == slurp(dir_ / out / file)) << file;
+        auto whole = nlohmann::json::parse(slurp(dir_ / "whole/summary.json"));
+        auto resumed = nlohmann::json::parse(slurp(dir_ / out / "summary.json"));
+        EXPECT_EQ(whole, resumed);
+    }
+};
+
+TEST_F(InterruptResume, ResumedRunEqualsAnUninterruptedOne) {
+    write("s.toml", scenario);
+    ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report s.toml -o whole 2>whole.log"), 0);
+
+    for (const auto& [out, marker] : {std::pair<std::string, std::string>{"early", "[mu_prep"},
+                                      {"late", "stage 'shear'"}}) {
+        ASSERT_EQ(run_and_interrupt(out, marker), 130) << slurp(dir_ / (out + ".log"));
+        const auto summary = nlohmann::json::parse(slurp(dir_ / out / "summary.json"));
+        EXPECT_EQ(summary.at("status"), "interrupted");
+        EXPECT_EQ(summary.at("exit_status"), 130);
+        EXPECT_FALSE(fs::exists(dir_ / out / "shear.csv"));  // only shear.csv.partial
+        EXPECT_NE(slurp(dir_ / (out + ".log")).find("grainlab run --resume " + out),
+                  std::string::npos);
+        ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report --resume " + out + " 2>" + out +
+                        "-resume.log"),
+                  0)
+            << slurp(dir_ / (out + "-resume.log"));
+        expect_same_as_uninterrupted(out);
+    }
+    // A finished run cannot be resumed.
+    EXPECT_EQ(shell("\"" GRAINLAB_BINARY "\" run --resume whole 2>again.log"), 2);
+    EXPECT_NE(slurp(dir_ / "again.log").find("expected \"interrupted\""), std::string::npos);
+}
+
+}  // namespace
