@@ -107,7 +107,12 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "E_damp_local",
                                            "E_damp_viscous",
                                            "E_damp_contact",
-                                           "energy_error"};
+                                           "energy_error",
+                                           "W_distortional",
+                                           "W_volumetric",
+                                           "inertia_number",
+                                           "fabric_dev",
+                                           "fabric_dev_sliding"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)
@@ -144,15 +149,16 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
         return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
                                         columns.begin());
     };
-    for (std::size_t c = column("W_boundary"); c < columns.size(); ++c)
+    const std::size_t error = column("energy_error");
+    for (std::size_t c = column("W_boundary"); c <= error; ++c)
         EXPECT_EQ(std::stod(last[c]), st.at("ledger").at(columns[c]).get<double>()) << columns[c];
     EXPECT_EQ(std::stod(last[column("Z")]), st.at("Z").get<double>());
     EXPECT_EQ(std::stod(last[column("p")]), st.at("p").get<double>());
     // energy_error_rel = energy_error / the largest ledger term; an elastic gas closes it.
     double largest = std::abs(st.at("ledger").at("initial_energy").get<double>());
-    for (std::size_t c = column("W_boundary"); c + 1 < columns.size(); ++c)
+    for (std::size_t c = column("W_boundary"); c < error; ++c)
         largest = std::max(largest, std::abs(std::stod(last[c])));
-    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last.back()) / largest);
+    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last[error]) / largest);
     EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
     EXPECT_GT(std::stod(last[column("E_kin_t")]), 0.0);  // still moving
 
@@ -164,6 +170,13 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                 1e-12 * std::abs(p) + 1e-300);
     EXPECT_GT(std::stod(last[column("void_ratio")]), 5.0);
     EXPECT_EQ(std::stod(last[column("eps_v")]), 0.0);  // a fixed box does not strain
+    // Nor does it book a work split or an inertia number (no strain rate).
+    EXPECT_EQ(std::stod(last[column("W_distortional")]), 0.0);
+    EXPECT_EQ(std::stod(last[column("W_volumetric")]), 0.0);
+    EXPECT_EQ(std::stod(last[column("inertia_number")]), 0.0);
+    const double fabric_dev = std::stod(last[column("fabric_dev")]);
+    EXPECT_GE(fabric_dev, 0.0);
+    EXPECT_LE(fabric_dev, 1.0);
 }
 
 TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
@@ -173,8 +186,9 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"first.csv", "sample-first.csv", "sample-second.csv",
-                                               "second.csv", "summary.json"}));
+    EXPECT_EQ(names, (std::vector<std::string>{
+                         "first.csv", "sample-first.csv", "sample-first.state", "sample-second.csv",
+                         "sample-second.state", "second.csv", "summary.json"}));
     for (const auto& name : names) {
         SCOPED_TRACE(name);
         ASSERT_TRUE(fs::exists(dir_ / "b" / name));
@@ -223,7 +237,9 @@ output_interval = 40
     const auto rows = table("out/drop.csv");
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 11u);
+    // ...,energy_error,fabric_dev,fabric_dev_sliding: no volume, so no inertia number.
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 11u + 2u);
+    EXPECT_EQ(rows[0].back(), "fabric_dev_sliding");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95
 

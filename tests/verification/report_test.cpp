@@ -157,10 +157,13 @@ TEST_F(Report, RunEndsWithAReportOfEveryStage) {
     EXPECT_FALSE(manifest("dense").at("partial").get<bool>());
     const std::string html = slurp(dir_ / "dense/report.html");
     EXPECT_EQ(html.find("Partial results"), std::string::npos);
-    // Data not written yet by the run are named as absent, not drawn.
-    EXPECT_NE(html.find("no deviatoric fabric columns"), std::string::npos);
+    // The run writes the fabric columns, so they are drawn; data it does not write yet are
+    // named as absent.
+    EXPECT_EQ(html.find("no deviatoric fabric columns"), std::string::npos);
     EXPECT_NE(html.find("rose diagrams: no shear-rose.csv"), std::string::npos);
-    EXPECT_EQ(slurp(dir_ / "log").find("warning"), std::string::npos) << slurp(dir_ / "log");
+    // The report ran through (the run itself may warn, e.g. of a fast gas compaction).
+    EXPECT_EQ(slurp(dir_ / "log").find("the report failed"), std::string::npos)
+        << slurp(dir_ / "log");
 }
 
 TEST_F(Report, AnInterruptedRunIsReportedAsPartial) {

@@ -2,51 +2,98 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iterator>
+#include <numbers>
 
+#include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
+#include "grainlab/prep/grading_statistics.hpp"
 
 namespace grainlab::io {
 
-StageSeriesCsv::StageSeriesCsv(const std::filesystem::path& path, bool with_stress)
-    : file_(path), with_stress_(with_stress) {
-    const auto names = columns(with_stress);
+SeriesLayout SeriesLayout::of(const engine::Simulation& sim, Protocol protocol) {
+    SeriesLayout layout;
+    layout.stress = sim.observation().has_stress;
+    const auto& box = sim.box();
+    // Only the cell books the split; a fully periodic box is the one that can be a cell.
+    layout.work_split = box && box->periodic[0] && box->periodic[1] && box->periodic[2];
+    layout.earth_pressure = layout.stress && protocol == Protocol::oedometer;
+    const ParticleStore& p = sim.particles();
+    if (p.size() == 0) return layout;
+    std::vector<double> diameters(p.size());
+    double mass = 0.0, mass_density = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        diameters[i] = 2.0 * p.radius[i];
+        const double r = p.radius[i];
+        const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        mass += p.mass[i];
+        mass_density += p.mass[i] * (p.mass[i] / volume);
+    }
+    layout.d50 = prep::grading_statistics(diameters).sizes.d50;
+    layout.particle_density = mass > 0.0 ? mass_density / mass : 0.0;
+    return layout;
+}
+
+StageSeriesCsv::StageSeriesCsv(const std::filesystem::path& path, const SeriesLayout& layout)
+    : file_(path), layout_(layout) {
+    const auto names = columns(layout);
     file_.stream() << fmt::format("{}\n", fmt::join(names, ","));
 }
 
-std::vector<std::string> StageSeriesCsv::columns(bool with_stress) {
+std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
     std::vector<std::string> c{"step", "time"};
     // Where the boundaries define the sample's volume: strains (compression positive, z the
     // axial direction; docs/theory/boundaries.md) and the Love-Weber stress.
-    if (with_stress)
+    if (layout.stress)
         c.insert(c.end(), {"axial_strain", "eps_x", "eps_y", "eps_z", "eps_v", "eps_q", "sxx",
                            "syy", "szz", "sxy", "sxz", "syz", "p", "q", "eta", "void_ratio"});
     c.insert(c.end(), {"Z", "Zm", "sliding_fraction"});
     for (auto name : energy::EnergyLedger::column_names) c.emplace_back(name);
+    if (layout.work_split) c.insert(c.end(), {"W_distortional", "W_volumetric"});
+    if (layout.stress) c.emplace_back("inertia_number");
+    c.insert(c.end(), {"fabric_dev", "fabric_dev_sliding"});
+    if (layout.earth_pressure) c.emplace_back("K0");
     return c;
 }
 
-void StageSeriesCsv::write_row(long long step, double time, const engine::Observation& o,
-                               const energy::EnergyLedger& ledger) {
+void StageSeriesCsv::write_row(const SeriesRow& r) {
     // fmt's "{}" is the shortest round-trip form: full precision, locale-independent.
     fmt::memory_buffer row;
-    fmt::format_to(std::back_inserter(row), "{},{}", step, time);
-    if (with_stress_) {
+    auto out = std::back_inserter(row);
+    const engine::Observation& o = r.observation;
+    fmt::format_to(out, "{},{}", r.step, r.time);
+    const auto& s = o.stress;
+    if (layout_.stress) {
         const auto& e = o.strain;
-        fmt::format_to(std::back_inserter(row), ",{},{},{},{},{},{}", e.normal.z, e.normal.x,
-                       e.normal.y, e.normal.z, e.volumetric(), e.deviatoric());
-        const auto& s = o.stress;
+        fmt::format_to(out, ",{},{},{},{},{},{}", e.normal.z, e.normal.x, e.normal.y, e.normal.z,
+                       e.volumetric(), e.deviatoric());
         using analysis::shear;
-        fmt::format_to(std::back_inserter(row), ",{},{},{},{},{},{},{},{},{},{}", s[0], s[4], s[8],
-                       shear(s, 0, 1), shear(s, 0, 2), shear(s, 1, 2), analysis::mean_stress(s),
+        fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{}", s[0], s[4], s[8], shear(s, 0, 1),
+                       shear(s, 0, 2), shear(s, 1, 2), analysis::mean_stress(s),
                        analysis::deviator_stress(s), analysis::stress_ratio(s), o.void_ratio);
     }
-    fmt::format_to(std::back_inserter(row), ",{},{},{}", o.coordination, o.mechanical_coordination,
-                   o.sliding_fraction);
-    for (double v : ledger.values()) fmt::format_to(std::back_inserter(row), ",{}", v);
+    fmt::format_to(out, ",{},{},{}", o.coordination, o.mechanical_coordination, o.sliding_fraction);
+    for (double v : r.ledger.values()) fmt::format_to(out, ",{}", v);
+    if (layout_.work_split)
+        fmt::format_to(out, ",{},{}", r.work_split.W_distortional, r.work_split.W_volumetric);
+    if (layout_.stress) {
+        // The axial natural strain rate since the previous row; none at a stage's first row.
+        double rate = 0.0;
+        if (!written_.empty() && r.time > written_.back().time)
+            rate = (o.strain.normal.z - written_.back().observation.strain.normal.z) /
+                   (r.time - written_.back().time);
+        const double inertia = analysis::inertia_number(rate, layout_.d50, layout_.particle_density,
+                                                        analysis::mean_stress(s));
+        peak_inertia_number_ = std::max(peak_inertia_number_, inertia);
+        fmt::format_to(out, ",{}", inertia);
+    }
+    fmt::format_to(out, ",{},{}", r.fabric_dev, r.fabric_dev_sliding);
+    // K0 = sigma_h / sigma_v (paper 003, eq 5.4), sigma_h the mean of the lateral stresses.
+    if (layout_.earth_pressure) fmt::format_to(out, ",{}", (s[0] + s[4]) / (2.0 * s[8]));
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
-    ++rows_;
+    written_.push_back(r);
 }
 
 }  // namespace grainlab::io

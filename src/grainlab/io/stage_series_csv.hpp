@@ -1,33 +1,57 @@
 #pragma once
 // The time series of one stage, OUTDIR/<stage>.csv, with the DESIGN.md column names that
-// apply: step,time; then, when the box is fully periodic (so the volume is known),
+// apply: step,time; then, where the boundaries define the sample's volume, the strains,
 // sxx,syy,szz,sxy,sxz,syz,p,q,eta,void_ratio; then Z,Zm,sliding_fraction and the energy
-// ledger. Numbers are written in the shortest form that reads back to the same double.
+// ledger; then, in this order where they apply (examples/README.md):
+//   W_distortional,W_volumetric  a fully periodic box (booked by the deforming cell, paper
+//                                002 eqs 6-7 and 13-14; zero while the cell does not deform)
+//   inertia_number               where there is a volume
+//   fabric_dev,fabric_dev_sliding
+//   K0                           oedometer stages, where there is a volume
+// Numbers are written in the shortest form that reads back to the same double.
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/atomic_file.hpp"
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/series_row.hpp"
 
 namespace grainlab::io {
 
+// Which optional columns a stage's series has, and the grain scale of its inertia number.
+struct SeriesLayout {
+    bool stress = false;            // strains, stresses, void ratio, inertia_number
+    bool work_split = false;        // W_distortional, W_volumetric
+    bool earth_pressure = false;    // K0
+    double d50 = 0.0;               // m, median diameter of the grading by mass
+    double particle_density = 0.0;  // kg/m3, mass-weighted mean
+
+    // For a stage of `protocol` run on `sim` (its particles as they are when it starts).
+    static SeriesLayout of(const engine::Simulation& sim, Protocol protocol);
+};
+
 class StageSeriesCsv {
   public:
-    StageSeriesCsv(const std::filesystem::path& path, bool with_stress);
+    StageSeriesCsv(const std::filesystem::path& path, const SeriesLayout& layout);
 
-    static std::vector<std::string> columns(bool with_stress);
+    static std::vector<std::string> columns(const SeriesLayout& layout);
 
-    void write_row(long long step, double time, const engine::Observation& observation,
-                   const energy::EnergyLedger& ledger);
-    std::size_t rows() const { return rows_; }
+    // Writes `row` and keeps it (the stage's results are extracted from its rows).
+    void write_row(const SeriesRow& row);
+    std::size_t rows() const { return written_.size(); }
+    const std::vector<SeriesRow>& written() const { return written_; }
+    // Largest inertia number written so far (0 without a volume).
+    double peak_inertia_number() const { return peak_inertia_number_; }
     void commit() { file_.commit(); }
 
   private:
     AtomicFile file_;
-    bool with_stress_;
-    std::size_t rows_ = 0;
+    SeriesLayout layout_;
+    std::vector<SeriesRow> written_;
+    double peak_inertia_number_ = 0.0;
 };
 
 }  // namespace grainlab::io

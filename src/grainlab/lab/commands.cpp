@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
@@ -50,6 +51,15 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     fmt::print(log, "grainlab: error: {}\n", message);
     on_failure(message, status);
     return status;
+}
+
+// Once per stage: a loading faster than quasi-static makes the results rate-dependent.
+void warn_if_not_quasi_static(std::ostream& log, const std::string& stage, double inertia_number) {
+    if (inertia_number > analysis::quasi_static_inertia_number)
+        fmt::print(log,
+                   "grainlab: warning: stage '{}': inertia number up to {:.3g}, above {} "
+                   "(quasi-static); slow the loading down\n",
+                   stage, inertia_number, analysis::quasi_static_inertia_number);
 }
 
 // The sample at the end of a stage: its particles (sample-<stage>.csv) and its whole state
@@ -101,12 +111,11 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                    scenario.stages.size() == 1 ? "" : "s");
         describe_time_step(log, run.time_step);
 
-        const bool with_stress = sim.observation().has_stress;
         for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
             const io::Stage& stage = scenario.stages[k];
             current_stage = stage.name;
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
-            io::StageSeriesCsv series(csv, with_stress);
+            io::StageSeriesCsv series(csv, io::SeriesLayout::of(sim, stage.protocol));
             std::optional<VtkSnapshots> snapshots;
             if (stage.vtk_interval > 0)
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
@@ -122,6 +131,7 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 }
             }();
             series.commit();
+            warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
             fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",

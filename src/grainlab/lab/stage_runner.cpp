@@ -64,9 +64,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     sim.validate_walls();  // a servo switched on here must have an area to load
     if (stage.cell && !stage.consolidate) sim.set_cell_loading(*stage.cell);
 
-    auto write = [&](const SeriesRow& row) {
-        series.write_row(row.step, row.time, row.observation, row.ledger);
-    };
+    auto write = [&](const SeriesRow& row) { series.write_row(row); };
     const long long interval = stage.output_interval;
     if (snapshots) snapshots->take(sim);
     if (stage.consolidate) {

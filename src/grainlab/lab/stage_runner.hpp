@@ -12,6 +12,7 @@
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/io/series_row.hpp"
 #include "grainlab/io/stage_series_csv.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
@@ -29,16 +30,7 @@ struct StageResult {
 };
 
 // One row of a time series, kept in memory while the run it belongs to may be discarded.
-struct SeriesRow {
-    long long step = 0;
-    double time = 0.0;
-    engine::Observation observation;
-    energy::EnergyLedger ledger;
-
-    static SeriesRow of(const engine::Simulation& sim) {
-        return {sim.step_count(), sim.time(), sim.observation(), sim.ledger()};
-    }
-};
+using io::SeriesRow;
 
 // The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
 long long stage_steps(const io::Stage& stage, double time_step);
