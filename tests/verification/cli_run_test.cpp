@@ -177,6 +177,12 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
     const double fabric_dev = std::stod(last[column("fabric_dev")]);
     EXPECT_GE(fabric_dev, 0.0);
     EXPECT_LE(fabric_dev, 1.0);
+    // A stage's results: the void ratios and its share of the ledger.
+    const json& results = st.at("results");
+    EXPECT_EQ(results.at("void_ratio_final").get<double>(), std::stod(last[column("void_ratio")]));
+    EXPECT_EQ(results.at("energy").at("ledger").at("energy_error").get<double>(),
+              std::stod(last[error]));
+    EXPECT_FALSE(results.contains("E50_Pa"));  // a generic stage that does not shear
 }
 
 TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {

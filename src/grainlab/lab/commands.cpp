@@ -12,6 +12,7 @@
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_results.hpp"
 #include "grainlab/lab/stage_runner.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
@@ -121,7 +122,7 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
-            const StageResult result = [&] {
+            StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr);
@@ -131,6 +132,7 @@ int run_command(const std::filesystem::path& scenario_file, const std::filesyste
                 }
             }();
             series.commit();
+            merge_results(result.results, stage_results(stage.protocol, series.written()));
             warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);

@@ -1,0 +1,37 @@
+#pragma once
+// The macro parameters and energy figures of one stage, extracted from the rows of its time
+// series by the analysis functions (docs/theory/macro-parameters.md, "In summary.json").
+// Strains are counted from the stage's first row; z is the axial direction, compressed:
+// sigma1 = szz, sigma3 = (sxx + syy) / 2, q = sigma1 - sigma3. A parameter that does not
+// apply to the stage, or that its rows cannot give, is left out.
+//
+//   every stage with a volume       void_ratio_initial, void_ratio_final
+//   drained_triaxial,               E50_Pa, nu50, q_peak_Pa, axial_strain_at_peak,
+//   undrained_triaxial, and a       phi_peak_deg, psi_dilatancy_deg (not undrained),
+//   generic stage that shears       phi_cs_deg and M_cs (only at steady state at the end)
+//   oedometer                       K0, phi_K0_deg
+//   shear_probe                     G_Pa
+//   isotropic_probe                 kappa
+//   every stage                     energy: the final ledger, the stage's W_boundary and
+//                                   energy_error, energy_error_rel (their ratio)
+#include <nlohmann/json.hpp>
+#include <span>
+
+#include "grainlab/io/scenario.hpp"
+#include "grainlab/io/series_row.hpp"
+
+namespace grainlab::lab {
+
+// A generic stage shears when, at some row, its triaxial shear strain eps_q (paper 002,
+// eq 8) has grown from its start by at least `generic_shear_strain` and by at least
+// `generic_shear_to_volume_ratio` times |eps_v| (so an isotropic compression does not count).
+inline constexpr double generic_shear_strain = 1e-3;
+inline constexpr double generic_shear_to_volume_ratio = 0.25;
+
+nlohmann::ordered_json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows);
+
+// Adds the keys of `extra` that `results` does not hold yet (what a stage put there first,
+// such as a consolidation's report, stays).
+void merge_results(nlohmann::ordered_json& results, const nlohmann::ordered_json& extra);
+
+}  // namespace grainlab::lab
