@@ -8,12 +8,14 @@
 
 #include <optional>
 
+#include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_results.hpp"
 #include "grainlab/lab/stage_runner.hpp"
 #include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
@@ -57,6 +59,15 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     fmt::print(log, "grainlab: error: {}\n", message);
     on_failure(message, status);
     return status;
+}
+
+// Once per stage: a loading faster than quasi-static makes the results rate-dependent.
+void warn_if_not_quasi_static(std::ostream& log, const std::string& stage, double inertia_number) {
+    if (inertia_number > analysis::quasi_static_inertia_number)
+        fmt::print(log,
+                   "grainlab: warning: stage '{}': inertia number up to {:.3g}, above {} "
+                   "(quasi-static); slow the loading down\n",
+                   stage, inertia_number, analysis::quasi_static_inertia_number);
 }
 
 // The sample at the end of a stage: its particles (sample-<stage>.csv) and its whole state
@@ -138,18 +149,17 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
         describe_time_step(log, run.time_step);
         watch_for_interruption();
 
-        const bool with_stress = sim.observation().has_stress;
         for (std::size_t k = first_stage; k < scenario.stages.size(); ++k) {
             const io::Stage& stage = scenario.stages[k];
             current_stage = stage.name;
             const std::filesystem::path csv = outdir / (stage.name + ".csv");
-            io::StageSeriesCsv series(csv, with_stress);
+            io::StageSeriesCsv series(csv, io::SeriesLayout::of(sim, stage.protocol));
             std::optional<VtkSnapshots> snapshots;
             if (stage.vtk_interval > 0)
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
-            const StageResult result = [&] {
+            StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr);
@@ -163,6 +173,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 }
             }();
             series.commit();
+            merge_results(result.results, stage_results(stage.protocol, series.written()));
+            warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
             fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",

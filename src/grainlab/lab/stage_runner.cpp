@@ -71,7 +71,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
 
     auto write = [&](const SeriesRow& row) {
-        series.write_row(row.step, row.time, row.observation, row.ledger);
+        series.write_row(row);
         // Rows of the present state (not of a buffered trial) may carry a snapshot.
         if (snapshots && row.step == sim.step_count() && row.step != r.first_step)
             snapshots->at_observed_step(sim);
