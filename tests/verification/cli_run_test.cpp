@@ -107,6 +107,8 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "E_damp_local",
                                            "E_damp_viscous",
                                            "E_damp_contact",
+                                           "W_growth",
+                                           "E_removed",
                                            "energy_error"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300

@@ -23,6 +23,9 @@ struct HertzMindlinLaw {
     };
 
     static constexpr const char* name = "hertz_mindlin";
+    // E_sn = 8/15 E* sqrt(R*) alpha^(5/2) (eq 31 with eq 1) (engine/growth_force.hpp).
+    static constexpr double strain_overlap_exponent = 2.5;
+    static constexpr double strain_radius_exponent = 0.5;
 
     static PairParams pair(const Material& a, const Material& b) {
         const double inv_e = (1.0 - a.poisson_ratio * a.poisson_ratio) / a.young_modulus() +

@@ -19,6 +19,9 @@ struct LinearLaw {
     };
 
     static constexpr const char* name = "linear";
+    // E_sn = kn alpha^2 / 2 ~ alpha^2 R*^0 (engine/growth_force.hpp).
+    static constexpr double strain_overlap_exponent = 2.0;
+    static constexpr double strain_radius_exponent = 0.0;
 
     static double in_series(double a, double b) { return a * b / (a + b); }
 

@@ -25,13 +25,13 @@ std::size_t ParticleStore::add_sphere(const Vec3& x, double r, double density,
 namespace {
 template <class T>
 void apply_order(std::vector<T>& values, std::span<const std::size_t> order, std::vector<T>& scratch) {
-    scratch.resize(values.size());
+    scratch.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = values[order[k]];
     values.swap(scratch);
 }
 }  // namespace
 
-void ParticleStore::permute(std::span<const std::size_t> order) {
+void ParticleStore::select(std::span<const std::size_t> order) {
     {
         std::vector<ParticleId> s;
         apply_order(id, order, s);
@@ -51,6 +51,8 @@ void ParticleStore::permute(std::span<const std::size_t> order) {
     apply_order(force, order, sv);
     apply_order(torque, order, sv);
 }
+
+void ParticleStore::permute(std::span<const std::size_t> order) { select(order); }
 
 double ParticleStore::solid_volume() const {
     double v = 0.0;

@@ -32,6 +32,9 @@ struct ParticleStore {
 
     // Reorders every array so that new index k holds the particle previously at order[k].
     void permute(std::span<const std::size_t> order);
+    // Keeps only the particles at the storage indices `kept`, new index k holding the one
+    // previously at kept[k] (permute is select with every index).
+    void select(std::span<const std::size_t> kept);
 
     // Storage indices in ascending id order (the order of output files).
     std::vector<std::size_t> id_order() const;

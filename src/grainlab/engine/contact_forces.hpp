@@ -10,6 +10,7 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/growth_force.hpp"
 #include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
@@ -22,12 +23,14 @@ struct SweepOptions {
     bool affine;   // add the affine part of a deforming cell to relative velocities
 };
 
-// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s).
+// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s);
+// `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
                  double time_step, ContactTally& tally, ForceTorque* dashpots,
-                 std::vector<std::uint32_t>* contact_count) {
+                 std::vector<std::uint32_t>* contact_count,
+                 std::vector<double>* growth_force = nullptr) {
     using Law = typename Table::Law_t;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const std::uint32_t i = pairs.first[k], j = pairs.second[k];
@@ -73,6 +76,11 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.note_overlap(overlap / std::min(ri, rj), i, j, false);
+        if (growth_force) {
+            const double e = r.normal_strain_energy, rs = kin.effective_radius;
+            (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
+            (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
+        }
         if constexpr (Options.stress) {
             const Vec3 f_on_j = -r.force_on_i;
             for (int a = 0; a < 3; ++a)

@@ -11,6 +11,7 @@
 #include "grainlab/engine/cell_deformation.hpp"
 #include "grainlab/engine/contact_forces.hpp"
 #include "grainlab/engine/integrator.hpp"
+#include "grainlab/engine/particle_removal.hpp"
 #include "grainlab/neighbor/wall_candidates.hpp"
 
 namespace grainlab::engine {
@@ -74,18 +75,78 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
 }
 
 void Simulation::reset_ledger() {
+    refresh_forces();
+    work_split_ = {};
+    ledger_.open();
+}
+
+// Forces, stored energies and the walls' and cell's previous sums at the present state, with
+// the lists rebuilt. A zero kinematic step leaves the history untouched, except for a spring
+// above a Coulomb limit that changed (the dashpot now sees the full-step velocities), whose
+// slip is booked as friction.
+void Simulation::refresh_forces() {
     rebuild_lists();
-    compute_forces(0.0, true);  // a zero kinematic step leaves the history untouched
+    compute_forces(0.0, true);
     planes_.keep_as_previous();
     cylinders_.keep_as_previous();
     meshes_.keep_as_previous();
     previous_stress_sum_ = tally_.stress_sum;
-    work_split_ = {};
     update_kinetic_energy(particles_, ledger_);
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
-    ledger_.open();
+    ledger_.E_friction += tally_.friction_step;
     finish_observation();
+}
+
+void Simulation::set_growth(std::span<const double> target_by_id, double rate) {
+    growth_.start(particles_, target_by_id, rate);
+    if (box_) {
+        double r_max = 0.0;
+        for (const ParticleId id : particles_.id) r_max = std::max(r_max, target_by_id[id]);
+        const double cutoff = 2.0 * r_max + settings_.skin;
+        for (int a = 0; a < 3; ++a)
+            if (box_->periodic[a] && !(box_->length[a] > 2.0 * cutoff)) {
+                growth_.stop();
+                throw InputError(fmt::format(
+                    "periodic length along {} is {:.6g} m; grown to their targets, the particles "
+                    "need more than twice the largest diameter plus the skin ({:.6g} m)",
+                    "xyz"[a], box_->length[a], 2.0 * cutoff));
+            }
+    }
+    refresh_forces();
+}
+
+void Simulation::set_growth_factor(double factor, double rate) {
+    if (!(factor >= 1.0) || !std::isfinite(factor))
+        throw InputError(fmt::format("growth factor must be at least 1, found {}", factor));
+    std::vector<double> target_by_id(
+        particles_.size() ? *std::max_element(particles_.id.begin(), particles_.id.end()) + 1 : 0,
+        0.0);
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        target_by_id[particles_.id[i]] = factor * particles_.radius[i];
+    set_growth(target_by_id, rate);
+}
+
+void Simulation::remove_particles(std::span<const ParticleId> ids) {
+    const RemovalPlan plan = plan_removal(particles_, ids);
+    if (plan.kept.size() == particles_.size()) return;
+    double leaving = removed_kinetic_energy(particles_, plan);
+    const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
+    std::visit(
+        [&](const auto& table) {
+            leaving += removed_pair_strain_energy(table, particles_, pairs_, shifts, plan);
+            leaving += removed_wall_strain_energy(table, particles_, planes_, plan);
+            leaving += removed_wall_strain_energy(table, particles_, cylinders_, plan);
+            leaving += removed_wall_strain_energy(table, particles_, meshes_, plan);
+        },
+        model_);
+    compact_contacts(pairs_, plan);
+    compact_contacts(planes_.contacts, plan);
+    compact_contacts(cylinders_.contacts, plan);
+    compact_contacts(meshes_.contacts, plan);
+    particles_.select(plan.kept);
+    ledger_.E_removed += leaving;
+    refresh_forces();
 }
 
 void Simulation::compute_forces(double kinematic_step, bool observe) {
@@ -106,12 +167,19 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
     const bool deforming = cell_loading_.deforms();
     const bool stress = observe || deforming;
     tally_has_stress_ = stress;
+    std::vector<double>* growth_force = nullptr;
+    if (growth_.needs_growth_force()) {
+        growth_force_.assign(particles_.size(), 0.0);
+        growth_force = &growth_force_;
+    } else {
+        growth_force_.clear();
+    }
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
                 pair_forces<Options>(table, particles_, pairs_, shifts, velocity_gradient_,
                                      kinematic_step, tally_, dashpots,
-                                     Options.observe ? &contact_count_ : nullptr);
+                                     Options.observe ? &contact_count_ : nullptr, growth_force);
             };
             if (observe && deforming)
                 sweep.template operator()<SweepOptions{true, true, true}>();
@@ -121,11 +189,13 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
                 sweep.template operator()<SweepOptions{false, true, true}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0);
+            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0,
+                                growth_force);
             engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots, stress,
-                        static_cast<std::uint32_t>(planes_.size()));
+                                static_cast<std::uint32_t>(planes_.size()), growth_force);
             engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots, stress,
-                                static_cast<std::uint32_t>(planes_.size() + cylinders_.size()));
+                                static_cast<std::uint32_t>(planes_.size() + cylinders_.size()),
+                                growth_force);
         },
         model_);
     apply_body_damping(particles_, settings_.damping, dissipative_);
@@ -139,6 +209,7 @@ void Simulation::step(bool observe) {
                                                     tally_.axis_stiffness_sum, box_->volume(), dt);
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
     drift(particles_, dt);
+    growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
     if (deforming) {
         stretch = deform_cell(particles_, *box_, velocity_gradient_, dt);
@@ -147,8 +218,10 @@ void Simulation::step(bool observe) {
     update_wall_servos();
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
-    if (search_.needs_rebuild(particles_, box_, wall_move)) rebuild_lists();
+    if (search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build()))
+        rebuild_lists();
     compute_forces(dt, observe);
+    growth_.book_strain_work(particles_, growth_force_, ledger_);
     planes_.book_work(ledger_);
     cylinders_.book_work(ledger_);
     meshes_.book_work(ledger_);
@@ -179,6 +252,7 @@ void Simulation::rebuild_lists() {
     planes_.mark_built();
     cylinders_.mark_built();
     meshes_.mark_built();
+    growth_.mark_built();
 }
 
 void Simulation::validate_walls() const {
@@ -406,7 +480,7 @@ std::size_t Simulation::bytes() const {
                     (p.radius.capacity() + p.mass.capacity() + p.inertia.capacity()) * sizeof(double) +
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
-    b += pairs_.bytes() + search_.bytes();
+    b += pairs_.bytes() + search_.bytes() + growth_force_.capacity() * sizeof(double);
     for (const auto* c : {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
         b += c->bytes();
     return b;

@@ -2,7 +2,7 @@
 // A DEM simulation: particles, contacts, boundaries, integrator and energy ledger, advanced
 // in a fixed step order:
 //   1. half kick with the forces of the previous step (gravity and damping work booked)
-//   2. drift of particles and walls
+//   2. drift of particles and walls; radius growth when set (engine/radius_growth.hpp)
 //   3. neighbour-list rebuild when the skin criterion says so
 //   4. forces: gravity, particle pairs, walls (contact energy and wall work booked), then
 //      body damping from those forces and the drift velocities
@@ -11,6 +11,7 @@
 #include <istream>
 #include <optional>
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/radius_growth.hpp"
 #include "grainlab/engine/sample_geometry.hpp"
 #include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/neighbor_search.hpp"
@@ -126,6 +128,32 @@ public:
     // the ledger from the present state.
     void reset_ledger();
 
+    // Radius growth (engine/radius_growth.hpp, docs/theory/sample-preparation.md): from the
+    // next step every particle grows at the relative rate `rate` (1/s),
+    // r <- min(r_target, r (1 + rate dt)), until it reaches its target radius
+    // target_by_id[id] (indexed by particle id, which add_sphere numbers in insertion order,
+    // since the storage order changes at list builds; none below the present radius:
+    // growing keeps the time step stable, shrinking would not); mass and inertia
+    // follow at constant density. The energy growth puts in is booked in W_growth. Forces
+    // are re-evaluated at the present state first (the growth work needs them; any slip
+    // this causes is booked as friction). Throws InputError.
+    void set_growth(std::span<const double> target_by_id, double rate);
+    // Every particle grows to `factor` (>= 1) times its present radius (e.g. 2 after an
+    // insertion at half size).
+    void set_growth_factor(double factor, double rate);
+    void stop_growth() { growth_.stop(); }
+    // Some particle is still below its target radius.
+    bool growing() const { return growth_.growing(); }
+    const RadiusGrowth& growth() const { return growth_; }
+
+    // Removes the particles with these ids, with their pair and wall contacts and history
+    // (engine/particle_removal.hpp). The kinetic energy of the removed particles and the
+    // strain energy (normal and tangential) of their contacts are booked in E_removed, so
+    // the balance stays closed across the removal; the lists are rebuilt and the forces
+    // re-evaluated at the present state (any slip this causes is booked as friction).
+    // Throws InputError for an unknown or repeated id. Choosing ids: prep/particle_selection.hpp.
+    void remove_particles(std::span<const ParticleId> ids);
+
     // The whole dynamic state (engine/simulation_state.cpp): particles with their last
     // forces, contact lists with their history in list order, walls' positions, velocities
     // and servos, the cell and its loading, ledger, strains and step count, so that a
@@ -142,6 +170,7 @@ private:
     template <class Io>
     void transfer_state(Io& io);
     void compute_forces(double kinematic_step, bool observe);
+    void refresh_forces();
     void finish_observation();
     void book_cell_work(const Vec3& stretch);
     void rebuild_lists();
@@ -174,6 +203,8 @@ private:
     bool tally_has_stress_ = false;
     boundary::StrainMeasures strain_;
     energy::WorkSplit work_split_;
+    RadiusGrowth growth_;
+    std::vector<double> growth_force_;  // dE_sn/dr per particle (storage order) while growing
     long long step_count_ = 0;
     double time_ = 0.0;
 };

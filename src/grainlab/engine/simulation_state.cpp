@@ -9,7 +9,7 @@
 namespace grainlab::engine {
 namespace {
 
-constexpr char format_tag[] = "grainlab-state-1";
+constexpr char format_tag[] = "grainlab-state-2";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -233,6 +233,8 @@ void Simulation::transfer_state(Io& io) {
     io(tally_has_stress_);
     io(strain_);
     io(work_split_);
+    growth_.transfer_state(io);
+    io(growth_force_);
     io(step_count_);
     io(time_);
 }

@@ -19,6 +19,7 @@
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/growth_force.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
 namespace grainlab::engine {
@@ -102,6 +103,7 @@ struct WallContactEvaluation {
     ForceTorque* dashpots;
     bool stress;
     std::uint32_t wall_number_offset;
+    std::vector<double>* growth_force;  // dE_sn/dr per particle while radii grow, else null
 
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                     contact::ContactHistory& history) const {
@@ -129,6 +131,9 @@ struct WallContactEvaluation {
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.note_overlap(point.overlap / ri, i, wall_number_offset + w, true);
+        if (growth_force)
+            (*growth_force)[i] +=
+                strain_radius_derivative<Law>(r.normal_strain_energy, point.overlap, ri, ri);
         if (stress) {
             // Love's formula with the branch from the particle centre to the contact point.
             const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
@@ -222,11 +227,11 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
     }
 }
 
-// Forces between particles and the walls of one shape.
+// Forces between particles and the walls of one shape; `growth_force` as for pair_forces.
 template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
                  ContactTally& tally, ForceTorque* dashpots, bool stress,
-                 std::uint32_t wall_number_offset) {
+                 std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr) {
     const std::size_t n = set.walls.size();
     set.force.assign(n, {});
     set.dashpot.assign(n, {});
@@ -234,7 +239,7 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
     set.contact_count.assign(n, 0);
     auto& contacts = set.contacts;
     const WallContactEvaluation<Table, Wall> evaluate{
-        table, p, set, time_step, tally, dashpots, stress, wall_number_offset};
+        table, p, set, time_step, tally, dashpots, stress, wall_number_offset, growth_force};
     if constexpr (boundary::MultiContactWall<Wall>) {
         FeatureRunScratch scratch;
         for (std::size_t begin = 0; begin < contacts.size();) {

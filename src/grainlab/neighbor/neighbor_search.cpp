@@ -42,7 +42,7 @@ bool has_history(const contact::ContactHistory& h) {
 
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                                    const std::optional<boundary::PeriodicBox>& box,
-                                   double wall_move) const {
+                                   double wall_move, double radius_growth) const {
     if (reference_positions_.size() != particles.size()) return true;
     Vec3 stretch{1.0, 1.0, 1.0};
     double stretch_change = 0.0;
@@ -64,8 +64,9 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
             particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
         }
     }
-    const double particle_move = std::sqrt(particle_move2);
-    if (2.0 * particle_move + cutoff_ * stretch_change > skin_) return true;
+    const double particle_move = std::sqrt(particle_move2) + radius_growth;
+    if (2.0 * particle_move + (cutoff_ + 2.0 * radius_growth) * stretch_change > skin_)
+        return true;
     return particle_move + wall_move > skin_;
 }
 

@@ -22,9 +22,12 @@ public:
     // Rebuild criterion. In a deforming cell the displacement is measured from the
     // reference positions mapped by the cell's deformation since the build, and the affine
     // stretch of a pair within reach counts too.
-    // `wall_move` is the largest displacement of a wall surface since the last build.
+    // `wall_move` is the largest displacement of a wall surface since the last build;
+    // `radius_growth` the largest increase of a radius since then, which closes a gap as a
+    // displacement of the same length does.
     bool needs_rebuild(const ParticleStore& particles,
-                       const std::optional<boundary::PeriodicBox>& box, double wall_move) const;
+                       const std::optional<boundary::PeriodicBox>& box, double wall_move,
+                       double radius_growth = 0.0) const;
 
     // Wraps positions into the periodic box, sorts particles by cell, rebuilds the pair
     // list and migrates the contact history of pairs that persist. Wall candidates are

@@ -1,0 +1,82 @@
+#include "grainlab/engine/radius_growth.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+
+namespace grainlab::engine {
+
+void RadiusGrowth::start(const ParticleStore& p, std::span<const double> target_by_id,
+                         double rate) {
+    if (!(rate > 0.0) || !std::isfinite(rate))
+        throw InputError(fmt::format("growth rate must be positive, found {} 1/s", rate));
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (p.id[i] >= target_by_id.size())
+            throw InputError(fmt::format(
+                "growth needs a target radius for every particle id: particle {} has none ({} "
+                "given)",
+                p.id[i], target_by_id.size()));
+        const double target = target_by_id[p.id[i]];
+        if (!(target >= p.radius[i]) || !std::isfinite(target))
+            throw InputError(fmt::format(
+                "particle {}: target radius {} m is below its radius {} m; particles can only "
+                "grow (a smaller sphere needs a smaller time step)",
+                p.id[i], target, p.radius[i]));
+    }
+    target_by_id_.assign(target_by_id.begin(), target_by_id.end());
+    increment_by_id_.assign(target_by_id_.size(), 0.0);
+    growing_ = false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        growing_ = growing_ || p.radius[i] < target_by_id_[p.id[i]];
+    rate_ = rate;
+    grew_ = false;
+}
+
+void RadiusGrowth::stop() {
+    growing_ = grew_ = false;
+    rate_ = 0.0;
+}
+
+void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const double> growth_force,
+                        energy::EnergyLedger& ledger) {
+    grew_ = false;
+    if (!growing_) return;
+    const double factor = 1.0 + rate_ * time_step;
+    double kinetic = 0.0, strain = 0.0, largest = 0.0;
+    bool below = false;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const ParticleId id = p.id[i];
+        const double r = p.radius[i], target = target_by_id_[id];
+        const double grown = std::min(target, r * factor);
+        const double dr = grown - r;
+        increment_by_id_[id] = dr;
+        below = below || grown < target;
+        if (dr == 0.0) continue;
+        const double s = grown / r, s3 = s * s * s;
+        const double mass = p.mass[i] * s3, inertia = p.inertia[i] * s3 * s * s;
+        kinetic += (mass - p.mass[i]) * norm2(p.velocity[i]) +
+                   (inertia - p.inertia[i]) * norm2(p.angular_velocity[i]);
+        strain += growth_force[i] * dr;
+        p.radius[i] = grown;
+        p.mass[i] = mass;
+        p.inertia[i] = inertia;
+        largest = std::max(largest, dr);
+    }
+    ledger.W_growth += 0.5 * kinetic + 0.5 * strain;
+    since_build_ += largest;
+    growing_ = below;
+    grew_ = largest > 0.0;
+}
+
+void RadiusGrowth::book_strain_work(const ParticleStore& p, std::span<const double> growth_force,
+                                    energy::EnergyLedger& ledger) const {
+    if (!grew_) return;
+    double strain = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) strain += growth_force[i] * increment_by_id_[p.id[i]];
+    ledger.W_growth += 0.5 * strain;
+}
+
+}  // namespace grainlab::engine

@@ -1,0 +1,79 @@
+#pragma once
+// Radius growth (papers 000 and 001: particles inserted at a reduced size are expanded to
+// full size quasi-statically). Each particle grows towards its own target radius at a
+// common relative rate g, in the drift of every step,
+//   r <- min(r_target, r (1 + g dt)),
+// and stops there (bit for bit at its target). Mass and moment of inertia follow at constant
+// density: with s = r_new / r, m <- m s^3 and I <- I s^5.
+//
+// Energy (docs/theory/sample-preparation.md, "Radius growth"). Growth changes the strain
+// energy of the contacts without any boundary work, and the kinetic energy by changing the
+// mass at constant velocity. Both are booked in EnergyLedger::W_growth:
+//   - the strain work sum_i (S_i,n + S_i,n+1)/2 dr_i, with S_i = dE_sn/dr_i at fixed centres
+//     (engine/growth_force.hpp) from the force evaluations before and after the increment
+//     dr_i: the trapezoidal rule, second order like the kicks' work of the contact forces;
+//   - the kinetic energy change 1/2 dm |v|^2 + 1/2 dI |w|^2 at the half-step velocities the
+//     drift uses, exact (the half kicks before and after use the old and the new mass).
+//
+// Time step: growing only. A sphere's Rayleigh time grows as r and sqrt(m/k) as r^(3/2), so
+// a step chosen at the reduced size stays stable as the particles grow; shrinking (a
+// target below the present radius) would need a smaller step and is refused.
+#include <span>
+#include <vector>
+
+#include "grainlab/core/particles.hpp"
+#include "grainlab/energy/energy_ledger.hpp"
+
+namespace grainlab::engine {
+
+class RadiusGrowth {
+public:
+    // Grows the particles towards their targets, target_by_id[id] for the particle of that
+    // id (none below its present radius), at the relative rate `rate` (1/s, > 0). Throws
+    // InputError.
+    void start(const ParticleStore& particles, std::span<const double> target_by_id,
+               double rate);
+    void stop();
+
+    double rate() const { return rate_; }
+    // Some particle is below its target: the next step grows it.
+    bool growing() const { return growing_; }
+    // The force evaluation must fill the growth force (dE_sn/dr): a step grows or just grew.
+    bool needs_growth_force() const { return growing_ || grew_; }
+    double target_radius(ParticleId id) const { return target_by_id_[id]; }
+
+    // One step's growth, in the drift: updates radii, masses and inertias, books the kinetic
+    // energy change and the first half of the strain work (with `growth_force`, the S_i of
+    // the last force evaluation, same storage order) into `ledger`.
+    void grow(ParticleStore& particles, double time_step, std::span<const double> growth_force,
+              energy::EnergyLedger& ledger);
+    // After the force evaluation of the step: books the second half with its S_i (storage
+    // order of that evaluation).
+    void book_strain_work(const ParticleStore& particles, std::span<const double> growth_force,
+                          energy::EnergyLedger& ledger) const;
+
+    // The largest radius increase since the last neighbour-list build (skin criterion).
+    double growth_since_build() const { return since_build_; }
+    void mark_built() { since_build_ = 0.0; }
+
+    template <class Io>
+    void transfer_state(Io& io) {
+        io(rate_);
+        io(growing_);
+        io(grew_);
+        io(since_build_);
+        io(target_by_id_);
+        io(increment_by_id_);
+    }
+
+private:
+    double rate_ = 0.0;
+    bool growing_ = false;
+    bool grew_ = false;           // the last grow() changed a radius
+    double since_build_ = 0.0;    // sum of the steps' largest increments since the last build
+    // By particle id, so that they survive the spatial re-sort of the particles.
+    std::vector<double> target_by_id_;
+    std::vector<double> increment_by_id_;  // dr of the last grow()
+};
+
+}  // namespace grainlab::engine

@@ -1,0 +1,48 @@
+#include "grainlab/prep/particle_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/prep/random_stream.hpp"
+
+namespace grainlab::prep {
+
+std::size_t selection_count(std::size_t particles, double fraction) {
+    if (!(fraction >= 0.0 && fraction <= 1.0))
+        throw InputError(fmt::format("the fraction of particles must be in [0, 1], found {}",
+                                     fraction));
+    return std::min(particles, static_cast<std::size_t>(std::llround(fraction * double(particles))));
+}
+
+std::vector<ParticleId> random_particle_ids(const ParticleStore& p, double fraction,
+                                            std::uint64_t seed) {
+    const std::size_t count = selection_count(p.size(), fraction);
+    std::vector<ParticleId> ids = p.id;
+    std::sort(ids.begin(), ids.end());
+    RandomStream random(seed);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::size_t left = ids.size() - k;
+        const auto pick = std::min(left - 1, static_cast<std::size_t>(random.uniform() * double(left)));
+        std::swap(ids[k], ids[k + pick]);
+    }
+    ids.resize(count);
+    return ids;
+}
+
+std::vector<ParticleId> smallest_particle_ids(const ParticleStore& p, double fraction) {
+    const std::size_t count = selection_count(p.size(), fraction);
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return std::pair(p.radius[a], p.id[a]) < std::pair(p.radius[b], p.id[b]);
+    });
+    std::vector<ParticleId> ids;
+    for (std::size_t k = 0; k < count; ++k) ids.push_back(p.id[order[k]]);
+    return ids;
+}
+
+}  // namespace grainlab::prep

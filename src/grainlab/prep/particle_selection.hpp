@@ -1,0 +1,24 @@
+#pragma once
+// Choosing the particles to remove from a sample (engine: Simulation::remove_particles):
+// a fraction drawn at random, deterministic for a seed, or the smallest first (paper 003's
+// "sugar substitution" dissolves a chosen population of grains).
+#include <cstdint>
+#include <vector>
+
+#include "grainlab/core/particles.hpp"
+
+namespace grainlab::prep {
+
+// round(fraction x N) particles; throws InputError unless 0 <= fraction <= 1.
+std::size_t selection_count(std::size_t particles, double fraction);
+
+// Ids of a random fraction of the particles: a partial Fisher-Yates shuffle of the ids in
+// ascending order driven by RandomStream(seed), so the choice depends only on the ids, the
+// fraction and the seed (not on the storage order).
+std::vector<ParticleId> random_particle_ids(const ParticleStore& particles, double fraction,
+                                            std::uint64_t seed);
+
+// Ids of the smallest fraction of the particles (ties by ascending id).
+std::vector<ParticleId> smallest_particle_ids(const ParticleStore& particles, double fraction);
+
+}  // namespace grainlab::prep
