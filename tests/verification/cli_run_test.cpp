@@ -107,6 +107,8 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "E_damp_local",
                                            "E_damp_viscous",
                                            "E_damp_contact",
+                                           "W_growth",
+                                           "E_removed",
                                            "energy_error",
                                            "W_distortional",
                                            "W_volumetric",
