@@ -8,6 +8,26 @@ LEDGER = ["W_boundary", "W_gravity", "E_kin_t", "E_kin_r", "E_strain_n", "E_stra
           "E_friction", "E_damp_local", "E_damp_viscous", "E_damp_contact", "energy_error"]
 
 
+# Macro parameters of a stage's results, with their units, in the order they are printed.
+RESULTS = [("E50_Pa", "E50", 1e-6, "MPa"), ("nu50", "nu50", 1, ""),
+           ("q_peak_Pa", "q_peak", 1e-3, "kPa"), ("phi_peak_deg", "phi_peak", 1, "deg"),
+           ("phi_cs_deg", "phi_cs", 1, "deg"), ("M_cs", "M_cs", 1, ""),
+           ("psi_dilatancy_deg", "psi (dilatancy)", 1, "deg"), ("K0", "K0", 1, ""),
+           ("G_Pa", "G", 1e-6, "MPa"), ("kappa", "kappa", 1, ""),
+           ("void_ratio_initial", "e initial", 1, ""), ("void_ratio_final", "e final", 1, "")]
+
+
+def print_results(results):
+    for key, label, scale, unit in RESULTS:
+        if key in results:
+            print(f"  {label:<15} {results[key] * scale:.4g} {unit}".rstrip())
+    if "stopped_by" in results:
+        print(f"  stopped by      {results['stopped_by']}")
+    energy = results.get("energy", {})
+    if "energy_error_rel" in energy:
+        print(f"  energy balance  {energy['energy_error_rel']:+.3e} of the stage's boundary work")
+
+
 def main(argv):
     if len(argv) != 2:
         print("usage: print_summary.py OUTDIR/summary.json", file=sys.stderr)
@@ -41,6 +61,7 @@ def main(argv):
             print(f"  {name:<15} {ledger[name]: .6e} J")
         print(f"  energy_error_rel = {st['energy_error_rel']:+.3e}"
               "  (energy_error / largest ledger term)")
+        print_results(st.get("results", {}))
     return 0 if s.get("status") == "complete" else 1
 
 

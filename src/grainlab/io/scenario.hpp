@@ -60,6 +60,8 @@ struct GasSample {
     // Or diameters drawn from a grading by mass, placed in the box region, the cylinder
     // wall (when there is one) or the periodic cell.
     std::optional<prep::GradingSpec> grading;
+    // Spheres are placed at this fraction of their size, to be grown later ([stages.grow]).
+    double radius_factor = 1.0;
     Vec3 region_min, region_max;
     double speed = 0.0;  // every particle moves at this speed in a random direction
     contact::MaterialIndex material = 0;
@@ -125,6 +127,21 @@ struct StopCriteria {
     std::optional<analysis::SteadyStateCriteria> steady_state;
 };
 
+// [stages.grow]: radii grow at a relative rate until `factor` times their size at the
+// stage start (papers 000 and 001: insertion at reduced size, then expansion).
+struct Growth {
+    double factor = 1.0;  // >= 1
+    double rate = 0.0;    // 1/s
+};
+
+// [stages.remove]: a fraction of the particles removed at the stage start (paper 003's
+// substitution of soluble grains), at random or the smallest first.
+struct Removal {
+    double fraction = 0.0;
+    bool smallest = false;
+    std::uint64_t seed = 1;  // the scenario's seed plus the stage index
+};
+
 struct Stage {
     std::string name;
     Protocol protocol = Protocol::generic;
@@ -147,6 +164,9 @@ struct Stage {
     // A protocol stage: `steps` (or time) is then the most it may take.
     std::optional<ProtocolLoading> loading;
     StopCriteria stop;
+    // Applied at the stage start, before its loading: removal, then growth.
+    std::optional<Removal> remove;
+    std::optional<Growth> grow;
 };
 
 struct Scenario {

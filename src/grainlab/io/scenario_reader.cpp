@@ -174,8 +174,8 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 
 GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    const std::vector<contact::Material>& materials) {
-    t.accept_only({"count", "radius", "radius_min", "radius_max", "grading", "region_min",
-                   "region_max", "speed", "material"});
+    t.accept_only({"count", "radius", "radius_min", "radius_max", "grading", "radius_factor",
+                   "region_min", "region_max", "speed", "material"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
     if (!count) t.fail_missing("count", "an integer >= 1");
@@ -210,6 +210,9 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    fmt::format("region_max[{0}] above region_min[{0}] = {1} m", a, g.region_min[a]),
                    fmt::format("{} m", g.region_max[a]));
     g.speed = t.quantity_or("speed", dim::speed, 0.0, Bounds::non_negative());
+    g.radius_factor = t.quantity_or("radius_factor", dim::none, 1.0, Bounds::open_closed(0.0, 1.0));
+    g.radius_min *= g.radius_factor;  // a uniform gas is drawn at the reduced size directly
+    g.radius_max *= g.radius_factor;
     g.material = t.has("material") ? material_index(t, "material", materials) : 0;
     return g;
 }
@@ -328,7 +331,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate", "protocol", "loading", "stop"});
+         "consolidate", "protocol", "loading", "stop", "grow", "remove"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -379,6 +382,17 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                     t.fail("cell", "only relaxation and max_strain_rate with [stages.consolidate] "
                                    "(it loads the cell to its pressure on every axis)",
                            "an axis control");
+    }
+    if (auto g = t.optional_table("grow")) {
+        g->accept_only({"factor", "rate"});
+        s.grow = Growth{g->quantity("factor", dim::none, Bounds::closed_open(1.0, 10.0)),
+                        g->quantity("rate", dim::rate, Bounds::positive())};
+    }
+    if (auto r = t.optional_table("remove")) {
+        r->accept_only({"fraction", "smallest"});
+        s.remove = Removal{r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0)),
+                           r->boolean_or("smallest", false),
+                           scenario.simulation.seed + scenario.stages.size() + 1};
     }
     read_protocol(t, s);
     return s;

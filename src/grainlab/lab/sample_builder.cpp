@@ -83,6 +83,7 @@ ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSamp
     prep::RandomStream random(s.simulation.seed);
     prep::PlacementRequest q;
     q.radii = prep::radii_of(prep::draw_diameters(*g.grading, g.count, random));
+    q.radius_factor = g.radius_factor;
     if (const auto box = periodic_box(s))
         q.region = prep::PeriodicRegion{*box};
     else if (!s.cylinders.empty())

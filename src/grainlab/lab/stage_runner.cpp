@@ -9,6 +9,7 @@
 #include "grainlab/lab/consolidation.hpp"
 #include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/protocol_stage.hpp"
+#include "grainlab/prep/particle_selection.hpp"
 
 namespace grainlab::lab {
 
@@ -67,6 +68,18 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
+    std::size_t removed = 0;
+    if (stage.remove) {
+        const auto ids = stage.remove->smallest
+                             ? prep::smallest_particle_ids(sim.particles(), stage.remove->fraction)
+                             : prep::random_particle_ids(sim.particles(), stage.remove->fraction,
+                                                         stage.remove->seed);
+        sim.remove_particles(ids);
+        removed = ids.size();
+        fmt::print(progress, "stage '{}': removed {} particles ({})\n", stage.name, ids.size(),
+                   stage.remove->smallest ? "the smallest" : "at random");
+    }
+    if (stage.grow) sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
     // A consolidation or a protocol sets the cell's axes itself (with these rates).
     if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
 
@@ -110,6 +123,8 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
                 progress);
     }
     if (snapshots) snapshots->take(sim);
+    if (stage.remove) r.results["removed_particles"] = removed;
+    if (stage.grow) r.results["growth_complete"] = !sim.growing();
     r.steps = sim.step_count() - r.first_step;
     r.last_step = sim.step_count();
     r.end_time = sim.time();
