@@ -21,6 +21,8 @@ def print_results(results):
     for key, label, scale, unit in RESULTS:
         if key in results:
             print(f"  {label:<15} {results[key] * scale:.4g} {unit}".rstrip())
+    if "phi_peak_deg" in results and "phi_cs_deg" not in results:
+        print("  phi_cs          not reached (the end of the test is not at steady state)")
     if "stopped_by" in results:
         print(f"  stopped by      {results['stopped_by']}")
     energy = results.get("energy", {})
