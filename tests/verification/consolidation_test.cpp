@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -20,22 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-// Soft grains (G = 1 GPa) keep the steps few; the density control does not depend on it.
-const char* materials = R"(
-[simulation]
-law = "hertz_mindlin"
-seed = 3
-
-[damping]
-local = 0.3
-
-[[materials]]
-name = "sand"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.3
-)";
+const std::string materials = grainlab::testing::soft_sand_scenario_head();
 
 std::string periodic_sample(int count, double side_mm, const std::string& grading) {
     std::ostringstream s;
@@ -68,11 +54,9 @@ class Consolidation : public grainlab::testing::ScratchDirTest {
 
     Outcome run(const std::string& name, const std::string& scenario) {
         write(name + ".toml", scenario);
-        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run --no-report " +
-                                    name + ".toml -o " + name + " 2>" + name + ".log";
-        const int raw = std::system(command.c_str());
         Outcome o;
-        o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        o.status = grainlab::testing::run_grainlab(
+            dir_, "run --no-report " + name + ".toml -o " + name, name + ".log");
         o.log = slurp(dir_ / (name + ".log"));
         if (fs::exists(dir_ / name / "summary.json"))
             o.summary = json::parse(slurp(dir_ / name / "summary.json"));
@@ -105,7 +89,7 @@ class Consolidation : public grainlab::testing::ScratchDirTest {
 const std::string narrow_grading = R"({ d50 = "1.2 mm", cu = 1.5 })";
 
 TEST_F(Consolidation, PeriodicCellReachesP0Isotropically) {
-    const auto o = run("cell", std::string(materials) + periodic_sample(500, 14, narrow_grading) +
+    const auto o = run("cell", materials + periodic_sample(500, 14, narrow_grading) +
                                    consolidation("friction = 0.1\n"));
     expect_isotropic_at(o, "cell", 1e5);
     // Both phases are reported: mu_prep, then the test friction.
@@ -118,36 +102,12 @@ TEST_F(Consolidation, PeriodicCellReachesP0Isotropically) {
 }
 
 TEST_F(Consolidation, ServoWallsReachP0Isotropically) {
-    std::string walls = R"(
-[box]
-min = [0, 0, 0]
-max = ["14 mm", "14 mm", "14 mm"]
-periodic = [false, false, false]
-
+    const std::string walls = grainlab::testing::servo_wall_cube("14 mm") + R"(
 [sample.gas]
 count = 500
 grading = { d50 = "1.2 mm", cu = 1.5 }
-
-[[materials]]
-name = "wall"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.0
 )";
-    const char* axes = "xyz";
-    for (int a = 0; a < 3; ++a) {
-        std::string lo = "[0, 0, 0]", hi = "[\"14 mm\", \"14 mm\", \"14 mm\"]";
-        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
-        n[1 + 3 * a] = '1';
-        m.replace(1 + 3 * a, 1, "-1");
-        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] + "\"\npoint = " + lo +
-                 "\nnormal = " + n + "\nmaterial = \"wall\"\n";
-        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] + "\"\npoint = " + hi +
-                 "\nnormal = " + m +
-                 "\nmaterial = \"wall\"\nservo = { stress = \"100 kPa\", max_speed = \"0.2 m/s\" }\n";
-    }
-    const auto o = run("walls", std::string(materials) + walls + R"(
+    const auto o = run("walls", materials + walls + R"(
 [[stages]]
 name = "consolidate"
 steps = 200000
@@ -163,7 +123,7 @@ TEST_F(Consolidation, LowerPreparationFrictionGivesADenserSample) {
     double previous = 0.0;
     for (double mu : {0.3, 0.2, 0.1, 0.0}) {
         const std::string name = "mu" + std::to_string(static_cast<int>(mu * 10));
-        const auto o = run(name, std::string(materials) + periodic_sample(500, 14, narrow_grading) +
+        const auto o = run(name, materials + periodic_sample(500, 14, narrow_grading) +
                                      consolidation("friction = " + std::to_string(mu) + "\n"));
         ASSERT_EQ(o.status, 0) << o.log;
         const double e = stage(o).at("void_ratio").get<double>();
@@ -176,7 +136,7 @@ TEST_F(Consolidation, LowerPreparationFrictionGivesADenserSample) {
 
 TEST_F(Consolidation, TargetVoidRatioIsHitWithinTolerance) {
     // The range starts above 0: a frictionless sample is slow to come to rest.
-    const auto o = run("target", std::string(materials) + periodic_sample(2000, 18, narrow_grading) +
+    const auto o = run("target", materials + periodic_sample(2000, 18, narrow_grading) +
                                      consolidation("target_void_ratio = 0.62\n"
                                                    "friction_range = [0.05, 0.3]\n"));
     ASSERT_EQ(o.status, 0) << o.log;

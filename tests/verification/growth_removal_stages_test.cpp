@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -18,21 +19,7 @@ using json = nlohmann::json;
 class GrowthAndRemovalStages : public grainlab::testing::ScratchDirTest {};
 
 TEST_F(GrowthAndRemovalStages, GrowToFullSizeThenRemoveATenth) {
-    write("s.toml", R"(
-[simulation]
-law = "hertz_mindlin"
-seed = 3
-
-[damping]
-local = 0.3
-
-[[materials]]
-name = "sand"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.3
-
+    write("s.toml", grainlab::testing::soft_sand_scenario_head() + R"(
 [box]
 min = [0, 0, 0]
 max = ["12 mm", "12 mm", "12 mm"]

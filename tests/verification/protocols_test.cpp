@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -23,28 +24,7 @@ namespace {
 using json = nlohmann::json;
 using Row = std::map<std::string, double>;
 
-const std::string materials = R"(
-[simulation]
-law = "hertz_mindlin"
-seed = 3
-
-[damping]
-local = 0.3
-
-[[materials]]
-name = "sand"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.3
-
-[[materials]]
-name = "wall"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.0
-)";
+const std::string materials = grainlab::testing::soft_sand_scenario_head();
 
 const std::string cell = R"(
 [box]
@@ -83,11 +63,10 @@ class Protocols : public grainlab::testing::ScratchDirTest {
     // Runs the scenario; returns the rows of its shear stage.
     std::vector<Row> run(const std::string& name, const std::string& scenario) {
         write(name + ".toml", scenario);
-        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
-                                    "\" run --no-report " + name + ".toml -o " + name + " 2>" +
-                                    name + ".log";
-        const int raw = std::system(command.c_str());
-        EXPECT_EQ(WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, 0) << slurp(dir_ / (name + ".log"));
+        EXPECT_EQ(grainlab::testing::run_grainlab(
+                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
+                  0)
+            << slurp(dir_ / (name + ".log"));
         summary = json::parse(slurp(dir_ / name / "summary.json"));
         std::ifstream csv(dir_ / name / "shear.csv");
         std::string header, line;
@@ -159,19 +138,7 @@ TEST_F(Protocols, UndrainedTestKeepsTheVolume) {
 }
 
 TEST_F(Protocols, CubeOfServoWallsRunsADrainedTest) {
-    std::string walls = "\n[box]\nmin = [0, 0, 0]\nmax = [\"14 mm\", \"14 mm\", \"14 mm\"]\n"
-                        "periodic = [false, false, false]\n";
-    const char* axes = "xyz";
-    for (int a = 0; a < 3; ++a) {
-        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
-        n[1 + 3 * a] = '1';
-        m.replace(1 + 3 * a, 1, "-1");
-        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] +
-                 "\"\npoint = [0, 0, 0]\nnormal = " + n + "\nmaterial = \"wall\"\n";
-        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] +
-                 "\"\npoint = [\"14 mm\", \"14 mm\", \"14 mm\"]\nnormal = " + m +
-                 "\nmaterial = \"wall\"\nservo = { stress = \"100 kPa\", max_speed = \"0.2 m/s\" }\n";
-    }
+    const std::string walls = grainlab::testing::servo_wall_cube("14 mm");
     const std::string gas = "\n[sample.gas]\ncount = 500\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
     // Slower than in the cell: the walls' stress departs from the Love-Weber stress by the
     // particles' inertia, about 1.2% at 2 /s on this sample.

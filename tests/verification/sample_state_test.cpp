@@ -9,34 +9,14 @@
 #include <filesystem>
 #include <string>
 
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string head = R"(
-[simulation]
-law = "hertz_mindlin"
-seed = 3
-
-[damping]
-local = 0.3
-
-[[materials]]
-name = "sand"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.3
-
-[[materials]]
-name = "wall"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.0
-)";
+const std::string head = grainlab::testing::soft_sand_scenario_head();
 
 const std::string gas = R"(
 [sample.gas]
@@ -78,23 +58,7 @@ y = { stress = "100 kPa" }
 z = { strain_rate = "1 /s" }
 )";
 
-// A cube of plane walls, servo-controlled on the three upper faces.
-std::string cube_walls() {
-    std::string walls = "\n[box]\nmin = [0, 0, 0]\nmax = [\"12 mm\", \"12 mm\", \"12 mm\"]\n"
-                        "periodic = [false, false, false]\n";
-    const char* axes = "xyz";
-    for (int a = 0; a < 3; ++a) {
-        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
-        n[1 + 3 * a] = '1';
-        m.replace(1 + 3 * a, 1, "-1");
-        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] +
-                 "\"\npoint = [0, 0, 0]\nnormal = " + n + "\nmaterial = \"wall\"\n";
-        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] +
-                 "\"\npoint = [\"12 mm\", \"12 mm\", \"12 mm\"]\nnormal = " + m +
-                 "\nmaterial = \"wall\"\nservo = { stress = \"100 kPa\", max_speed = \"0.2 m/s\" }\n";
-    }
-    return walls;
-}
+std::string cube_walls() { return grainlab::testing::servo_wall_cube(); }
 
 const std::string wall_shear = R"(
 [[stages]]
@@ -109,11 +73,8 @@ class SampleState : public grainlab::testing::ScratchDirTest {
   protected:
     int run(const std::string& name, const std::string& scenario) {
         write(name + ".toml", scenario);
-        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
-                                    "\" run --no-report " + name + ".toml -o " + name + " 2>" +
-                                    name + ".log";
-        const int raw = std::system(command.c_str());
-        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        return grainlab::testing::run_grainlab(
+            dir_, "run --no-report " + name + ".toml -o " + name, name + ".log");
     }
     std::string log(const std::string& name) { return slurp(dir_ / (name + ".log")); }
 

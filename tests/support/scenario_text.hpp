@@ -1,0 +1,53 @@
+#pragma once
+// Pieces of scenario text that the scenario-driven tests share, and running the binary.
+// Soft grains (G = 1 GPa) keep those runs short; what they test does not depend on it.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace grainlab::testing {
+
+// [simulation] (Hertz-Mindlin, the seed), [damping] (local 0.3) and two materials: "sand"
+// (the particles, with `friction`) and a frictionless "wall" with the same elasticity.
+inline std::string soft_sand_scenario_head(int seed = 3, double friction = 0.3) {
+    const std::string elastic = "density = \"2670 kg/m3\"\nshear_modulus = \"1 GPa\"\n"
+                                "poisson_ratio = 0.2\n";
+    return "\n[simulation]\nlaw = \"hertz_mindlin\"\nseed = " + std::to_string(seed) +
+           "\n\n[damping]\nlocal = 0.3\n\n[[materials]]\nname = \"sand\"\n" + elastic +
+           "friction = " + std::to_string(friction) + "\n\n[[materials]]\nname = \"wall\"\n" +
+           elastic + "friction = 0.0\n";
+}
+
+// A cube [0, side]^3 in six plane walls of material "wall"; the upper wall of each axis
+// (maxx, maxy, maxz) has a servo at `servo`.
+inline std::string servo_wall_cube(const std::string& side = "12 mm",
+                                   const std::string& servo =
+                                       "{ stress = \"100 kPa\", max_speed = \"0.2 m/s\" }") {
+    std::string walls = "\n[box]\nmin = [0, 0, 0]\nmax = [\"" + side + "\", \"" + side + "\", \"" +
+                        side + "\"]\nperiodic = [false, false, false]\n";
+    const char* axes = "xyz";
+    for (int a = 0; a < 3; ++a) {
+        std::string n = "[0, 0, 0]", m = "[0, 0, 0]";
+        n[1 + 3 * a] = '1';
+        m.replace(1 + 3 * a, 1, "-1");
+        walls += std::string("\n[[walls]]\nname = \"min") + axes[a] +
+                 "\"\npoint = [0, 0, 0]\nnormal = " + n + "\nmaterial = \"wall\"\n";
+        walls += std::string("\n[[walls]]\nname = \"max") + axes[a] + "\"\npoint = [\"" + side +
+                 "\", \"" + side + "\", \"" + side + "\"]\nnormal = " + m +
+                 "\nmaterial = \"wall\"\nservo = " + servo + "\n";
+    }
+    return walls;
+}
+
+// Runs `grainlab ARGS` in `dir` with stderr to `dir/log`; returns the exit status.
+inline int run_grainlab(const std::filesystem::path& dir, const std::string& args,
+                        const std::string& log) {
+    const std::string command = "cd \"" + dir.string() + "\" && \"" GRAINLAB_BINARY "\" " + args +
+                                " 2>" + log;
+    const int raw = std::system(command.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+}  // namespace grainlab::testing
