@@ -46,7 +46,7 @@ TEST_F(StageSeriesCsvTest, OptionalColumnsFollowTheLedgerInContractOrder) {
                                               "inertia_number", "fabric_dev", "fabric_dev_sliding",
                                               "K0"}));
     const auto bare = StageSeriesCsv::columns(SeriesLayout{});
-    EXPECT_EQ(bare.size(), 2u + 3u + 11u + 2u);
+    EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u);  // step,time; Z,Zm,sliding; the ledger; fabric
     EXPECT_EQ(bare.back(), "fabric_dev_sliding");
 }
 

@@ -195,7 +195,7 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
     for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
     EXPECT_EQ(names, (std::vector<std::string>{
-                         "first.csv", "sample-first.csv", "sample-first.state", "sample-second.csv",
+                         "checkpoint-start.state", "first.csv", "sample-first.csv", "sample-first.state", "sample-second.csv",
                          "sample-second.state", "second.csv", "summary.json"}));
     for (const auto& name : names) {
         SCOPED_TRACE(name);
@@ -246,7 +246,7 @@ output_interval = 40
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
     // ...,energy_error,fabric_dev,fabric_dev_sliding: no volume, so no inertia number.
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 11u + 2u);
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 13u + 2u);  // the ledger has 13 columns
     EXPECT_EQ(rows[0].back(), "fabric_dev_sliding");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95

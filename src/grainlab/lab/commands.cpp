@@ -174,7 +174,9 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             }();
             series.commit();
             merge_results(result.results, stage_results(stage.protocol, series.written()));
-            warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
+            // A consolidation from a gas is dynamic by design; the check is for the tests.
+            if (stage.protocol != io::Protocol::consolidation)
+                warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
             fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",

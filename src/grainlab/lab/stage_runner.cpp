@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "grainlab/lab/consolidation.hpp"
 #include "grainlab/lab/interruption.hpp"
+#include "grainlab/lab/progress_line.hpp"
 #include "grainlab/lab/protocol_stage.hpp"
 #include "grainlab/prep/particle_selection.hpp"
 
@@ -29,27 +29,14 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
                   long long interval, const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
                   const std::function<void(engine::Simulation&)>& before_step) {
-    using clock = std::chrono::steady_clock;
-    const long long progress_stride = std::max(1LL, max_steps / 10);
-    const auto started = clock::now();
+    ProgressLine line(progress, label, max_steps);
     for (long long k = 1; k <= max_steps; ++k) {
         const bool row = k % interval == 0 || k == max_steps;
         if (before_step) before_step(sim);
         sim.step(row);
         stop_if_interrupted();  // at the end of a whole step
         const bool stop = row && observed(sim);
-        if (k % progress_stride == 0 || k == max_steps || stop) {
-            // Wall-clock figures go to the terminal only, never into the output files.
-            const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
-            const double eta = elapsed / k * (max_steps - k);
-            fmt::print(progress,
-                       "  [{}] step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel = {:+.2e}  "
-                       "elapsed {:.1f} s  ETA {:.1f} s{}\n",
-                       label, k, max_steps, 100.0 * k / max_steps, sim.time(),
-                       relative_energy_error(sim.ledger()), elapsed, stop ? 0.0 : eta,
-                       stop && k < max_steps ? "  (done)" : "");
-            progress.flush();
-        }
+        line.update(k, sim, stop || k == max_steps);
         if (stop) return k;
     }
     return max_steps;

@@ -1,0 +1,88 @@
+// Issue 5, the protocols' results end to end: probes and an oedometer in the periodic cell
+// report G > 0, kappa > 0 and K0 in (0, 1) with Jaky's angle.
+#include <gtest/gtest.h>
+
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/scenario_text.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+using json = nlohmann::json;
+
+const std::string consolidate = R"(
+[[stages]]
+name = "consolidate"
+steps = 200000
+output_interval = 500
+[stages.consolidate]
+pressure = "100 kPa"
+friction = 0.1
+)";
+
+class ProtocolResults : public grainlab::testing::ScratchDirTest {
+  protected:
+    json run(const std::string& name, const std::string& scenario) {
+        write(name + ".toml", scenario);
+        EXPECT_EQ(grainlab::testing::run_grainlab(
+                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
+                  0)
+            << slurp(dir_ / (name + ".log"));
+        return json::parse(slurp(dir_ / name / "summary.json"));
+    }
+};
+
+TEST_F(ProtocolResults, ProbesAndOedometerInThePeriodicCell) {
+    const json s = run("cell", grainlab::testing::soft_sand_scenario_head() + R"(
+[box]
+min = [0, 0, 0]
+max = ["14 mm", "14 mm", "14 mm"]
+
+[sample.gas]
+count = 500
+grading = { d50 = "1.2 mm", cu = 1.5 }
+)" + consolidate + R"(
+[stages.cell]
+max_strain_rate = "40 /s"
+
+[[stages]]
+name = "shear_probe"
+protocol = "shear_probe"
+steps = 20000
+output_interval = 10
+[stages.loading]
+axial_strain_rate = "1 /s"
+amplitude = 2e-4
+
+[[stages]]
+name = "isotropic_probe"
+protocol = "isotropic_probe"
+steps = 100000
+output_interval = 500
+[stages.loading]
+amplitude = 0.05
+
+[[stages]]
+name = "oedometer"
+protocol = "oedometer"
+steps = 100000
+output_interval = 500
+[stages.loading]
+axial_strain_rate = "2 /s"
+[stages.stop]
+axial_strain = 0.02
+)");
+    const json& stages = s.at("stages");
+    ASSERT_EQ(stages.size(), 4u);
+    EXPECT_GT(stages[1].at("results").at("G_Pa").get<double>(), 1e6);
+    EXPECT_GT(stages[2].at("results").at("kappa").get<double>(), 0.0);
+    const double k0 = stages[3].at("results").at("K0").get<double>();
+    EXPECT_GT(k0, 0.1);
+    EXPECT_LT(k0, 1.0);
+    EXPECT_GT(stages[3].at("results").at("phi_K0_deg").get<double>(), 0.0);
+}
+
+}  // namespace
