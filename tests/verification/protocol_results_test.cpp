@@ -1,9 +1,13 @@
 // Issue 5, the protocols' results end to end: probes and an oedometer in the periodic cell
-// report G > 0, kappa > 0 and K0 in (0, 1) with Jaky's angle.
+// report G > 0, kappa > 0 and K0 in (0, 1) with Jaky's angle; a cylinder with platens and
+// a radial servo wall (paper 001) consolidates and runs a drained test holding the mean
+// radial stress within 1% on average.
 #include <gtest/gtest.h>
 
 
 #include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "support/scenario_text.hpp"
@@ -83,6 +87,72 @@ axial_strain = 0.02
     EXPECT_GT(k0, 0.1);
     EXPECT_LT(k0, 1.0);
     EXPECT_GT(stages[3].at("results").at("phi_K0_deg").get<double>(), 0.0);
+}
+
+TEST_F(ProtocolResults, CylinderWithARadialServoRunsADrainedTest) {
+    const json s = run("cylinder", grainlab::testing::soft_sand_scenario_head() + R"(
+[[walls]]
+name = "bottom"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+material = "wall"
+
+[[walls]]
+name = "top"
+point = [0, 0, "16 mm"]
+normal = [0, 0, -1]
+material = "wall"
+servo = { stress = "100 kPa", max_speed = "0.2 m/s" }
+
+[[cylinders]]
+name = "cell"
+axis_point = [0, 0, 0]
+radius = "8 mm"
+material = "wall"
+servo = { stress = "100 kPa", max_speed = "0.2 m/s" }
+
+[sample.gas]
+count = 500
+grading = { d50 = "1.2 mm", cu = 1.5 }
+region_min = ["-8 mm", "-8 mm", "0 mm"]
+region_max = ["8 mm", "8 mm", "16 mm"]
+)" + consolidate + R"(
+[[stages]]
+name = "shear"
+protocol = "drained_triaxial"
+steps = 400000
+output_interval = 500
+[stages.loading]
+confining = "100 kPa"
+axial_strain_rate = "1 /s"
+[stages.stop]
+axial_strain = 0.02
+)");
+    // The mean radial stress (sxx + syy)/2 over the test's rows after its first.
+    std::stringstream lines(slurp(dir_ / "cylinder/shear.csv"));
+    std::string line;
+    std::getline(lines, line);
+    std::vector<std::string> names;
+    std::stringstream header(line);
+    for (std::string n; std::getline(header, n, ',');) names.push_back(n);
+    std::size_t ix = 0, iy = 0;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        if (names[k] == "sxx") ix = k;
+        if (names[k] == "syy") iy = k;
+    }
+    std::getline(lines, line);  // the stage's start, before the axial drive
+    double sum = 0.0;
+    int rows = 0;
+    while (std::getline(lines, line)) {
+        std::vector<double> v;
+        std::stringstream cells(line);
+        for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
+        sum += 0.5 * (v[ix] + v[iy]);
+        ++rows;
+    }
+    ASSERT_GT(rows, 5);
+    EXPECT_NEAR(sum / rows / 1e5, 1.0, 0.01);
+    EXPECT_GT(s.at("stages").at(1).at("q").get<double>(), 0.2e5);
 }
 
 }  // namespace

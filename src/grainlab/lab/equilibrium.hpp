@@ -28,16 +28,21 @@ struct EquilibriumState {
 };
 
 // The normal stresses are those of the Love-Weber tensor (compression positive); the sample
-// needs boundaries that define its volume.
+// needs boundaries that define its volume. In a cylinder (`axisymmetric`) the radial wall
+// holds only the mean radial stress, so the isotropy compares (sxx + syy)/2 and szz.
 inline EquilibriumState equilibrium_state(const engine::Observation& o,
-                                          const energy::EnergyLedger& ledger, double target) {
+                                          const energy::EnergyLedger& ledger, double target,
+                                          bool axisymmetric = false) {
     EquilibriumState s;
     if (!o.has_stress) return s;
     const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
     s.stress_error = std::abs(p / target - 1.0);
     s.anisotropy = 0.0;
-    for (int a = 0; a < 3; ++a)
-        s.anisotropy = p > 0.0 ? std::max(s.anisotropy, std::abs(o.stress[4 * a] / p - 1.0))
+    const double radial = 0.5 * (o.stress[0] + o.stress[4]);
+    const double normal[3] = {axisymmetric ? radial : o.stress[0],
+                              axisymmetric ? radial : o.stress[4], o.stress[8]};
+    for (double sigma : normal)
+        s.anisotropy = p > 0.0 ? std::max(s.anisotropy, std::abs(sigma / p - 1.0))
                                : std::numeric_limits<double>::infinity();
     s.unbalanced_force_ratio = o.unbalanced_force_ratio;
     const double strain = ledger.E_strain_n + ledger.E_strain_t;

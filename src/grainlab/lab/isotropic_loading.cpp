@@ -40,7 +40,7 @@ EquilibriumRun equilibrate(engine::Simulation& sim, const io::Stage& stage,
         sim, label, max_steps, stage.output_interval,
         [&](const engine::Simulation& s) {
             rows.push_back(SeriesRow::of(s));
-            run.state = equilibrium_state(s.observation(), s.ledger(), pressure);
+            run.state = equilibrium_state(s.observation(), s.ledger(), pressure, !s.cylinders().empty());
             reached = run.state.meets(criteria);
             return reached;
         },
