@@ -19,6 +19,9 @@ if(GRAINLAB_WERROR)
 endif()
 if(GRAINLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12's flow analysis under the sanitizers reports moves of std::variant members as
+  # "maybe uninitialized" (false positives); the Release build keeps the warning as an error.
+  add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # No -ffast-math: the energy ledger relies on IEEE round-off behaviour.
