@@ -19,6 +19,9 @@ if(GRAINLAB_WERROR)
 endif()
 if(GRAINLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12's flow analysis under the sanitizers reports moves of std::variant members as
+  # "maybe uninitialized" (false positives); the Release build keeps the warning as an error.
+  add_compile_options(-Wno-error=maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # No -ffast-math: the energy ledger relies on IEEE round-off behaviour. -fno-math-errno only
@@ -52,6 +55,15 @@ endif()
 
 add_executable(grainlab apps/grainlab/main.cpp)
 target_link_libraries(grainlab PRIVATE grainlab_core CLI11::CLI11)
+
+# `grainlab report` runs share/grainlab/report.py (matplotlib) with the system Python: from
+# PREFIX/share/grainlab when installed, else from this source tree.
+include(GNUInstallDirs)
+set(GRAINLAB_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python with matplotlib, for grainlab report")
+set_source_files_properties(src/grainlab/report/report_command.cpp PROPERTIES COMPILE_DEFINITIONS
+  "GRAINLAB_REPORT_SCRIPT_SOURCE=\"${CMAKE_SOURCE_DIR}/share/grainlab/report.py\";GRAINLAB_REPORT_SCRIPT_INSTALLED=\"${CMAKE_INSTALL_DATADIR}/grainlab/report.py\";GRAINLAB_PYTHON=\"${GRAINLAB_PYTHON}\"")
+install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 
 enable_testing()
 find_package(GTest REQUIRED)

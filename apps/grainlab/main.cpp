@@ -1,32 +1,53 @@
 // The grainlab command line: parses arguments and hands over to grainlab::lab.
 //   grainlab run SCENARIO.toml -o OUTDIR [--threads N]
-//                                          run all stages (exit 0, 2 bad input, 3 numerical)
+//                                          run all stages (exit 0, 2 bad input, 3 numerical,
+//                                          128 + signal when interrupted), then the report of
+//                                          OUTDIR unless --no-report
+//   grainlab run --resume OUTDIR           continue a run interrupted by Ctrl-C or SIGTERM
+//   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
 //   grainlab --version
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "grainlab/lab/commands.hpp"
+#include "grainlab/report/report_command.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
     app.set_version_flag("--version", std::string("grainlab ") + GRAINLAB_VERSION);
     app.require_subcommand(1);
 
-    std::string run_scenario, run_outdir, check_scenario;
+    std::string run_scenario, run_outdir, check_scenario, resume_outdir;
     CLI::App* run = app.add_subcommand("run", "run every stage of a scenario");
-    run->add_option("scenario", run_scenario, "scenario file (TOML)")->required();
-    run->add_option("-o,--output", run_outdir, "output folder")->required();
+    auto* scenario_option = run->add_option("scenario", run_scenario, "scenario file (TOML)");
+    auto* output_option = run->add_option("-o,--output", run_outdir, "output folder");
+    auto* resume_option = run->add_option(
+        "--resume", resume_outdir, "continue the interrupted run in this output folder");
+    resume_option->excludes(scenario_option)->excludes(output_option);
+    run->callback([&] {
+        if (resume_outdir.empty() && (run_scenario.empty() || run_outdir.empty()))
+            throw CLI::RequiredError("a scenario and -o OUTDIR (or --resume OUTDIR)");
+    });
+    bool no_report = false;
+    run->add_flag("--no-report", no_report, "do not write report.html and the figures");
     std::optional<int> run_threads;
     run->add_option("--threads", run_threads,
                     "threads (default: OMP_NUM_THREADS, else 1); results do not depend on it")
         ->check(CLI::PositiveNumber);
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
     check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
+    std::vector<std::string> report_folders;
+    std::string report_outdir;
+    CLI::App* report = app.add_subcommand("report", "figures and report.html of run folders");
+    report->add_option("folders", report_folders, "run folders (several: overlaid)")->required();
+    report->add_option("-o,--output", report_outdir, "report folder (default: the one folder)");
 
     try {
         app.parse(argc, argv);
@@ -36,7 +57,17 @@ int main(int argc, char** argv) {
     }
     if (*run) {
         grainlab::engine::set_thread_count(grainlab::engine::choose_thread_count(run_threads));
-        return grainlab::lab::run_command(run_scenario, run_outdir, std::cerr);
+        const bool resuming = !resume_outdir.empty();
+        const std::string outdir = resuming ? resume_outdir : run_outdir;
+        const int status = resuming ? grainlab::lab::resume_command(outdir, std::cerr)
+                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr);
+        if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
+        return status;
+    }
+    if (*report) {
+        const std::vector<std::filesystem::path> folders(report_folders.begin(),
+                                                         report_folders.end());
+        return grainlab::report::report_command(folders, report_outdir, std::cerr);
     }
     return grainlab::lab::check_command(check_scenario, std::cout, std::cerr);
 }

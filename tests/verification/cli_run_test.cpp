@@ -25,7 +25,7 @@ class CliRun : public grainlab::testing::ScratchDirTest {
     // Runs `grainlab run NAME.toml -o OUT` in the scratch folder; returns the exit status.
     int run(const std::string& scenario, const std::string& out) {
         const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY "\" run " +
-                                    scenario + " -o " + out + " 2>" + out + ".log";
+                                    scenario + " --no-report -o " + out + " 2>" + out + ".log";
         const int raw = std::system(command.c_str());
         return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     }
@@ -107,7 +107,14 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "E_damp_local",
                                            "E_damp_viscous",
                                            "E_damp_contact",
-                                           "energy_error"};
+                                           "W_growth",
+                                           "E_removed",
+                                           "energy_error",
+                                           "W_distortional",
+                                           "W_volumetric",
+                                           "inertia_number",
+                                           "fabric_dev",
+                                           "fabric_dev_sliding"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)
@@ -144,15 +151,16 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
         return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) -
                                         columns.begin());
     };
-    for (std::size_t c = column("W_boundary"); c < columns.size(); ++c)
+    const std::size_t error = column("energy_error");
+    for (std::size_t c = column("W_boundary"); c <= error; ++c)
         EXPECT_EQ(std::stod(last[c]), st.at("ledger").at(columns[c]).get<double>()) << columns[c];
     EXPECT_EQ(std::stod(last[column("Z")]), st.at("Z").get<double>());
     EXPECT_EQ(std::stod(last[column("p")]), st.at("p").get<double>());
     // energy_error_rel = energy_error / the largest ledger term; an elastic gas closes it.
     double largest = std::abs(st.at("ledger").at("initial_energy").get<double>());
-    for (std::size_t c = column("W_boundary"); c + 1 < columns.size(); ++c)
+    for (std::size_t c = column("W_boundary"); c < error; ++c)
         largest = std::max(largest, std::abs(std::stod(last[c])));
-    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last.back()) / largest);
+    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last[error]) / largest);
     EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
     EXPECT_GT(std::stod(last[column("E_kin_t")]), 0.0);  // still moving
 
@@ -164,6 +172,19 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                 1e-12 * std::abs(p) + 1e-300);
     EXPECT_GT(std::stod(last[column("void_ratio")]), 5.0);
     EXPECT_EQ(std::stod(last[column("eps_v")]), 0.0);  // a fixed box does not strain
+    // Nor does it book a work split or an inertia number (no strain rate).
+    EXPECT_EQ(std::stod(last[column("W_distortional")]), 0.0);
+    EXPECT_EQ(std::stod(last[column("W_volumetric")]), 0.0);
+    EXPECT_EQ(std::stod(last[column("inertia_number")]), 0.0);
+    const double fabric_dev = std::stod(last[column("fabric_dev")]);
+    EXPECT_GE(fabric_dev, 0.0);
+    EXPECT_LE(fabric_dev, 1.0);
+    // A stage's results: the void ratios and its share of the ledger.
+    const json& results = st.at("results");
+    EXPECT_EQ(results.at("void_ratio_final").get<double>(), std::stod(last[column("void_ratio")]));
+    EXPECT_EQ(results.at("energy").at("ledger").at("energy_error").get<double>(),
+              std::stod(last[error]));
+    EXPECT_FALSE(results.contains("E50_Pa"));  // a generic stage that does not shear
 }
 
 TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
@@ -173,8 +194,9 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"first.csv", "sample-first.csv", "sample-second.csv",
-                                               "second.csv", "summary.json"}));
+    EXPECT_EQ(names, (std::vector<std::string>{
+                         "checkpoint-start.state", "first.csv", "sample-first.csv", "sample-first.state", "sample-second.csv",
+                         "sample-second.state", "second.csv", "summary.json"}));
     for (const auto& name : names) {
         SCOPED_TRACE(name);
         ASSERT_TRUE(fs::exists(dir_ / "b" / name));
@@ -223,7 +245,9 @@ output_interval = 40
     const auto rows = table("out/drop.csv");
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 11u);
+    // ...,energy_error,fabric_dev,fabric_dev_sliding: no volume, so no inertia number.
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 13u + 2u);  // the ledger has 13 columns
+    EXPECT_EQ(rows[0].back(), "fabric_dev_sliding");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95
 
@@ -304,6 +328,52 @@ TEST(Examples, EveryExampleScenarioIsValid) {
         ++checked;
     }
     EXPECT_GE(checked, 3u);
+}
+
+
+// Issue 3, bad input: a servo with no contacts to measure. The only sphere flies away from
+// the servo floor faster than the servo may follow; once the floor has moved farther than
+// the particles and the wall extend, the run stops with status 2 naming the stage and the
+// wall, and the summary says it failed.
+TEST_F(CliRun, ServoThatNeverTouchesAParticleIsAnError) {
+    write("fleeing.csv", "x,y,z,r,vz\n0.005,0.005,0.005,0.0005,2.0\n");
+    write("fleeing.toml", R"(
+[simulation]
+law = "hertz_mindlin"
+
+[[materials]]
+name = "soft"
+density = "2650 kg/m3"
+shear_modulus = "1 MPa"
+poisson_ratio = 0.2
+friction = 0.3
+
+[box]
+min = [0, 0, 0]
+max = ["10 mm", "10 mm", "10 mm"]
+periodic = [true, true, false]
+
+[sample]
+csv = "fleeing.csv"
+
+[[walls]]
+name = "floor"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+servo = { stress = "100 kPa", max_speed = "1 m/s" }
+
+[[stages]]
+name = "approach"
+time = "0.1 s"
+)");
+    EXPECT_EQ(run("fleeing.toml", "out"), 2);
+    const std::string log = slurp(dir_ / "out.log");
+    EXPECT_NE(log.find("fleeing.toml: stages[0] ('approach'): servo wall 'floor' has moved"),
+              std::string::npos)
+        << log;
+    const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(summary.at("status"), "failed");
+    EXPECT_FALSE(fs::exists(dir_ / "out/approach.csv"));
 }
 
 }  // namespace

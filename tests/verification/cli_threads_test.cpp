@@ -56,8 +56,8 @@ class CliThreads : public grainlab::testing::ScratchDirTest {
   protected:
     int run(const std::string& out, int threads) {
         const std::string command = "cd \"" + dir_.string() +
-                                    "\" && \"" GRAINLAB_BINARY "\" run gas.toml -o " + out +
-                                    " --threads " + std::to_string(threads) + " 2>" + out + ".log";
+                                    "\" && \"" GRAINLAB_BINARY "\" run gas.toml --no-report -o " +
+                                    out + " --threads " + std::to_string(threads) + " 2>" + out + ".log";
         const int raw = std::system(command.c_str());
         return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     }
@@ -70,7 +70,13 @@ TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "one")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    ASSERT_EQ(names.size(), 5u);
+    // Time series, particle files, saved states and the summary; the report is left out
+    // (its figures carry the plotting library's metadata).
+    const std::vector<std::string> expected{
+        "checkpoint-start.state", "gas.csv",           "sample-gas.csv",
+        "sample-gas.state",       "sample-squeeze.csv", "sample-squeeze.state",
+        "squeeze.csv",            "summary.json"};
+    ASSERT_EQ(names, expected);
     for (const auto& name : names) {
         SCOPED_TRACE(name);
         ASSERT_TRUE(fs::exists(dir_ / "two" / name));

@@ -10,6 +10,7 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/growth_force.hpp"
 #include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
@@ -23,12 +24,14 @@ struct SweepOptions {
 };
 
 // The pairs [begin, end) in list order, booked into `tally`.
-// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s).
+// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s);
+// `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
 void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                           std::size_t begin, std::size_t end, const std::array<Vec3, 27>& shifts,
                           const Vec3& velocity_gradient, double time_step, ContactTally& out,
-                          ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count) {
+                          ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count,
+                          std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
     for (std::size_t k = begin; k < end; ++k) {
@@ -73,6 +76,11 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
+        if (growth_force) {
+            const double e = r.normal_strain_energy, rs = kin.effective_radius;
+            (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
+            (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
+        }
         if constexpr (Options.stress) {
             const Vec3 f_on_j = -r.force_on_i;
             for (int a = 0; a < 3; ++a)
@@ -85,6 +93,7 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
         if constexpr (Options.observe) {
             ++tally.contacts;
             tally.sliding += r.sliding ? 1 : 0;
+            tally.normal_force_sum += r.normal_force;
             ++(*contact_count)[i];
             ++(*contact_count)[j];
         }
@@ -101,7 +110,8 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
                  const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
                  double time_step, ContactTally& tally, ForceTorque* dashpots,
                  std::vector<std::uint32_t>* contact_count,
-                 std::vector<ContactTally>& chunk_tallies) {
+                 std::vector<ContactTally>& chunk_tallies,
+                 std::vector<double>* growth_force = nullptr) {
     const neighbor::PairChunks& chunks = pairs.chunks;
     const std::size_t count = chunks.count();
     chunk_tallies.assign(count, ContactTally{});
@@ -113,7 +123,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
             const std::size_t c = colour + colours * m;
             pair_forces_in_range<Options>(table, p, pairs, chunks.start[c], chunks.start[c + 1],
                                           shifts, velocity_gradient, time_step, chunk_tallies[c],
-                                          dashpots, contact_count);
+                                          dashpots, contact_count, growth_force);
         }
     }
     for (const ContactTally& t : chunk_tallies) tally.add(t);

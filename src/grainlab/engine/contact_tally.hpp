@@ -24,6 +24,7 @@ struct ContactTally {
     // Observed steps only.
     std::size_t contacts = 0;
     std::size_t sliding = 0;
+    double normal_force_sum = 0.0;  // sum of |Fn| over particle pairs
 
     // Keeps the largest overlap / radius. The division is only done for a candidate: an
     // overlap below the present worst times the radius (with a margin wider than the
@@ -56,6 +57,7 @@ struct ContactTally {
         axis_stiffness_sum += o.axis_stiffness_sum;
         contacts += o.contacts;
         sliding += o.sliding;
+        normal_force_sum += o.normal_force_sum;
     }
 };
 

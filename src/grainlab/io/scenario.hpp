@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "grainlab/analysis/steady_state.hpp"
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/mesh_wall.hpp"
@@ -19,6 +20,7 @@
 #include "grainlab/contact/material.hpp"
 #include "grainlab/core/vec3.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/prep/grading.hpp"
 
 namespace grainlab::io {
 
@@ -55,16 +57,98 @@ struct CsvSample {
 struct GasSample {
     std::size_t count = 0;
     double radius_min = 0.0, radius_max = 0.0;  // uniform in [min, max]
+    // Or diameters drawn from a grading by mass, placed in the box region, the cylinder
+    // wall (when there is one) or the periodic cell.
+    std::optional<prep::GradingSpec> grading;
+    // Spheres are placed at this fraction of their size, to be grown later ([stages.grow]).
+    double radius_factor = 1.0;
     Vec3 region_min, region_max;
     double speed = 0.0;  // every particle moves at this speed in a random direction
     contact::MaterialIndex material = 0;
 };
 
+// [stages.consolidate]: isotropic consolidation to a mean stress by the servo walls or the
+// periodic cell, with a preparation friction, until static equilibrium; then the test
+// friction and equilibrium again (paper 002). With target_void_ratio, the preparation
+// friction is searched for (docs/theory/sample-preparation.md).
+struct EquilibriumCriteria {
+    double stress_tolerance = 0.01;    // |p - p0| / p0
+    double isotropy_tolerance = 0.02;  // max |sigma_aa - p| / p over the axes
+    double unbalanced_force_ratio = 0.01;
+    double kinetic_ratio = 1e-3;  // E_kin of particles with >= 2 contacts / (E_strain_n + E_strain_t)
+};
+
+struct Consolidation {
+    double pressure = 0.0;                   // p0, Pa
+    std::optional<double> friction;          // mu_prep for the particles' materials
+    EquilibriumCriteria criteria;
+    std::optional<double> target_void_ratio;  // e0 at p0
+    double void_ratio_tolerance = 0.005;
+    std::array<double, 2> friction_range{0.0, 1.0};  // where mu_prep is searched
+    int max_trials = 10;
+};
+
+// [sample] state = "...": the saved state of an earlier run's stage (sample-<stage>.state),
+// continued bit for bit; the scenario must have the same boundaries and law.
+struct StateSample {
+    std::filesystem::path path;  // resolved against the scenario's folder
+    std::string path_as_written;
+};
+
+// The laboratory test a stage runs (lab/protocols); `generic` runs the boundary controls
+// the stage states (wall velocities and servos, cell loading) for its steps.
+enum class Protocol {
+    generic,
+    consolidation,       // [stages.consolidate]
+    isotropic,           // isotropic loading/unloading to given mean stresses
+    drained_triaxial,    // lateral stress held, axial strain driven
+    undrained_triaxial,  // constant volume, axial strain driven
+    oedometer,           // no lateral strain, axial strain driven
+    shear_probe,         // small deviatoric probe: G
+    isotropic_probe,     // small isotropic load-unload: kappa
+};
+
+// [stages.loading] of a protocol stage (lab/axial_test.hpp, lab/isotropic_test.hpp). The
+// axial direction is z; compression positive.
+struct ProtocolLoading {
+    double confining = 0.0;          // Pa, lateral stress held in a drained test
+    double axial_strain_rate = 0.0;  // 1/s (> 0), natural strain rate along z
+    bool extension = false;          // triaxial extension: stretched along z instead
+    std::optional<double> max_platen_speed;  // m/s cap on the platen (paper 000: 1 mm/s)
+    std::vector<double> pressures;   // isotropic: mean stresses reached in turn, Pa
+    double probe_amplitude = 1e-4;   // shear_probe: axial strain; isotropic_probe: dp / p
+    EquilibriumCriteria criteria;    // isotropic protocols: equilibrium at each pressure
+};
+
+// [stages.stop]: a protocol stage ends at the first criterion met, or after its steps.
+struct StopCriteria {
+    std::optional<double> axial_strain;  // |eps_a| reached since the stage start
+    std::optional<double> peak_drop;     // q fallen by this fraction below its peak
+    std::optional<analysis::SteadyStateCriteria> steady_state;
+};
+
+// [stages.grow]: radii grow at a relative rate until `factor` times their size at the
+// stage start (papers 000 and 001: insertion at reduced size, then expansion).
+struct Growth {
+    double factor = 1.0;  // >= 1
+    double rate = 0.0;    // 1/s
+};
+
+// [stages.remove]: a fraction of the particles removed at the stage start (paper 003's
+// substitution of soluble grains), at random or the smallest first.
+struct Removal {
+    double fraction = 0.0;
+    bool smallest = false;
+    std::uint64_t seed = 1;  // the scenario's seed plus the stage index
+};
+
 struct Stage {
     std::string name;
+    Protocol protocol = Protocol::generic;
     std::optional<long long> steps;  // exactly one of steps and duration is set
     std::optional<double> duration;  // s
     long long output_interval = 100;
+    long long vtk_interval = 0;  // steps between VTK snapshots ([output]); 0 = none
     // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
     // walls not named keep the velocity they had.
     std::vector<std::pair<std::size_t, Vec3>> wall_velocities;
@@ -75,6 +159,14 @@ struct Stage {
     std::vector<std::pair<std::size_t, boundary::WallServo>> mesh_servos;
     // Loading of the periodic cell from this stage on, if given.
     std::optional<boundary::CellLoading> cell;
+    // A consolidation stage: `steps` (or time) is then the most each equilibrium may take.
+    std::optional<Consolidation> consolidate;
+    // A protocol stage: `steps` (or time) is then the most it may take.
+    std::optional<ProtocolLoading> loading;
+    StopCriteria stop;
+    // Applied at the stage start, before its loading: removal, then growth.
+    std::optional<Removal> remove;
+    std::optional<Growth> grow;
 };
 
 struct Scenario {
@@ -86,12 +178,13 @@ struct Scenario {
     std::vector<boundary::PlaneWall> walls;
     std::vector<boundary::CylinderWall> cylinders;
     std::vector<boundary::MeshWall> meshes;
-    std::variant<CsvSample, GasSample> sample;
+    std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
     nlohmann::json echo;  // the TOML document as JSON, for summary.json
 };
 
 const char* law_name(contact::LawKind law);
+const char* protocol_name(Protocol protocol);
 
 // Reads and validates a scenario. Throws InputError naming the file, the key path, what was
 // expected and what was found; malformed TOML is reported with toml++'s line and column.

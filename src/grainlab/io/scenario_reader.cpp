@@ -10,6 +10,8 @@
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/boundary_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
+#include "grainlab/io/grading_reader.hpp"
+#include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/toml_json.hpp"
 #include "grainlab/io/toml_reader.hpp"
@@ -172,8 +174,8 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 
 GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    const std::vector<contact::Material>& materials) {
-    t.accept_only({"count", "radius", "radius_min", "radius_max", "region_min", "region_max",
-                   "speed", "material"});
+    t.accept_only({"count", "radius", "radius_min", "radius_max", "grading", "radius_factor",
+                   "region_min", "region_max", "speed", "material"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
     if (!count) t.fail_missing("count", "an integer >= 1");
@@ -181,7 +183,11 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
     const auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
     const bool range = t.has("radius_min") || t.has("radius_max");
     if (radius && range) t.fail("radius", "either radius or radius_min and radius_max", "both");
-    if (radius) {
+    if (t.has("grading") && (radius || range))
+        t.fail("grading", "either a grading or radius (or radius_min and radius_max)", "both");
+    if (t.has("grading")) {
+        g.grading = read_grading(t.table("grading"));
+    } else if (radius) {
         g.radius_min = g.radius_max = *radius;
     } else if (range) {
         g.radius_min = t.quantity("radius_min", dim::length, Bounds::positive());
@@ -190,7 +196,7 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
             t.fail("radius_max", fmt::format("a length >= radius_min = {} m", g.radius_min),
                    fmt::format("{} m", g.radius_max));
     } else {
-        t.fail_missing("radius", "a length > 0 (or radius_min and radius_max)");
+        t.fail_missing("radius", "a length > 0 (or radius_min and radius_max, or a grading)");
     }
     const auto lo = t.optional_vector("region_min", dim::length);
     const auto hi = t.optional_vector("region_max", dim::length);
@@ -204,33 +210,111 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    fmt::format("region_max[{0}] above region_min[{0}] = {1} m", a, g.region_min[a]),
                    fmt::format("{} m", g.region_max[a]));
     g.speed = t.quantity_or("speed", dim::speed, 0.0, Bounds::non_negative());
+    g.radius_factor = t.quantity_or("radius_factor", dim::none, 1.0, Bounds::open_closed(0.0, 1.0));
+    g.radius_min *= g.radius_factor;  // a uniform gas is drawn at the reduced size directly
+    g.radius_max *= g.radius_factor;
     g.material = t.has("material") ? material_index(t, "material", materials) : 0;
     return g;
 }
 
-std::variant<CsvSample, GasSample> read_sample(TableReader t, const std::filesystem::path& file,
-                                               const std::optional<BoxSection>& box,
-                                               const std::vector<contact::Material>& materials) {
-    t.accept_only({"csv", "allow_overlap", "material", "gas"});
-    const bool csv = t.has("csv"), gas = t.has("gas");
-    if (csv && gas) t.fail("gas", "exactly one of sample.csv and [sample.gas]", "both");
-    if (!csv && !gas)
-        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\" and [sample.gas]");
-    if (gas) {
+// A file named by key `key` of [sample], resolved against the scenario's folder.
+std::filesystem::path sample_file(TableReader& t, std::string_view key,
+                                  const std::filesystem::path& file, std::string& as_written) {
+    as_written = t.string(key);
+    const auto path = file.parent_path() / as_written;
+    if (!std::filesystem::is_regular_file(path))
+        t.fail(key, key == "csv" ? "an existing particle file (relative to the scenario)"
+                          : "an existing state file (relative to the scenario)",
+               fmt::format("\"{}\" (no file at {})", as_written, path.string()));
+    return path;
+}
+
+std::variant<CsvSample, GasSample, StateSample> read_sample(
+    TableReader t, const std::filesystem::path& file, const std::optional<BoxSection>& box,
+    const std::vector<contact::Material>& materials) {
+    t.accept_only({"csv", "allow_overlap", "material", "gas", "state"});
+    const int kinds = int(t.has("csv")) + int(t.has("gas")) + int(t.has("state"));
+    if (kinds > 1)
+        t.fail(t.has("gas") ? "gas" : "state",
+               "exactly one of sample.csv, [sample.gas] and sample.state", "more than one");
+    if (kinds == 0)
+        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\", [sample.gas] and "
+                              "sample.state = \"FILE\"");
+    if (!t.has("csv"))
         for (const char* key : {"allow_overlap", "material"})
             if (t.has(key))
-                t.fail(key, "no such key with [sample.gas] (it applies to csv samples)",
+                t.fail(key, "no such key with [sample.gas] or sample.state (it applies to csv "
+                            "samples)",
                        describe_node(*t.node(key)));
-        return read_gas(t.table("gas"), box, materials);
+    if (t.has("gas")) return read_gas(t.table("gas"), box, materials);
+    if (t.has("state")) {
+        StateSample s;
+        s.path = sample_file(t, "state", file, s.path_as_written);
+        return s;
     }
     CsvSample c;
-    c.path_as_written = t.string("csv");
-    c.path = file.parent_path() / c.path_as_written;
-    if (!std::filesystem::is_regular_file(c.path))
-        t.fail("csv", "an existing particle file (relative to the scenario)",
-               fmt::format("\"{}\" (no file at {})", c.path_as_written, c.path.string()));
+    c.path = sample_file(t, "csv", file, c.path_as_written);
     c.allow_overlap = t.boolean_or("allow_overlap", false);
     c.material = t.has("material") ? material_index(t, "material", materials) : 0;
+    return c;
+}
+
+Consolidation read_consolidation(TableReader t, const Scenario& scenario, const Stage& stage) {
+    t.accept_only({"pressure", "friction", "stress_tolerance", "isotropy_tolerance",
+                   "unbalanced_force_ratio", "kinetic_ratio", "target_void_ratio",
+                   "void_ratio_tolerance", "friction_range", "max_trials"});
+    Consolidation c;
+    c.pressure = t.quantity("pressure", dim::pressure, Bounds::positive());
+    c.friction = t.optional_quantity("friction", dim::none, Bounds::non_negative());
+    auto& k = c.criteria;
+    k.stress_tolerance =
+        t.quantity_or("stress_tolerance", dim::none, k.stress_tolerance, Bounds::positive());
+    k.isotropy_tolerance =
+        t.quantity_or("isotropy_tolerance", dim::none, k.isotropy_tolerance, Bounds::positive());
+    k.unbalanced_force_ratio = t.quantity_or("unbalanced_force_ratio", dim::none,
+                                             k.unbalanced_force_ratio, Bounds::positive());
+    k.kinetic_ratio = t.quantity_or("kinetic_ratio", dim::none, k.kinetic_ratio, Bounds::positive());
+    c.target_void_ratio = t.optional_quantity("target_void_ratio", dim::none, Bounds::positive());
+    c.void_ratio_tolerance = t.quantity_or("void_ratio_tolerance", dim::none,
+                                           c.void_ratio_tolerance, Bounds::positive());
+    if (t.has("friction_range")) {
+        if (!c.target_void_ratio)
+            t.fail("friction_range", "friction_range only with target_void_ratio",
+                   describe_node(*t.node("friction_range")));
+        const auto* range = t.node("friction_range")->as_array();
+        const auto number = [&](std::size_t k) -> std::optional<double> {
+            if (!range || range->size() != 2) return std::nullopt;
+            if (const auto v = (*range)[k].value<double>()) return *v;
+            return std::nullopt;
+        };
+        const auto lo = number(0), hi = number(1);
+        if (!lo || !hi || !(*lo >= 0.0) || !(*hi > *lo))
+            t.fail("friction_range", "[low, high] with 0 <= low < high",
+                   describe_node(*t.node("friction_range")));
+        c.friction_range = {*lo, *hi};
+    }
+    if (c.target_void_ratio && c.friction)
+        t.fail("friction", "either friction (a given mu_prep) or target_void_ratio (mu_prep "
+                           "searched for), not both", "both");
+    c.max_trials = static_cast<int>(t.optional_integer("max_trials", 3, 50).value_or(c.max_trials));
+    // The sample must be loadable: a periodic box on every axis (the cell is servo-controlled)
+    // or servo walls (their targets become p0).
+    const bool periodic = scenario.box && scenario.box->periodic[0] && scenario.box->periodic[1] &&
+                          scenario.box->periodic[2];
+    bool servo = false;
+    for (const auto& w : scenario.walls) servo = servo || w.servo.active;
+    for (const auto& w : scenario.cylinders) servo = servo || w.servo.active;
+    for (const auto& w : scenario.meshes) servo = servo || w.servo.active;
+    for (const auto& [k, s] : stage.wall_servos) servo = servo || s.active;
+    for (const auto& [k, s] : stage.cylinder_servos) servo = servo || s.active;
+    for (const auto& [k, s] : stage.mesh_servos) servo = servo || s.active;
+    if (!periodic && !servo)
+        t.fail("pressure",
+               "a sample it can load: a box periodic on every axis, or walls with a servo "
+               "(servo = { stress = ... } on the walls; consolidation sets their target)",
+               "neither");
+    if (periodic && servo)
+        t.fail("pressure", "either a fully periodic box or servo walls, not both", "both");
     return c;
 }
 
@@ -246,7 +330,8 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                  const Scenario& scenario) {
     const auto& walls = scenario.walls;
     t.accept_only(
-        {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell"});
+        {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
+         "consolidate", "protocol", "loading", "stop", "grow", "remove"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -288,6 +373,28 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         servos->finish();
     }
     if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
+    if (auto c = t.optional_table("consolidate")) {
+        s.consolidate = read_consolidation(*c, scenario, s);
+        s.protocol = Protocol::consolidation;
+        if (s.cell)
+            for (const auto& axis : s.cell->axes)
+                if (axis.mode != boundary::AxisControl::fixed)
+                    t.fail("cell", "only relaxation and max_strain_rate with [stages.consolidate] "
+                                   "(it loads the cell to its pressure on every axis)",
+                           "an axis control");
+    }
+    if (auto g = t.optional_table("grow")) {
+        g->accept_only({"factor", "rate"});
+        s.grow = Growth{g->quantity("factor", dim::none, Bounds::closed_open(1.0, 10.0)),
+                        g->quantity("rate", dim::rate, Bounds::positive())};
+    }
+    if (auto r = t.optional_table("remove")) {
+        r->accept_only({"fraction", "smallest"});
+        s.remove = Removal{r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0)),
+                           r->boolean_or("smallest", false),
+                           scenario.simulation.seed + scenario.stages.size() + 1};
+    }
+    read_protocol(t, s);
     return s;
 }
 
@@ -357,13 +464,26 @@ Scenario read_scenario(const std::filesystem::path& file) {
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
 
     long long interval = default_output_interval;
-    if (auto out = root.optional_table("output")) {
-        out->accept_only({"interval"});
+    std::optional<TableReader> out = root.optional_table("output");
+    std::optional<long long> vtk_interval;
+    if (out) {
+        out->accept_only({"interval", "vtk_interval"});
         interval = out->optional_integer("interval", 1).value_or(interval);
+        vtk_interval = out->optional_integer("vtk_interval", 1);
     }
     std::set<std::string> stage_names;
     for (auto& t : root.array_of_tables("stages"))
         s.stages.push_back(read_stage(t, interval, stage_names, s));
+    // Snapshots are taken on observed steps, so that each one has its row in the time series.
+    for (std::size_t k = 0; k < s.stages.size() && vtk_interval; ++k) {
+        Stage& stage = s.stages[k];
+        if (!stage.consolidate && *vtk_interval % stage.output_interval != 0)
+            out->fail("vtk_interval",
+                      fmt::format("a multiple of stages[{}].output_interval ({})", k,
+                                  stage.output_interval),
+                      std::to_string(*vtk_interval));
+        stage.vtk_interval = *vtk_interval;
+    }
     if (s.stages.empty())
         root.fail_missing("stages", "at least one [[stages]] table (name and steps or time)");
     return s;

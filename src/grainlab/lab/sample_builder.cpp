@@ -2,12 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <fstream>
+
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/particle_csv.hpp"
 #include "grainlab/prep/overlap_check.hpp"
 #include "grainlab/prep/random_gas.hpp"
+#include "grainlab/prep/grading_statistics.hpp"
+#include "grainlab/prep/sphere_placement.hpp"
 
 namespace grainlab::lab {
 namespace {
@@ -73,7 +77,36 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
     return p;
 }
 
+// Diameters drawn from the grading, then placed (largest first) in the periodic cell, the
+// cylinder wall, or the gas region between the walls; one stream (the seed) fixes both.
+ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSample& g) {
+    prep::RandomStream random(s.simulation.seed);
+    prep::PlacementRequest q;
+    q.radii = prep::radii_of(prep::draw_diameters(*g.grading, g.count, random));
+    q.radius_factor = g.radius_factor;
+    if (const auto box = periodic_box(s))
+        q.region = prep::PeriodicRegion{*box};
+    else if (!s.cylinders.empty())
+        q.region = prep::CylinderRegion{s.cylinders.front().axis_point, s.cylinders.front().radius,
+                                        g.region_min.z, g.region_max.z};
+    else
+        q.region = prep::BoxRegion{g.region_min, g.region_max};
+    prep::Placement placed;
+    try {
+        placed = prep::place_spheres(q, random);
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: sample.gas: {}", s.file.string(), e.what()));
+    }
+    ParticleStore p;
+    const double density = s.materials[g.material].density;
+    for (const auto& sphere : placed.spheres)
+        p.add_sphere(sphere.position, sphere.radius, density, g.material,
+                     g.speed > 0.0 ? random.direction() * g.speed : Vec3{});
+    return p;
+}
+
 ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) {
+    if (g.grading) return particles_from_graded_gas(s, g);
     prep::GasRequest q;
     q.count = g.count;
     q.radius_min = g.radius_min;
@@ -101,6 +134,10 @@ ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) 
 
 ParticleStore build_particles(const io::Scenario& s) {
     if (const auto* csv = std::get_if<io::CsvSample>(&s.sample)) return particles_from_csv(s, *csv);
+    if (const auto* state = std::get_if<io::StateSample>(&s.sample)) {
+        std::ifstream in(state->path, std::ios::binary);
+        return engine::Simulation::particles_of_state(in, state->path.string());
+    }
     return particles_from_gas(s, std::get<io::GasSample>(s.sample));
 }
 
@@ -128,9 +165,28 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
     return c;
 }
 
+nlohmann::ordered_json sample_report(const io::Scenario& s, const ParticleStore& particles) {
+    auto sizes_json = [](const prep::CharacteristicDiameters& d) {
+        return nlohmann::ordered_json{{"d10", d.d10}, {"d30", d.d30}, {"d50", d.d50},
+                                      {"d60", d.d60}, {"Cu", d.coefficient_of_uniformity},
+                                      {"Cc", d.coefficient_of_curvature}, {"d_min", d.d_min},
+                                      {"d_max", d.d_max}, {"size_ratio", d.size_ratio}};
+    };
+    std::vector<double> diameters;
+    for (double r : particles.radius) diameters.push_back(2.0 * r);
+    nlohmann::ordered_json report = {{"particles", particles.size()},
+                                     {"solid_volume", particles.solid_volume()}};
+    if (diameters.empty()) return report;
+    report["grading"] = sizes_json(prep::grading_statistics(diameters).sizes);
+    if (const auto* gas = std::get_if<io::GasSample>(&s.sample); gas && gas->grading)
+        report["grading_requested"] = sizes_json(prep::requested_diameters(*gas->grading));
+    return report;
+}
+
 PreparedRun prepare_run(const io::Scenario& s) {
     ParticleStore particles = build_particles(s);
     PreparedRun run;
+    run.sample = sample_report(s, particles);
     run.time_step = choose_time_step(s, particles);
     engine::SimulationSettings settings;
     settings.time_step = run.time_step.value;
@@ -147,6 +203,19 @@ PreparedRun prepare_run(const io::Scenario& s) {
         // The engine checks what needs the assembled system (e.g. the periodic length
         // against the largest diameter plus the skin); say which file it is about.
         throw InputError(fmt::format("{}: {}", s.file.string(), e.what()));
+    }
+    if (const auto* state = std::get_if<io::StateSample>(&s.sample)) {
+        // The saved state carries its time step: the run goes on with it, bit for bit.
+        std::ifstream in(state->path, std::ios::binary);
+        run.simulation->restore_state(in, state->path.string());
+        const double saved = run.simulation->settings().time_step;
+        if (s.simulation.time_step && *s.simulation.time_step != saved)
+            throw InputError(fmt::format(
+                "{}: simulation.time_step: expected the step of the saved state {} ({:.9g} s) or "
+                "\"auto\", found {:.9g} s",
+                s.file.string(), state->path_as_written, saved, *s.simulation.time_step));
+        run.time_step.value = saved;
+        run.time_step.mode = "from the saved state";
     }
     return run;
 }

@@ -3,8 +3,13 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
-#include <chrono>
 #include <cmath>
+
+#include "grainlab/lab/consolidation.hpp"
+#include "grainlab/lab/interruption.hpp"
+#include "grainlab/lab/progress_line.hpp"
+#include "grainlab/lab/protocol_stage.hpp"
+#include "grainlab/prep/particle_selection.hpp"
 
 namespace grainlab::lab {
 
@@ -20,12 +25,27 @@ double relative_energy_error(const energy::EnergyLedger& ledger) {
     return scale > 0.0 ? ledger.error() / scale : 0.0;
 }
 
+long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
+                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  std::ostream& progress,
+                  const std::function<void(engine::Simulation&)>& before_step) {
+    ProgressLine line(progress, label, max_steps);
+    for (long long k = 1; k <= max_steps; ++k) {
+        const bool row = k % interval == 0 || k == max_steps;
+        if (before_step) before_step(sim);
+        sim.step(row);
+        stop_if_interrupted();  // at the end of a whole step
+        const bool stop = row && observed(sim);
+        line.update(k, sim, stop || k == max_steps);
+        if (stop) return k;
+    }
+    return max_steps;
+}
+
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress) {
-    using clock = std::chrono::steady_clock;
+                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots) {
     StageResult r;
     r.name = stage.name;
-    r.steps = steps;
     r.first_step = sim.step_count();
     r.start_time = sim.time();
     for (const auto& [wall, velocity] : stage.wall_velocities)
@@ -35,31 +55,64 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
-    if (stage.cell) sim.set_cell_loading(*stage.cell);
-    // The observation of the last observed step (or of the set-up) describes this state.
-    series.write_row(sim.step_count(), sim.time(), sim.observation(), sim.ledger());
-
-    const long long interval = stage.output_interval;
-    const long long progress_stride = std::max(1LL, steps / 10);
-    const auto started = clock::now();
-    fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n", stage.name,
-               steps, sim.settings().time_step, interval);
-    for (long long k = 1; k <= steps; ++k) {
-        const bool row = k % interval == 0 || k == steps;
-        sim.step(row);
-        if (row) series.write_row(sim.step_count(), sim.time(), sim.observation(), sim.ledger());
-        if (k % progress_stride == 0 || k == steps) {
-            // Wall-clock figures go to the terminal only, never into the output files.
-            const double elapsed = std::chrono::duration<double>(clock::now() - started).count();
-            const double eta = elapsed / k * (steps - k);
-            fmt::print(progress,
-                       "  [{}] step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel = {:+.2e}  "
-                       "elapsed {:.1f} s  ETA {:.1f} s\n",
-                       stage.name, k, steps, 100.0 * k / steps, sim.time(),
-                       relative_energy_error(sim.ledger()), elapsed, eta);
-            progress.flush();
-        }
+    std::size_t removed = 0;
+    if (stage.remove) {
+        const auto ids = stage.remove->smallest
+                             ? prep::smallest_particle_ids(sim.particles(), stage.remove->fraction)
+                             : prep::random_particle_ids(sim.particles(), stage.remove->fraction,
+                                                         stage.remove->seed);
+        sim.remove_particles(ids);
+        removed = ids.size();
+        fmt::print(progress, "stage '{}': removed {} particles ({})\n", stage.name, ids.size(),
+                   stage.remove->smallest ? "the smallest" : "at random");
     }
+    if (stage.grow) sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
+    // A consolidation or a protocol sets the cell's axes itself (with these rates).
+    if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
+
+    auto write = [&](const SeriesRow& row) {
+        series.write_row(row);
+        // Rows of the present state (not of a buffered trial) may carry a snapshot.
+        if (snapshots && row.step == sim.step_count() && row.step != r.first_step)
+            snapshots->at_observed_step(sim);
+    };
+    const long long interval = stage.output_interval;
+    if (snapshots) snapshots->take(sim);
+    if (stage.consolidate) {
+        fmt::print(progress, "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
+                             "equilibrium, checked every {} steps\n",
+                   stage.name, stage.consolidate->pressure, steps, interval);
+        ConsolidationRun c = consolidate(sim, stage, steps, progress);
+        for (const auto& row : c.rows) write(row);
+        r.results = std::move(c.report);
+    } else if (stage.loading) {
+        fmt::print(progress, "stage '{}': {} test, at most {} steps{}, a row every {} steps\n",
+                   stage.name, io::protocol_name(stage.protocol), steps,
+                   stage.protocol == io::Protocol::isotropic ||
+                           stage.protocol == io::Protocol::isotropic_probe
+                       ? " per equilibrium"
+                       : "",
+                   interval);
+        const bool isotropic = stage.protocol == io::Protocol::isotropic ||
+                               stage.protocol == io::Protocol::isotropic_probe;
+        r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
+                              : run_axial_test(sim, stage, steps, write, progress);
+    } else {
+        // The observation of the last observed step (or of the set-up) describes this state.
+        write(SeriesRow::of(sim));
+        fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n",
+                   stage.name, steps, sim.settings().time_step, interval);
+        advance(sim, stage.name, steps, interval,
+                [&](const engine::Simulation& s) {
+                    write(SeriesRow::of(s));
+                    return false;
+                },
+                progress);
+    }
+    if (snapshots) snapshots->take(sim);
+    if (stage.remove) r.results["removed_particles"] = removed;
+    if (stage.grow) r.results["growth_complete"] = !sim.growing();
+    r.steps = sim.step_count() - r.first_step;
     r.last_step = sim.step_count();
     r.end_time = sim.time();
     r.ledger = sim.ledger();

@@ -1,14 +1,20 @@
 #pragma once
-// Runs one stage: advances the simulation a number of steps, writes a row of the stage's
-// time series at its first step, every output interval and at its last step (those steps
-// are observed), and prints plain progress lines.
+// Runs one stage: applies what the stage sets (wall velocities and servos, cell loading),
+// advances the simulation a number of steps (or, for a consolidation, until equilibrium),
+// writes a row of the stage's time series at its first step, every output interval and at
+// its last step (those steps are observed), and prints plain progress lines.
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/io/series_row.hpp"
 #include "grainlab/io/stage_series_csv.hpp"
+#include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
 
@@ -20,7 +26,11 @@ struct StageResult {
     energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
     engine::Observation observation;          // at the last step
     std::size_t rows = 0;
+    nlohmann::ordered_json results = nlohmann::ordered_json::object();  // stage-specific
 };
+
+// One row of a time series, kept in memory while the run it belongs to may be discarded.
+using io::SeriesRow;
 
 // The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
 long long stage_steps(const io::Stage& stage, double time_step);
@@ -28,9 +38,21 @@ long long stage_steps(const io::Stage& stage, double time_step);
 // energy_error relative to the largest ledger term (signed; 0 for an empty ledger).
 double relative_energy_error(const energy::EnergyLedger& ledger);
 
+// Advances at most `max_steps` steps, observing every `interval` steps and the last one;
+// `observed(sim)` is called after each observed step and returns true to stop there;
+// `before_step(sim)`, when given, before every step (boundary controls). Prints a progress
+// line every tenth of `max_steps`. Returns the steps taken.
+long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
+                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  std::ostream& progress,
+                  const std::function<void(engine::Simulation&)>& before_step = {});
+
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
-// series is left as <stage>.csv.partial.
+// series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the
+// first step, on the observed steps the snapshots ask for and at the last step (only the
+// first and last of a consolidation, whose trials may be discarded).
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress);
+                      io::StageSeriesCsv& series, std::ostream& progress,
+                      VtkSnapshots* snapshots = nullptr);
 
 }  // namespace grainlab::lab
