@@ -41,13 +41,17 @@ SeriesLayout full_layout() {
 
 TEST_F(StageSeriesCsvTest, OptionalColumnsFollowTheLedgerInContractOrder) {
     const auto all = StageSeriesCsv::columns(full_layout());
-    const std::vector<std::string> tail(all.end() - 7, all.end());
+    const std::vector<std::string> tail(all.end() - 15, all.end());
     EXPECT_EQ(tail, (std::vector<std::string>{"energy_error", "W_distortional", "W_volumetric",
                                               "inertia_number", "fabric_dev", "fabric_dev_sliding",
-                                              "K0"}));
+                                              "K0", "fabric_1", "fabric_2", "fabric_3",
+                                              "fabric_sliding_1", "fabric_sliding_2",
+                                              "fabric_sliding_3", "rose_cv",
+                                              "rose_cv_dissipation"}));
     const auto bare = StageSeriesCsv::columns(SeriesLayout{});
-    EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u);  // step,time; Z,Zm,sliding; the ledger; fabric
-    EXPECT_EQ(bare.back(), "fabric_dev_sliding");
+    // step,time; Z,Zm,sliding; the ledger; fabric_dev(_sliding); eigenvalues; rose c_v
+    EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u + 6u + 2u);
+    EXPECT_EQ(bare.back(), "rose_cv_dissipation");
 }
 
 TEST_F(StageSeriesCsvTest, InertiaNumberFromTheRateSinceThePreviousRowAndK0) {

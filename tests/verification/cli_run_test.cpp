@@ -114,7 +114,15 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "W_volumetric",
                                            "inertia_number",
                                            "fabric_dev",
-                                           "fabric_dev_sliding"};
+                                           "fabric_dev_sliding",
+                                           "fabric_1",
+                                           "fabric_2",
+                                           "fabric_3",
+                                           "fabric_sliding_1",
+                                           "fabric_sliding_2",
+                                           "fabric_sliding_3",
+                                           "rose_cv",
+                                           "rose_cv_dissipation"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)
@@ -245,9 +253,10 @@ output_interval = 40
     const auto rows = table("out/drop.csv");
     ASSERT_GE(rows.size(), 2u);
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
-    // ...,energy_error,fabric_dev,fabric_dev_sliding: no volume, so no inertia number.
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 13u + 2u);  // the ledger has 13 columns
-    EXPECT_EQ(rows[0].back(), "fabric_dev_sliding");
+    // ...,energy_error,fabric_dev,fabric_dev_sliding, the six fabric eigenvalues and the two
+    // rose c_v: no volume, so no inertia number.
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 13u + 2u + 6u + 2u);  // the ledger has 13 columns
+    EXPECT_EQ(rows[0].back(), "rose_cv_dissipation");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95
 

@@ -84,6 +84,20 @@ std::vector<double> bin_values(std::span<const RoseDiagram> diagrams, double Ros
     return values;
 }
 
+std::vector<double> bin_values(std::span<const RoseDiagram> diagrams,
+                               std::size_t RoseBin::*count) {
+    std::vector<double> values;
+    values.reserve(diagrams.size() * RoseDiagram::bin_count);
+    for (const RoseDiagram& rose : diagrams)
+        for (const RoseBin& bin : rose.bins) values.push_back(static_cast<double>(bin.*count));
+    return values;
+}
+
+double contact_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz) {
+    const std::array<RoseDiagram, 2> planes{xz, yz};
+    return coefficient_of_variation(bin_values(planes, &RoseBin::contacts));
+}
+
 double dissipation_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz) {
     const std::array<RoseDiagram, 2> planes{xz, yz};
     return coefficient_of_variation(bin_values(planes, &RoseBin::friction_dissipation));

@@ -54,8 +54,14 @@ std::array<RoseDiagram, 3> rose_diagrams(const ContactSet& contacts);
 
 // One value per bin of each diagram, in order: e.g. the 36 dissipation bins of x-z and y-z.
 std::vector<double> bin_values(std::span<const RoseDiagram> diagrams, double RoseBin::*quantity);
+std::vector<double> bin_values(std::span<const RoseDiagram> diagrams,
+                               std::size_t RoseBin::*count);
 
 // c_v of the 36 frictional-dissipation bins of the x-z and y-z diagrams (paper 002, Fig 9).
 double dissipation_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz);
+
+// c_v of the 36 contact-count bins of the x-z and y-z diagrams: the anisotropy of the contact
+// orientations themselves (Fig 10, left column), in the measure of Fig 9.
+double contact_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz);
 
 }  // namespace grainlab::analysis

@@ -1,10 +1,8 @@
 #include "grainlab/io/series_row.hpp"
 
-#include <cstdint>
-#include <vector>
-
 #include "grainlab/analysis/fabric_tensor.hpp"
-#include "grainlab/engine/contact_snapshot.hpp"
+#include "grainlab/analysis/rose_diagram.hpp"
+#include "grainlab/io/contact_columns.hpp"
 
 namespace grainlab::io {
 
@@ -15,20 +13,16 @@ SeriesRow SeriesRow::of(const engine::Simulation& sim) {
     row.observation = sim.observation();
     row.ledger = sim.ledger();
     row.work_split = sim.work_split();
-    const std::vector<engine::ContactRecord> contacts = engine::contact_snapshot(sim);
-    std::vector<Vec3> normals;
-    std::vector<std::uint8_t> sliding;
-    normals.reserve(contacts.size());
-    sliding.reserve(contacts.size());
-    for (const auto& c : contacts) {
-        normals.push_back(c.normal);
-        sliding.push_back(c.sliding ? 1 : 0);
-    }
-    row.fabric_dev = analysis::fabric(normals).deviatoric;
-    analysis::ContactSet set;
-    set.direction = normals;
-    set.sliding = sliding;
-    row.fabric_dev_sliding = analysis::sliding_fabric(set).deviatoric;
+    const ContactColumns contacts = ContactColumns::of(sim);
+    const analysis::Fabric all = analysis::fabric(contacts.normal);
+    const analysis::Fabric sliding = analysis::sliding_fabric(contacts.set(false));
+    row.fabric_dev = all.deviatoric;
+    row.fabric_dev_sliding = sliding.deviatoric;
+    row.fabric = all.eigenvalues;
+    row.fabric_sliding = sliding.eigenvalues;
+    const auto roses = analysis::rose_diagrams(contacts.set());
+    row.rose_cv = analysis::contact_anisotropy(roses[1], roses[2]);
+    row.rose_cv_dissipation = analysis::dissipation_anisotropy(roses[1], roses[2]);
     return row;
 }
 

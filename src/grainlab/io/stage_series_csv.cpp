@@ -54,6 +54,9 @@ std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
     if (layout.stress) c.emplace_back("inertia_number");
     c.insert(c.end(), {"fabric_dev", "fabric_dev_sliding"});
     if (layout.earth_pressure) c.emplace_back("K0");
+    // Appended after the columns earlier versions wrote, so readers by position still work.
+    c.insert(c.end(), {"fabric_1", "fabric_2", "fabric_3", "fabric_sliding_1", "fabric_sliding_2",
+                       "fabric_sliding_3", "rose_cv", "rose_cv_dissipation"});
     return c;
 }
 
@@ -91,6 +94,9 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
     fmt::format_to(out, ",{},{}", r.fabric_dev, r.fabric_dev_sliding);
     // K0 = sigma_h / sigma_v (paper 003, eq 5.4), sigma_h the mean of the lateral stresses.
     if (layout_.earth_pressure) fmt::format_to(out, ",{}", (s[0] + s[4]) / (2.0 * s[8]));
+    for (double v : r.fabric) fmt::format_to(out, ",{}", v);
+    for (double v : r.fabric_sliding) fmt::format_to(out, ",{}", v);
+    fmt::format_to(out, ",{},{}", r.rose_cv, r.rose_cv_dissipation);
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
     written_.push_back(r);

@@ -8,6 +8,9 @@
 //   inertia_number               where there is a volume
 //   fabric_dev,fabric_dev_sliding
 //   K0                           oedometer stages, where there is a volume
+//   fabric_1,fabric_2,fabric_3   eigenvalues of the fabric tensor (paper 002, eq 38, over N_c),
+//   fabric_sliding_1,..._3       largest first, of all and of the sliding contacts
+//   rose_cv,rose_cv_dissipation  c_v of the 36 x-z and y-z rose bins: contacts, dissipation
 // Numbers are written in the shortest form that reads back to the same double.
 #include <cstddef>
 #include <filesystem>
