@@ -100,6 +100,18 @@ StopCriteria read_stop(TableReader t) {
     return s;
 }
 
+WorkEquationSettings read_work_equations(TableReader t) {
+    t.accept_only({"critical_state_ratio", "shear_modulus", "swelling_index", "smoothing"});
+    WorkEquationSettings w;
+    w.critical_state_ratio =
+        t.optional_quantity("critical_state_ratio", dim::none, Bounds::open(0.0, 3.0));
+    w.shear_modulus = t.optional_quantity("shear_modulus", dim::pressure, Bounds::positive());
+    w.swelling_index = t.optional_quantity("swelling_index", dim::none, Bounds::non_negative());
+    w.smoothing_half_width = t.optional_integer("smoothing", 0).value_or(w.smoothing_half_width);
+    t.finish();
+    return w;
+}
+
 }  // namespace
 
 const char* protocol_name(Protocol protocol) {
@@ -112,7 +124,7 @@ const char* protocol_name(Protocol protocol) {
 
 void read_protocol(TableReader& t, Stage& stage) {
     if (!t.has("protocol")) {
-        for (const char* key : {"loading", "stop"})
+        for (const char* key : {"loading", "stop", "work_equations"})
             if (t.has(key))
                 t.fail(key, fmt::format("[stages.{}] only with protocol = \"...\"", key),
                        "no protocol");
@@ -132,6 +144,13 @@ void read_protocol(TableReader& t, Stage& stage) {
                            "equilibrium at their last pressure)",
                    "a stop table");
         stage.stop = read_stop(t.table("stop"));
+    }
+    if (t.has("work_equations")) {
+        if (!axial(stage.protocol))
+            t.fail("work_equations", "[stages.work_equations] only in an axial protocol (the "
+                                     "work equations are those of a shear path)",
+                   "a work_equations table");
+        stage.work_equations = read_work_equations(t.table("work_equations"));
     }
     if (stage.protocol == Protocol::shear_probe && !stage.stop.axial_strain)
         stage.stop.axial_strain = stage.loading->probe_amplitude;

@@ -142,6 +142,17 @@ struct Removal {
     std::uint64_t seed = 1;  // the scenario's seed plus the stage index
 };
 
+// [stages.work_equations] of an axial protocol: the constants of the work equations and the
+// plastic dilatancy written to <stage>_work.csv (lab/work_equation_series.hpp). A constant
+// not given is taken from the run: M from the stage's own critical state, G and kappa from
+// earlier shear_probe and isotropic_probe stages.
+struct WorkEquationSettings {
+    std::optional<double> critical_state_ratio;  // M
+    std::optional<double> shear_modulus;         // G, Pa
+    std::optional<double> swelling_index;        // kappa
+    long long smoothing_half_width = 5;          // rows each side of the moving average
+};
+
 struct Stage {
     std::string name;
     Protocol protocol = Protocol::generic;
@@ -164,6 +175,7 @@ struct Stage {
     // A protocol stage: `steps` (or time) is then the most it may take.
     std::optional<ProtocolLoading> loading;
     StopCriteria stop;
+    WorkEquationSettings work_equations;
     // Applied at the stage start, before its loading: removal, then growth.
     std::optional<Removal> remove;
     std::optional<Growth> grow;

@@ -331,7 +331,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate", "protocol", "loading", "stop", "grow", "remove"});
+         "consolidate", "protocol", "loading", "stop", "grow", "remove", "work_equations"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.

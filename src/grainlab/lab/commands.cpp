@@ -100,6 +100,7 @@ void remove_stage_outputs(const std::filesystem::path& outdir, const std::string
         std::filesystem::remove(outdir / (name + ".partial"));
     }
     remove_vtk_snapshots(outdir / "vtk", stage);
+    ShearMicromechanics::remove_outputs(outdir, stage);
 }
 
 int run_scenario(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
@@ -129,10 +130,13 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             remove_stage_outputs(outdir, scenario.stages[k].name);
         PreparedRun run = prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
+        MeasuredConstants measured;  // G and kappa of the probes, for later work equations
         if (resume) {
             std::ifstream in(resume->checkpoint, std::ios::binary);
             sim.restore_state(in, resume->checkpoint.string());
             summary.add_completed_stages(resume->completed_stages);
+            for (const auto& done : resume->completed_stages)
+                measured.learn(done.value("name", ""), done.value("results", nlohmann::ordered_json{}));
         } else {
             io::AtomicFile checkpoint(outdir / "checkpoint-start.state");
             sim.save_state(checkpoint.stream());
@@ -157,12 +161,15 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             std::optional<VtkSnapshots> snapshots;
             if (stage.vtk_interval > 0)
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
+            std::optional<ShearMicromechanics> micromechanics;
+            if (ShearMicromechanics::applies(stage.protocol)) micromechanics.emplace(outdir, stage);
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
             StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
-                                     series, log, snapshots ? &*snapshots : nullptr);
+                                     series, log, snapshots ? &*snapshots : nullptr,
+                                     micromechanics ? &*micromechanics : nullptr);
                 } catch (const Interrupted&) {
                     fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
                                stage.name, sim.step_count(), sim.time());
@@ -174,6 +181,10 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             }();
             series.commit();
             merge_results(result.results, stage_results(stage.protocol, series.written()));
+            if (micromechanics)
+                merge_results(result.results, micromechanics->finish(sim, series.written(),
+                                                                     result.results, measured));
+            measured.learn(stage.name, result.results);
             // A consolidation from a gas is dynamic by design; the check is for the tests.
             if (stage.protocol != io::Protocol::consolidation)
                 warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());

@@ -43,7 +43,8 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
 }
 
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots) {
+                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots,
+                      ShearMicromechanics* micromechanics) {
     StageResult r;
     r.name = stage.name;
     r.first_step = sim.step_count();
@@ -72,6 +73,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
 
     auto write = [&](const SeriesRow& row) {
         series.write_row(row);
+        if (micromechanics && row.step == sim.step_count()) micromechanics->observe(sim);
         // Rows of the present state (not of a buffered trial) may carry a snapshot.
         if (snapshots && row.step == sim.step_count() && row.step != r.first_step)
             snapshots->at_observed_step(sim);

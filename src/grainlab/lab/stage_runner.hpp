@@ -14,6 +14,7 @@
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/series_row.hpp"
 #include "grainlab/io/stage_series_csv.hpp"
+#include "grainlab/lab/shear_micromechanics.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
@@ -50,9 +51,11 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
 // series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the
 // first step, on the observed steps the snapshots ask for and at the last step (only the
-// first and last of a consolidation, whose trials may be discarded).
+// first and last of a consolidation, whose trials may be discarded). With `micromechanics`,
+// it observes every row of the present state (a shear stage's running peak).
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
                       io::StageSeriesCsv& series, std::ostream& progress,
-                      VtkSnapshots* snapshots = nullptr);
+                      VtkSnapshots* snapshots = nullptr,
+                      ShearMicromechanics* micromechanics = nullptr);
 
 }  // namespace grainlab::lab
