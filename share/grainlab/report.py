@@ -96,6 +96,7 @@ class Run:
     summary: dict
     series: dict = field(default_factory=dict)   # stage name -> Series, in stage order
     results: dict = field(default_factory=dict)  # stage name -> summary stage entry
+    work: dict = field(default_factory=dict)     # stage name -> Series of <stage>_work.csv
     notes: list = field(default_factory=list)
 
     @property
@@ -167,6 +168,12 @@ def add_stage_series(run, name):
         run.notes.append(f"stage '{name}': {path.name} unreadable ({e})")
         return
     run.series[name] = Series(columns, partial=path is partial)
+    work = run.folder / f"{name}_work.csv"
+    if work.is_file():
+        try:
+            run.work[name] = Series(read_table(work), partial=False)
+        except (OSError, ValueError) as e:
+            run.notes.append(f"stage '{name}': {work.name} unreadable ({e})")
     if path is partial:
         run.notes.append(f"stage '{name}': partial time series ({path.name}, "
                          f"{len(run.series[name])} rows), the stage did not finish")
@@ -351,10 +358,20 @@ def figure_fabric(entries):
         return ("no deviatoric fabric columns (fabric_dev, fabric_dev_sliding) in the time "
                 "series")
     x = abscissa(entries)
-    fig, (ax,) = panels(1)
-    draw(ax, entries, [("fabric_dev", "all contacts"), ("fabric_dev_sliding", "sliding")], x)
-    ax.set_ylabel("deviatoric fabric λ_max − λ_min")
-    ax.set_xlabel(x[1])
+    eigenvalues = any(s.has("fabric_1") for _, s in entries)
+    roses = any(s.has("rose_cv") for _, s in entries)
+    fig, axes = panels(1 + eigenvalues + roses)
+    draw(axes[0], entries, [("fabric_dev", "all contacts"), ("fabric_dev_sliding", "sliding")], x)
+    axes[0].set_ylabel("deviatoric fabric λ_max − λ_min")
+    if eigenvalues:
+        draw(axes[1], entries, [(f"fabric_{k}", f"λ{k} all") for k in (1, 2, 3)] +
+             [(f"fabric_sliding_{k}", f"λ{k} sliding") for k in (1, 2, 3)], x)
+        axes[1].set_ylabel("eigenvalues of Φ (eq 38)")
+    if roses:
+        draw(axes[-1], entries, [("rose_cv", "contacts"),
+                                 ("rose_cv_dissipation", "frictional dissipation")], x)
+        axes[-1].set_ylabel("c_v of x–z, y–z bins")
+    axes[-1].set_xlabel(x[1])
     return fig
 
 
@@ -389,6 +406,64 @@ def figure_work(entries):
     return fig
 
 
+# Work equations and dilatancy: <stage>_work.csv (docs/output.md), what grainlab run computed.
+WORK_EQUATIONS = [("W_cam_clay", "Cam Clay (eq 17)"),
+                  ("W_cam_clay_total_shear", "Cam Clay, total ε_q"),
+                  ("W_modified_cam_clay", "Modified Cam Clay (eq 18)"),
+                  ("W_dissipation", "δΦ (eq 24)"),
+                  ("W_free_energy", "dΨ2 (eq 23)"),
+                  ("W_thermodynamic", "dΨ2 + δΦ (eq 25)")]
+
+
+def shear_abscissa(entries):
+    if all(s.has("eps_q") and np.ptp(s["eps_q"]) > 0 for _, s in entries):
+        return "eps_q", "deviatoric strain ε_q in the stage (%)", 100.0
+    return abscissa(entries)
+
+
+def figure_work_equations(entries):
+    if not any(s.has("W_modified_cam_clay") for _, s in entries):
+        return "no work equations (<stage>_work.csv)"
+    x = shear_abscissa(entries)
+    differences = [(f"{c}_minus_friction", legend) for c, legend in WORK_EQUATIONS]
+    for column, _ in WORK_EQUATIONS:
+        entries = with_column(entries, f"{column}_minus_friction",
+                              lambda s, c=column: s[c] - s["E_friction"]
+                              if s.has(c) and s.has("E_friction") else None)
+    fig, (top, bottom) = panels(2, row_height=3.0)
+    draw(top, entries, WORK_EQUATIONS + [("E_friction", "frictional dissipation E_f")], x)
+    top.set_ylabel("work (J) in the stage")
+    draw(bottom, entries, differences, x)
+    bottom.set_ylabel("work equation − E_f (J)")
+    bottom.set_xlabel(x[1])
+    return fig
+
+
+def figure_dilatancy(entries):
+    if not any(s.has("dilatancy") for _, s in entries):
+        return "no plastic dilatancy (<stage>_work.csv)"
+    x = abscissa(entries)
+    fig, (a, b, c) = panels(3)
+    draw(a, entries, [("dilatancy", "D^p"), ("M_minus_eta", "M − η")], x)
+    a.set_ylabel("dilatancy")
+    draw(b, entries, [("dE_friction_d_eps_a", "dE_f/dε_a")], x)
+    b.set_ylabel("dE_f / dε_a (J)")
+    draw(c, entries, [("D_plus_eta", "D^p + η")], x)
+    c.set_ylabel("D^p + η")
+    c.set_xlabel(x[1])
+    return fig
+
+
+WORK_FIGURES = [
+    ("work-equations", figure_work_equations,
+     "Work equations against deviatoric strain and their differences from the frictional "
+     "dissipation (paper 002 Figs 15, 16)"),
+    ("dilatancy", figure_dilatancy,
+     "Plastic dilatancy D^p with the Cam Clay flow rule M − η, rate of frictional dissipation "
+     "and D^p + η (paper 002 Fig 14)"),
+]
+
+
 FIGURES = [
     ("stress", figure_stress, "Stress ratio η = q/p′ and deviator stress q (paper 002 Fig 3a)"),
     ("volumetric", figure_volumetric, "Volumetric strain ε_v (paper 002 Fig 3b)"),
@@ -412,15 +487,24 @@ FIGURES = [
 ROSE_QUANTITIES = [("friction_dissipation", "frictional dissipation (J), Fig 8"),
                    ("contacts", "contacts, Fig 10"),
                    ("mean_normal_force", "mean |F_n| (N), Fig 10"),
+                   ("mean_force_ratio", "mean |F_t|/|F_n|, Fig 11"),
                    ("sliding_fraction", "sliding fraction, Fig 11")]
 ROSE_PLANES = ["xy", "xz", "yz"]
+# What grainlab run writes (roses/<stage>_end.csv, _peak.csv), then older names.
+ROSE_FILES = [("end", "roses/{stage}_end.csv", "at the end of the stage"),
+              ("peak", "roses/{stage}_peak.csv", "at the peak of q/p′"),
+              ("", "{stage}-rose.csv", ""), ("", "rose-{stage}.csv", "")]
 
 
-def rose_file(run, stage):
-    for name in (f"{stage}-rose.csv", f"rose-{stage}.csv"):
-        if (run.folder / name).is_file():
-            return run.folder / name
-    return None
+def rose_files(run, stage):
+    """[(figure suffix, path, when)] of the stage's rose diagrams in the run folder."""
+    found, suffixes = [], set()
+    for suffix, pattern, when in ROSE_FILES:
+        path = run.folder / pattern.format(stage=stage)
+        if path.is_file() and suffix not in suffixes:
+            found.append((suffix, path, when))
+            suffixes.add(suffix)
+    return found
 
 
 def read_rose(path):
@@ -587,19 +671,29 @@ def render_stage(runs, stage, figure_dir, notes):
             notes.append(f"{key}: {fig}")
             continue
         figures.append(save(fig, figure_dir / f"{stage}-{key}.png", stage, caption))
-    for index, run in enumerate(runs):
-        path = rose_file(run, stage)
-        if path is None:
-            continue
-        fig = figure_rose(path)
-        suffix = "" if len(runs) == 1 else f"-{index + 1}"
+    work_entries = [(run.label, run.work[stage]) for run in runs if stage in run.work]
+    for key, make, caption in WORK_FIGURES:
+        if not work_entries:
+            break
+        fig = make(work_entries)
         if isinstance(fig, str):
-            notes.append(f"rose diagrams: {fig}")
-        else:
-            figures.append(save(fig, figure_dir / f"{stage}-rose{suffix}.png", stage,
-                                f"Rose diagrams of {run.label} (paper 002 Figs 8, 10, 11)"))
-    if not any(rose_file(run, stage) for run in runs):
-        notes.append(f"rose diagrams: no {stage}-rose.csv in the run folder")
+            notes.append(f"{key}: {fig}")
+            continue
+        figures.append(save(fig, figure_dir / f"{stage}-{key}.png", stage, caption))
+    for index, run in enumerate(runs):
+        for suffix, path, when in rose_files(run, stage):
+            fig = figure_rose(path)
+            name = f"{stage}-rose" + (f"-{suffix}" if suffix else "") + \
+                ("" if len(runs) == 1 else f"-{index + 1}")
+            if isinstance(fig, str):
+                notes.append(f"rose diagrams: {fig}")
+            else:
+                figures.append(save(fig, figure_dir / f"{name}.png", stage,
+                                    f"Rose diagrams of {run.label} {when} "
+                                    "(paper 002 Figs 8, 10, 11)".replace("  ", " ")))
+    if not any(rose_files(run, stage) for run in runs):
+        notes.append(f"rose diagrams: no roses/{stage}_end.csv in the run folder (written by "
+                     "shearing protocol stages)")
     return figures
 
 

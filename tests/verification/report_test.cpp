@@ -160,7 +160,8 @@ TEST_F(Report, RunEndsWithAReportOfEveryStage) {
     // The run writes the fabric columns, so they are drawn; data it does not write yet are
     // named as absent.
     EXPECT_EQ(html.find("no deviatoric fabric columns"), std::string::npos);
-    EXPECT_NE(html.find("rose diagrams: no shear-rose.csv"), std::string::npos);
+    // The tiny test shears by cell controls, not a protocol: it writes no rose diagrams.
+    EXPECT_NE(html.find("rose diagrams: no roses/shear_end.csv"), std::string::npos);
     // The report ran through (the run itself may warn, e.g. of a fast gas compaction).
     EXPECT_EQ(slurp(dir_ / "log").find("the report failed"), std::string::npos)
         << slurp(dir_ / "log");
@@ -267,6 +268,33 @@ TEST_F(Report, DrawsFabricWorkAndRoseDiagramsWhereTheRunHasThem) {
         for (int k = 0; k < 18; ++k) rose << plane << ',' << k << ',' << 10 + k << ",0.5\n";
     rose.close();
 
+    // What a shearing protocol stage writes: rose diagrams at its end and peak, and the work
+    // equations with the dilatancy (docs/output.md).
+    fs::create_directories(dir_ / "micro/roses");
+    for (const char* when : {"end", "peak"}) {
+        std::ofstream r(dir_ / "micro/roses" / (std::string("shear_") + when + ".csv"));
+        r << "plane,bin,angle_lo_deg,angle_hi_deg,contacts,mean_normal_force,"
+             "mean_tangential_force,mean_force_ratio,sliding,sliding_fraction,"
+             "friction_dissipation\n";
+        for (const char* plane : {"xy", "xz", "yz"})
+            for (int k = 0; k < 18; ++k)
+                r << plane << ',' << k << ',' << 10 * k << ',' << 10 * k + 10 << ',' << 10 + k
+                  << ",0.5,0.1," << 0.2 + 0.01 * k << ",3," << 3.0 / (10 + k) << ",0.25\n";
+    }
+    std::ofstream work(dir_ / "micro/shear_work.csv");
+    work << "step,axial_strain,eps_v,eps_q,p,q,eta,W_input,W_plastic,W_cam_clay,"
+            "W_cam_clay_total_shear,W_modified_cam_clay,W_free_energy,W_dissipation,"
+            "W_thermodynamic,E_friction,dilatancy,M_minus_eta,dE_friction_d_eps_a,D_plus_eta\n";
+    for (int k = 0; k <= 10; ++k) {
+        const double e = 0.01 * k;
+        work << k << ',' << e << ',' << -0.1 * e << ',' << 0.9 * e << ",1e5," << 8e4 + 1e3 * k
+             << ',' << 0.8 + 0.01 * k;
+        for (double f : {3.0, 2.9, 2.8, 2.85, 3.2, -0.2, 3.0, 2.8, 2.7}) work << ',' << f * k;
+        if (k == 0) work << ",nan,nan,nan,nan\n";
+        else work << ',' << -0.1 * k << ',' << 0.4 - 0.01 * k << ",270," << 0.8 << '\n';
+    }
+    work.close();
+
     ASSERT_EQ(grainlab("report micro"), 0) << slurp(dir_ / "log");
     std::map<std::string, json> figures;
     const json m = manifest("micro");
@@ -279,6 +307,19 @@ TEST_F(Report, DrawsFabricWorkAndRoseDiagramsWhereTheRunHasThem) {
     EXPECT_EQ(figures["shear-work.png"].at("curves"), 5);
     // Two quantities x three planes x 36 bars (18 bins and their opposites).
     EXPECT_EQ(figures["shear-rose.png"].at("curves"), 2 * 3 * 36);
+    // The protocol's files: five quantities of the roses; six work equations and E_friction
+    // above, six differences below; D^p and M - eta, dE_f/d eps_a, D^p + eta.
+    for (const char* name : {"shear-rose-end.png", "shear-rose-peak.png",
+                             "shear-work-equations.png", "shear-dilatancy.png"}) {
+        ASSERT_EQ(figures.count(name), 1u) << name;
+        const std::string png = slurp(dir_ / "micro/report" / name);
+        EXPECT_EQ(png.substr(0, 8), "\x89PNG\r\n\x1a\n") << name;
+        EXPECT_GT(png.size(), 4000u) << name;  // a blank figure compresses to ~2 kB
+    }
+    EXPECT_EQ(figures["shear-rose-end.png"].at("curves"), 5 * 3 * 36);
+    EXPECT_EQ(figures["shear-rose-peak.png"].at("curves"), 5 * 3 * 36);
+    EXPECT_EQ(figures["shear-work-equations.png"].at("curves"), 7 + 6);
+    EXPECT_EQ(figures["shear-dilatancy.png"].at("curves"), 4);
     for (const auto& [name, f] : figures) EXPECT_GT(f.at("colours").get<int>(), 2) << name;
     // No stresses in this series: said, not drawn.
     EXPECT_EQ(figures.count("shear-stress.png"), 0u);
