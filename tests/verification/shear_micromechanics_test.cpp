@@ -128,7 +128,7 @@ TEST_F(ShearMicromechanics, FabricRosesLayersAndWorkEquations) {
     for (const char* when : {"end", "peak"}) {
         const Table rose = read_table(dir_ / "out/roses" / (std::string("shear_") + when + ".csv"));
         ASSERT_EQ(rose.at("plane").size(), 54u) << when;
-        std::map<std::string, double> per_plane;
+        std::map<std::string, double> per_plane, dissipation;
         for (std::size_t r = 0; r < 54; ++r) {
             EXPECT_EQ(rose.at("plane")[r], (r < 18 ? "xy" : r < 36 ? "xz" : "yz"));
             EXPECT_EQ(at(rose, "bin", r), static_cast<double>(r % 18));
@@ -142,6 +142,14 @@ TEST_F(ShearMicromechanics, FabricRosesLayersAndWorkEquations) {
                 EXPECT_NEAR(at(rose, "sliding_fraction", r), sliding / n, 1e-15);
             }
             EXPECT_GE(at(rose, "friction_dissipation", r), 0.0);
+            dissipation[rose.at("plane")[r]] += at(rose, "friction_dissipation", r);
+        }
+        // The present contacts' dissipation within the stage: some, and no more than the
+        // stage's frictional dissipation (contacts that opened took theirs away).
+        const double stage_friction = shear.at("ledger").at("E_friction").get<double>();
+        for (const auto& [plane, sum] : dissipation) {
+            EXPECT_GT(sum, 0.0) << when << " " << plane;
+            EXPECT_LE(sum, stage_friction * (1.0 + 1e-12)) << when << " " << plane;
         }
         EXPECT_EQ(per_plane["xy"], per_plane["xz"]) << when;
         EXPECT_EQ(per_plane["xy"], per_plane["yz"]) << when;

@@ -34,6 +34,7 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
+    double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
     for (std::size_t k = begin; k < end; ++k) {
         const std::uint32_t i = pairs.first[k], j = pairs.second[k];
         contact::ContactHistory& history = pairs.history[k];
@@ -42,8 +43,10 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
         const double reach = ri + rj;
         const double dist2 = norm2(branch);
         if (dist2 >= reach * reach) {
-            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0)
+            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0) {
                 release_contact(history, tally);
+                if (friction_total) friction_total[k] = 0.0;
+            }
             continue;
         }
         const double dist = std::sqrt(dist2);
@@ -75,6 +78,7 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
+        if (friction_total) friction_total[k] += r.friction_step;
         tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
         if (growth_force) {
             const double e = r.normal_strain_energy, rs = kin.effective_radius;

@@ -48,12 +48,14 @@ void compact_contacts(neighbor::PairContacts& pairs, const RemovalPlan& plan) {
         pairs.second[out] = j;
         pairs.image[out] = pairs.image[k];
         pairs.history[out] = pairs.history[k];
+        if (pairs.tracking_friction) pairs.friction_total[out] = pairs.friction_total[k];
         ++out;
     }
     pairs.first.resize(out);
     pairs.second.resize(out);
     pairs.image.resize(out);
     pairs.history.resize(out);
+    if (pairs.tracking_friction) pairs.friction_total.resize(out);
     // The layer chunks of the old storage order no longer apply; one chunk runs the list
     // serially in its order until the next neighbour build cuts new ones.
     pairs.chunks.colours = 1;

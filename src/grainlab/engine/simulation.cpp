@@ -74,6 +74,12 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
     contact_dashpots_ = any_dashpot(materials_);
 }
 
+void Simulation::track_pair_friction(bool on) {
+    pairs_.tracking_friction = on;
+    pairs_.friction_total.assign(on ? pairs_.size() : 0, 0.0);
+    pairs_.friction_total.shrink_to_fit();
+}
+
 void Simulation::reset_ledger() {
     refresh_forces();
     work_split_ = {};

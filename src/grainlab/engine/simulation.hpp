@@ -97,6 +97,9 @@ public:
     }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
+    // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,
+    // `pair_contacts().friction_total`, from now on, starting at zero for every pair.
+    void track_pair_friction(bool on);
     const neighbor::WallContacts& wall_contacts() const { return planes_.contacts; }
     const SimulationSettings& settings() const { return settings_; }
     const std::vector<contact::Material>& materials() const { return materials_; }

@@ -220,6 +220,8 @@ void Simulation::transfer_state(Io& io) {
     io(pairs_.second);
     io(pairs_.image);
     io(pairs_.history);
+    io(pairs_.tracking_friction);
+    io(pairs_.friction_total);
     io(pairs_.chunks.colours);  // the chunks fix the order of the force sums
     io(pairs_.chunks.start);
     io(ledger_);

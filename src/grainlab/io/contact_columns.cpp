@@ -33,7 +33,7 @@ ContactColumns ContactColumns::of(const engine::Simulation& sim) {
             ++k;
         if (k == pairs.size())
             throw std::logic_error("contact snapshot out of the contact store's order");
-        c.friction_dissipation.push_back(pairs.history[k].friction_dissipated);
+        c.friction_dissipation.push_back(pairs.tracking_friction ? pairs.friction_total[k] : 0.0);
         ++k;
         c.branch.push_back(r.branch);
         c.normal.push_back(r.normal);

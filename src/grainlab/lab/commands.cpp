@@ -163,6 +163,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             std::optional<ShearMicromechanics> micromechanics;
             if (ShearMicromechanics::applies(stage.protocol)) micromechanics.emplace(outdir, stage);
+            // The dissipation roses need each contact's friction from the stage's start.
+            sim.track_pair_friction(micromechanics.has_value());
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
             StageResult result = [&] {

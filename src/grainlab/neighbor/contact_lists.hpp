@@ -20,6 +20,11 @@ struct PairContacts {
     std::vector<std::uint32_t> second;       // storage index of body j
     std::vector<boundary::ImageCode> image;  // periodic image of j relative to i
     std::vector<contact::ContactHistory> history;
+    // Frictional dissipation of each pair since its bodies last touched (paper 002, eq 30),
+    // kept only while a stage asks for it (rose diagrams of dissipation), otherwise empty:
+    // the ledger itself needs only each step's sum.
+    std::vector<double> friction_total;
+    bool tracking_friction = false;  // friction_total is sized with the list while set
     PairChunks chunks;
 
     std::size_t size() const { return first.size(); }
@@ -28,6 +33,7 @@ struct PairContacts {
         second.clear();
         image.clear();
         history.clear();
+        friction_total.clear();
         chunks = {};
     }
     // Releases spare capacity after a build: the lists are sized exactly until the next one.
@@ -36,7 +42,9 @@ struct PairContacts {
         second.shrink_to_fit();
         image.shrink_to_fit();
         history.shrink_to_fit();
+        friction_total.shrink_to_fit();
     }
+
     void add(std::uint32_t i, std::uint32_t j, boundary::ImageCode c) {
         first.push_back(i);
         second.push_back(j);
@@ -46,7 +54,8 @@ struct PairContacts {
     std::size_t bytes() const {
         return first.capacity() * sizeof(std::uint32_t) * 2 +
                image.capacity() * sizeof(boundary::ImageCode) +
-               history.capacity() * sizeof(contact::ContactHistory) + chunks.bytes();
+               history.capacity() * sizeof(contact::ContactHistory) +
+               friction_total.capacity() * sizeof(double) + chunks.bytes();
     }
 };
 

@@ -26,6 +26,7 @@ Key pair_key(ParticleId a, ParticleId b) {
 struct SavedHistory {
     std::vector<std::pair<Key, std::size_t>> index;  // sorted by key
     std::vector<contact::ContactHistory> history;
+    std::vector<double> friction_total;  // while the pairs track it
     std::vector<bool> first_is_lower;  // tangential force is stored as the force on `first`
 
     const std::pair<Key, std::size_t>* find(Key k) const {
@@ -159,6 +160,7 @@ void sort_by_first(PairContacts& pairs, std::size_t particles) {
         sorted.image[slot] = pairs.image[k];
     }
     sorted.history.resize(pairs.size());
+    sorted.tracking_friction = pairs.tracking_friction;
     pairs = std::move(sorted);
 }
 }  // namespace
@@ -310,6 +312,7 @@ void NeighborSearch::rebuild(ParticleStore& particles,
         const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
         saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
         saved_pairs.history.push_back(pairs.history[k]);
+        if (pairs.tracking_friction) saved_pairs.friction_total.push_back(pairs.friction_total[k]);
         saved_pairs.first_is_lower.push_back(a < b);
     }
     saved_pairs.sort();
@@ -318,6 +321,7 @@ void NeighborSearch::rebuild(ParticleStore& particles,
     build_pairs(particles, box, pairs);
     pairs.shrink_to_fit();
     build_chunks(pairs);
+    if (pairs.tracking_friction) pairs.friction_total.assign(pairs.size(), 0.0);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
         if (const auto* hit = saved_pairs.find(pair_key(a, b))) {
@@ -325,6 +329,8 @@ void NeighborSearch::rebuild(ParticleStore& particles,
             if (saved_pairs.first_is_lower[hit->second] != (a < b))
                 h.tangential_force = -h.tangential_force;
             pairs.history[k] = h;
+            if (pairs.tracking_friction)
+                pairs.friction_total[k] = saved_pairs.friction_total[hit->second];
         }
     }
 
