@@ -4,17 +4,15 @@
 // reachable range is hit within its tolerance, and one outside it (denser than random close
 // packing for equal spheres) stops with status 2 and the range found.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/series_csv.hpp"
 
 namespace {
 
@@ -68,17 +66,10 @@ class Consolidation : public grainlab::testing::ScratchDirTest {
     // Mean and principal stresses at the end, from the stage's last time-series row.
     void expect_isotropic_at(const Outcome& o, const std::string& name, double p0) {
         ASSERT_EQ(o.status, 0) << o.log;
-        std::ifstream csv(dir_ / name / "consolidate.csv");
-        std::string header, line, last;
-        std::getline(csv, header);
-        while (std::getline(csv, line)) last = line;
-        std::map<std::string, double> row;
-        std::stringstream names(header), values(last);
-        for (std::string n, v; std::getline(names, n, ',') && std::getline(values, v, ',');)
-            row[n] = std::stod(v);
-        EXPECT_NEAR(row.at("p") / p0, 1.0, 0.01);
+        const grainlab::testing::SeriesCsv csv(dir_ / name / "consolidate.csv");
+        EXPECT_NEAR(csv.back("p") / p0, 1.0, 0.01);
         for (const char* axis : {"sxx", "syy", "szz"})
-            EXPECT_NEAR(row.at(axis) / row.at("p"), 1.0, 0.02) << axis;
+            EXPECT_NEAR(csv.back(axis) / csv.back("p"), 1.0, 0.02) << axis;
         const json& eq = stage(o).at("results").at("phases").back().at("equilibrium");
         EXPECT_LE(eq.at("stress_error").get<double>(), 0.01);
         EXPECT_LE(eq.at("anisotropy").get<double>(), 0.02);

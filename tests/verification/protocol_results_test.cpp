@@ -4,14 +4,12 @@
 // radial stress within 1% on average.
 #include <gtest/gtest.h>
 
-
 #include <nlohmann/json.hpp>
-#include <sstream>
-#include <vector>
 #include <string>
 
 #include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/series_csv.hpp"
 
 namespace {
 
@@ -128,28 +126,12 @@ axial_strain_rate = "1 /s"
 [stages.stop]
 axial_strain = 0.02
 )");
-    // The mean radial stress (sxx + syy)/2 over the test's rows after its first.
-    std::stringstream lines(slurp(dir_ / "cylinder/shear.csv"));
-    std::string line;
-    std::getline(lines, line);
-    std::vector<std::string> names;
-    std::stringstream header(line);
-    for (std::string n; std::getline(header, n, ',');) names.push_back(n);
-    std::size_t ix = 0, iy = 0;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-        if (names[k] == "sxx") ix = k;
-        if (names[k] == "syy") iy = k;
-    }
-    std::getline(lines, line);  // the stage's start, before the axial drive
+    // The mean radial stress (sxx + syy)/2 over the test's rows after its first (the
+    // stage's start, before the axial drive).
+    const grainlab::testing::SeriesCsv csv(dir_ / "cylinder/shear.csv");
     double sum = 0.0;
-    int rows = 0;
-    while (std::getline(lines, line)) {
-        std::vector<double> v;
-        std::stringstream cells(line);
-        for (std::string c; std::getline(cells, c, ',');) v.push_back(std::stod(c));
-        sum += 0.5 * (v[ix] + v[iy]);
-        ++rows;
-    }
+    const int rows = static_cast<int>(csv.rows()) - 1;
+    for (std::size_t k = 1; k < csv.rows(); ++k) sum += 0.5 * (csv.at(k, "sxx") + csv.at(k, "syy"));
     ASSERT_GT(rows, 5);
     EXPECT_NEAR(sum / rows / 1e5, 1.0, 0.01);
     EXPECT_GT(s.at("stages").at(1).at("q").get<double>(), 0.2e5);
