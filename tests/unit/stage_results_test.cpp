@@ -73,6 +73,26 @@ TEST(StageResults, NoCriticalStateBeforeSteadyState) {
     EXPECT_FALSE(r.contains("M_cs"));
 }
 
+// Drained extension at a lateral 100 kPa: the axial stress falls to 50 kPa by eps_a = -0.01
+// (sigma_lateral / sigma_axial = 2: sin phi_peak = 1/3), then stays (steady state at
+// M_e = 50 / 83.33 = 0.6, sin phi_cs = 3 M / (6 - M) = 1/3 as well).
+TEST(StageResults, ExtensionIsReadInTheSenseItIsDriven) {
+    std::vector<io::SeriesRow> rows;
+    for (int i = 0; i <= 200; ++i) {
+        const double stretch = 0.001 * i;
+        const double drop = i <= 10 ? 5e6 * stretch : 5e4;
+        rows.push_back(row(-stretch, 0.5 * stretch, 1e5, -drop));
+    }
+    const json r = stage_results(Protocol::drained_triaxial, rows, AxialSense::extension);
+    EXPECT_DOUBLE_EQ(r.at("q_peak_Pa").get<double>(), -5e4);
+    EXPECT_NEAR(r.at("axial_strain_at_peak").get<double>(), -0.01, 1e-12);
+    EXPECT_NEAR(r.at("phi_peak_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-9);
+    EXPECT_NEAR(r.at("M_cs").get<double>(), 0.6, 1e-9);
+    EXPECT_NEAR(r.at("phi_cs_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-6);
+    EXPECT_FALSE(r.contains("E50_Pa"));  // of compression
+    EXPECT_FALSE(r.contains("psi_dilatancy_deg"));
+}
+
 TEST(StageResults, UndrainedHasNoDilatancyAngle) {
     const json r = stage_results(Protocol::undrained_triaxial, triaxial_rows());
     EXPECT_TRUE(r.contains("phi_peak_deg"));

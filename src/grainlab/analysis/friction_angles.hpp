@@ -18,6 +18,12 @@ inline double friction_angle_from_stress_ratio(double stress_ratio) {
     return std::asin(3.0 * stress_ratio / (6.0 + stress_ratio));
 }
 
+// Triaxial extension (the axial stress the minor one), Mohr-Coulomb: M_e = |q| / p' =
+// 6 sin phi / (3 + sin phi), hence sin phi = 3 M_e / (6 - M_e).
+inline double friction_angle_from_extension_stress_ratio(double stress_ratio) {
+    return std::asin(3.0 * stress_ratio / (6.0 - stress_ratio));
+}
+
 inline double stress_ratio_from_friction_angle(double friction_angle) {
     const double s = std::sin(friction_angle);
     return 6.0 * s / (3.0 - s);

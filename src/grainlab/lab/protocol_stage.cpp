@@ -18,14 +18,17 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The columns the stop criteria read, counted from the start of the stage.
+// The columns the stop criteria read, counted from the start of the stage, in the sense the
+// test is driven: an extension test reads -eps_a and -q (both grow as it shears), so that a
+// peak, a drop and the stress ratio q/p' of a steady state mean the same as in compression.
 struct ShearSeries {
+    double sense = 1.0;  // +1 compression, -1 extension
     std::vector<double> axial_strain, volumetric_strain, q, p;
 
     void add(const engine::Observation& o, const engine::Observation& start) {
-        axial_strain.push_back(o.strain.normal.z - start.strain.normal.z);
+        axial_strain.push_back(sense * (o.strain.normal.z - start.strain.normal.z));
         volumetric_strain.push_back(o.strain.volumetric() - start.strain.volumetric());
-        q.push_back(analysis::deviator_stress(o.stress));
+        q.push_back(sense * analysis::deviator_stress(o.stress));
         p.push_back(analysis::mean_stress(o.stress));
     }
     analysis::TriaxialSeries view() const {
@@ -59,6 +62,7 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
     const AxialTestControl control(sim, stage);
     const engine::Observation start = sim.observation();
     ShearSeries series;
+    if (stage.loading->extension) series.sense = -1.0;
     series.add(start, start);
     write(SeriesRow::of(sim));
     const char* reason = nullptr;
@@ -73,13 +77,14 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
         progress, [&](engine::Simulation& s) { control.before_step(s); });
     json report = {{"protocol_steps", steps},
                    {"stopped_by", reason ? reason : "steps"},
-                   {"axial_strain", series.axial_strain.back()},
+                   {"axial_strain", series.sense * series.axial_strain.back()},
                    {"volumetric_strain", series.volumetric_strain.back()}};
     if (stage.protocol == io::Protocol::undrained_triaxial) {
         // Total stress path of a drained compression from the same start: sigma3 held, so
         // p_total = p0 + q/3; the effective path is the sample's.
         const double p0 = series.p.front();
-        report["excess_pore_pressure_Pa"] = p0 + series.q.back() / 3.0 - series.p.back();
+        const double q = series.sense * series.q.back();
+        report["excess_pore_pressure_Pa"] = p0 + q / 3.0 - series.p.back();
         report["volume_change_rel"] = sim.observation().volume / start.volume - 1.0;
     }
     return report;

@@ -21,20 +21,26 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-// The stage's rows as the columns the extractions read, strains from the first row.
+// The stage's rows as the columns the extractions read, strains from the first row. An
+// extension test is read in the sense it is driven: eps_a is the axial stretch (-eps_z),
+// sigma1 the lateral and sigma3 the axial stress, so q = sigma1 - sigma3 and the peak grow
+// as it shears, as in compression.
 struct StageColumns {
     std::vector<double> axial_strain, volumetric_strain, deviatoric_strain;
     std::vector<double> sigma1, sigma3, q, p, void_ratio;
 
-    explicit StageColumns(std::span<const io::SeriesRow> rows) {
+    StageColumns(std::span<const io::SeriesRow> rows, AxialSense sense) {
         const auto& start = rows.front().observation.strain;
+        const bool extension = sense == AxialSense::extension;
         for (const io::SeriesRow& row : rows) {
             const auto& o = row.observation;
-            axial_strain.push_back(o.strain.normal.z - start.normal.z);
+            const double axial = o.strain.normal.z - start.normal.z;
+            axial_strain.push_back(extension ? -axial : axial);
             volumetric_strain.push_back(o.strain.volumetric() - start.volumetric());
             deviatoric_strain.push_back(o.strain.deviatoric() - start.deviatoric());
-            sigma1.push_back(o.stress[8]);
-            sigma3.push_back(0.5 * (o.stress[0] + o.stress[4]));
+            const double lateral = 0.5 * (o.stress[0] + o.stress[4]);
+            sigma1.push_back(extension ? lateral : o.stress[8]);
+            sigma3.push_back(extension ? o.stress[8] : lateral);
             q.push_back(sigma1.back() - sigma3.back());
             p.push_back(analysis::mean_stress(o.stress));
             void_ratio.push_back(o.void_ratio);
@@ -65,27 +71,38 @@ bool shears(io::Protocol protocol, const StageColumns& c) {
     return false;
 }
 
-void add_shear_parameters(json& out, io::Protocol protocol, const StageColumns& c) {
+void add_shear_parameters(json& out, io::Protocol protocol, AxialSense sense,
+                          const StageColumns& c) {
     const analysis::TriaxialSeries series = c.triaxial();
-    if (const auto e50 = analysis::secant_modulus_at_half_peak(series)) {
-        out["E50_Pa"] = e50->young_modulus;
-        out["nu50"] = e50->poisson_ratio;
+    const bool extension = sense == AxialSense::extension;
+    // E50, nu50 and psi read the radial strain as (eps_v - eps_a) / 2 and the dilatancy of
+    // compression (paper 001, eq 3): compression only.
+    if (!extension) {
+        if (const auto e50 = analysis::secant_modulus_at_half_peak(series)) {
+            out["E50_Pa"] = e50->young_modulus;
+            out["nu50"] = e50->poisson_ratio;
+        }
     }
     // The stress ratios need a confined sample throughout.
     if (!all_positive(c.sigma3) || !all_positive(c.p)) return;
     const analysis::PeakStrength peak = analysis::peak_strength(series);
-    out["q_peak_Pa"] = peak.deviator_stress;
-    out["axial_strain_at_peak"] = peak.axial_strain;
+    // As in the time series: signed, so an extension test's peak has q < 0 and eps_a < 0.
+    const double sign = extension ? -1.0 : 1.0;
+    out["q_peak_Pa"] = sign * peak.deviator_stress;
+    out["axial_strain_at_peak"] = sign * peak.axial_strain;
     out["phi_peak_deg"] = analysis::degrees(peak.friction_angle);  // paper 001, eq 2
     // Undrained: the volume is held, so there is no dilation to measure.
-    if (protocol != io::Protocol::undrained_triaxial) {
+    if (protocol != io::Protocol::undrained_triaxial && !extension) {
         // The raw DEM rate is noisy: a five-row centred average where there are rows for it.
         const std::size_t smoothing = series.size() >= 10 ? 2 : 0;
         if (const auto psi = analysis::steepest_dilatancy_angle(series, smoothing))
             out["psi_dilatancy_deg"] = analysis::degrees(psi->angle);  // paper 001, eq 3
     }
     if (const auto cs = analysis::critical_state_at_end(series, {})) {
-        out["phi_cs_deg"] = analysis::degrees(cs->friction_angle);
+        // M_cs = |q| / p' at steady state; in extension sin phi = 3 M / (6 - M).
+        out["phi_cs_deg"] = analysis::degrees(
+            extension ? analysis::friction_angle_from_extension_stress_ratio(cs->stress_ratio)
+                      : cs->friction_angle);
         out["M_cs"] = cs->stress_ratio;
     }
 }
@@ -129,14 +146,14 @@ json energy_of(std::span<const io::SeriesRow> rows) {
 
 }  // namespace
 
-json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows) {
+json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows, AxialSense sense) {
     json out = json::object();
     if (rows.empty()) return out;
     if (rows.front().observation.has_stress) {
-        const StageColumns c(rows);
+        const StageColumns c(rows, sense);
         out["void_ratio_initial"] = c.void_ratio.front();
         out["void_ratio_final"] = c.void_ratio.back();
-        if (shears(protocol, c)) add_shear_parameters(out, protocol, c);
+        if (shears(protocol, c)) add_shear_parameters(out, protocol, sense, c);
         if (protocol == io::Protocol::oedometer) add_earth_pressure(out, c);
         if (protocol == io::Protocol::shear_probe) add_shear_modulus(out, c);
         if (protocol == io::Protocol::isotropic_probe) add_swelling_index(out, c);

@@ -2,7 +2,7 @@
 // The macro parameters and energy figures of one stage, extracted from the rows of its time
 // series by the analysis functions (docs/theory/macro-parameters.md, "In summary.json").
 // Strains are counted from the stage's first row; z is the axial direction, compressed:
-// sigma1 = szz, sigma3 = (sxx + syy) / 2, q = sigma1 - sigma3. A parameter that does not
+// sigma1 = szz, sigma3 = (sxx + syy) / 2, q = sigma1 - sigma3 (extension: below). A parameter that does not
 // apply to the stage, or that its rows cannot give, is left out.
 //
 //   every stage with a volume       void_ratio_initial, void_ratio_final
@@ -28,7 +28,15 @@ namespace grainlab::lab {
 inline constexpr double generic_shear_strain = 1e-3;
 inline constexpr double generic_shear_to_volume_ratio = 0.25;
 
-nlohmann::ordered_json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows);
+// The sense of an axial test's drive (`extension = true` in [stages.loading]).
+enum class AxialSense { compression, extension };
+
+// In extension the shear is read as it is driven: sigma1 the lateral stress, sigma3 the axial
+// one; q_peak_Pa and axial_strain_at_peak keep their (negative) signs, phi_peak_deg is from
+// max sigma1 / sigma3, M_cs = |q| / p' with sin phi_cs = 3 M / (6 - M); E50, nu50 and psi
+// are of compression and left out.
+nlohmann::ordered_json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows,
+                                     AxialSense sense = AxialSense::compression);
 
 // Adds the keys of `extra` that `results` does not hold yet (what a stage put there first,
 // such as a consolidation's report, stays).
