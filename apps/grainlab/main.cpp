@@ -1,7 +1,8 @@
 // The grainlab command line: parses arguments and hands over to grainlab::lab.
 //   grainlab run SCENARIO.toml -o OUTDIR   run all stages (exit 0, 2 bad input, 3 numerical,
 //                                          128 + signal when interrupted), then the report of
-//                                          OUTDIR unless --no-report
+//                                          OUTDIR unless --no-report; --set KEY=VALUE (run,
+//                                          check) overrides a value of the scenario file
 //   grainlab run --resume OUTDIR           continue a run interrupted by Ctrl-C or SIGTERM
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
@@ -32,10 +33,15 @@ int main(int argc, char** argv) {
         if (resume_outdir.empty() && (run_scenario.empty() || run_outdir.empty()))
             throw CLI::RequiredError("a scenario and -o OUTDIR (or --resume OUTDIR)");
     });
+    std::vector<std::string> set_texts;
+    run->add_option("--set", set_texts,
+                    "KEY=VALUE: override a value of the scenario file (sample.gas.count=300)")
+        ->excludes(resume_option);
     bool no_report = false;
     run->add_flag("--no-report", no_report, "do not write report.html and the figures");
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
     check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
+    check->add_option("--set", set_texts, "KEY=VALUE: override a value of the scenario file");
     std::vector<std::string> report_folders;
     std::string report_outdir;
     CLI::App* report = app.add_subcommand("report", "figures and report.html of run folders");
@@ -48,11 +54,20 @@ int main(int argc, char** argv) {
         const int status = app.exit(e);  // prints help, version or the usage error
         return status == 0 ? 0 : grainlab::exit_input_error;
     }
+    std::vector<grainlab::io::ScenarioOverride> overrides;
+    try {
+        for (const std::string& text : set_texts)
+            overrides.push_back(grainlab::io::parse_override(text));
+    } catch (const grainlab::InputError& e) {
+        std::cerr << "grainlab: error: " << e.what() << "\n";
+        return grainlab::exit_input_error;
+    }
     if (*run) {
         const bool resuming = !resume_outdir.empty();
         const std::string outdir = resuming ? resume_outdir : run_outdir;
         const int status = resuming ? grainlab::lab::resume_command(outdir, std::cerr)
-                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr);
+                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr,
+                                                                 overrides);
         if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
         return status;
     }
@@ -61,5 +76,5 @@ int main(int argc, char** argv) {
                                                          report_folders.end());
         return grainlab::report::report_command(folders, report_outdir, std::cerr);
     }
-    return grainlab::lab::check_command(check_scenario, std::cout, std::cerr);
+    return grainlab::lab::check_command(check_scenario, std::cout, std::cerr, overrides);
 }

@@ -20,6 +20,7 @@
 #include "grainlab/contact/material.hpp"
 #include "grainlab/core/vec3.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/io/scenario_override.hpp"
 #include "grainlab/prep/grading.hpp"
 
 namespace grainlab::io {
@@ -180,7 +181,8 @@ struct Scenario {
     std::vector<boundary::MeshWall> meshes;
     std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
-    nlohmann::json echo;  // the TOML document as JSON, for summary.json
+    nlohmann::json echo;  // the TOML document as JSON (overrides applied), for summary.json
+    std::vector<ScenarioOverride> overrides;  // --set KEY=VALUE, in the order given
 };
 
 const char* law_name(contact::LawKind law);
@@ -188,6 +190,8 @@ const char* protocol_name(Protocol protocol);
 
 // Reads and validates a scenario. Throws InputError naming the file, the key path, what was
 // expected and what was found; malformed TOML is reported with toml++'s line and column.
-Scenario read_scenario(const std::filesystem::path& file);
+// `overrides` replace values of the file before it is read (io/scenario_overrides.hpp).
+Scenario read_scenario(const std::filesystem::path& file,
+                       const std::vector<ScenarioOverride>& overrides = {});
 
 }  // namespace grainlab::io

@@ -13,6 +13,7 @@
 #include "grainlab/io/grading_reader.hpp"
 #include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/io/scenario_overrides.hpp"
 #include "grainlab/io/toml_json.hpp"
 #include "grainlab/io/toml_reader.hpp"
 
@@ -414,8 +415,10 @@ toml::table parse_toml(const std::filesystem::path& file) {
 
 }  // namespace
 
-Scenario read_scenario(const std::filesystem::path& file) {
-    const toml::table document = parse_toml(file);
+Scenario read_scenario(const std::filesystem::path& file,
+                       const std::vector<ScenarioOverride>& overrides) {
+    toml::table document = parse_toml(file);
+    apply_overrides(document, overrides, file.string());
     TableReader root(document, file.string(), "");
     root.accept_only(
         {"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes", "sample",
@@ -423,6 +426,7 @@ Scenario read_scenario(const std::filesystem::path& file) {
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
+    s.overrides = overrides;
     s.simulation = read_simulation(root.table("simulation"));
     if (auto d = root.optional_table("damping")) s.simulation.damping = read_damping(*d);
 

@@ -6,8 +6,6 @@
 #include <fstream>
 #include <optional>
 
-#include <optional>
-
 #include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
@@ -90,6 +88,7 @@ struct ResumePoint {
     std::filesystem::path checkpoint;
     nlohmann::json scenario_echo;
     std::string scenario_as_written;  // as the interrupted run's summary names it
+    std::vector<io::ScenarioOverride> overrides;
 };
 
 // Removes the files a stage writes, so that an earlier run's never pass for this one's.
@@ -103,7 +102,8 @@ void remove_stage_outputs(const std::filesystem::path& outdir, const std::string
 }
 
 int run_scenario(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
-                 std::ostream& log, const std::optional<ResumePoint>& resume) {
+                 std::ostream& log, const std::vector<io::ScenarioOverride>& overrides,
+                 const std::optional<ResumePoint>& resume) {
     RunSummary summary(resume ? resume->scenario_as_written : scenario_file.string());
     std::string current_stage;
     bool outdir_ready = false;
@@ -117,7 +117,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
         // A summary from an earlier run must never pass for this one's.
         std::filesystem::remove(outdir / "summary.json");
 
-        const io::Scenario scenario = io::read_scenario(scenario_file);
+        const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         if (resume && nlohmann::json(scenario.echo) != resume->scenario_echo)
             throw InputError(fmt::format(
                 "{}: the scenario has changed since the interrupted run in {}; run it afresh "
@@ -214,8 +214,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
 }  // namespace
 
 int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
-                std::ostream& log) {
-    return run_scenario(scenario_file, outdir, log, std::nullopt);
+                std::ostream& log, const std::vector<io::ScenarioOverride>& overrides) {
+    return run_scenario(scenario_file, outdir, log, overrides, std::nullopt);
 }
 
 int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
@@ -248,6 +248,8 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
                     : outdir / ("sample-" + point.completed_stages.back().at("name").get<std::string>() +
                                 ".state");
             point.scenario_echo = nlohmann::json::parse(summary.at("scenario").dump());
+            for (const auto& text : summary.value("overrides", nlohmann::ordered_json::array()))
+                point.overrides.push_back(io::parse_override(text.get<std::string>()));
             if (!std::filesystem::is_regular_file(point.checkpoint))
                 throw InputError(fmt::format("{}: the checkpoint to resume from is missing",
                                              point.checkpoint.string()));
@@ -255,13 +257,13 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
         },
         [](const std::string&, int) {});
     if (status != 0) return status;
-    return run_scenario(scenario_file, outdir, log, point);
+    return run_scenario(scenario_file, outdir, log, point.overrides, point);
 }
 
 int check_command(const std::filesystem::path& scenario_file, std::ostream& out,
-                  std::ostream& log) {
+                  std::ostream& log, const std::vector<io::ScenarioOverride>& overrides) {
     auto body = [&]() -> int {
-        const io::Scenario scenario = io::read_scenario(scenario_file);
+        const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         const PreparedRun run = prepare_run(scenario);
         fmt::print(out, "{}: valid: {} particles, {} law, {} stage{}\n", scenario_file.string(),
                    run.simulation->particles().size(), io::law_name(scenario.simulation.law),

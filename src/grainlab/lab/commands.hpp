@@ -4,23 +4,29 @@
 // signal when interrupted, 1 an unexpected error such as a full disk).
 #include <filesystem>
 #include <ostream>
+#include <vector>
+
+#include "grainlab/io/scenario_override.hpp"
 
 namespace grainlab::lab {
 
 // Runs every stage of the scenario. OUTDIR gets <stage>.csv and sample-<stage>.csv per
 // stage and summary.json last; each file is written as NAME.partial and renamed when
-// complete, and a failed run leaves a summary.json with "status": "failed".
+// complete, and a failed run leaves a summary.json with "status": "failed". `overrides`
+// (--set KEY=VALUE) change values of the scenario file; the summary lists them.
 int run_command(const std::filesystem::path& scenario, const std::filesystem::path& outdir,
-                std::ostream& log);
+                std::ostream& log, const std::vector<io::ScenarioOverride>& overrides = {});
 
 // Continues the run in OUTDIR that a signal interrupted ("status": "interrupted" in its
 // summary.json): the completed stages are kept, the interrupted one is run again from the
 // checkpoint at its start (the previous stage's sample-<stage>.state, or
-// checkpoint-start.state), then the rest; the results are those of an uninterrupted run.
+// checkpoint-start.state), then the rest, with the interrupted run's overrides; the results
+// are those of an uninterrupted run.
 int resume_command(const std::filesystem::path& outdir, std::ostream& log);
 
 // Validates the scenario as `run` would (including building the sample and choosing the
 // time step) without running it; prints a short description on `out`.
-int check_command(const std::filesystem::path& scenario, std::ostream& out, std::ostream& log);
+int check_command(const std::filesystem::path& scenario, std::ostream& out, std::ostream& log,
+                  const std::vector<io::ScenarioOverride>& overrides = {});
 
 }  // namespace grainlab::lab

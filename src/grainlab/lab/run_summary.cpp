@@ -30,6 +30,12 @@ void RunSummary::set_scenario(const io::Scenario& s) {
                              {"normal_stiffness", m.normal_stiffness},
                              {"shear_stiffness", m.shear_stiffness}});
     head_["materials"] = materials;
+    // What --set changed (the echo shows the values that ran); resume applies them again.
+    if (!s.overrides.empty()) {
+        json overrides = json::array();
+        for (const auto& o : s.overrides) overrides.push_back(o.text());
+        head_["overrides"] = overrides;
+    }
     echo_ = s.echo;
 }
 
