@@ -83,7 +83,7 @@ TEST(StageResults, ExtensionIsReadInTheSenseItIsDriven) {
         const double drop = i <= 10 ? 5e6 * stretch : 5e4;
         rows.push_back(row(-stretch, 0.5 * stretch, 1e5, -drop));
     }
-    const json r = stage_results(Protocol::drained_triaxial, rows, AxialSense::extension);
+    const json r = stage_results(Protocol::drained_triaxial, rows, {AxialSense::extension});
     EXPECT_DOUBLE_EQ(r.at("q_peak_Pa").get<double>(), -5e4);
     EXPECT_NEAR(r.at("axial_strain_at_peak").get<double>(), -0.01, 1e-12);
     EXPECT_NEAR(r.at("phi_peak_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-9);
@@ -91,6 +91,17 @@ TEST(StageResults, ExtensionIsReadInTheSenseItIsDriven) {
     EXPECT_NEAR(r.at("phi_cs_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-6);
     EXPECT_FALSE(r.contains("E50_Pa"));  // of compression
     EXPECT_FALSE(r.contains("psi_dilatancy_deg"));
+}
+
+// The stage's own steady-state criteria decide: still dilating at d eps_v / d eps_a = -0.5
+// is "steady" for a stage that allows 0.6.
+TEST(StageResults, TheStagesSteadyStateCriteriaDecidePhiCs) {
+    auto rows = triaxial_rows();
+    rows.resize(90);
+    ResultsReading reading;
+    reading.steady_state.max_dilatancy_rate = 0.6;
+    const json r = stage_results(Protocol::drained_triaxial, rows, reading);
+    EXPECT_NEAR(r.at("M_cs").get<double>(), 1.2, 1e-9);
 }
 
 TEST(StageResults, UndrainedHasNoDilatancyAngle) {

@@ -86,16 +86,15 @@ StopCriteria read_stop(TableReader t) {
     StopCriteria s;
     s.axial_strain = t.optional_quantity("axial_strain", dim::none, Bounds::open(0.0, 2.0));
     s.peak_drop = t.optional_quantity("peak_drop", dim::none, Bounds::open(0.0, 1.0));
-    if (t.boolean_or("steady_state", false)) {
-        analysis::SteadyStateCriteria c;
-        c.window_axial_strain =
-            t.quantity_or("steady_window", dim::none, c.window_axial_strain, Bounds::positive());
-        c.max_stress_ratio_change = t.quantity_or("steady_stress_ratio_change", dim::none,
-                                                  c.max_stress_ratio_change, Bounds::positive());
-        c.max_dilatancy_rate = t.quantity_or("steady_dilatancy_rate", dim::none,
-                                             c.max_dilatancy_rate, Bounds::positive());
-        s.steady_state = c;
-    }
+    s.steady_state = t.boolean_or("steady_state", false);
+    // Read with or without the stop: they also decide whether the stage reports phi_cs.
+    analysis::SteadyStateCriteria& c = s.steady_criteria;
+    c.window_axial_strain =
+        t.quantity_or("steady_window", dim::none, c.window_axial_strain, Bounds::positive());
+    c.max_stress_ratio_change = t.quantity_or("steady_stress_ratio_change", dim::none,
+                                              c.max_stress_ratio_change, Bounds::positive());
+    c.max_dilatancy_rate = t.quantity_or("steady_dilatancy_rate", dim::none,
+                                         c.max_dilatancy_rate, Bounds::positive());
     t.finish();
     return s;
 }

@@ -125,7 +125,9 @@ struct ProtocolLoading {
 struct StopCriteria {
     std::optional<double> axial_strain;  // |eps_a| reached since the stage start
     std::optional<double> peak_drop;     // q fallen by this fraction below its peak
-    std::optional<analysis::SteadyStateCriteria> steady_state;
+    bool steady_state = false;           // stop once the end of the test is at steady state
+    // The steady_* keys: the check behind that stop and behind the stage's phi_cs.
+    analysis::SteadyStateCriteria steady_criteria;
 };
 
 // [stages.grow]: radii grow at a relative rate until `factor` times their size at the

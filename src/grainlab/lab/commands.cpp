@@ -173,10 +173,10 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 }
             }();
             series.commit();
-            const AxialSense sense = stage.loading && stage.loading->extension
-                                         ? AxialSense::extension
-                                         : AxialSense::compression;
-            merge_results(result.results, stage_results(stage.protocol, series.written(), sense));
+            ResultsReading reading;
+            if (stage.loading && stage.loading->extension) reading.sense = AxialSense::extension;
+            reading.steady_state = stage.stop.steady_criteria;
+            merge_results(result.results, stage_results(stage.protocol, series.written(), reading));
             // A consolidation from a gas is dynamic by design; the check is for the tests.
             if (stage.protocol != io::Protocol::consolidation)
                 warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());

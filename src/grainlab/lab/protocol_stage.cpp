@@ -18,9 +18,11 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The columns the stop criteria read, counted from the start of the stage, in the sense the
-// test is driven: an extension test reads -eps_a and -q (both grow as it shears), so that a
-// peak, a drop and the stress ratio q/p' of a steady state mean the same as in compression.
+// The columns the stop criteria read, counted from the start of the stage, as the stage's
+// results read them (lab/stage_results.hpp), so that a stage stopped at steady state reports
+// its critical state: the axisymmetric q = sigma_z - (sigma_x + sigma_y) / 2, signed, and
+// both it and eps_a in the sense the test is driven (-q and -eps_a in extension), so that a
+// peak, a drop and the stress ratio of a steady state mean the same as in compression.
 struct ShearSeries {
     double sense = 1.0;  // +1 compression, -1 extension
     std::vector<double> axial_strain, volumetric_strain, q, p;
@@ -28,7 +30,7 @@ struct ShearSeries {
     void add(const engine::Observation& o, const engine::Observation& start) {
         axial_strain.push_back(sense * (o.strain.normal.z - start.strain.normal.z));
         volumetric_strain.push_back(o.strain.volumetric() - start.strain.volumetric());
-        q.push_back(sense * analysis::deviator_stress(o.stress));
+        q.push_back(sense * (o.stress[8] - 0.5 * (o.stress[0] + o.stress[4])));
         p.push_back(analysis::mean_stress(o.stress));
     }
     analysis::TriaxialSeries view() const {
@@ -48,7 +50,7 @@ const char* stop_reason(const io::StopCriteria& stop, const ShearSeries& s) {
     if (stop.peak_drop && analysis::detect_peak_then_drop(s.q, *stop.peak_drop))
         return "peak_drop";
     if (stop.steady_state && s.p.back() > 0.0 &&
-        analysis::check_steady_state(s.view(), *stop.steady_state).reached)
+        analysis::check_steady_state(s.view(), stop.steady_criteria).reached)
         return "steady_state";
     return nullptr;
 }

@@ -71,10 +71,10 @@ bool shears(io::Protocol protocol, const StageColumns& c) {
     return false;
 }
 
-void add_shear_parameters(json& out, io::Protocol protocol, AxialSense sense,
+void add_shear_parameters(json& out, io::Protocol protocol, const ResultsReading& reading,
                           const StageColumns& c) {
     const analysis::TriaxialSeries series = c.triaxial();
-    const bool extension = sense == AxialSense::extension;
+    const bool extension = reading.sense == AxialSense::extension;
     // E50, nu50 and psi read the radial strain as (eps_v - eps_a) / 2 and the dilatancy of
     // compression (paper 001, eq 3): compression only.
     if (!extension) {
@@ -98,7 +98,7 @@ void add_shear_parameters(json& out, io::Protocol protocol, AxialSense sense,
         if (const auto psi = analysis::steepest_dilatancy_angle(series, smoothing))
             out["psi_dilatancy_deg"] = analysis::degrees(psi->angle);  // paper 001, eq 3
     }
-    if (const auto cs = analysis::critical_state_at_end(series, {})) {
+    if (const auto cs = analysis::critical_state_at_end(series, reading.steady_state)) {
         // M_cs = |q| / p' at steady state; in extension sin phi = 3 M / (6 - M).
         out["phi_cs_deg"] = analysis::degrees(
             extension ? analysis::friction_angle_from_extension_stress_ratio(cs->stress_ratio)
@@ -146,14 +146,15 @@ json energy_of(std::span<const io::SeriesRow> rows) {
 
 }  // namespace
 
-json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows, AxialSense sense) {
+json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows,
+                   const ResultsReading& reading) {
     json out = json::object();
     if (rows.empty()) return out;
     if (rows.front().observation.has_stress) {
-        const StageColumns c(rows, sense);
+        const StageColumns c(rows, reading.sense);
         out["void_ratio_initial"] = c.void_ratio.front();
         out["void_ratio_final"] = c.void_ratio.back();
-        if (shears(protocol, c)) add_shear_parameters(out, protocol, sense, c);
+        if (shears(protocol, c)) add_shear_parameters(out, protocol, reading, c);
         if (protocol == io::Protocol::oedometer) add_earth_pressure(out, c);
         if (protocol == io::Protocol::shear_probe) add_shear_modulus(out, c);
         if (protocol == io::Protocol::isotropic_probe) add_swelling_index(out, c);

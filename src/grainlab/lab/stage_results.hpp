@@ -8,7 +8,8 @@
 //   every stage with a volume       void_ratio_initial, void_ratio_final
 //   drained_triaxial,               E50_Pa, nu50, q_peak_Pa, axial_strain_at_peak,
 //   undrained_triaxial, and a       phi_peak_deg, psi_dilatancy_deg (not undrained),
-//   generic stage that shears       phi_cs_deg and M_cs (only at steady state at the end)
+//   generic stage that shears       phi_cs_deg and M_cs (only at steady state at the end,
+//                                   by the reading's criteria)
 //   oedometer                       K0, phi_K0_deg
 //   shear_probe                     G_Pa
 //   isotropic_probe                 kappa
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 
+#include "grainlab/analysis/steady_state.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/series_row.hpp"
 
@@ -31,12 +33,19 @@ inline constexpr double generic_shear_to_volume_ratio = 0.25;
 // The sense of an axial test's drive (`extension = true` in [stages.loading]).
 enum class AxialSense { compression, extension };
 
+// How a stage's rows are read: the sense of an axial test and the steady-state check behind
+// phi_cs (the stage's [stages.stop] steady_* keys, else the defaults).
+struct ResultsReading {
+    AxialSense sense = AxialSense::compression;
+    analysis::SteadyStateCriteria steady_state;
+};
+
 // In extension the shear is read as it is driven: sigma1 the lateral stress, sigma3 the axial
 // one; q_peak_Pa and axial_strain_at_peak keep their (negative) signs, phi_peak_deg is from
 // max sigma1 / sigma3, M_cs = |q| / p' with sin phi_cs = 3 M / (6 - M); E50, nu50 and psi
 // are of compression and left out.
 nlohmann::ordered_json stage_results(io::Protocol protocol, std::span<const io::SeriesRow> rows,
-                                     AxialSense sense = AxialSense::compression);
+                                     const ResultsReading& reading = {});
 
 // Adds the keys of `extra` that `results` does not hold yet (what a stage put there first,
 // such as a consolidation's report, stays).
