@@ -83,7 +83,9 @@ TEST(StageResults, ExtensionIsReadInTheSenseItIsDriven) {
         const double drop = i <= 10 ? 5e6 * stretch : 5e4;
         rows.push_back(row(-stretch, 0.5 * stretch, 1e5, -drop));
     }
-    const json r = stage_results(Protocol::drained_triaxial, rows, {AxialSense::extension});
+    ResultsReading extension;
+    extension.sense = AxialSense::extension;
+    const json r = stage_results(Protocol::drained_triaxial, rows, extension);
     EXPECT_DOUBLE_EQ(r.at("q_peak_Pa").get<double>(), -5e4);
     EXPECT_NEAR(r.at("axial_strain_at_peak").get<double>(), -0.01, 1e-12);
     EXPECT_NEAR(r.at("phi_peak_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-9);

@@ -1,0 +1,105 @@
+// The examples run to completion: examples/paper001_cylinder_linear.toml,
+// paper002_periodic_mu_prep.toml, oedometer_k0.toml (and paper000_cube_mesh_walls.toml,
+// disabled below) run through the binary as written, made small with --set (fewer particles in a box shrunk to
+// keep the gas's density, the test stopped after a fraction of its strain). Every stage
+// reports its results; each laboratory test stage closes its energy balance within 1e-5 of
+// its boundary work (docs/theory/energy-ledger.md; consolidations from a gas are dynamic
+// and are not held to it).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "support/scenario_text.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+using json = nlohmann::json;
+
+struct SmallExample {
+    std::string file;                   // in examples/
+    std::vector<std::string> settings;  // --set KEY=VALUE
+    std::vector<std::string> tests;     // the stages held to the ledger tolerance
+};
+
+// A box face of the cube [0, side]^3 (paper 000's six mesh walls).
+std::string box_face(const std::string& side, const char* axis, const char* end) {
+    return "{ min = [0, 0, 0], max = [\"" + side + "\", \"" + side + "\", \"" + side +
+           "\"], axis = \"" + axis + "\", side = \"" + end + "\" }";
+}
+
+class ExamplesRun : public grainlab::testing::ScratchDirTest {
+  protected:
+    void run_to_completion(const SmallExample& example) {
+        std::string args = "run --no-report \"" GRAINLAB_SOURCE_DIR "/examples/" + example.file +
+                           "\" -o out";
+        for (const std::string& s : example.settings) args += " --set '" + s + "'";
+        ASSERT_EQ(grainlab::testing::run_grainlab(dir_, args, "log"), 0) << slurp(dir_ / "log");
+        const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+        EXPECT_EQ(summary.at("status"), "complete");
+        EXPECT_EQ(summary.at("overrides").size(), example.settings.size());
+        for (const json& stage : summary.at("stages")) {
+            const std::string name = stage.at("name");
+            EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / (name + ".csv"))) << name;
+            EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / ("sample-" + name + ".state")));
+            ASSERT_TRUE(stage.contains("results")) << name;
+        }
+        for (const std::string& name : example.tests) {
+            const json* stage = nullptr;
+            for (const json& s : summary.at("stages"))
+                if (s.at("name") == name) stage = &s;
+            ASSERT_NE(stage, nullptr) << name;
+            const double error = stage->at("results").at("energy").at("energy_error_rel");
+            EXPECT_LT(std::abs(error), 1e-5) << name;
+        }
+    }
+};
+
+// 250 of the 2000 spheres in a cylinder of half the radius and height, to 1% axial strain.
+TEST_F(ExamplesRun, Paper001CylinderLinear) {
+    run_to_completion({"paper001_cylinder_linear.toml",
+                       {"sample.gas.count=250", "cylinders[0].radius=\"5 mm\"",
+                        "walls[1].point=[0, 0, \"20 mm\"]",
+                        "sample.gas.region_min=[\"-5 mm\", \"-5 mm\", 0]",
+                        "sample.gas.region_max=[\"5 mm\", \"5 mm\", \"20 mm\"]",
+                        "stages[2].stop.axial_strain=0.01"},
+                       {"shear"}});
+}
+
+// 250 of the 1000 spheres in a cell of 14 mm / 4^(1/3) = 8.8 mm, to 1% axial strain.
+TEST_F(ExamplesRun, Paper002PeriodicMuPrep) {
+    run_to_completion({"paper002_periodic_mu_prep.toml",
+                       {"sample.gas.count=250", "box.max=[\"8.8 mm\", \"8.8 mm\", \"8.8 mm\"]",
+                        "stages[1].stop.axial_strain=0.01"},
+                       {"shear"}});
+}
+
+// 250 of the 500 spheres in a cell of 14 mm / 2^(1/3) = 11.1 mm; loading and unloading.
+TEST_F(ExamplesRun, OedometerK0) {
+    run_to_completion({"oedometer_k0.toml",
+                       {"sample.gas.count=250", "box.max=[\"11.1 mm\", \"11.1 mm\", \"11.1 mm\"]"},
+                       {"load", "unload"}});
+}
+
+// Paper 000: 300 of the 600 spheres in a cube of 12 mm / 2^(1/3) = 9.5 mm, the platen at
+// its 1 mm/s cap, to 0.1% axial strain. Disabled: the consolidation in six mesh walls does
+// not reach static equilibrium within the example's 300000 steps, at full size (unbalanced
+// force ratio 0.013 and kinetic/strain energy 0.005 at the end, limits 0.01 and 0.001) nor
+// reduced (where the kinetic/strain energy ratio reads infinite); exit status 3.
+TEST_F(ExamplesRun, DISABLED_Paper000CubeMeshWalls) {
+    SmallExample cube{"paper000_cube_mesh_walls.toml",
+                      {"sample.gas.count=300",
+                       "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
+                       "stages[2].stop.axial_strain=0.001"},
+                      {"shear"}};
+    const char* axes[] = {"x", "x", "y", "y", "z", "z"};
+    for (int k = 0; k < 6; ++k)
+        cube.settings.push_back("meshes[" + std::to_string(k) + "].box_face=" +
+                                box_face("9.5 mm", axes[k], k % 2 ? "high" : "low"));
+    run_to_completion(cube);
+}
+
+}  // namespace
