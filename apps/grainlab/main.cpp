@@ -65,9 +65,9 @@ int main(int argc, char** argv) {
     if (*run) {
         const bool resuming = !resume_outdir.empty();
         const std::string outdir = resuming ? resume_outdir : run_outdir;
-        const int status = resuming ? grainlab::lab::resume_command(outdir, std::cerr)
-                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr,
-                                                                 overrides);
+        const int status =
+            resuming ? grainlab::lab::resume_command(outdir, std::cerr)
+                     : grainlab::lab::run_command(run_scenario, outdir, std::cerr, overrides);
         if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
         return status;
     }

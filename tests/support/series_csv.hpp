@@ -29,7 +29,8 @@ class SeriesCsv {
         while (std::getline(in, line)) {
             std::vector<double> values;
             std::stringstream cells(line);
-            for (std::string cell; std::getline(cells, cell, ',');) values.push_back(std::stod(cell));
+            for (std::string cell; std::getline(cells, cell, ',');)
+                values.push_back(std::stod(cell));
             if (values.size() != names_.size())
                 throw std::runtime_error(file.string() + ": row " + std::to_string(rows_.size()) +
                                          " has " + std::to_string(values.size()) +

@@ -143,7 +143,8 @@ TEST(CommandLine, ScenarioOverrides) {
     for (const Case& c : std::vector<Case>{
              {"sample.gas.count", "--set sample.gas.count: expected KEY=VALUE"},
              {"=3", "expected KEY=VALUE"},
-             {"sample.gass.count=3", "sample.gass.count: expected a table at sample.gass, found none"},
+             {"sample.gass.count=3",
+              "sample.gass.count: expected a table at sample.gass, found none"},
              {"stages[7].steps=3", "expected stages[7] to exist, found 3 tables"},
              {"stages.steps=3", "expected a table at stages, found an array of 3 values"},
              {"sample.gas.count=three", "expected a TOML value"},
@@ -151,11 +152,13 @@ TEST(CommandLine, ScenarioOverrides) {
              {"sample.gas.count=-3", "sample.gas.count: expected"},
              {"sample.gas.cout=3", "sample.gas.cout"},
          }) {
-        const Outcome o = grainlab(example + " --set '" + c.set + "'", scratch.path(), scratch.path());
+        const Outcome o =
+            grainlab(example + " --set '" + c.set + "'", scratch.path(), scratch.path());
         EXPECT_EQ(o.status, 2) << c.set << ": " << o.err;
         EXPECT_NE(o.err.find(c.expected), std::string::npos) << c.set << ": " << o.err;
     }
-    const Outcome fine = grainlab(example + " --set sample.gas.count=250", scratch.path(), scratch.path());
+    const Outcome fine =
+        grainlab(example + " --set sample.gas.count=250", scratch.path(), scratch.path());
     EXPECT_EQ(fine.status, 0) << fine.err;
     EXPECT_NE(fine.out.find("valid: 250 particles"), std::string::npos) << fine.out;
 }

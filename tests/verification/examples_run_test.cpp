@@ -1,8 +1,8 @@
 // The examples run to completion: examples/paper001_cylinder_linear.toml,
 // paper002_periodic_mu_prep.toml, oedometer_k0.toml (and paper000_cube_mesh_walls.toml,
-// disabled below) run through the binary as written, made small with --set (fewer particles in a box shrunk to
-// keep the gas's density, the test stopped after a fraction of its strain). Every stage
-// reports its results; each laboratory test stage closes its energy balance within 1e-5 of
+// disabled below) run through the binary as written, made small with --set (fewer particles in a
+// box shrunk to keep the gas's density, the test stopped after a fraction of its strain). Every
+// stage reports its results; each laboratory test stage closes its energy balance within 1e-5 of
 // its boundary work (docs/theory/energy-ledger.md; consolidations from a gas are dynamic
 // and are not held to it).
 #include <gtest/gtest.h>
@@ -34,8 +34,8 @@ std::string box_face(const std::string& side, const char* axis, const char* end)
 class ExamplesRun : public grainlab::testing::ScratchDirTest {
   protected:
     void run_to_completion(const SmallExample& example) {
-        std::string args = "run --no-report \"" GRAINLAB_SOURCE_DIR "/examples/" + example.file +
-                           "\" -o out";
+        std::string args =
+            "run --no-report \"" GRAINLAB_SOURCE_DIR "/examples/" + example.file + "\" -o out";
         for (const std::string& s : example.settings) args += " --set '" + s + "'";
         ASSERT_EQ(grainlab::testing::run_grainlab(dir_, args, "log"), 0) << slurp(dir_ / "log");
         const json summary = json::parse(slurp(dir_ / "out/summary.json"));
@@ -60,13 +60,13 @@ class ExamplesRun : public grainlab::testing::ScratchDirTest {
 
 // 250 of the 2000 spheres in a cylinder of half the radius and height, to 1% axial strain.
 TEST_F(ExamplesRun, Paper001CylinderLinear) {
-    run_to_completion({"paper001_cylinder_linear.toml",
-                       {"sample.gas.count=250", "cylinders[0].radius=\"5 mm\"",
-                        "walls[1].point=[0, 0, \"20 mm\"]",
-                        "sample.gas.region_min=[\"-5 mm\", \"-5 mm\", 0]",
-                        "sample.gas.region_max=[\"5 mm\", \"5 mm\", \"20 mm\"]",
-                        "stages[2].stop.axial_strain=0.01"},
-                       {"shear"}});
+    run_to_completion(
+        {"paper001_cylinder_linear.toml",
+         {"sample.gas.count=250", "cylinders[0].radius=\"5 mm\"",
+          "walls[1].point=[0, 0, \"20 mm\"]", "sample.gas.region_min=[\"-5 mm\", \"-5 mm\", 0]",
+          "sample.gas.region_max=[\"5 mm\", \"5 mm\", \"20 mm\"]",
+          "stages[2].stop.axial_strain=0.01"},
+         {"shear"}});
 }
 
 // 250 of the 1000 spheres in a cell of 14 mm / 4^(1/3) = 8.8 mm, to 1% axial strain.
@@ -90,11 +90,11 @@ TEST_F(ExamplesRun, OedometerK0) {
 // force ratio 0.013 and kinetic/strain energy 0.005 at the end, limits 0.01 and 0.001) nor
 // reduced (where the kinetic/strain energy ratio reads infinite); exit status 3.
 TEST_F(ExamplesRun, DISABLED_Paper000CubeMeshWalls) {
-    SmallExample cube{"paper000_cube_mesh_walls.toml",
-                      {"sample.gas.count=300",
-                       "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
-                       "stages[2].stop.axial_strain=0.001"},
-                      {"shear"}};
+    SmallExample cube{
+        "paper000_cube_mesh_walls.toml",
+        {"sample.gas.count=300", "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
+         "stages[2].stop.axial_strain=0.001"},
+        {"shear"}};
     const char* axes[] = {"x", "x", "y", "y", "z", "z"};
     for (int k = 0; k < 6; ++k)
         cube.settings.push_back("meshes[" + std::to_string(k) + "].box_face=" +

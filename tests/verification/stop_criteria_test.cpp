@@ -41,7 +41,8 @@ output_interval = 500
 max_strain_rate = "40 /s"
 [stages.consolidate]
 pressure = "100 kPa"
-friction = )" + std::to_string(mu_prep) + "\n";
+friction = )" +
+           std::to_string(mu_prep) + "\n";
 }
 
 // A drained test at 100 kPa and 4 /s (inertia number about 8e-4); `loading` and `stop` are
@@ -56,7 +57,8 @@ output_interval = 250
 [stages.loading]
 confining = "100 kPa"
 axial_strain_rate = "4 /s"
-)" + loading + "[stages.stop]\n" + stop;
+)" + loading +
+           "[stages.stop]\n" + stop;
 }
 
 // The deviator the stop criteria and the stage's results read: q = szz - (sxx + syy) / 2,
@@ -137,7 +139,7 @@ TEST_F(StopCriteria, PeakDropStopsADenseSampleAfterItsPeak) {
     const auto peak = std::max_element(q.begin(), q.end());
     const std::size_t peak_row = static_cast<std::size_t>(peak - q.begin());
     EXPECT_LT(peak_row + 1, rows.rows());  // the peak comes before the end
-    EXPECT_GT(*peak, 0.5e5);                // a real peak, not the noise of the start
+    EXPECT_GT(*peak, 0.5e5);               // a real peak, not the noise of the start
     EXPECT_LE(q.back(), (1.0 - drop) * *peak * (1.0 + 1e-12));
     // It stopped at the first row that had fallen that far: none before it had.
     for (std::size_t k = peak_row; k + 1 < rows.rows(); ++k) EXPECT_GT(q[k], (1.0 - drop) * *peak);

@@ -93,8 +93,8 @@ StopCriteria read_stop(TableReader t) {
         t.quantity_or("steady_window", dim::none, c.window_axial_strain, Bounds::positive());
     c.max_stress_ratio_change = t.quantity_or("steady_stress_ratio_change", dim::none,
                                               c.max_stress_ratio_change, Bounds::positive());
-    c.max_dilatancy_rate = t.quantity_or("steady_dilatancy_rate", dim::none,
-                                         c.max_dilatancy_rate, Bounds::positive());
+    c.max_dilatancy_rate =
+        t.quantity_or("steady_dilatancy_rate", dim::none, c.max_dilatancy_rate, Bounds::positive());
     t.finish();
     return s;
 }

@@ -38,7 +38,8 @@ std::vector<PathStep> split_key_path(const ScenarioOverride& o, const std::strin
             step.index = std::stoul(digits);
             part.resize(open);
         }
-        if (part.empty()) fail(o, file, "a dotted key path such as sample.gas.count", "an empty key");
+        if (part.empty())
+            fail(o, file, "a dotted key path such as sample.gas.count", "an empty key");
         step.key = part;
         steps.push_back(step);
         start = dot + 1;
@@ -63,9 +64,10 @@ toml::node_view<toml::node> parsed_value(const ScenarioOverride& o, const std::s
 ScenarioOverride parse_override(const std::string& text) {
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw InputError(fmt::format("--set {}: expected KEY=VALUE (such as "
-                                     "sample.gas.count=300), found no {}",
-                                     text, eq == 0 ? "key" : "'='"));
+        throw InputError(
+            fmt::format("--set {}: expected KEY=VALUE (such as "
+                        "sample.gas.count=300), found no {}",
+                        text, eq == 0 ? "key" : "'='"));
     return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
@@ -73,8 +75,7 @@ void apply_overrides(toml::table& document, const std::vector<ScenarioOverride>&
                      const std::string& file) {
     for (const ScenarioOverride& o : overrides) {
         const std::vector<PathStep> steps = split_key_path(o, file);
-        if (steps.back().index)
-            fail(o, file, "a value's key after the table", "a whole table");
+        if (steps.back().index) fail(o, file, "a value's key after the table", "a whole table");
         toml::table* table = &document;
         std::string walked;
         for (std::size_t k = 0; k + 1 < steps.size(); ++k) {

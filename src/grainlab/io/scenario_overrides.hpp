@@ -1,9 +1,9 @@
 #pragma once
 // Applying --set KEY=VALUE overrides (io/scenario_override.hpp) to a scenario's TOML document.
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "grainlab/io/scenario_override.hpp"
 

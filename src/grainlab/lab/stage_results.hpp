@@ -2,8 +2,8 @@
 // The macro parameters and energy figures of one stage, extracted from the rows of its time
 // series by the analysis functions (docs/theory/macro-parameters.md, "In summary.json").
 // Strains are counted from the stage's first row; z is the axial direction, compressed:
-// sigma1 = szz, sigma3 = (sxx + syy) / 2, q = sigma1 - sigma3 (extension: below). A parameter that does not
-// apply to the stage, or that its rows cannot give, is left out.
+// sigma1 = szz, sigma3 = (sxx + syy) / 2, q = sigma1 - sigma3 (extension: below). A parameter that
+// does not apply to the stage, or that its rows cannot give, is left out.
 //
 //   every stage with a volume       void_ratio_initial, void_ratio_final
 //   drained_triaxial,               E50_Pa, nu50, q_peak_Pa, axial_strain_at_peak,
