@@ -1,7 +1,8 @@
 // Issue 5 test 6: Ctrl-C (SIGINT) stops a run at the end of a step with a consistent
 // summary ("status": "interrupted", exit status 130) and no time series that looks
 // complete; `grainlab run --resume OUTDIR` then gives the same files as an uninterrupted
-// run, whether the signal came in the first stage or a later one.
+// run, whether the signal came in the first stage (a consolidation, run again from its
+// start) or in the drained test (which goes on from the step it stopped at).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -82,6 +83,9 @@ TEST_F(InterruptResume, ResumedRunEqualsAnUninterruptedOne) {
         const auto summary = nlohmann::json::parse(slurp(dir_ / out / "summary.json"));
         EXPECT_EQ(summary.at("status"), "interrupted");
         EXPECT_EQ(summary.at("exit_status"), 130);
+        const bool mid_test = out == "late";
+        EXPECT_EQ(summary.contains("resume_stage_steps"), mid_test);
+        EXPECT_EQ(fs::exists(dir_ / out / "checkpoint-interrupted.progress"), mid_test);
         EXPECT_FALSE(fs::exists(dir_ / out / "shear.csv"));  // only shear.csv.partial
         EXPECT_NE(slurp(dir_ / (out + ".log")).find("grainlab run --resume " + out),
                   std::string::npos);
@@ -89,6 +93,15 @@ TEST_F(InterruptResume, ResumedRunEqualsAnUninterruptedOne) {
                         "-resume.log"),
                   0)
             << slurp(dir_ / (out + "-resume.log"));
+        if (mid_test) {
+            const long long steps = summary.at("resume_stage_steps");
+            EXPECT_GT(steps, 0);
+            EXPECT_NE(slurp(dir_ / (out + "-resume.log"))
+                          .find("resumed at stage 'shear' after " + std::to_string(steps) +
+                                " of its steps"),
+                      std::string::npos)
+                << slurp(dir_ / (out + "-resume.log"));
+        }
         expect_same_as_uninterrupted(out);
     }
     // A finished run cannot be resumed.

@@ -16,7 +16,8 @@ bool holds_volume(io::Protocol p) {
 
 }  // namespace
 
-AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& stage) {
+AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup) {
+    const bool apply = setup == Setup::apply;
     const io::ProtocolLoading& l = *stage.loading;
     rate_ = l.extension ? -l.axial_strain_rate : l.axial_strain_rate;
     max_platen_speed_ = l.max_platen_speed;
@@ -25,6 +26,7 @@ AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& sta
 
     if (fully_periodic_without_walls(sim)) {
         cell_ = true;
+        if (!apply) return;
         boundary::CellLoading loading = stage.cell.value_or(boundary::CellLoading{});
         // The lateral servo must outrun the axial drive (the sample bulges at up to half the
         // axial rate, and more as it dilates) unless the stage sets its own cap.
@@ -87,8 +89,10 @@ AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& sta
             default: return sim.cylinders()[w.index].servo;
         }
     };
-    servo_of(*platen_).active = false;
+    if (apply) servo_of(*platen_).active = false;
     for (const WallRef& w : lateral_) {
+        if (w.axis >= 0) ++lateral_per_axis_[w.axis];
+        if (!apply) continue;
         boundary::WallServo& s = servo_of(w);
         if (drained) {
             s.active = true;
@@ -97,8 +101,8 @@ AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& sta
             s.active = false;
             set_compression_speed(sim, w, 0.0);
         }
-        if (w.axis >= 0) ++lateral_per_axis_[w.axis];
     }
+    if (!apply) return;
     sim.validate_walls();
     before_step(sim);
 }

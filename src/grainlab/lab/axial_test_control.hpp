@@ -19,9 +19,14 @@ namespace grainlab::lab {
 
 class AxialTestControl {
   public:
-    // Sets servos and velocities (or the cell loading) for `stage`; throws InputError when
-    // the boundaries cannot run it (no platen normal to z, no lateral servo walls).
-    AxialTestControl(engine::Simulation& sim, const io::Stage& stage);
+    // `apply`: sets servos and velocities (or the cell loading) for `stage`. `attach`: only
+    // finds the boundaries, for a test resumed from a state saved while it ran (which holds
+    // those settings, and the cell's present strain rates, which applying would reset).
+    enum class Setup { apply, attach };
+
+    // Throws InputError when the boundaries cannot run the test (no platen normal to z, no
+    // lateral servo walls).
+    AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup = Setup::apply);
 
     // Wall velocities for the coming step (nothing to do for a periodic cell).
     void before_step(engine::Simulation& sim) const;

@@ -11,11 +11,12 @@
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_progress.hpp"
 #include "grainlab/lab/stage_results.hpp"
 #include "grainlab/lab/stage_runner.hpp"
-#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
@@ -80,16 +81,33 @@ void write_stage_sample(const std::filesystem::path& outdir, const std::string& 
     state.commit();
 }
 
+// The state and progress of an axial test stopped by a signal, from which it goes on.
+const char* const interrupted_state = "checkpoint-interrupted.state";
+const char* const interrupted_progress = "checkpoint-interrupted.progress";
+
 // Where an interrupted run goes on: the first stage not completed, the summary entries of
-// those that were, and the state the stage starts from.
+// those that were, the state the stage starts from (or, for an axial test, the state at the
+// step it stopped at, with its progress).
 struct ResumePoint {
     std::size_t first_stage = 0;
     nlohmann::ordered_json completed_stages;
     std::filesystem::path checkpoint;
+    std::optional<StageProgress> progress;
     nlohmann::json scenario_echo;
     std::string scenario_as_written;  // as the interrupted run's summary names it
     std::vector<io::ScenarioOverride> overrides;
 };
+
+// The engine state at the step an axial test stopped at, and the test's progress.
+void save_interrupted_test(const std::filesystem::path& outdir, const engine::Simulation& sim,
+                           const StageProgress& progress) {
+    io::AtomicFile state(outdir / interrupted_state);
+    sim.save_state(state.stream());
+    state.commit();
+    io::AtomicFile record(outdir / interrupted_progress);
+    write_stage_progress(record.stream(), progress);
+    record.commit();
+}
 
 // Removes the files a stage writes, so that an earlier run's never pass for this one's.
 void remove_stage_outputs(const std::filesystem::path& outdir, const std::string& stage) {
@@ -106,6 +124,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                  const std::optional<ResumePoint>& resume) {
     RunSummary summary(resume ? resume->scenario_as_written : scenario_file.string());
     std::string current_stage;
+    long long interrupted_stage_steps = 0;  // > 0 once an axial test saved its progress
     bool outdir_ready = false;
     auto body = [&]() -> int {
         std::error_code ec;
@@ -138,14 +157,19 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             sim.save_state(checkpoint.stream());
             checkpoint.commit();
         }
+        // Read (or of an earlier run): the next interruption writes its own.
+        std::filesystem::remove(outdir / interrupted_state);
+        std::filesystem::remove(outdir / interrupted_progress);
         summary.set_run(run.time_step, sim, run.sample);
-        fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
-                   scenario_file.string(), sim.particles().size(),
-                   io::law_name(scenario.simulation.law), scenario.stages.size(),
-                   scenario.stages.size() == 1 ? "" : "s",
-                   resume ? fmt::format(", resumed at stage '{}'",
-                                        scenario.stages[first_stage].name)
-                          : "");
+        fmt::print(
+            log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
+            scenario_file.string(), sim.particles().size(), io::law_name(scenario.simulation.law),
+            scenario.stages.size(), scenario.stages.size() == 1 ? "" : "s",
+            resume ? fmt::format(", resumed at stage '{}'{}", scenario.stages[first_stage].name,
+                                 resume->progress ? fmt::format(" after {} of its steps",
+                                                                resume->progress->steps_done)
+                                                  : "")
+                   : "");
         describe_time_step(log, run.time_step);
         watch_for_interruption();
 
@@ -159,13 +183,19 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
+            const StageProgress* progress =
+                resume && resume->progress && k == first_stage ? &*resume->progress : nullptr;
             StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
-                                     series, log, snapshots ? &*snapshots : nullptr);
-                } catch (const Interrupted&) {
+                                     series, log, snapshots ? &*snapshots : nullptr, progress);
+                } catch (const Interrupted& e) {
                     fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
                                stage.name, sim.step_count(), sim.time());
+                    if (resumable_mid_stage(stage, sim) && series.rows() > 0) {
+                        save_interrupted_test(outdir, sim, {e.stage_steps(), series.written()});
+                        interrupted_stage_steps = e.stage_steps();
+                    }
                     throw;
                 } catch (const InputError& e) {
                     throw InputError(fmt::format("{}: stages[{}] ('{}'): {}",
@@ -198,7 +228,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             io::write_file_atomically(
                 outdir / "summary.json",
                 interrupted ? summary.interrupted(message, status, current_stage,
-                                                  std::filesystem::absolute(scenario_file).string())
+                                                  std::filesystem::absolute(scenario_file).string(),
+                                                  interrupted_stage_steps)
                             : summary.failed(message, status, current_stage));
             if (interrupted)
                 fmt::print(log, "grainlab: continue with: grainlab run --resume {}\n",
@@ -209,7 +240,6 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
     };
     return guarded(log, body, on_failure);
 }
-
 
 }  // namespace
 
@@ -250,6 +280,16 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
             point.scenario_echo = nlohmann::json::parse(summary.at("scenario").dump());
             for (const auto& text : summary.value("overrides", nlohmann::ordered_json::array()))
                 point.overrides.push_back(io::parse_override(text.get<std::string>()));
+            if (summary.contains("resume_stage_steps")) {
+                // An axial test goes on from the step it stopped at.
+                point.checkpoint = outdir / interrupted_state;
+                const std::filesystem::path record = outdir / interrupted_progress;
+                std::ifstream progress(record, std::ios::binary);
+                if (!progress)
+                    throw InputError(fmt::format(
+                        "{}: the progress of the interrupted stage is missing", record.string()));
+                point.progress = read_stage_progress(progress, record.string());
+            }
             if (!std::filesystem::is_regular_file(point.checkpoint))
                 throw InputError(fmt::format("{}: the checkpoint to resume from is missing",
                                              point.checkpoint.string()));
@@ -260,8 +300,8 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
     return run_scenario(scenario_file, outdir, log, point.overrides, point);
 }
 
-int check_command(const std::filesystem::path& scenario_file, std::ostream& out,
-                  std::ostream& log, const std::vector<io::ScenarioOverride>& overrides) {
+int check_command(const std::filesystem::path& scenario_file, std::ostream& out, std::ostream& log,
+                  const std::vector<io::ScenarioOverride>& overrides) {
     auto body = [&]() -> int {
         const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         const PreparedRun run = prepare_run(scenario);

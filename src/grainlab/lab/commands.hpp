@@ -18,10 +18,11 @@ int run_command(const std::filesystem::path& scenario, const std::filesystem::pa
                 std::ostream& log, const std::vector<io::ScenarioOverride>& overrides = {});
 
 // Continues the run in OUTDIR that a signal interrupted ("status": "interrupted" in its
-// summary.json): the completed stages are kept, the interrupted one is run again from the
-// checkpoint at its start (the previous stage's sample-<stage>.state, or
-// checkpoint-start.state), then the rest, with the interrupted run's overrides; the results
-// are those of an uninterrupted run.
+// summary.json): the completed stages are kept; an axial test in the periodic cell goes on
+// from the step it stopped at (checkpoint-interrupted.state and .progress), any other stage
+// is run again from the checkpoint at its start (the previous stage's sample-<stage>.state,
+// or checkpoint-start.state); then the rest, with the interrupted run's overrides. The
+// results are those of an uninterrupted run, bit for bit.
 int resume_command(const std::filesystem::path& outdir, std::ostream& log);
 
 // Validates the scenario as `run` would (including building the sample and choosing the

@@ -17,8 +17,8 @@ void watch_for_interruption() {
     std::signal(SIGTERM, note_signal);
 }
 
-void stop_if_interrupted() {
-    if (received_signal != 0) throw Interrupted(received_signal);
+void stop_if_interrupted(long long stage_steps) {
+    if (received_signal != 0) throw Interrupted(received_signal, stage_steps);
 }
 
 }  // namespace grainlab::lab

@@ -58,15 +58,20 @@ const char* stop_reason(const io::StopCriteria& stop, const ShearSeries& s) {
 }  // namespace
 
 json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
-                    const RowWriter& write, std::ostream& progress) {
+                    const RowWriter& write, std::ostream& progress, const StageProgress* resume) {
     if (!sim.observation().has_stress)
         throw InputError("an axial test needs boundaries that define the sample's volume");
-    const AxialTestControl control(sim, stage);
-    const engine::Observation start = sim.observation();
+    const AxialTestControl control(
+        sim, stage, resume ? AxialTestControl::Setup::attach : AxialTestControl::Setup::apply);
+    const engine::Observation start = resume ? resume->rows.front().observation : sim.observation();
     ShearSeries series;
     if (stage.loading->extension) series.sense = -1.0;
-    series.add(start, start);
-    write(SeriesRow::of(sim));
+    if (resume) {
+        for (const SeriesRow& row : resume->rows) series.add(row.observation, start);
+    } else {
+        series.add(start, start);
+        write(SeriesRow::of(sim));
+    }
     const char* reason = nullptr;
     const long long steps = advance(
         sim, stage.name, max_steps, stage.output_interval,
@@ -76,7 +81,8 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
             reason = stop_reason(stage.stop, series);
             return reason != nullptr;
         },
-        progress, [&](engine::Simulation& s) { control.before_step(s); });
+        progress, [&](engine::Simulation& s) { control.before_step(s); },
+        resume ? resume->steps_done : 0);
     json report = {{"protocol_steps", steps},
                    {"stopped_by", reason ? reason : "steps"},
                    {"axial_strain", series.sense * series.axial_strain.back()},

@@ -9,6 +9,7 @@
 
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/stage_progress.hpp"
 #include "grainlab/lab/stage_runner.hpp"
 
 namespace grainlab::lab {
@@ -18,9 +19,12 @@ using RowWriter = std::function<void(const SeriesRow&)>;
 // At most `max_steps`; stops at the first of stage.stop's criteria (reported as
 // "stopped_by"). Undrained tests also report the excess pore pressure a drained total
 // stress path implies, u = p0 + q/3 - p'.
+// With `resume`, goes on from an interrupted test's progress (its rows already written, the
+// state restored to its last step).
 nlohmann::ordered_json run_axial_test(engine::Simulation& sim, const io::Stage& stage,
                                       long long max_steps, const RowWriter& write,
-                                      std::ostream& progress);
+                                      std::ostream& progress,
+                                      const StageProgress* resume = nullptr);
 
 // Each pressure in turn (the isotropic probe: p (1 + amplitude), then back to p), to
 // equilibrium, each taking at most `max_steps`.

@@ -105,10 +105,12 @@ std::string RunSummary::failed(std::string_view message, int exit_status,
 }
 
 std::string RunSummary::interrupted(std::string_view message, int exit_status,
-                                    std::string_view stage, const std::string& scenario_path) const {
+                                    std::string_view stage, const std::string& scenario_path,
+                                    long long resume_stage_steps) const {
     json out = json::parse(failed(message, exit_status, stage));
     out["status"] = "interrupted";
     out["resume_stage"] = std::string(stage);
+    if (resume_stage_steps > 0) out["resume_stage_steps"] = resume_stage_steps;
     out["scenario_path"] = scenario_path;
     return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

@@ -25,10 +25,11 @@ class RunSummary {
 
     std::string complete() const;
     std::string failed(std::string_view message, int exit_status, std::string_view stage) const;
-    // A run stopped by a signal: "status": "interrupted", the stage to resume and the
-    // scenario's absolute path (for grainlab run --resume).
+    // A run stopped by a signal: "status": "interrupted", the stage to resume, the steps of
+    // it taken when it goes on from there (resume_stage_steps, lab/stage_progress.hpp; 0: from
+    // its start) and the scenario's absolute path (for grainlab run --resume).
     std::string interrupted(std::string_view message, int exit_status, std::string_view stage,
-                            const std::string& scenario_path) const;
+                            const std::string& scenario_path, long long resume_stage_steps) const;
     // The entries of stages an interrupted run completed (when it is resumed).
     void add_completed_stages(const nlohmann::ordered_json& stages);
 

@@ -9,6 +9,7 @@
 #include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/progress_line.hpp"
 #include "grainlab/lab/protocol_stage.hpp"
+#include "grainlab/lab/stage_progress.hpp"
 #include "grainlab/prep/particle_selection.hpp"
 
 namespace grainlab::lab {
@@ -26,28 +27,29 @@ double relative_energy_error(const energy::EnergyLedger& ledger) {
 }
 
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
-                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  long long interval,
+                  const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
-                  const std::function<void(engine::Simulation&)>& before_step) {
+                  const std::function<void(engine::Simulation&)>& before_step,
+                  long long steps_done) {
     ProgressLine line(progress, label, max_steps);
-    for (long long k = 1; k <= max_steps; ++k) {
+    for (long long k = steps_done + 1; k <= max_steps; ++k) {
         const bool row = k % interval == 0 || k == max_steps;
         if (before_step) before_step(sim);
         sim.step(row);
-        stop_if_interrupted();  // at the end of a whole step
         const bool stop = row && observed(sim);
         line.update(k, sim, stop || k == max_steps);
         if (stop) return k;
+        stop_if_interrupted(k);  // at the end of a whole step, its row written
     }
     return max_steps;
 }
 
-StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
-                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots) {
-    StageResult r;
-    r.name = stage.name;
-    r.first_step = sim.step_count();
-    r.start_time = sim.time();
+namespace {
+
+// What the stage sets before it runs: wall velocities and servos, removal (returns the
+// particles removed), growth, the cell loading of a generic stage.
+std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::ostream& progress) {
     for (const auto& [wall, velocity] : stage.wall_velocities)
         sim.walls()[wall].velocity = velocity;
     for (const auto& [wall, velocity] : stage.mesh_velocities) sim.meshes()[wall].velocity = velocity;
@@ -69,6 +71,22 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     if (stage.grow) sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
     // A consolidation or a protocol sets the cell's axes itself (with these rates).
     if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
+    return removed;
+}
+
+}  // namespace
+
+StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
+                      io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots,
+                      const StageProgress* resume) {
+    StageResult r;
+    r.name = stage.name;
+    // A resumed test's state already holds what the stage set up; its rows are written again.
+    r.first_step = resume ? resume->rows.front().step : sim.step_count();
+    r.start_time = resume ? resume->rows.front().time : sim.time();
+    const std::size_t removed = resume ? 0 : set_up_stage(sim, stage, progress);
+    if (resume)
+        for (const SeriesRow& row : resume->rows) series.write_row(row);
 
     auto write = [&](const SeriesRow& row) {
         series.write_row(row);
@@ -77,7 +95,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
             snapshots->at_observed_step(sim);
     };
     const long long interval = stage.output_interval;
-    if (snapshots) snapshots->take(sim);
+    if (snapshots && !resume) snapshots->take(sim);
     if (stage.consolidate) {
         fmt::print(progress, "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
                              "equilibrium, checked every {} steps\n",
@@ -96,7 +114,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         const bool isotropic = stage.protocol == io::Protocol::isotropic ||
                                stage.protocol == io::Protocol::isotropic_probe;
         r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
-                              : run_axial_test(sim, stage, steps, write, progress);
+                              : run_axial_test(sim, stage, steps, write, progress, resume);
     } else {
         // The observation of the last observed step (or of the set-up) describes this state.
         write(SeriesRow::of(sim));

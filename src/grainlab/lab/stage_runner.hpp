@@ -18,6 +18,8 @@
 
 namespace grainlab::lab {
 
+struct StageProgress;  // lab/stage_progress.hpp
+
 struct StageResult {
     std::string name;
     long long steps = 0;
@@ -41,18 +43,24 @@ double relative_energy_error(const energy::EnergyLedger& ledger);
 // Advances at most `max_steps` steps, observing every `interval` steps and the last one;
 // `observed(sim)` is called after each observed step and returns true to stop there;
 // `before_step(sim)`, when given, before every step (boundary controls). Prints a progress
-// line every tenth of `max_steps`. Returns the steps taken.
+// line every tenth of `max_steps`. Returns the steps taken. Starts after `steps_done` (a
+// resumed stage); a signal stops it at the end of a step, after that step's row
+// (Interrupted carries the steps taken).
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
-                  long long interval, const std::function<bool(const engine::Simulation&)>& observed,
+                  long long interval,
+                  const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
-                  const std::function<void(engine::Simulation&)>& before_step = {});
+                  const std::function<void(engine::Simulation&)>& before_step = {},
+                  long long steps_done = 0);
 
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
 // series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the
 // first step, on the observed steps the snapshots ask for and at the last step (only the
 // first and last of a consolidation, whose trials may be discarded).
+// With `resume` (an axial test, lab/stage_progress.hpp) the stage goes on from where it was
+// interrupted: its rows are written again and the test continues after its last step.
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
                       io::StageSeriesCsv& series, std::ostream& progress,
-                      VtkSnapshots* snapshots = nullptr);
+                      VtkSnapshots* snapshots = nullptr, const StageProgress* resume = nullptr);
 
 }  // namespace grainlab::lab

@@ -1,0 +1,104 @@
+#include "grainlab/lab/stage_progress.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <istream>
+#include <ostream>
+
+#include "grainlab/core/errors.hpp"
+#include "grainlab/lab/isotropic_loading.hpp"
+
+namespace grainlab::lab {
+namespace {
+
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '1'};
+
+// A new field of a row must be listed in visit_row below, or a resumed test would lose it:
+// these sizes stop the build until it is.
+static_assert(sizeof(engine::Observation) == 176, "list the new Observation field in visit_row");
+static_assert(sizeof(io::SeriesRow) == 16 + sizeof(engine::Observation) +
+                                           sizeof(energy::EnergyLedger) +
+                                           sizeof(energy::WorkSplit) + 16,
+              "list the new SeriesRow field in visit_row");
+
+struct Writer {
+    std::ostream& out;
+    template <class T>
+    void operator()(const T& value) {
+        out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+    }
+};
+
+struct Reader {
+    std::istream& in;
+    template <class T>
+    void operator()(T& value) {
+        in.read(reinterpret_cast<char*>(&value), sizeof(T));
+    }
+};
+
+// Every field of a row, member by member (the Observation has padding after has_stress; the
+// ledger and the work split are all doubles).
+template <class Io, class Row>
+void visit_row(Io& io, Row& r) {
+    io(r.step);
+    io(r.time);
+    auto& o = r.observation;
+    io(o.contacts);
+    io(o.coordination);
+    io(o.mechanical_coordination);
+    io(o.sliding_fraction);
+    io(o.mean_normal_force);
+    io(o.unbalanced_force_ratio);
+    io(o.kinetic_energy_mechanical);
+    io(o.has_stress);
+    io(o.volume);
+    io(o.stress);
+    io(o.void_ratio);
+    io(o.strain.normal.x);
+    io(o.strain.normal.y);
+    io(o.strain.normal.z);
+    io(r.ledger);
+    io(r.work_split);
+    io(r.fabric_dev);
+    io(r.fabric_dev_sliding);
+}
+
+}  // namespace
+
+bool resumable_mid_stage(const io::Stage& stage, const engine::Simulation& sim) {
+    const bool axial = stage.protocol == io::Protocol::drained_triaxial ||
+                       stage.protocol == io::Protocol::undrained_triaxial ||
+                       stage.protocol == io::Protocol::oedometer ||
+                       stage.protocol == io::Protocol::shear_probe;
+    return axial && fully_periodic_without_walls(sim) && !stage.remove && !stage.grow &&
+           stage.vtk_interval == 0;
+}
+
+void write_stage_progress(std::ostream& out, const StageProgress& progress) {
+    Writer w{out};
+    out.write(magic, sizeof magic);
+    w(progress.steps_done);
+    const auto rows = static_cast<unsigned long long>(progress.rows.size());
+    w(rows);
+    for (const io::SeriesRow& row : progress.rows) visit_row(w, row);
+}
+
+StageProgress read_stage_progress(std::istream& in, const std::string& file) {
+    char head[sizeof magic] = {};
+    in.read(head, sizeof head);
+    if (!in || !std::equal(head, head + sizeof head, magic))
+        throw InputError(fmt::format("{}: not the progress record of an interrupted stage", file));
+    Reader r{in};
+    StageProgress progress;
+    unsigned long long rows = 0;
+    r(progress.steps_done);
+    r(rows);
+    progress.rows.resize(rows);
+    for (io::SeriesRow& row : progress.rows) visit_row(r, row);
+    if (!in) throw InputError(fmt::format("{}: truncated progress record", file));
+    return progress;
+}
+
+}  // namespace grainlab::lab
