@@ -2,7 +2,8 @@
 //   grainlab run SCENARIO.toml -o OUTDIR [--threads N]
 //                                          run all stages (exit 0, 2 bad input, 3 numerical,
 //                                          128 + signal when interrupted), then the report of
-//                                          OUTDIR unless --no-report
+//                                          OUTDIR unless --no-report; --set KEY=VALUE (run,
+//                                          check) overrides a value of the scenario file
 //   grainlab run --resume OUTDIR           continue a run interrupted by Ctrl-C or SIGTERM
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
@@ -35,6 +36,10 @@ int main(int argc, char** argv) {
         if (resume_outdir.empty() && (run_scenario.empty() || run_outdir.empty()))
             throw CLI::RequiredError("a scenario and -o OUTDIR (or --resume OUTDIR)");
     });
+    std::vector<std::string> set_texts;
+    run->add_option("--set", set_texts,
+                    "KEY=VALUE: override a value of the scenario file (sample.gas.count=300)")
+        ->excludes(resume_option);
     bool no_report = false;
     run->add_flag("--no-report", no_report, "do not write report.html and the figures");
     std::optional<int> run_threads;
@@ -43,6 +48,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
     check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
+    check->add_option("--set", set_texts, "KEY=VALUE: override a value of the scenario file");
     std::vector<std::string> report_folders;
     std::string report_outdir;
     CLI::App* report = app.add_subcommand("report", "figures and report.html of run folders");
@@ -55,12 +61,21 @@ int main(int argc, char** argv) {
         const int status = app.exit(e);  // prints help, version or the usage error
         return status == 0 ? 0 : grainlab::exit_input_error;
     }
+    std::vector<grainlab::io::ScenarioOverride> overrides;
+    try {
+        for (const std::string& text : set_texts)
+            overrides.push_back(grainlab::io::parse_override(text));
+    } catch (const grainlab::InputError& e) {
+        std::cerr << "grainlab: error: " << e.what() << "\n";
+        return grainlab::exit_input_error;
+    }
     if (*run) {
         grainlab::engine::set_thread_count(grainlab::engine::choose_thread_count(run_threads));
         const bool resuming = !resume_outdir.empty();
         const std::string outdir = resuming ? resume_outdir : run_outdir;
-        const int status = resuming ? grainlab::lab::resume_command(outdir, std::cerr)
-                                    : grainlab::lab::run_command(run_scenario, outdir, std::cerr);
+        const int status =
+            resuming ? grainlab::lab::resume_command(outdir, std::cerr)
+                     : grainlab::lab::run_command(run_scenario, outdir, std::cerr, overrides);
         if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
         return status;
     }
@@ -69,5 +84,5 @@ int main(int argc, char** argv) {
                                                          report_folders.end());
         return grainlab::report::report_command(folders, report_outdir, std::cerr);
     }
-    return grainlab::lab::check_command(check_scenario, std::cout, std::cerr);
+    return grainlab::lab::check_command(check_scenario, std::cout, std::cerr, overrides);
 }

@@ -20,6 +20,7 @@
 #include "grainlab/contact/material.hpp"
 #include "grainlab/core/vec3.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/io/scenario_override.hpp"
 #include "grainlab/prep/grading.hpp"
 
 namespace grainlab::io {
@@ -124,7 +125,9 @@ struct ProtocolLoading {
 struct StopCriteria {
     std::optional<double> axial_strain;  // |eps_a| reached since the stage start
     std::optional<double> peak_drop;     // q fallen by this fraction below its peak
-    std::optional<analysis::SteadyStateCriteria> steady_state;
+    bool steady_state = false;           // stop once the end of the test is at steady state
+    // The steady_* keys: the check behind that stop and behind the stage's phi_cs.
+    analysis::SteadyStateCriteria steady_criteria;
 };
 
 // [stages.grow]: radii grow at a relative rate until `factor` times their size at the
@@ -192,7 +195,8 @@ struct Scenario {
     std::vector<boundary::MeshWall> meshes;
     std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
-    nlohmann::json echo;  // the TOML document as JSON, for summary.json
+    nlohmann::json echo;  // the TOML document as JSON (overrides applied), for summary.json
+    std::vector<ScenarioOverride> overrides;  // --set KEY=VALUE, in the order given
 };
 
 const char* law_name(contact::LawKind law);
@@ -200,6 +204,8 @@ const char* protocol_name(Protocol protocol);
 
 // Reads and validates a scenario. Throws InputError naming the file, the key path, what was
 // expected and what was found; malformed TOML is reported with toml++'s line and column.
-Scenario read_scenario(const std::filesystem::path& file);
+// `overrides` replace values of the file before it is read (io/scenario_overrides.hpp).
+Scenario read_scenario(const std::filesystem::path& file,
+                       const std::vector<ScenarioOverride>& overrides = {});
 
 }  // namespace grainlab::io

@@ -23,7 +23,9 @@ SeriesLayout SeriesLayout::of(const engine::Simulation& sim, Protocol protocol) 
     if (p.size() == 0) return layout;
     std::vector<double> diameters(p.size());
     double mass = 0.0, mass_density = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    // Summed in id order: the storage order changes at every neighbour build, and a stage
+    // resumed mid-way must find the same density to the last bit.
+    for (const std::size_t i : p.id_order()) {
         diameters[i] = 2.0 * p.radius[i];
         const double r = p.radius[i];
         const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;

@@ -6,18 +6,17 @@
 #include <fstream>
 #include <optional>
 
-#include <optional>
-
 #include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_progress.hpp"
 #include "grainlab/lab/stage_results.hpp"
 #include "grainlab/lab/stage_runner.hpp"
-#include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/vtk_snapshots.hpp"
 
 namespace grainlab::lab {
@@ -82,15 +81,33 @@ void write_stage_sample(const std::filesystem::path& outdir, const std::string& 
     state.commit();
 }
 
+// The state and progress of an axial test stopped by a signal, from which it goes on.
+const char* const interrupted_state = "checkpoint-interrupted.state";
+const char* const interrupted_progress = "checkpoint-interrupted.progress";
+
 // Where an interrupted run goes on: the first stage not completed, the summary entries of
-// those that were, and the state the stage starts from.
+// those that were, the state the stage starts from (or, for an axial test, the state at the
+// step it stopped at, with its progress).
 struct ResumePoint {
     std::size_t first_stage = 0;
     nlohmann::ordered_json completed_stages;
     std::filesystem::path checkpoint;
+    std::optional<StageProgress> progress;
     nlohmann::json scenario_echo;
     std::string scenario_as_written;  // as the interrupted run's summary names it
+    std::vector<io::ScenarioOverride> overrides;
 };
+
+// The engine state at the step an axial test stopped at, and the test's progress.
+void save_interrupted_test(const std::filesystem::path& outdir, const engine::Simulation& sim,
+                           const StageProgress& progress) {
+    io::AtomicFile state(outdir / interrupted_state);
+    sim.save_state(state.stream());
+    state.commit();
+    io::AtomicFile record(outdir / interrupted_progress);
+    write_stage_progress(record.stream(), progress);
+    record.commit();
+}
 
 // Removes the files a stage writes, so that an earlier run's never pass for this one's.
 void remove_stage_outputs(const std::filesystem::path& outdir, const std::string& stage) {
@@ -104,9 +121,11 @@ void remove_stage_outputs(const std::filesystem::path& outdir, const std::string
 }
 
 int run_scenario(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
-                 std::ostream& log, const std::optional<ResumePoint>& resume) {
+                 std::ostream& log, const std::vector<io::ScenarioOverride>& overrides,
+                 const std::optional<ResumePoint>& resume) {
     RunSummary summary(resume ? resume->scenario_as_written : scenario_file.string());
     std::string current_stage;
+    long long interrupted_stage_steps = 0;  // > 0 once an axial test saved its progress
     bool outdir_ready = false;
     auto body = [&]() -> int {
         std::error_code ec;
@@ -118,7 +137,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
         // A summary from an earlier run must never pass for this one's.
         std::filesystem::remove(outdir / "summary.json");
 
-        const io::Scenario scenario = io::read_scenario(scenario_file);
+        const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         if (resume && nlohmann::json(scenario.echo) != resume->scenario_echo)
             throw InputError(fmt::format(
                 "{}: the scenario has changed since the interrupted run in {}; run it afresh "
@@ -142,14 +161,19 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             sim.save_state(checkpoint.stream());
             checkpoint.commit();
         }
+        // Read (or of an earlier run): the next interruption writes its own.
+        std::filesystem::remove(outdir / interrupted_state);
+        std::filesystem::remove(outdir / interrupted_progress);
         summary.set_run(run.time_step, sim, run.sample);
-        fmt::print(log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
-                   scenario_file.string(), sim.particles().size(),
-                   io::law_name(scenario.simulation.law), scenario.stages.size(),
-                   scenario.stages.size() == 1 ? "" : "s",
-                   resume ? fmt::format(", resumed at stage '{}'",
-                                        scenario.stages[first_stage].name)
-                          : "");
+        fmt::print(
+            log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
+            scenario_file.string(), sim.particles().size(), io::law_name(scenario.simulation.law),
+            scenario.stages.size(), scenario.stages.size() == 1 ? "" : "s",
+            resume ? fmt::format(", resumed at stage '{}'{}", scenario.stages[first_stage].name,
+                                 resume->progress ? fmt::format(" after {} of its steps",
+                                                                resume->progress->steps_done)
+                                                  : "")
+                   : "");
         describe_time_step(log, run.time_step);
         watch_for_interruption();
 
@@ -163,18 +187,29 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             std::optional<ShearMicromechanics> micromechanics;
             if (ShearMicromechanics::applies(stage.protocol)) micromechanics.emplace(outdir, stage);
-            // The dissipation roses need each contact's friction from the stage's start.
-            sim.track_pair_friction(micromechanics.has_value());
+            const StageProgress* progress =
+                resume && resume->progress && k == first_stage ? &*resume->progress : nullptr;
+            // The dissipation roses need each contact's friction from the stage's start; a
+            // test resumed mid-stage has it in its saved state, and its peak so far.
+            if (!progress) sim.track_pair_friction(micromechanics.has_value());
+            if (progress && micromechanics) micromechanics->resume_from(progress->peak);
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
             StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr,
-                                     micromechanics ? &*micromechanics : nullptr);
-                } catch (const Interrupted&) {
+                                     micromechanics ? &*micromechanics : nullptr, progress);
+                } catch (const Interrupted& e) {
                     fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
                                stage.name, sim.step_count(), sim.time());
+                    if (resumable_mid_stage(stage, sim) && series.rows() > 0) {
+                        save_interrupted_test(
+                            outdir, sim,
+                            {e.stage_steps(), series.written(),
+                             micromechanics ? micromechanics->peak() : std::nullopt});
+                        interrupted_stage_steps = e.stage_steps();
+                    }
                     throw;
                 } catch (const InputError& e) {
                     throw InputError(fmt::format("{}: stages[{}] ('{}'): {}",
@@ -182,7 +217,10 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 }
             }();
             series.commit();
-            merge_results(result.results, stage_results(stage.protocol, series.written()));
+            ResultsReading reading;
+            if (stage.loading && stage.loading->extension) reading.sense = AxialSense::extension;
+            reading.steady_state = stage.stop.steady_criteria;
+            merge_results(result.results, stage_results(stage.protocol, series.written(), reading));
             if (micromechanics)
                 merge_results(result.results, micromechanics->finish(sim, series.written(),
                                                                      result.results, measured));
@@ -208,7 +246,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             io::write_file_atomically(
                 outdir / "summary.json",
                 interrupted ? summary.interrupted(message, status, current_stage,
-                                                  std::filesystem::absolute(scenario_file).string())
+                                                  std::filesystem::absolute(scenario_file).string(),
+                                                  interrupted_stage_steps)
                             : summary.failed(message, status, current_stage));
             if (interrupted)
                 fmt::print(log, "grainlab: continue with: grainlab run --resume {}\n",
@@ -220,12 +259,11 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
     return guarded(log, body, on_failure);
 }
 
-
 }  // namespace
 
 int run_command(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
-                std::ostream& log) {
-    return run_scenario(scenario_file, outdir, log, std::nullopt);
+                std::ostream& log, const std::vector<io::ScenarioOverride>& overrides) {
+    return run_scenario(scenario_file, outdir, log, overrides, std::nullopt);
 }
 
 int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
@@ -258,6 +296,18 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
                     : outdir / ("sample-" + point.completed_stages.back().at("name").get<std::string>() +
                                 ".state");
             point.scenario_echo = nlohmann::json::parse(summary.at("scenario").dump());
+            for (const auto& text : summary.value("overrides", nlohmann::ordered_json::array()))
+                point.overrides.push_back(io::parse_override(text.get<std::string>()));
+            if (summary.contains("resume_stage_steps")) {
+                // An axial test goes on from the step it stopped at.
+                point.checkpoint = outdir / interrupted_state;
+                const std::filesystem::path record = outdir / interrupted_progress;
+                std::ifstream progress(record, std::ios::binary);
+                if (!progress)
+                    throw InputError(fmt::format(
+                        "{}: the progress of the interrupted stage is missing", record.string()));
+                point.progress = read_stage_progress(progress, record.string());
+            }
             if (!std::filesystem::is_regular_file(point.checkpoint))
                 throw InputError(fmt::format("{}: the checkpoint to resume from is missing",
                                              point.checkpoint.string()));
@@ -265,13 +315,13 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
         },
         [](const std::string&, int) {});
     if (status != 0) return status;
-    return run_scenario(scenario_file, outdir, log, point);
+    return run_scenario(scenario_file, outdir, log, point.overrides, point);
 }
 
-int check_command(const std::filesystem::path& scenario_file, std::ostream& out,
-                  std::ostream& log) {
+int check_command(const std::filesystem::path& scenario_file, std::ostream& out, std::ostream& log,
+                  const std::vector<io::ScenarioOverride>& overrides) {
     auto body = [&]() -> int {
-        const io::Scenario scenario = io::read_scenario(scenario_file);
+        const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         const PreparedRun run = prepare_run(scenario);
         fmt::print(out, "{}: valid: {} particles, {} law, {} stage{}\n", scenario_file.string(),
                    run.simulation->particles().size(), io::law_name(scenario.simulation.law),

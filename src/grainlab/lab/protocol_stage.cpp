@@ -18,14 +18,19 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// The columns the stop criteria read, counted from the start of the stage.
+// The columns the stop criteria read, counted from the start of the stage, as the stage's
+// results read them (lab/stage_results.hpp), so that a stage stopped at steady state reports
+// its critical state: the axisymmetric q = sigma_z - (sigma_x + sigma_y) / 2, signed, and
+// both it and eps_a in the sense the test is driven (-q and -eps_a in extension), so that a
+// peak, a drop and the stress ratio of a steady state mean the same as in compression.
 struct ShearSeries {
+    double sense = 1.0;  // +1 compression, -1 extension
     std::vector<double> axial_strain, volumetric_strain, q, p;
 
     void add(const engine::Observation& o, const engine::Observation& start) {
-        axial_strain.push_back(o.strain.normal.z - start.strain.normal.z);
+        axial_strain.push_back(sense * (o.strain.normal.z - start.strain.normal.z));
         volumetric_strain.push_back(o.strain.volumetric() - start.strain.volumetric());
-        q.push_back(analysis::deviator_stress(o.stress));
+        q.push_back(sense * (o.stress[8] - 0.5 * (o.stress[0] + o.stress[4])));
         p.push_back(analysis::mean_stress(o.stress));
     }
     analysis::TriaxialSeries view() const {
@@ -45,7 +50,7 @@ const char* stop_reason(const io::StopCriteria& stop, const ShearSeries& s) {
     if (stop.peak_drop && analysis::detect_peak_then_drop(s.q, *stop.peak_drop))
         return "peak_drop";
     if (stop.steady_state && s.p.back() > 0.0 &&
-        analysis::check_steady_state(s.view(), *stop.steady_state).reached)
+        analysis::check_steady_state(s.view(), stop.steady_criteria).reached)
         return "steady_state";
     return nullptr;
 }
@@ -53,14 +58,20 @@ const char* stop_reason(const io::StopCriteria& stop, const ShearSeries& s) {
 }  // namespace
 
 json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
-                    const RowWriter& write, std::ostream& progress) {
+                    const RowWriter& write, std::ostream& progress, const StageProgress* resume) {
     if (!sim.observation().has_stress)
         throw InputError("an axial test needs boundaries that define the sample's volume");
-    const AxialTestControl control(sim, stage);
-    const engine::Observation start = sim.observation();
+    const AxialTestControl control(
+        sim, stage, resume ? AxialTestControl::Setup::attach : AxialTestControl::Setup::apply);
+    const engine::Observation start = resume ? resume->rows.front().observation : sim.observation();
     ShearSeries series;
-    series.add(start, start);
-    write(SeriesRow::of(sim));
+    if (stage.loading->extension) series.sense = -1.0;
+    if (resume) {
+        for (const SeriesRow& row : resume->rows) series.add(row.observation, start);
+    } else {
+        series.add(start, start);
+        write(SeriesRow::of(sim));
+    }
     const char* reason = nullptr;
     const long long steps = advance(
         sim, stage.name, max_steps, stage.output_interval,
@@ -70,16 +81,18 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
             reason = stop_reason(stage.stop, series);
             return reason != nullptr;
         },
-        progress, [&](engine::Simulation& s) { control.before_step(s); });
+        progress, [&](engine::Simulation& s) { control.before_step(s); },
+        resume ? resume->steps_done : 0);
     json report = {{"protocol_steps", steps},
                    {"stopped_by", reason ? reason : "steps"},
-                   {"axial_strain", series.axial_strain.back()},
+                   {"axial_strain", series.sense * series.axial_strain.back()},
                    {"volumetric_strain", series.volumetric_strain.back()}};
     if (stage.protocol == io::Protocol::undrained_triaxial) {
         // Total stress path of a drained compression from the same start: sigma3 held, so
         // p_total = p0 + q/3; the effective path is the sample's.
         const double p0 = series.p.front();
-        report["excess_pore_pressure_Pa"] = p0 + series.q.back() / 3.0 - series.p.back();
+        const double q = series.sense * series.q.back();
+        report["excess_pore_pressure_Pa"] = p0 + q / 3.0 - series.p.back();
         report["volume_change_rel"] = sim.observation().volume / start.volume - 1.0;
     }
     return report;

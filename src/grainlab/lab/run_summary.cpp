@@ -30,6 +30,12 @@ void RunSummary::set_scenario(const io::Scenario& s) {
                              {"normal_stiffness", m.normal_stiffness},
                              {"shear_stiffness", m.shear_stiffness}});
     head_["materials"] = materials;
+    // What --set changed (the echo shows the values that ran); resume applies them again.
+    if (!s.overrides.empty()) {
+        json overrides = json::array();
+        for (const auto& o : s.overrides) overrides.push_back(o.text());
+        head_["overrides"] = overrides;
+    }
     echo_ = s.echo;
 }
 
@@ -99,10 +105,12 @@ std::string RunSummary::failed(std::string_view message, int exit_status,
 }
 
 std::string RunSummary::interrupted(std::string_view message, int exit_status,
-                                    std::string_view stage, const std::string& scenario_path) const {
+                                    std::string_view stage, const std::string& scenario_path,
+                                    long long resume_stage_steps) const {
     json out = json::parse(failed(message, exit_status, stage));
     out["status"] = "interrupted";
     out["resume_stage"] = std::string(stage);
+    if (resume_stage_steps > 0) out["resume_stage_steps"] = resume_stage_steps;
     out["scenario_path"] = scenario_path;
     return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }

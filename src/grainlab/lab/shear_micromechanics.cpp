@@ -70,11 +70,10 @@ ShearMicromechanics::ShearMicromechanics(std::filesystem::path outdir, const io:
 
 void ShearMicromechanics::observe(const engine::Simulation& sim) {
     const double eta = analysis::stress_ratio(sim.observation().stress);
-    if (peak_roses_ && !(eta > peak_stress_ratio_)) return;
+    if (peak_ && !(eta > peak_->stress_ratio)) return;
     // A new running maximum of q / p': these are the peak's roses until a higher one comes.
-    peak_roses_ = analysis::rose_diagrams(io::ContactColumns::of(sim).set());
-    peak_stress_ratio_ = eta;
-    peak_step_ = sim.step_count();
+    peak_ = ShearPeak{eta, sim.step_count(),
+                      analysis::rose_diagrams(io::ContactColumns::of(sim).set())};
 }
 
 json ShearMicromechanics::finish(const engine::Simulation& sim,
@@ -84,9 +83,9 @@ json ShearMicromechanics::finish(const engine::Simulation& sim,
     const io::ContactColumns contacts = io::ContactColumns::of(sim);
     io::write_rose_csv(outdir_ / rose_file(stage_.name, "end"),
                        analysis::rose_diagrams(contacts.set()));
-    if (peak_roses_) {
-        io::write_rose_csv(outdir_ / rose_file(stage_.name, "peak"), *peak_roses_);
-        out["peak_roses"] = {{"step", peak_step_}, {"eta", peak_stress_ratio_}};
+    if (peak_) {
+        io::write_rose_csv(outdir_ / rose_file(stage_.name, "peak"), peak_->roses);
+        out["peak_roses"] = {{"step", peak_->step}, {"eta", peak_->stress_ratio}};
     }
     if (sim.observation().has_stress) out["layers"] = layer_check(sim, contacts).to_json();
 

@@ -20,6 +20,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/series_row.hpp"
+#include "grainlab/lab/shear_peak.hpp"
 
 namespace grainlab::lab {
 
@@ -45,6 +46,11 @@ class ShearMicromechanics {
     // At every observed step of the stage (the present state of `sim`).
     void observe(const engine::Simulation& sim);
 
+    // The running peak (none before the first observed step), and the one an interrupted
+    // test had reached, to go on from when it resumes.
+    const std::optional<ShearPeak>& peak() const { return peak_; }
+    void resume_from(const std::optional<ShearPeak>& peak) { peak_ = peak; }
+
     // At the end of the stage: writes the files and returns what goes into its results.
     // `results` are the stage's results so far (M_cs when it ends at critical state).
     nlohmann::ordered_json finish(const engine::Simulation& sim,
@@ -55,9 +61,7 @@ class ShearMicromechanics {
   private:
     std::filesystem::path outdir_;
     const io::Stage& stage_;
-    std::optional<std::array<analysis::RoseDiagram, 3>> peak_roses_;
-    double peak_stress_ratio_ = 0.0;
-    long long peak_step_ = 0;
+    std::optional<ShearPeak> peak_;
 };
 
 }  // namespace grainlab::lab
