@@ -41,10 +41,10 @@ SeriesLayout full_layout() {
 
 TEST_F(StageSeriesCsvTest, OptionalColumnsFollowTheLedgerInContractOrder) {
     const auto all = StageSeriesCsv::columns(full_layout());
-    const std::vector<std::string> tail(all.end() - 7, all.end());
+    const std::vector<std::string> tail(all.end() - 10, all.end());
     EXPECT_EQ(tail, (std::vector<std::string>{"energy_error", "W_distortional", "W_volumetric",
                                               "inertia_number", "fabric_dev", "fabric_dev_sliding",
-                                              "K0"}));
+                                              "K0", "gamma_xy", "gamma_xz", "gamma_yz"}));
     const auto bare = StageSeriesCsv::columns(SeriesLayout{});
     EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u);  // step,time; Z,Zm,sliding; the ledger; fabric
     EXPECT_EQ(bare.back(), "fabric_dev_sliding");

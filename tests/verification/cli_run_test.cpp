@@ -114,7 +114,10 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "W_volumetric",
                                            "inertia_number",
                                            "fabric_dev",
-                                           "fabric_dev_sliding"};
+                                           "fabric_dev_sliding",
+                                           "gamma_xy",
+                                           "gamma_xz",
+                                           "gamma_yz"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)

@@ -3,8 +3,12 @@
 // prescribed strain rate, or servo-controlled to a target stress (paper 002: sigma_x =
 // sigma_y = p0 held while eps_z is driven at a constant rate). The cell deforms
 // homogeneously: positions follow the affine field of the velocity gradient and contact
-// relative velocities include its affine part. Shear components are not supported yet.
+// relative velocities include its affine part. The shear components of the velocity
+// gradient (upper triangle, velocity_gradient.hpp) are strain-rate controlled: simple shear
+// at the engineering rate d(gamma_xy)/dt = L_xy, and likewise for xz and yz.
 #include <array>
+
+#include "grainlab/core/vec3.hpp"
 
 namespace grainlab::boundary {
 
@@ -18,6 +22,7 @@ struct AxisLoading {
 
 struct CellLoading {
     std::array<AxisLoading, 3> axes{};
+    Vec3 shear_rate;  // L_xy, L_xz, L_yz (1/s)
     // Servo rule: rate = relaxation (sigma - target) / (E dt), with E the axis stiffness of
     // the contact network (1/V) sum k n_a^2 l_a^2; capped at max_strain_rate.
     double servo_relaxation = 0.2;
@@ -26,7 +31,7 @@ struct CellLoading {
     bool deforms() const {
         for (const auto& a : axes)
             if (a.mode != AxisControl::fixed) return true;
-        return false;
+        return shear_rate != Vec3{};
     }
 };
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "grainlab/boundary/periodic_box.hpp"
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/contact_tally.hpp"
@@ -21,15 +22,17 @@ struct SweepOptions {
     bool observe;  // count contacts and sliding, per-particle contact numbers
     bool stress;   // accumulate the Love-Weber sum and the servo stiffness
     bool affine;   // add the affine part of a deforming cell to relative velocities
+    bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
 
 // The pairs [begin, end) in list order, booked into `tally`.
-// `velocity_gradient` holds the diagonal of the cell's velocity gradient (1/s);
+// `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
 void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                           std::size_t begin, std::size_t end, const std::array<Vec3, 27>& shifts,
-                          const Vec3& velocity_gradient, double time_step, ContactTally& out,
+                          const boundary::VelocityGradient& velocity_gradient, double time_step,
+                          ContactTally& out,
                           ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count,
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
@@ -52,9 +55,12 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
         const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
         Vec3 v_rel = p.velocity[i] - p.velocity[j] +
                      cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
-        if constexpr (Options.affine)  // j moves by L l relative to i in the affine field
-            v_rel -= Vec3{velocity_gradient.x * branch.x, velocity_gradient.y * branch.y,
-                          velocity_gradient.z * branch.z};
+        if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
+            if constexpr (Options.shear)
+                v_rel -= velocity_gradient.velocity(branch);
+            else
+                v_rel -= velocity_gradient.normal_velocity(branch);
+        }
         const double mi = p.mass[i], mj = p.mass[j];
         const contact::ContactKinematics kin{n,     overlap,  ri * rj / reach, mi * mj / (mi + mj),
                                              v_rel, time_step};
@@ -107,7 +113,8 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
 // `chunk_tallies` is scratch, kept by the caller so that a step allocates nothing.
 template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
-                 const std::array<Vec3, 27>& shifts, const Vec3& velocity_gradient,
+                 const std::array<Vec3, 27>& shifts,
+                 const boundary::VelocityGradient& velocity_gradient,
                  double time_step, ContactTally& tally, ForceTorque* dashpots,
                  std::vector<std::uint32_t>* contact_count,
                  std::vector<ContactTally>& chunk_tallies,

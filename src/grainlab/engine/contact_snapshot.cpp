@@ -12,7 +12,7 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     const ParticleStore& p = sim.particles();
     const neighbor::PairContacts& pairs = sim.pair_contacts();
     const auto shifts = sim.box() ? sim.box()->shift_table() : std::array<Vec3, 27>{};
-    const Vec3* velocity_gradient =
+    const boundary::VelocityGradient* velocity_gradient =
         sim.cell_loading().deforms() ? &sim.velocity_gradient() : nullptr;
     std::vector<ContactRecord> out;
     const contact::ContactModel model = contact::make_contact_model(sim.law(), sim.materials());

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_state.hpp"
 #include "grainlab/core/particles.hpp"
 
@@ -32,16 +33,15 @@ inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::ui
                         p.radius[j] - 0.5 * overlap};
 }
 
-// `velocity_gradient` is the diagonal of the cell's velocity gradient, or null when the cell
-// does not deform.
+// `velocity_gradient` is the cell's velocity gradient, or null when the cell does not deform.
 inline contact::ContactKinematics pair_kinematics(const ParticleStore& p, std::uint32_t i,
                                                   std::uint32_t j, const PairGeometry& g,
-                                                  const Vec3* velocity_gradient, double time_step) {
+                                                  const boundary::VelocityGradient* velocity_gradient,
+                                                  double time_step) {
     Vec3 v_rel = p.velocity[i] - p.velocity[j] +
                  cross(p.angular_velocity[i] * g.arm_i + p.angular_velocity[j] * g.arm_j, g.normal);
     if (velocity_gradient)  // j moves by L l relative to i in the affine field
-        v_rel -= Vec3{velocity_gradient->x * g.branch.x, velocity_gradient->y * g.branch.y,
-                      velocity_gradient->z * g.branch.z};
+        v_rel -= velocity_gradient->velocity(g.branch);
     const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
     return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
 }

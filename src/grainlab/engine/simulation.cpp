@@ -50,11 +50,11 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
                                                : 0.0;
         const double cutoff = 2.0 * r_max + settings_.skin;
         for (int a = 0; a < 3; ++a)
-            if (box_->periodic[a] && !(box_->length[a] > 2.0 * cutoff))
+            if (box_->periodic[a] && !(box_->perpendicular_width(a) > 2.0 * cutoff))
                 throw InputError(fmt::format(
                     "periodic length along {} is {:.6g} m; it must exceed twice the largest "
                     "diameter plus the skin ({:.6g} m)",
-                    "xyz"[a], box_->length[a], 2.0 * cutoff));
+                    "xyz"[a], box_->perpendicular_width(a), 2.0 * cutoff));
     }
     contact_dashpots_ = any_dashpot(materials_);
     planes_.walls = std::move(walls);
@@ -105,12 +105,12 @@ void Simulation::set_growth(std::span<const double> target_by_id, double rate) {
         for (const ParticleId id : particles_.id) r_max = std::max(r_max, target_by_id[id]);
         const double cutoff = 2.0 * r_max + settings_.skin;
         for (int a = 0; a < 3; ++a)
-            if (box_->periodic[a] && !(box_->length[a] > 2.0 * cutoff)) {
+            if (box_->periodic[a] && !(box_->perpendicular_width(a) > 2.0 * cutoff)) {
                 growth_.stop();
                 throw InputError(fmt::format(
                     "periodic length along {} is {:.6g} m; grown to their targets, the particles "
                     "need more than twice the largest diameter plus the skin ({:.6g} m)",
-                    "xyz"[a], box_->length[a], 2.0 * cutoff));
+                    "xyz"[a], box_->perpendicular_width(a), 2.0 * cutoff));
             }
     }
     refresh_forces();
@@ -185,7 +185,14 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
                                      Options.observe ? &contact_count_ : nullptr, chunk_tallies_,
                                      growth_force);
             };
-            if (observe && deforming)
+            // The shear product only where the cell shears: the diagonal and rigid cells
+            // keep their kernels.
+            const bool shearing = deforming && velocity_gradient_.has_shear();
+            if (observe && shearing)
+                sweep.template operator()<SweepOptions{true, true, true, true}>();
+            else if (shearing)
+                sweep.template operator()<SweepOptions{false, true, true, true}>();
+            else if (observe && deforming)
                 sweep.template operator()<SweepOptions{true, true, true}>();
             else if (observe)
                 sweep.template operator()<SweepOptions{true, true, false}>();
@@ -215,14 +222,19 @@ void Simulation::step(bool observe) {
     drift(particles_, dt);
     growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
+    bool cell_flipped = false;
     if (deforming) {
         stretch = deform_cell(particles_, *box_, velocity_gradient_, dt);
         strain_.add_stretch(stretch);
+        strain_.add_shear(velocity_gradient_.shear, dt);
+        // The same lattice with a tilt within half an edge: the image codes change.
+        cell_flipped = box_->reduce_tilt();
     }
     update_wall_servos();
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
-    if (search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build()))
+    if (cell_flipped ||
+        search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build()))
         rebuild_lists();
     compute_forces(dt, observe);
     growth_.book_strain_work(particles_, growth_force_, ledger_);
@@ -367,6 +379,17 @@ void Simulation::book_cell_work(const Vec3& stretch) {
         mean_stress_sum += mid / 3.0;
         volumetric_increment += increment;
     }
+    // Shear: the affine motion L_ab l_b dt of a contact's branch works against f_a, so the
+    // entry S_ab = sum f_a l_b (row a, column b) pairs with L_ab; compression positive,
+    // dW = -S_ab L_ab dt. It is deviatoric (trace free) and goes to W_distortional.
+    if (velocity_gradient_.has_shear()) {
+        constexpr int entry[3] = {1, 2, 5};  // xy, xz, yz in the row-major 3x3 sum
+        for (int k = 0; k < 3; ++k) {
+            const double mid =
+                0.5 * (previous_stress_sum_[entry[k]] + tally_.stress_sum[entry[k]]);
+            work -= mid * velocity_gradient_.shear[k] * settings_.time_step;
+        }
+    }
     ledger_.W_boundary += work;
     work_split_.W_volumetric += mean_stress_sum * volumetric_increment;   // eq 7, eq 14
     work_split_.W_distortional += work - mean_stress_sum * volumetric_increment;  // eq 6, 13
@@ -385,6 +408,15 @@ void Simulation::set_cell_loading(const boundary::CellLoading& loading) {
             throw InputError(fmt::format(
                 "target stress along {} must be positive (compression), found {} Pa", "xyz"[a],
                 axis.target_stress));
+    }
+    constexpr const char* plane[3] = {"xy", "xz", "yz"};
+    constexpr int first_axis[3] = {0, 0, 1}, second_axis[3] = {1, 2, 2};
+    for (int k = 0; k < 3; ++k) {
+        if (loading.shear_rate[k] == 0.0) continue;
+        if (!box_ || !box_->periodic[first_axis[k]] || !box_->periodic[second_axis[k]])
+            throw InputError(fmt::format(
+                "shear {} of the cell needs a periodic box along both {} and {}", plane[k],
+                "xyz"[first_axis[k]], "xyz"[second_axis[k]]));
     }
     if (!(loading.servo_relaxation > 0.0 && loading.servo_relaxation <= 1.0))
         throw InputError(fmt::format("servo relaxation must be in (0, 1], found {}",

@@ -18,6 +18,7 @@
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/strain_measures.hpp"
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
@@ -117,10 +118,11 @@ public:
     // Changes body damping from the next step on (e.g. none during shearing).
     void set_damping(const DampingSettings& damping) { settings_.damping = damping; }
 
-    // Loads the periodic cell (strain-rate or stress control per axis) from the next step.
+    // Loads the periodic cell (strain-rate or stress control per axis, strain-rate control of
+    // the shear components xy, xz, yz) from the next step.
     void set_cell_loading(const boundary::CellLoading& loading);
     const boundary::CellLoading& cell_loading() const { return cell_loading_; }
-    const Vec3& velocity_gradient() const { return velocity_gradient_; }
+    const boundary::VelocityGradient& velocity_gradient() const { return velocity_gradient_; }
     const boundary::StrainMeasures& strain() const { return strain_; }
     const energy::WorkSplit& work_split() const { return work_split_; }
 
@@ -199,7 +201,7 @@ private:
     DissipativeForces dissipative_;
     bool contact_dashpots_ = false;
     boundary::CellLoading cell_loading_;
-    Vec3 velocity_gradient_;
+    boundary::VelocityGradient velocity_gradient_;
     std::array<double, 9> previous_stress_sum_{};
     bool tally_has_stress_ = false;
     boundary::StrainMeasures strain_;

@@ -9,7 +9,7 @@
 namespace grainlab::engine {
 namespace {
 
-constexpr char format_tag[] = "grainlab-state-3";
+constexpr char format_tag[] = "grainlab-state-4";  // 4: the cell's tilt and shear rates
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -88,6 +88,7 @@ void transfer(Io& io, boundary::CellLoading& c) {
         io(a.strain_rate);
         io(a.target_stress);
     }
+    io(c.shear_rate);
     io(c.servo_relaxation);
     io(c.max_strain_rate);
 }
@@ -209,6 +210,7 @@ void Simulation::transfer_state(Io& io) {
         io(box_->origin);
         io(box_->length);
         io(box_->periodic);
+        io(box_->tilt);
     }
     transfer_walls(io, planes_);
     transfer_walls(io, cylinders_);

@@ -27,8 +27,30 @@ boundary::WallServo read_servo(TableReader t) {
 }
 
 boundary::CellLoading read_cell_loading(TableReader t) {
-    t.accept_only({"x", "y", "z", "relaxation", "max_strain_rate"});
+    t.accept_only({"x", "y", "z", "xy", "xz", "yz", "yx", "zx", "zy", "relaxation",
+                   "max_strain_rate"});
     boundary::CellLoading c;
+    // The cell stays upper triangular (boundary/periodic_box.hpp): a lower entry would
+    // rotate it. Simple shear in a plane is the same deformation, bar a rigid rotation, as
+    // the upper entry of that plane.
+    const char* lower[3] = {"yx", "zx", "zy"};
+    const char* upper[3] = {"xy", "xz", "yz"};
+    for (int k = 0; k < 3; ++k)
+        if (t.has(lower[k]))
+            t.fail(lower[k],
+                   fmt::format("an upper shear component: write {0} = {{ strain_rate = ... }} "
+                               "(v_x = rate y for xy: the cell's lower entries are zero)",
+                               upper[k]),
+                   lower[k]);
+    for (int k = 0; k < 3; ++k) {
+        auto shear = t.optional_table(upper[k]);
+        if (!shear) continue;
+        shear->accept_only({"stress", "strain_rate"});
+        if (shear->has("stress"))
+            shear->fail("stress", "strain_rate: shear components are strain-rate controlled only",
+                        "stress");
+        c.shear_rate[k] = shear->quantity("strain_rate", dim::rate);
+    }
     const char* axes[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
         auto axis = t.optional_table(axes[a]);

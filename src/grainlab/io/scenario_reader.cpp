@@ -372,13 +372,27 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                 s.mesh_servos.emplace_back(k, read_servo(*servo));
         servos->finish();
     }
-    if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
+    if (auto cell = t.optional_table("cell")) {
+        s.cell = read_cell_loading(*cell);
+        // A tilt joins two periodic axes (boundary/periodic_box.hpp).
+        constexpr const char* plane[3] = {"xy", "xz", "yz"};
+        constexpr int first_axis[3] = {0, 0, 1}, second_axis[3] = {1, 2, 2};
+        for (int k = 0; k < 3; ++k)
+            if (s.cell->shear_rate[k] != 0.0 &&
+                !(scenario.box && scenario.box->periodic[first_axis[k]] &&
+                  scenario.box->periodic[second_axis[k]]))
+                cell->fail(plane[k],
+                           fmt::format("a box periodic along {} and {} (the cell's tilt {} "
+                                       "joins two periodic axes)",
+                                       "xyz"[first_axis[k]], "xyz"[second_axis[k]], plane[k]),
+                           "a box not periodic along both");
+    }
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
         s.protocol = Protocol::consolidation;
         if (s.cell)
             for (const auto& axis : s.cell->axes)
-                if (axis.mode != boundary::AxisControl::fixed)
+                if (axis.mode != boundary::AxisControl::fixed || s.cell->shear_rate != Vec3{})
                     t.fail("cell", "only relaxation and max_strain_rate with [stages.consolidate] "
                                    "(it loads the cell to its pressure on every axis)",
                            "an axis control");

@@ -54,6 +54,8 @@ std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
     if (layout.stress) c.emplace_back("inertia_number");
     c.insert(c.end(), {"fabric_dev", "fabric_dev_sliding"});
     if (layout.earth_pressure) c.emplace_back("K0");
+    // Engineering shear strains of the cell (boundaries.md), positive along the shear rate.
+    if (layout.stress) c.insert(c.end(), {"gamma_xy", "gamma_xz", "gamma_yz"});
     return c;
 }
 
@@ -91,6 +93,10 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
     fmt::format_to(out, ",{},{}", r.fabric_dev, r.fabric_dev_sliding);
     // K0 = sigma_h / sigma_v (paper 003, eq 5.4), sigma_h the mean of the lateral stresses.
     if (layout_.earth_pressure) fmt::format_to(out, ",{}", (s[0] + s[4]) / (2.0 * s[8]));
+    if (layout_.stress) {
+        const Vec3& gamma = o.strain.shear;
+        fmt::format_to(out, ",{},{},{}", gamma.x, gamma.y, gamma.z);
+    }
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
     written_.push_back(r);

@@ -41,17 +41,52 @@ bool has_history(const contact::ContactHistory& h) {
 
 }  // namespace
 
+namespace {
+// The deformation gradient of the cell since the last build, F = H H_ref^-1, upper
+// triangular like both: diagonal l_a / l_ref,a, off-diagonal from back substitution.
+struct CellMap {
+    Vec3 diagonal{1.0, 1.0, 1.0};
+    Vec3 upper;  // F_xy, F_xz, F_yz
+
+    Vec3 apply(const Vec3& r) const {
+        return {r.x * diagonal.x + upper.x * r.y + upper.y * r.z, r.y * diagonal.y + upper.z * r.z,
+                r.z * diagonal.z};
+    }
+    // A bound on the spectral norm of F - I, sqrt(|F - I|_1 |F - I|_inf): the largest change
+    // of a vector's length per unit length (|s_a - 1| exactly for a diagonal F).
+    double change() const {
+        const Vec3 d{diagonal.x - 1.0, diagonal.y - 1.0, diagonal.z - 1.0};
+        if (upper == Vec3{}) return std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+        const double column = std::max({std::abs(d.x), std::abs(upper.x) + std::abs(d.y),
+                                        std::abs(upper.y) + std::abs(upper.z) + std::abs(d.z)});
+        const double row = std::max({std::abs(d.x) + std::abs(upper.x) + std::abs(upper.y),
+                                     std::abs(d.y) + std::abs(upper.z), std::abs(d.z)});
+        return std::sqrt(column * row);
+    }
+};
+
+CellMap cell_map(const boundary::PeriodicBox& box, const Vec3& lengths, const Vec3& tilt) {
+    CellMap f;
+    for (int a = 0; a < 3; ++a) f.diagonal[a] = box.length[a] / lengths[a];
+    if (box.tilt == Vec3{} && tilt == Vec3{}) return f;
+    // F H_ref = H column by column: F_xy ly_ref + Fxx xy_ref = xy, and so on.
+    f.upper.x = (box.tilt.x - f.diagonal.x * tilt.x) / lengths.y;
+    f.upper.z = (box.tilt.z - f.diagonal.y * tilt.z) / lengths.z;
+    f.upper.y = (box.tilt.y - f.diagonal.x * tilt.y - f.upper.x * tilt.z) / lengths.z;
+    return f;
+}
+}  // namespace
+
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                                    const std::optional<boundary::PeriodicBox>& box,
                                    double wall_move, double radius_growth) const {
     if (reference_positions_.size() != particles.size()) return true;
-    Vec3 stretch{1.0, 1.0, 1.0};
+    CellMap map;
     double stretch_change = 0.0;
-    if (box)
-        for (int a = 0; a < 3; ++a) {
-            stretch[a] = box->length[a] / reference_lengths_[a];
-            stretch_change = std::max(stretch_change, std::abs(stretch[a] - 1.0));
-        }
+    if (box) {
+        map = cell_map(*box, reference_lengths_, reference_tilt_);
+        stretch_change = map.change();
+    }
     double particle_move2 = 0.0;
     // A maximum is exact in any order, so these loops are parallel as they stand.
     if (stretch_change == 0.0) {
@@ -65,8 +100,7 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
 #pragma omp parallel for schedule(dynamic, 1024) reduction(max \
                                                     : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i) {
-            const Vec3 r = reference_positions_[i] - o;
-            const Vec3 mapped = o + Vec3{r.x * stretch.x, r.y * stretch.y, r.z * stretch.z};
+            const Vec3 mapped = o + map.apply(reference_positions_[i] - o);
             particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
         }
     }
@@ -88,12 +122,29 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     cell_target_ = std::max(2.0 * grid_radius(particles.radius) + skin_, 1e-300);
     if (box)
         for (int a = 0; a < 3; ++a)
-            if (box->periodic[a] && !(box->length[a] > 2.0 * cutoff))
+            if (box->periodic[a] && !(box->perpendicular_width(a) > 2.0 * cutoff))
                 throw NumericalError(fmt::format(
                     "the periodic cell shrank to {:.6g} m along {}, below twice the largest "
                     "diameter plus the skin ({:.6g} m)",
-                    box->length[a], "xyz"[a], 2.0 * cutoff));
+                    box->perpendicular_width(a), "xyz"[a], 2.0 * cutoff));
 
+    // The grid is laid in grid coordinates: Cartesian, except along the periodic axes of a
+    // tilted cell, where it is the fractional coordinate times the perpendicular width. Two
+    // points closer than d then differ by at most d in every grid coordinate (the reciprocal
+    // vector of axis a has length 1 / width_a), so neighbouring cells hold every pair in
+    // reach. A tilt joins periodic axes only, so a non-periodic axis stays Cartesian.
+    const bool tilted = box && box->tilted();
+    Vec3 width;
+    if (tilted)
+        for (int a = 0; a < 3; ++a) width[a] = box->perpendicular_width(a);
+    auto grid_point = [&](const Vec3& x) {
+        if (!tilted) return x;
+        const Vec3 s = box->fractional(x - box->origin);
+        Vec3 u = x;
+        for (int a = 0; a < 3; ++a)
+            if (box->periodic[a]) u[a] = box->origin[a] + s[a] * width[a];
+        return u;
+    };
     Vec3 lo{0, 0, 0}, hi{0, 0, 0};
     if (n) lo = hi = particles.position[0];
     for (const Vec3& x : particles.position)
@@ -105,7 +156,7 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     for (int a = 0; a < 3; ++a) {
         const bool periodic = box && box->periodic[a];
         lower_[a] = periodic ? box->origin[a] : lo[a];
-        extent[a] = periodic ? box->length[a] : hi[a] - lo[a];
+        extent[a] = periodic ? (tilted ? width[a] : box->length[a]) : hi[a] - lo[a];
         cells_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cell_target_)));
     }
     // A sparse gas in a large box must not allocate a huge grid: coarsen the longest axis.
@@ -124,9 +175,9 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
     std::vector<std::uint32_t> cell_of(n);
     for (std::size_t i = 0; i < n; ++i) {
         int c[3];
+        const Vec3 u = grid_point(particles.position[i]);
         for (int a = 0; a < 3; ++a) {
-            c[a] = static_cast<int>(
-                std::floor((particles.position[i][a] - lower_[a]) / cell_size_[a]));
+            c[a] = static_cast<int>(std::floor((u[a] - lower_[a]) / cell_size_[a]));
             c[a] = std::clamp(c[a], 0, cells_[a] - 1);
         }
         cell_of[i] = static_cast<std::uint32_t>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
@@ -329,7 +380,10 @@ void NeighborSearch::rebuild(ParticleStore& particles,
     }
 
     reference_positions_ = particles.position;
-    if (box) reference_lengths_ = box->length;
+    if (box) {
+        reference_lengths_ = box->length;
+        reference_tilt_ = box->tilt;
+    }
     ++builds_;
 }
 

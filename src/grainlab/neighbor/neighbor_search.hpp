@@ -20,8 +20,9 @@ class NeighborSearch {
     std::size_t builds() const { return builds_; }
 
     // Rebuild criterion. In a deforming cell the displacement is measured from the
-    // reference positions mapped by the cell's deformation since the build, and the affine
-    // stretch of a pair within reach counts too.
+    // reference positions mapped by the cell's deformation since the build,
+    // F = H H_ref^-1 (stretch and tilt change alike), and the affine change F - I of a pair
+    // within reach counts too.
     // `wall_move` is the largest displacement of a wall surface since the last build;
     // `radius_growth` the largest increase of a radius since then, which closes a gap as a
     // displacement of the same length does.
@@ -44,6 +45,7 @@ class NeighborSearch {
         io(builds_);
         io(reference_positions_);
         io(reference_lengths_);
+        io(reference_tilt_);
         io(cutoff_);
         io(skin_);
     }
@@ -58,6 +60,7 @@ class NeighborSearch {
     std::size_t builds_ = 0;
     std::vector<Vec3> reference_positions_;
     Vec3 reference_lengths_;
+    Vec3 reference_tilt_;  // the cell's shape at the last build: H_ref (periodic_box.hpp)
     double cutoff_ = 0.0;       // 2 r_max + skin at the last build
     double cell_target_ = 0.0;  // 2 r + skin for the grid's design radius (cell_size.hpp)
     int max_search_class_ = 1;  // cells the widest search reaches along an axis
