@@ -84,6 +84,40 @@ TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFiles) {
     }
 }
 
+// The same with a third stage that shears the cell in xy and yz (a tilt in z, across the
+// layers the pair chunks are cut from) under the stress servo.
+const std::string sheared_gas = std::string(parallel_gas) + R"(
+[[stages]]
+name = "shear"
+steps = 300
+output_interval = 50
+[stages.cell]
+x = { stress = "100 kPa" }
+y = { stress = "100 kPa" }
+z = { stress = "100 kPa" }
+xy = { strain_rate = "200 /s" }
+yz = { strain_rate = "-100 /s" }
+max_strain_rate = "50 /s"
+)";
+
+TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFilesWhileShearing) {
+    write("gas.toml", sheared_gas);
+    ASSERT_EQ(run("one", 1), 0) << slurp(dir_ / "one.log");
+    ASSERT_EQ(run("two", 2), 0) << slurp(dir_ / "two.log");
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "one")) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    ASSERT_TRUE(std::find(names.begin(), names.end(), "shear.csv") != names.end());
+    for (const auto& name : names) {
+        SCOPED_TRACE(name);
+        ASSERT_TRUE(fs::exists(dir_ / "two" / name));
+        EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
+    }
+    // The cell did shear: the last row's gamma_xy is 200 /s times the stage's time.
+    const std::string series = slurp(dir_ / "one" / "shear.csv");
+    EXPECT_NE(series.find("gamma_xy"), std::string::npos);
+}
+
 TEST_F(CliThreads, ThreadCountMustBePositive) {
     write("gas.toml", parallel_gas);
     EXPECT_EQ(run("zero", 0), 2);

@@ -154,5 +154,45 @@ TEST(SimpleShear, LedgerClosesThroughATiltFlip) {
     EXPECT_GT(w.W_distortional, 0.5 * l.W_boundary);  // shear work is distortional
 }
 
+// The flip's premise: a cell with tilt xy = 0.6 lx and its reduced form, xy = -0.4 lx, are
+// the same lattice, so the same particles feel the same forces and store the same energy.
+TEST(SimpleShear, ReducedTiltGivesTheSameForces) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 8;
+    spec.spacing_ratio = 1.86;
+    spec.jitter_ratio = 0.2;
+    auto sample = testing::lattice_sample(spec);
+    const double lx = sample.box.length.x;
+    // Shear the lattice affinely to gamma = 0.6 so that it fits the tilted cell.
+    for (Vec3& x : sample.particles.position) x.x += 0.6 * x.y * lx / sample.box.length.y;
+    const std::vector<contact::Material> materials{sand(0.3)};
+    engine::SimulationSettings s;
+    s.time_step = 1e-7;
+    auto build = [&](double tilt) {
+        boundary::PeriodicBox box = sample.box;
+        box.tilt.x = tilt;
+        return engine::Simulation(sample.particles, materials, LawKind::hertz_mindlin, s, box);
+    };
+    const auto wide = build(0.6 * lx), reduced = build(-0.4 * lx);
+    ASSERT_GT(wide.observation().contacts, 1000u);
+    EXPECT_EQ(wide.observation().contacts, reduced.observation().contacts);
+    const double energy = wide.ledger().E_strain_n;
+    EXPECT_NEAR(reduced.ledger().E_strain_n, energy, 1e-12 * energy);
+    for (int k = 0; k < 9; ++k)
+        EXPECT_NEAR(reduced.observation().stress[k], wide.observation().stress[k],
+                    1e-9 * wide.observation().stress[0]);
+    // Forces by particle id (the storage orders differ).
+    std::vector<Vec3> force(wide.particles().size());
+    for (std::size_t i = 0; i < force.size(); ++i)
+        force[wide.particles().id[i]] = wide.particles().force[i];
+    double worst = 0.0, largest = 0.0;
+    for (std::size_t i = 0; i < force.size(); ++i) {
+        const auto id = reduced.particles().id[i];
+        worst = std::max(worst, norm(reduced.particles().force[i] - force[id]));
+        largest = std::max(largest, norm(force[id]));
+    }
+    EXPECT_LT(worst, 1e-9 * largest);
+}
+
 }  // namespace
 }  // namespace grainlab
