@@ -89,6 +89,23 @@ Cloud random_cloud(const CloudSpec& s) {
 }
 
 Vec3 minimum_image(Vec3 d, const std::optional<PeriodicBox>& box) {
+    if (box && box->tilted()) {
+        // Reduce by the rounded fractional separation, then take the shortest of the
+        // neighbouring images: a search, independent of the engine's rounding.
+        const Vec3 f = box->fractional(d);
+        Vec3 s;
+        for (int a = 0; a < 3; ++a) s[a] = box->periodic[a] ? -std::nearbyint(f[a]) : 0.0;
+        d += box->cartesian(s);
+        Vec3 best = d;
+        const int reach[3] = {box->periodic[0], box->periodic[1], box->periodic[2]};
+        for (int sz = -reach[2]; sz <= reach[2]; ++sz)
+            for (int sy = -reach[1]; sy <= reach[1]; ++sy)
+                for (int sx = -reach[0]; sx <= reach[0]; ++sx) {
+                    const Vec3 candidate = d + box->cartesian({double(sx), double(sy), double(sz)});
+                    if (norm2(candidate) < norm2(best)) best = candidate;
+                }
+        return best;
+    }
     if (box)
         for (int a = 0; a < 3; ++a)
             if (box->periodic[a]) d[a] -= box->length[a] * std::nearbyint(d[a] / box->length[a]);
@@ -272,6 +289,26 @@ TEST(NeighborSearch, FullyPeriodicCloudMatchesBruteForceAcrossImages) {
     const BuildSummary s = expect_lists_match_brute_force(c);
     EXPECT_GT(s.pairs, 2000u);
     EXPECT_GT(s.image_pairs, 200u);  // pairs across the faces are part of the comparison
+}
+
+// A tilted (sheared) cell: the grid in fractional coordinates finds every pair the brute
+// force finds, and the image codes give the nearest image.
+TEST(NeighborSearch, TiltedPeriodicCloudMatchesBruteForceAcrossImages) {
+    for (const auto periodic :
+         {std::array<bool, 3>{true, true, true}, std::array<bool, 3>{true, true, false}}) {
+        CloudSpec spec;
+        spec.count = 1500;
+        spec.size_ratio = 3.0;
+        spec.periodic = periodic;
+        spec.seed = 21;
+        Cloud c = random_cloud(spec);
+        const double side = c.side;
+        c.box->tilt = periodic[2] ? Vec3{0.45 * side, -0.3 * side, 0.4 * side}
+                                  : Vec3{-0.48 * side, 0.0, 0.0};
+        const BuildSummary s = expect_lists_match_brute_force(c);
+        EXPECT_GT(s.pairs, 1500u);
+        EXPECT_GT(s.image_pairs, 150u);
+    }
 }
 
 TEST(NeighborSearch, PartiallyPeriodicCloudWithWallsMatchesBruteForce) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -113,9 +114,27 @@ TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFilesWhileShearing) {
         ASSERT_TRUE(fs::exists(dir_ / "two" / name));
         EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
     }
-    // The cell did shear: the last row's gamma_xy is 200 /s times the stage's time.
-    const std::string series = slurp(dir_ / "one" / "shear.csv");
-    EXPECT_NE(series.find("gamma_xy"), std::string::npos);
+    // The cell did shear: gamma_xy grows at 200 /s between the stage's first and last rows.
+    std::istringstream series(slurp(dir_ / "one" / "shear.csv"));
+    std::string header, first_row, line, last;
+    std::getline(series, header);
+    std::getline(series, first_row);
+    while (std::getline(series, line)) last = line;
+    auto fields = [](const std::string& row) {
+        std::vector<std::string> out;
+        std::istringstream in(row);
+        for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+        return out;
+    };
+    const auto columns = fields(header), first = fields(first_row), final = fields(last);
+    auto change = [&](const char* name) {
+        const auto k = std::size_t(std::find(columns.begin(), columns.end(), name) - columns.begin());
+        return std::stod(final.at(k)) - std::stod(first.at(k));
+    };
+    const double gamma = change("gamma_xy");
+    EXPECT_GT(gamma, 0.0);
+    EXPECT_NEAR(gamma, 200.0 * change("time"), 1e-9 * gamma);
+    EXPECT_NEAR(change("gamma_yz"), -0.5 * gamma, 1e-9 * gamma);
 }
 
 TEST_F(CliThreads, ThreadCountMustBePositive) {

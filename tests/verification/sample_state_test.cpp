@@ -94,6 +94,42 @@ class SampleState : public grainlab::testing::ScratchDirTest {
 
 TEST_F(SampleState, PeriodicCellRestartsBitForBit) { expect_split_run_identical(cell, cell_shear); }
 
+// A state saved while the cell shears carries its tilt and shear rates: simple shear split
+// in two stages, the second from the first one's state.
+TEST_F(SampleState, ShearedCellRestartsBitForBit) {
+    auto simple_shear = [](const char* name) {
+        return std::string(R"(
+[[stages]]
+name = ")") + name + R"("
+steps = 2000
+output_interval = 500
+[stages.cell]
+x = { stress = "100 kPa" }
+y = { stress = "100 kPa" }
+z = { stress = "100 kPa" }
+xy = { strain_rate = "20 /s" }
+xz = { strain_rate = "5 /s" }
+)";
+    };
+    const std::string first_state = R"(
+[sample]
+state = "first/sample-shear_a.state"
+)";
+    ASSERT_EQ(run("whole", head + cell + gas + consolidate + simple_shear("shear_a") +
+                               simple_shear("shear_b")),
+              0)
+        << log("whole");
+    ASSERT_EQ(run("first", head + cell + gas + consolidate + simple_shear("shear_a")), 0)
+        << log("first");
+    ASSERT_EQ(run("second", head + cell + first_state + simple_shear("shear_b")), 0)
+        << log("second");
+    for (const char* file : {"shear_b.csv", "sample-shear_b.csv", "sample-shear_b.state"}) {
+        const std::string whole = slurp(dir_ / "whole" / file);
+        ASSERT_FALSE(whole.empty()) << file;
+        EXPECT_TRUE(whole == slurp(dir_ / "second" / file)) << file << " differs";
+    }
+}
+
 TEST_F(SampleState, ServoWallCubeRestartsBitForBit) {
     expect_split_run_identical(cube_walls(), wall_shear);
 }

@@ -7,6 +7,17 @@
 
 namespace grainlab::boundary {
 
+// The shear components in the order of VelocityGradient::shear: the entry L_ab (a < b), its
+// scenario key, the lower key a user might write for the same plane, and the two axes the
+// plane joins (both must be periodic).
+struct ShearPlane {
+    const char* name;        // "xy": L_xy = dv_x/dy
+    const char* lower_name;  // "yx"
+    int first_axis, second_axis;
+};
+inline constexpr ShearPlane shear_planes[3] = {{"xy", "yx", 0, 1}, {"xz", "zx", 0, 2},
+                                               {"yz", "zy", 1, 2}};
+
 struct VelocityGradient {
     Vec3 normal;  // L_xx, L_yy, L_zz (negative = shortening)
     Vec3 shear;   // L_xy, L_xz, L_yz

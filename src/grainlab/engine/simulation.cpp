@@ -409,14 +409,13 @@ void Simulation::set_cell_loading(const boundary::CellLoading& loading) {
                 "target stress along {} must be positive (compression), found {} Pa", "xyz"[a],
                 axis.target_stress));
     }
-    constexpr const char* plane[3] = {"xy", "xz", "yz"};
-    constexpr int first_axis[3] = {0, 0, 1}, second_axis[3] = {1, 2, 2};
     for (int k = 0; k < 3; ++k) {
+        const boundary::ShearPlane& plane = boundary::shear_planes[k];
         if (loading.shear_rate[k] == 0.0) continue;
-        if (!box_ || !box_->periodic[first_axis[k]] || !box_->periodic[second_axis[k]])
+        if (!box_ || !box_->periodic[plane.first_axis] || !box_->periodic[plane.second_axis])
             throw InputError(fmt::format(
-                "shear {} of the cell needs a periodic box along both {} and {}", plane[k],
-                "xyz"[first_axis[k]], "xyz"[second_axis[k]]));
+                "shear {} of the cell needs a periodic box along both {} and {}", plane.name,
+                "xyz"[plane.first_axis], "xyz"[plane.second_axis]));
     }
     if (!(loading.servo_relaxation > 0.0 && loading.servo_relaxation <= 1.0))
         throw InputError(fmt::format("servo relaxation must be in (0, 1], found {}",

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/io/stl_reader.hpp"
 
 namespace grainlab::io {
@@ -33,17 +34,15 @@ boundary::CellLoading read_cell_loading(TableReader t) {
     // The cell stays upper triangular (boundary/periodic_box.hpp): a lower entry would
     // rotate it. Simple shear in a plane is the same deformation, bar a rigid rotation, as
     // the upper entry of that plane.
-    const char* lower[3] = {"yx", "zx", "zy"};
-    const char* upper[3] = {"xy", "xz", "yz"};
-    for (int k = 0; k < 3; ++k)
-        if (t.has(lower[k]))
-            t.fail(lower[k],
+    for (const boundary::ShearPlane& plane : boundary::shear_planes)
+        if (t.has(plane.lower_name))
+            t.fail(plane.lower_name,
                    fmt::format("an upper shear component: write {0} = {{ strain_rate = ... }} "
                                "(v_x = rate y for xy: the cell's lower entries are zero)",
-                               upper[k]),
-                   lower[k]);
+                               plane.name),
+                   plane.lower_name);
     for (int k = 0; k < 3; ++k) {
-        auto shear = t.optional_table(upper[k]);
+        auto shear = t.optional_table(boundary::shear_planes[k].name);
         if (!shear) continue;
         shear->accept_only({"stress", "strain_rate"});
         if (shear->has("stress"))

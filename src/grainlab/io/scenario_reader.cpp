@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/boundary_reader.hpp"
@@ -375,17 +376,18 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     if (auto cell = t.optional_table("cell")) {
         s.cell = read_cell_loading(*cell);
         // A tilt joins two periodic axes (boundary/periodic_box.hpp).
-        constexpr const char* plane[3] = {"xy", "xz", "yz"};
-        constexpr int first_axis[3] = {0, 0, 1}, second_axis[3] = {1, 2, 2};
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < 3; ++k) {
+            const boundary::ShearPlane& plane = boundary::shear_planes[k];
             if (s.cell->shear_rate[k] != 0.0 &&
-                !(scenario.box && scenario.box->periodic[first_axis[k]] &&
-                  scenario.box->periodic[second_axis[k]]))
-                cell->fail(plane[k],
+                !(scenario.box && scenario.box->periodic[plane.first_axis] &&
+                  scenario.box->periodic[plane.second_axis]))
+                cell->fail(plane.name,
                            fmt::format("a box periodic along {} and {} (the cell's tilt {} "
                                        "joins two periodic axes)",
-                                       "xyz"[first_axis[k]], "xyz"[second_axis[k]], plane[k]),
+                                       "xyz"[plane.first_axis], "xyz"[plane.second_axis],
+                                       plane.name),
                            "a box not periodic along both");
+        }
     }
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
