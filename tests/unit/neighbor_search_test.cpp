@@ -311,6 +311,37 @@ TEST(NeighborSearch, TiltedPeriodicCloudMatchesBruteForceAcrossImages) {
     }
 }
 
+// The pair chunks of the parallel force loop (pair_chunks.hpp) stay valid in a cell tilted
+// in z as well (xz, yz): the grid's layers are layers of the fractional z, and chunks of one
+// colour never touch the same particle.
+TEST(NeighborSearch, PairChunksOfATiltedCellNeverShareAParticleWithinAColour) {
+    CloudSpec spec;
+    spec.count = 10000;
+    spec.size_ratio = 1.2;
+    spec.solid_fraction = 0.5;
+    spec.periodic = std::array<bool, 3>{true, true, true};
+    spec.seed = 22;
+    Cloud c = random_cloud(spec);
+    c.box->tilt = Vec3{0.3, -0.45, 0.4} * c.side;
+    Lists lists(c.skin);
+    lists.rebuild(c);
+    const PairChunks& chunks = lists.pairs.chunks;
+    ASSERT_GT(chunks.count(), 1u);  // the parallel path, not the one-chunk fall-back
+    ASSERT_GE(chunks.colours, 3u);
+    std::vector<std::size_t> owner;
+    for (std::size_t colour = 0; colour < chunks.colours; ++colour) {
+        owner.assign(c.particles.size(), chunks.count());
+        for (std::size_t chunk = colour; chunk < chunks.count(); chunk += chunks.colours)
+            for (std::size_t k = chunks.start[chunk]; k < chunks.start[chunk + 1]; ++k)
+                for (const std::uint32_t body : {lists.pairs.first[k], lists.pairs.second[k]}) {
+                    ASSERT_TRUE(owner[body] == chunks.count() || owner[body] == chunk)
+                        << "particle " << body << " in chunks " << owner[body] << " and "
+                        << chunk;
+                    owner[body] = chunk;
+                }
+    }
+}
+
 TEST(NeighborSearch, PartiallyPeriodicCloudWithWallsMatchesBruteForce) {
     for (const auto periodic :
          {std::array<bool, 3>{true, false, true}, std::array<bool, 3>{false, false, true},
