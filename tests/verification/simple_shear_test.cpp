@@ -112,7 +112,8 @@ TEST(SimpleShear, ElasticShearForwardAndBackIsReversible) {
 // xy shears at a constant rate past gamma = 0.5, where the tilt flips: the ledger closes and
 // W_distortional + W_volumetric = W_boundary; no jump in stress at the flip. Measured: the
 // largest |energy_error| over the run is 7.9e-7 of the final W_boundary (friction takes 95%
-// of it), the change of sigma_xy in the flip step 2 Pa against up to 400 Pa in other steps.
+// of it), 7.6e-7 with half the time step; the change of sigma_xy in the flip step is 2 Pa
+// against up to 400 Pa in other steps.
 TEST(SimpleShear, LedgerClosesThroughATiltFlip) {
     auto sim = settled_packing(LawKind::hertz_mindlin, 0.3, 0.3);
     boundary::CellLoading servo;
