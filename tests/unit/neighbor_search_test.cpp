@@ -303,8 +303,8 @@ TEST(NeighborSearch, TiltedPeriodicCloudMatchesBruteForceAcrossImages) {
         spec.seed = 21;
         Cloud c = random_cloud(spec);
         const double side = c.side;
-        c.box->tilt = periodic[2] ? Vec3{0.45 * side, -0.3 * side, 0.4 * side}
-                                  : Vec3{-0.48 * side, 0.0, 0.0};
+        c.box->tilt =
+            periodic[2] ? Vec3{0.45 * side, -0.3 * side, 0.4 * side} : Vec3{-0.48 * side, 0.0, 0.0};
         const BuildSummary s = expect_lists_match_brute_force(c);
         EXPECT_GT(s.pairs, 1500u);
         EXPECT_GT(s.image_pairs, 150u);
@@ -335,8 +335,7 @@ TEST(NeighborSearch, PairChunksOfATiltedCellNeverShareAParticleWithinAColour) {
             for (std::size_t k = chunks.start[chunk]; k < chunks.start[chunk + 1]; ++k)
                 for (const std::uint32_t body : {lists.pairs.first[k], lists.pairs.second[k]}) {
                     ASSERT_TRUE(owner[body] == chunks.count() || owner[body] == chunk)
-                        << "particle " << body << " in chunks " << owner[body] << " and "
-                        << chunk;
+                        << "particle " << body << " in chunks " << owner[body] << " and " << chunk;
                     owner[body] = chunk;
                 }
     }

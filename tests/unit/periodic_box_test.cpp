@@ -1,11 +1,11 @@
 // The tilted periodic cell (boundary/periodic_box.hpp): image shifts, wrapping, nearest
 // image and perpendicular widths against hand-computed values, and the flip of a tilt beyond
 // half an edge to the same lattice.
+#include "grainlab/boundary/periodic_box.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "grainlab/boundary/periodic_box.hpp"
 
 namespace grainlab {
 namespace {

@@ -18,7 +18,9 @@ using boundary::AxisControl;
 using contact::LawKind;
 
 contact::Material sand(double friction) {
-    return testing::grain({.shear_modulus = 1e9, .friction = friction, .normal_stiffness = 5e5,
+    return testing::grain({.shear_modulus = 1e9,
+                           .friction = friction,
+                           .normal_stiffness = 5e5,
                            .shear_stiffness = 4e5});
 }
 

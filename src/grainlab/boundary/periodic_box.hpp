@@ -63,7 +63,7 @@ struct PeriodicBox {
     double perpendicular_width(int a) const {
         const double lx = length.x, ly = length.y, lz = length.z;
         const double xy = tilt.x, xz = tilt.y, yz = tilt.z;
-        if (a == 2) return lz;  // |a x b| = lx ly
+        if (a == 2) return lz;                                      // |a x b| = lx ly
         if (a == 1) return ly * lz / std::sqrt(lz * lz + yz * yz);  // |c x a| = lx sqrt(lz²+yz²)
         const double cross_y = xy * lz, cross_z = xy * yz - ly * xz;  // b x c = (ly lz, -xy lz, .)
         return lx * ly * lz / std::sqrt(ly * lz * ly * lz + cross_y * cross_y + cross_z * cross_z);

@@ -15,8 +15,8 @@ struct ShearPlane {
     const char* lower_name;  // "yx"
     int first_axis, second_axis;
 };
-inline constexpr ShearPlane shear_planes[3] = {{"xy", "yx", 0, 1}, {"xz", "zx", 0, 2},
-                                               {"yz", "zy", 1, 2}};
+inline constexpr ShearPlane shear_planes[3] = {
+    {"xy", "yx", 0, 1}, {"xz", "zx", 0, 2}, {"yz", "zy", 1, 2}};
 
 struct VelocityGradient {
     Vec3 normal;  // L_xx, L_yy, L_zz (negative = shortening)

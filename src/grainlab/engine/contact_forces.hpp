@@ -19,9 +19,9 @@ namespace grainlab::engine {
 
 // What a sweep must do besides forces and energies, fixed at compile time.
 struct SweepOptions {
-    bool observe;  // count contacts and sliding, per-particle contact numbers
-    bool stress;   // accumulate the Love-Weber sum and the servo stiffness
-    bool affine;   // add the affine part of a deforming cell to relative velocities
+    bool observe;        // count contacts and sliding, per-particle contact numbers
+    bool stress;         // accumulate the Love-Weber sum and the servo stiffness
+    bool affine;         // add the affine part of a deforming cell to relative velocities
     bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
 
@@ -32,8 +32,8 @@ template <SweepOptions Options, class Table>
 void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                           std::size_t begin, std::size_t end, const std::array<Vec3, 27>& shifts,
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
-                          ContactTally& out,
-                          ForceTorque* dashpots, std::vector<std::uint32_t>* contact_count,
+                          ContactTally& out, ForceTorque* dashpots,
+                          std::vector<std::uint32_t>* contact_count,
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
@@ -114,8 +114,8 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
 template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts,
-                 const boundary::VelocityGradient& velocity_gradient,
-                 double time_step, ContactTally& tally, ForceTorque* dashpots,
+                 const boundary::VelocityGradient& velocity_gradient, double time_step,
+                 ContactTally& tally, ForceTorque* dashpots,
                  std::vector<std::uint32_t>* contact_count,
                  std::vector<ContactTally>& chunk_tallies,
                  std::vector<double>* growth_force = nullptr) {

@@ -34,10 +34,9 @@ inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::ui
 }
 
 // `velocity_gradient` is the cell's velocity gradient, or null when the cell does not deform.
-inline contact::ContactKinematics pair_kinematics(const ParticleStore& p, std::uint32_t i,
-                                                  std::uint32_t j, const PairGeometry& g,
-                                                  const boundary::VelocityGradient* velocity_gradient,
-                                                  double time_step) {
+inline contact::ContactKinematics pair_kinematics(
+    const ParticleStore& p, std::uint32_t i, std::uint32_t j, const PairGeometry& g,
+    const boundary::VelocityGradient* velocity_gradient, double time_step) {
     Vec3 v_rel = p.velocity[i] - p.velocity[j] +
                  cross(p.angular_velocity[i] * g.arm_i + p.angular_velocity[j] * g.arm_j, g.normal);
     if (velocity_gradient)  // j moves by L l relative to i in the affine field

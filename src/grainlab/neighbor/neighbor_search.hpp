@@ -60,7 +60,7 @@ class NeighborSearch {
     std::size_t builds_ = 0;
     std::vector<Vec3> reference_positions_;
     Vec3 reference_lengths_;
-    Vec3 reference_tilt_;  // the cell's shape at the last build: H_ref (periodic_box.hpp)
+    Vec3 reference_tilt_;       // the cell's shape at the last build: H_ref (periodic_box.hpp)
     double cutoff_ = 0.0;       // 2 r_max + skin at the last build
     double cell_target_ = 0.0;  // 2 r + skin for the grid's design radius (cell_size.hpp)
     int max_search_class_ = 1;  // cells the widest search reaches along an axis
