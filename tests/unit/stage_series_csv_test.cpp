@@ -41,13 +41,14 @@ SeriesLayout full_layout() {
 
 TEST_F(StageSeriesCsvTest, OptionalColumnsFollowTheLedgerInContractOrder) {
     const auto all = StageSeriesCsv::columns(full_layout());
-    const std::vector<std::string> tail(all.end() - 15, all.end());
+    const std::vector<std::string> tail(all.end() - 18, all.end());
     EXPECT_EQ(tail, (std::vector<std::string>{"energy_error", "W_distortional", "W_volumetric",
                                               "inertia_number", "fabric_dev", "fabric_dev_sliding",
                                               "K0", "fabric_1", "fabric_2", "fabric_3",
                                               "fabric_sliding_1", "fabric_sliding_2",
                                               "fabric_sliding_3", "rose_cv",
-                                              "rose_cv_dissipation"}));
+                                              "rose_cv_dissipation", "gamma_xy",
+                                              "gamma_xz", "gamma_yz"}));
     const auto bare = StageSeriesCsv::columns(SeriesLayout{});
     // step,time; Z,Zm,sliding; the ledger; fabric_dev(_sliding); eigenvalues; rose c_v
     EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u + 6u + 2u);

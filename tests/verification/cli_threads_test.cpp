@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,58 @@ TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFiles) {
         ASSERT_TRUE(fs::exists(dir_ / "two" / name));
         EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
     }
+}
+
+// The same with a third stage that shears the cell in xy and yz (a tilt in z, across the
+// layers the pair chunks are cut from) under the stress servo.
+const std::string sheared_gas = std::string(parallel_gas) + R"(
+[[stages]]
+name = "shear"
+steps = 300
+output_interval = 50
+[stages.cell]
+x = { stress = "100 kPa" }
+y = { stress = "100 kPa" }
+z = { stress = "100 kPa" }
+xy = { strain_rate = "200 /s" }
+yz = { strain_rate = "-100 /s" }
+max_strain_rate = "50 /s"
+)";
+
+TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFilesWhileShearing) {
+    write("gas.toml", sheared_gas);
+    ASSERT_EQ(run("one", 1), 0) << slurp(dir_ / "one.log");
+    ASSERT_EQ(run("two", 2), 0) << slurp(dir_ / "two.log");
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_ / "one")) names.push_back(e.path().filename());
+    std::sort(names.begin(), names.end());
+    ASSERT_TRUE(std::find(names.begin(), names.end(), "shear.csv") != names.end());
+    for (const auto& name : names) {
+        SCOPED_TRACE(name);
+        ASSERT_TRUE(fs::exists(dir_ / "two" / name));
+        EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
+    }
+    // The cell did shear: gamma_xy grows at 200 /s between the stage's first and last rows.
+    std::istringstream series(slurp(dir_ / "one" / "shear.csv"));
+    std::string header, first_row, line, last;
+    std::getline(series, header);
+    std::getline(series, first_row);
+    while (std::getline(series, line)) last = line;
+    auto fields = [](const std::string& row) {
+        std::vector<std::string> out;
+        std::istringstream in(row);
+        for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+        return out;
+    };
+    const auto columns = fields(header), first = fields(first_row), final = fields(last);
+    auto change = [&](const char* name) {
+        const auto k = std::size_t(std::find(columns.begin(), columns.end(), name) - columns.begin());
+        return std::stod(final.at(k)) - std::stod(first.at(k));
+    };
+    const double gamma = change("gamma_xy");
+    EXPECT_GT(gamma, 0.0);
+    EXPECT_NEAR(gamma, 200.0 * change("time"), 1e-9 * gamma);
+    EXPECT_NEAR(change("gamma_yz"), -0.5 * gamma, 1e-9 * gamma);
 }
 
 TEST_F(CliThreads, ThreadCountMustBePositive) {

@@ -85,11 +85,8 @@ TEST_F(ExamplesRun, OedometerK0) {
 }
 
 // Paper 000: 300 of the 600 spheres in a cube of 12 mm / 2^(1/3) = 9.5 mm, the platen at
-// its 1 mm/s cap, to 0.1% axial strain. Disabled: the consolidation in six mesh walls does
-// not reach static equilibrium within the example's 300000 steps, at full size (unbalanced
-// force ratio 0.013 and kinetic/strain energy 0.005 at the end, limits 0.01 and 0.001) nor
-// reduced (where the kinetic/strain energy ratio reads infinite); exit status 3.
-TEST_F(ExamplesRun, DISABLED_Paper000CubeMeshWalls) {
+// its 1 mm/s cap, to 0.1% axial strain.
+TEST_F(ExamplesRun, Paper000CubeMeshWalls) {
     SmallExample cube{
         "paper000_cube_mesh_walls.toml",
         {"sample.gas.count=300", "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",

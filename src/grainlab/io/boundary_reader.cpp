@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/io/stl_reader.hpp"
 
 namespace grainlab::io {
@@ -27,8 +28,28 @@ boundary::WallServo read_servo(TableReader t) {
 }
 
 boundary::CellLoading read_cell_loading(TableReader t) {
-    t.accept_only({"x", "y", "z", "relaxation", "max_strain_rate"});
+    t.accept_only({"x", "y", "z", "xy", "xz", "yz", "yx", "zx", "zy", "relaxation",
+                   "max_strain_rate"});
     boundary::CellLoading c;
+    // The cell stays upper triangular (boundary/periodic_box.hpp): a lower entry would
+    // rotate it. Simple shear in a plane is the same deformation, bar a rigid rotation, as
+    // the upper entry of that plane.
+    for (const boundary::ShearPlane& plane : boundary::shear_planes)
+        if (t.has(plane.lower_name))
+            t.fail(plane.lower_name,
+                   fmt::format("an upper shear component: write {0} = {{ strain_rate = ... }} "
+                               "(v_x = rate y for xy: the cell's lower entries are zero)",
+                               plane.name),
+                   plane.lower_name);
+    for (int k = 0; k < 3; ++k) {
+        auto shear = t.optional_table(boundary::shear_planes[k].name);
+        if (!shear) continue;
+        shear->accept_only({"stress", "strain_rate"});
+        if (shear->has("stress"))
+            shear->fail("stress", "strain_rate: shear components are strain-rate controlled only",
+                        "stress");
+        c.shear_rate[k] = shear->quantity("strain_rate", dim::rate);
+    }
     const char* axes[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
         auto axis = t.optional_table(axes[a]);

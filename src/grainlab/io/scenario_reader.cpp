@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/boundary_reader.hpp"
@@ -373,13 +374,28 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                 s.mesh_servos.emplace_back(k, read_servo(*servo));
         servos->finish();
     }
-    if (auto cell = t.optional_table("cell")) s.cell = read_cell_loading(*cell);
+    if (auto cell = t.optional_table("cell")) {
+        s.cell = read_cell_loading(*cell);
+        // A tilt joins two periodic axes (boundary/periodic_box.hpp).
+        for (int k = 0; k < 3; ++k) {
+            const boundary::ShearPlane& plane = boundary::shear_planes[k];
+            if (s.cell->shear_rate[k] != 0.0 &&
+                !(scenario.box && scenario.box->periodic[plane.first_axis] &&
+                  scenario.box->periodic[plane.second_axis]))
+                cell->fail(plane.name,
+                           fmt::format("a box periodic along {} and {} (the cell's tilt {} "
+                                       "joins two periodic axes)",
+                                       "xyz"[plane.first_axis], "xyz"[plane.second_axis],
+                                       plane.name),
+                           "a box not periodic along both");
+        }
+    }
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
         s.protocol = Protocol::consolidation;
         if (s.cell)
             for (const auto& axis : s.cell->axes)
-                if (axis.mode != boundary::AxisControl::fixed)
+                if (axis.mode != boundary::AxisControl::fixed || s.cell->shear_rate != Vec3{})
                     t.fail("cell", "only relaxation and max_strain_rate with [stages.consolidate] "
                                    "(it loads the cell to its pressure on every axis)",
                            "an axis control");

@@ -59,6 +59,8 @@ std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
     // Appended after the columns earlier versions wrote, so readers by position still work.
     c.insert(c.end(), {"fabric_1", "fabric_2", "fabric_3", "fabric_sliding_1", "fabric_sliding_2",
                        "fabric_sliding_3", "rose_cv", "rose_cv_dissipation"});
+    // Engineering shear strains of the cell (boundaries.md), positive along the shear rate.
+    if (layout.stress) c.insert(c.end(), {"gamma_xy", "gamma_xz", "gamma_yz"});
     return c;
 }
 
@@ -99,6 +101,10 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
     for (double v : r.fabric) fmt::format_to(out, ",{}", v);
     for (double v : r.fabric_sliding) fmt::format_to(out, ",{}", v);
     fmt::format_to(out, ",{},{}", r.rose_cv, r.rose_cv_dissipation);
+    if (layout_.stress) {
+        const Vec3& gamma = o.strain.shear;
+        fmt::format_to(out, ",{},{},{}", gamma.x, gamma.y, gamma.z);
+    }
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
     written_.push_back(r);

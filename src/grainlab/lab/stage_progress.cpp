@@ -12,11 +12,11 @@
 namespace grainlab::lab {
 namespace {
 
-constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '2'};
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '3'};
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
 // these sizes stop the build until it is.
-static_assert(sizeof(engine::Observation) == 176, "list the new Observation field in visit_row");
+static_assert(sizeof(engine::Observation) == 200, "list the new Observation field in visit_row");
 static_assert(sizeof(io::SeriesRow) == 16 + sizeof(engine::Observation) +
                                            sizeof(energy::EnergyLedger) +
                                            sizeof(energy::WorkSplit) + 16 + 6 * 8 + 16,
@@ -59,6 +59,9 @@ void visit_row(Io& io, Row& r) {
     io(o.strain.normal.x);
     io(o.strain.normal.y);
     io(o.strain.normal.z);
+    io(o.strain.shear.x);
+    io(o.strain.shear.y);
+    io(o.strain.shear.z);
     io(r.ledger);
     io(r.work_split);
     io(r.fabric_dev);
