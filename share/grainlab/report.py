@@ -609,7 +609,26 @@ def critical_state(runs):
         result["reason"] = "fewer than two steady end points at distinct p'"
         return result
     result.update(fit_critical_state(points), fitted=True)
+    result["state_parameters"] = state_parameters(runs, result)
     return result
+
+
+def state_parameters(runs, line):
+    """psi0 = e0 - e_cs(p0) at the first row of each run's last shear stage (Been & Jefferies
+    1985; docs/theory/macro-parameters.md): < 0 denser than critical, > 0 looser."""
+    out = []
+    for run in runs:
+        stage = last_shear_stage(run)
+        if stage is None:
+            continue
+        s = run.series[stage]
+        if not s.has("void_ratio") or not s["p"][0] > 0:
+            continue
+        p0, e0 = float(s["p"][0]), float(s["void_ratio"][0])
+        e_cs = line["Gamma"] - line["lambda"] * math.log(p0 / line["reference_pressure"])
+        out.append({"folder": str(run.folder), "stage": stage, "p0": p0, "e0": e0,
+                    "psi0": e0 - e_cs})
+    return out
 
 
 def figure_critical_state(result):
@@ -746,8 +765,12 @@ def critical_state_html(result, figure):
     rows = [("M", result["M"]), ("Gamma (p_ref = 1 kPa)", result["Gamma"]),
             ("lambda", result["lambda"]), ("R² of e – ln p′", result["r_squared_void_ratio"]),
             ("end points", len(result["points"]))]
+    psi_rows = [(f"ψ0 of {pt['folder']} ({pt['stage']}: e0 = {pt['e0']:.4g}, "
+                 f"p′0 = {pt['p0'] * 1e-3:.4g} kPa)", pt["psi0"])
+                for pt in result.get("state_parameters", [])]
     return ("<h2>Critical state</h2>" + table_html(rows) + figure_html(figure) +
-            excluded_html(result))
+            ("<h3>State parameter at the start of shearing</h3>" + table_html(psi_rows)
+             if psi_rows else "") + excluded_html(result))
 
 
 def excluded_html(result):

@@ -246,6 +246,16 @@ TEST_F(Report, FitsTheCriticalStateLineToSteadyEndPoints) {
     EXPECT_EQ(csl.at("points").size(), 3u);
     ASSERT_EQ(csl.at("excluded").size(), 1u);
     EXPECT_EQ(fs::path(csl.at("excluded")[0].at("folder").get<std::string>()).filename(), "rising");
+    // psi0 = e0 - e_cs(p0): 0 on the line; the rising test at e = 0.5, p' = 200 kPa lies
+    // 0.5 - (0.9 - 0.03 ln 200) = -0.2410 below it (denser than critical).
+    const json& psi = csl.at("state_parameters");
+    ASSERT_EQ(psi.size(), 4u);
+    for (const json& pt : psi) {
+        const double expected = fs::path(pt.at("folder").get<std::string>()).filename() == "rising"
+                                    ? 0.5 - (Gamma - lambda * std::log(200.0))
+                                    : 0.0;
+        EXPECT_NEAR(pt.at("psi0").get<double>(), expected, 1e-12) << pt.dump();
+    }
     const std::string html = slurp(dir_ / "csl/report.html");
     EXPECT_NE(html.find("<th>M</th><td>1.2</td>"), std::string::npos);
     EXPECT_TRUE(fs::exists(dir_ / "csl/report/critical_state.png"));
