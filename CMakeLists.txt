@@ -64,6 +64,8 @@ set_source_files_properties(src/grainlab/report/report_command.cpp PROPERTIES CO
   "GRAINLAB_REPORT_SCRIPT_SOURCE=\"${CMAKE_SOURCE_DIR}/share/grainlab/report.py\";GRAINLAB_REPORT_SCRIPT_INSTALLED=\"${CMAKE_INSTALL_DATADIR}/grainlab/report.py\";GRAINLAB_PYTHON=\"${GRAINLAB_PYTHON}\"")
 install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
+install(FILES share/grainlab/report_runs.py share/grainlab/report_critical_state.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 
 enable_testing()
 find_package(GTest REQUIRED)

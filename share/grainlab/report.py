@@ -20,7 +20,7 @@ import html
 import json
 import math
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 EXIT_BAD_INPUT = 2
@@ -38,6 +38,10 @@ try:
 except ImportError as error:
     missing_module(error)
 plt = None  # matplotlib.pyplot, imported once the arguments are known to be good (~1 s)
+
+# The modules next to this script (Python puts the script's folder first on the path).
+from report_critical_state import REFERENCE_PRESSURE, critical_state  # noqa: E402
+from report_runs import BadInput, Series, read_run, run_labels  # noqa: E402
 
 
 def import_pyplot():
@@ -58,131 +62,7 @@ LEDGER_TERMS = ["W_boundary", "W_gravity", "E_kin_t", "E_kin_r", "E_strain_n", "
 # it (it starts at zero), paper 002 Fig 5.
 ERROR_DENOMINATOR_FLOOR = 1e-3
 # Steady state at the end of a shear stage, as analysis/steady_state.hpp defines it.
-STEADY_WINDOW_AXIAL_STRAIN = 0.05
-STEADY_MAX_STRESS_RATIO_CHANGE = 0.02
-STEADY_MAX_DILATANCY_RATE = 0.02
-SHEAR_MIN_STRESS_RATIO = 0.1  # a stage reaching this eta is a shear stage
-REFERENCE_PRESSURE = 1000.0  # Pa, p_ref of Gamma (analysis/critical_state_line.hpp)
 LINE_STYLES = ["-", "--", ":", "-."]
-
-
-class BadInput(Exception):
-    """An argument the report cannot use; the message names the path."""
-
-
-# ---------------------------------------------------------------------------------------------
-# Reading run folders
-
-@dataclass
-class Series:
-    """The time series of one stage of one run: named columns of equal length."""
-    columns: dict
-    partial: bool
-
-    def has(self, name):
-        return name in self.columns and np.isfinite(self.columns[name]).any()
-
-    def __getitem__(self, name):
-        return self.columns[name]
-
-    def __len__(self):
-        return len(self.columns.get("step", []))
-
-
-@dataclass
-class Run:
-    folder: Path
-    label: str
-    summary: dict
-    series: dict = field(default_factory=dict)   # stage name -> Series, in stage order
-    results: dict = field(default_factory=dict)  # stage name -> summary stage entry
-    work: dict = field(default_factory=dict)     # stage name -> Series of <stage>_work.csv
-    notes: list = field(default_factory=list)
-
-    @property
-    def complete(self):
-        return self.summary.get("status") == "complete" and not any(
-            s.partial for s in self.series.values())
-
-
-def read_table(path):
-    """Columns of a CSV as float arrays; a row cut short by an interrupted write is dropped."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        return {}
-    header, values = rows[0], []
-    for row in rows[1:]:
-        try:
-            if len(row) == len(header):
-                values.append([float(cell) for cell in row])
-        except ValueError:
-            continue
-    data = np.array(values, dtype=float).reshape(len(values), len(header))
-    return {name: data[:, k] for k, name in enumerate(header)}
-
-
-def stage_names(summary, folder):
-    """Stage names in run order: completed, scheduled (scenario echo), then stray partials."""
-    names = [s.get("name") for s in summary.get("stages", [])]
-    names += [s.get("name") for s in summary.get("scenario", {}).get("stages", [])
-              if isinstance(s, dict)]
-    names.append(summary.get("failed_stage"))
-    names += sorted(p.name[:-len(".csv.partial")] for p in folder.glob("*.csv.partial")
-                    if not p.name.startswith("sample-"))
-    return [n for k, n in enumerate(names) if isinstance(n, str) and n and n not in names[:k]]
-
-
-def read_run(folder, label):
-    if not folder.is_dir():
-        raise BadInput(f"{folder}: no such folder")
-    summary_path = folder / "summary.json"
-    if not summary_path.is_file():
-        raise BadInput(f"{summary_path}: no summary.json (is this a grainlab run folder?)")
-    try:
-        summary = json.loads(summary_path.read_text())
-    except (OSError, ValueError) as e:
-        raise BadInput(f"{summary_path}: cannot read it: {e}") from e
-    if not isinstance(summary, dict):
-        raise BadInput(f"{summary_path}: not a grainlab summary (expected a JSON object)")
-    run = Run(folder, label, summary)
-    run.results = {s["name"]: s for s in summary.get("stages", []) if isinstance(s, dict)
-                   and "name" in s}
-    if summary.get("status") != "complete":
-        reason = summary.get("error", "the run did not finish")
-        run.notes.append(f"run status '{summary.get('status', 'unknown')}': {reason}")
-    for name in stage_names(summary, folder):
-        add_stage_series(run, name)
-    return run
-
-
-def add_stage_series(run, name):
-    complete, partial = run.folder / f"{name}.csv", run.folder / f"{name}.csv.partial"
-    path = complete if complete.is_file() else partial if partial.is_file() else None
-    if path is None:
-        run.notes.append(f"stage '{name}': no time series (the stage did not start)")
-        return
-    try:
-        columns = read_table(path)
-    except (OSError, ValueError) as e:
-        run.notes.append(f"stage '{name}': {path.name} unreadable ({e})")
-        return
-    run.series[name] = Series(columns, partial=path is partial)
-    work = run.folder / f"{name}_work.csv"
-    if work.is_file():
-        try:
-            run.work[name] = Series(read_table(work), partial=False)
-        except (OSError, ValueError) as e:
-            run.notes.append(f"stage '{name}': {work.name} unreadable ({e})")
-    if path is partial:
-        run.notes.append(f"stage '{name}': partial time series ({path.name}, "
-                         f"{len(run.series[name])} rows), the stage did not finish")
-
-
-def run_labels(folders):
-    """Folder names, or their full paths where two names clash."""
-    names = [f.resolve().name or str(f) for f in folders]
-    return [n if names.count(n) == 1 else str(f) for n, f in zip(names, folders)]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -536,99 +416,6 @@ def figure_rose(path):
             ax.set_title(f"{plane[0]}–{plane[1]}: {legend}", fontsize="small")
             ax.set_yticklabels([])
     return fig
-
-
-# ---------------------------------------------------------------------------------------------
-# Critical state: end points of the last shear stage of each run, and the fitted line.
-
-def last_shear_stage(run):
-    for name in reversed(list(run.series)):
-        s = run.series[name]
-        if s.has("eta") and s.has("axial_strain") and np.nanmax(np.abs(s["eta"])) >= \
-                SHEAR_MIN_STRESS_RATIO:
-            return name
-    return None
-
-
-def fitted_slope(x, y):
-    if np.ptp(x) <= 0:
-        return math.inf
-    return float(np.polyfit(x, y, 1)[0])
-
-
-def end_point(run):
-    """(stage, {p, q, e, steady, ...}) at the end of the run's last shear stage, or None."""
-    stage = last_shear_stage(run)
-    if stage is None:
-        return None
-    s = run.series[stage]
-    ea = s["axial_strain"]
-    window = ea >= ea[-1] - STEADY_WINDOW_AXIAL_STRAIN
-    long_enough = np.ptp(ea) >= STEADY_WINDOW_AXIAL_STRAIN and window.sum() >= 2
-    stress_change = fitted_slope(ea[window], s["eta"][window]) * STEADY_WINDOW_AXIAL_STRAIN
-    dilatancy = fitted_slope(ea[window], s["eps_v"][window]) if s.has("eps_v") else math.inf
-    steady = bool(long_enough and not s.partial
-                  and abs(stress_change) <= STEADY_MAX_STRESS_RATIO_CHANGE
-                  and abs(dilatancy) <= STEADY_MAX_DILATANCY_RATE)
-    point = {"folder": str(run.folder), "stage": stage, "steady_state": steady,
-             "stress_ratio_change": stress_change, "dilatancy_rate": dilatancy,
-             "p": float(np.mean(s["p"][window])), "q": float(np.mean(s["q"][window]))}
-    if s.has("void_ratio"):
-        point["void_ratio"] = float(np.mean(s["void_ratio"][window]))
-    return point
-
-
-def fit_critical_state(points):
-    """q = M p' through the origin; e = Gamma - lambda ln(p'/p_ref) by least squares."""
-    p = np.array([pt["p"] for pt in points])
-    q = np.array([pt["q"] for pt in points])
-    e = np.array([pt["void_ratio"] for pt in points])
-    log_p = np.log(p / REFERENCE_PRESSURE)
-    slope, intercept = np.polyfit(log_p, e, 1)
-    residual = e - (intercept + slope * log_p)
-    spread = np.sum((e - e.mean()) ** 2)
-    return {"M": float(np.dot(p, q) / np.dot(p, p)), "Gamma": float(intercept),
-            "lambda": float(-slope), "reference_pressure": REFERENCE_PRESSURE,
-            "r_squared_void_ratio": float(1 - np.sum(residual ** 2) / spread) if spread > 0
-            else 1.0}
-
-
-def critical_state(runs):
-    points, excluded = [], []
-    for run in runs:
-        point = end_point(run)
-        if point is None:
-            excluded.append({"folder": str(run.folder), "reason": "no shear stage"})
-        elif not point["steady_state"] or "void_ratio" not in point or point["p"] <= 0:
-            excluded.append({**point, "reason": "the last shear stage does not end at a "
-                             "steady state" if not point["steady_state"] else "no void ratio"})
-        else:
-            points.append(point)
-    result = {"points": points, "excluded": excluded, "fitted": False}
-    if len({round(pt["p"], 6) for pt in points}) < 2:
-        result["reason"] = "fewer than two steady end points at distinct p'"
-        return result
-    result.update(fit_critical_state(points), fitted=True)
-    result["state_parameters"] = state_parameters(runs, result)
-    return result
-
-
-def state_parameters(runs, line):
-    """psi0 = e0 - e_cs(p0) at the first row of each run's last shear stage (Been & Jefferies
-    1985; docs/theory/macro-parameters.md): < 0 denser than critical, > 0 looser."""
-    out = []
-    for run in runs:
-        stage = last_shear_stage(run)
-        if stage is None:
-            continue
-        s = run.series[stage]
-        if not s.has("void_ratio") or not s["p"][0] > 0:
-            continue
-        p0, e0 = float(s["p"][0]), float(s["void_ratio"][0])
-        e_cs = line["Gamma"] - line["lambda"] * math.log(p0 / line["reference_pressure"])
-        out.append({"folder": str(run.folder), "stage": stage, "p0": p0, "e0": e0,
-                    "psi0": e0 - e_cs})
-    return out
 
 
 def figure_critical_state(result):
