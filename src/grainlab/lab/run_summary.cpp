@@ -92,23 +92,29 @@ std::string RunSummary::complete() const {
     return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-std::string RunSummary::failed(std::string_view message, int exit_status,
-                               std::string_view stage) const {
+json RunSummary::ended_early(const char* status, std::string_view message, int exit_status,
+                             std::string_view stage) const {
     json out = head_;
-    out["status"] = "failed";
+    out["status"] = status;
     out["exit_status"] = exit_status;
     out["error"] = std::string(message);
     if (!stage.empty()) out["failed_stage"] = std::string(stage);
     out["stages"] = stages_;  // the stages that completed
     out["scenario"] = echo_;
-    return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+    return out;
+}
+
+std::string RunSummary::failed(std::string_view message, int exit_status,
+                               std::string_view stage) const {
+    return ended_early("failed", message, exit_status, stage)
+               .dump(2, ' ', false, json::error_handler_t::replace) +
+           "\n";
 }
 
 std::string RunSummary::interrupted(std::string_view message, int exit_status,
                                     std::string_view stage, const std::string& scenario_path,
                                     long long resume_stage_steps) const {
-    json out = json::parse(failed(message, exit_status, stage));
-    out["status"] = "interrupted";
+    json out = ended_early("interrupted", message, exit_status, stage);
     out["resume_stage"] = std::string(stage);
     if (resume_stage_steps > 0) out["resume_stage_steps"] = resume_stage_steps;
     out["scenario_path"] = scenario_path;

@@ -34,6 +34,10 @@ class RunSummary {
     void add_completed_stages(const nlohmann::ordered_json& stages);
 
   private:
+    // The summary of a run that did not complete: its status, the error and the stages done.
+    nlohmann::ordered_json ended_early(const char* status, std::string_view message,
+                                       int exit_status, std::string_view stage) const;
+
     nlohmann::ordered_json head_ = nlohmann::ordered_json::object();
     nlohmann::ordered_json stages_ = nlohmann::ordered_json::array();
     nlohmann::ordered_json echo_;
