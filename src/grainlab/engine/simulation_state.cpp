@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "grainlab/engine/simulation.hpp"
+#include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/engine/state_archive.hpp"
 
 namespace grainlab::engine {
@@ -111,18 +112,7 @@ void transfer(Io& io, ContactTally& t) {
 
 template <class Io>
 void transfer(Io& io, Observation& o) {
-    io(o.contacts);
-    io(o.coordination);
-    io(o.mechanical_coordination);
-    io(o.sliding_fraction);
-    io(o.mean_normal_force);
-    io(o.unbalanced_force_ratio);
-    io(o.kinetic_energy_mechanical);
-    io(o.has_stress);
-    io(o.volume);
-    io(o.stress);
-    io(o.void_ratio);
-    io(o.strain);
+    visit_observation_fields(io, o);
 }
 
 template <class Io>

@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "grainlab/core/errors.hpp"
+#include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
 
 namespace grainlab::lab {
@@ -15,8 +16,8 @@ namespace {
 constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '3'};
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
-// these sizes stop the build until it is.
-static_assert(sizeof(engine::Observation) == 200, "list the new Observation field in visit_row");
+// this size stops the build until it is (the Observation is checked where its fields are
+// listed, engine/observation_fields.hpp).
 static_assert(sizeof(io::SeriesRow) == 16 + sizeof(engine::Observation) +
                                            sizeof(energy::EnergyLedger) +
                                            sizeof(energy::WorkSplit) + 16 + 6 * 8 + 16,
@@ -38,30 +39,13 @@ struct Reader {
     }
 };
 
-// Every field of a row, member by member (the Observation has padding after has_stress; the
-// ledger and the work split are all doubles).
+// Every field of a row, member by member (the Observation has padding after has_stress,
+// engine/observation_fields.hpp; the ledger and the work split are all doubles).
 template <class Io, class Row>
 void visit_row(Io& io, Row& r) {
     io(r.step);
     io(r.time);
-    auto& o = r.observation;
-    io(o.contacts);
-    io(o.coordination);
-    io(o.mechanical_coordination);
-    io(o.sliding_fraction);
-    io(o.mean_normal_force);
-    io(o.unbalanced_force_ratio);
-    io(o.kinetic_energy_mechanical);
-    io(o.has_stress);
-    io(o.volume);
-    io(o.stress);
-    io(o.void_ratio);
-    io(o.strain.normal.x);
-    io(o.strain.normal.y);
-    io(o.strain.normal.z);
-    io(o.strain.shear.x);
-    io(o.strain.shear.y);
-    io(o.strain.shear.z);
+    engine::visit_observation_fields(io, r.observation);
     io(r.ledger);
     io(r.work_split);
     io(r.fabric_dev);
