@@ -20,6 +20,23 @@ inline std::string soft_sand_scenario_head(int seed = 3, double friction = 0.3) 
            elastic + "friction = 0.0\n";
 }
 
+// A periodic cube [0, side]^3 with a random gas of `count` spheres of a narrow sand grading
+// (d50 = 1.2 mm, Cu = 1.5).
+inline std::string periodic_sand_gas(const std::string& side, int count) {
+    return "\n[box]\nmin = [0, 0, 0]\nmax = [\"" + side + "\", \"" + side + "\", \"" + side +
+           "\"]\n\n[sample.gas]\ncount = " + std::to_string(count) +
+           "\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
+}
+
+// A stage "consolidate" that loads the periodic cell isotropically to 100 kPa with the
+// preparation friction `mu_prep`, at most `steps` per equilibrium.
+inline std::string cell_consolidation(double mu_prep, long long steps = 200000) {
+    return "\n[[stages]]\nname = \"consolidate\"\nsteps = " + std::to_string(steps) +
+           "\noutput_interval = 500\n[stages.cell]\nmax_strain_rate = \"40 /s\"\n"
+           "[stages.consolidate]\npressure = \"100 kPa\"\nfriction = " +
+           std::to_string(mu_prep) + "\n";
+}
+
 // A cube [0, side]^3 in six plane walls of material "wall"; the upper wall of each axis
 // (maxx, maxy, maxz) has a servo at `servo`.
 inline std::string servo_wall_cube(const std::string& side = "12 mm",

@@ -16,24 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string scenario = grainlab::testing::soft_sand_scenario_head() + R"(
-[box]
-min = [0, 0, 0]
-max = ["12 mm", "12 mm", "12 mm"]
-
-[sample.gas]
-count = 300
-grading = { d50 = "1.2 mm", cu = 1.5 }
-
-[[stages]]
-name = "consolidate"
-steps = 100000
-output_interval = 500
-[stages.cell]
-max_strain_rate = "40 /s"
-[stages.consolidate]
-pressure = "100 kPa"
-friction = 0.1
+const std::string scenario = grainlab::testing::soft_sand_scenario_head() +
+                             grainlab::testing::periodic_sand_gas("12 mm", 300) +
+                             grainlab::testing::cell_consolidation(0.1, 100000) + R"(
 
 [[stages]]
 name = "shear"

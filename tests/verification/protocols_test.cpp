@@ -23,28 +23,9 @@ using grainlab::testing::SeriesCsv;
 
 const std::string materials = grainlab::testing::soft_sand_scenario_head();
 
-const std::string cell = R"(
-[box]
-min = [0, 0, 0]
-max = ["14 mm", "14 mm", "14 mm"]
+const std::string cell = grainlab::testing::periodic_sand_gas("14 mm", 500);
 
-[sample.gas]
-count = 500
-grading = { d50 = "1.2 mm", cu = 1.5 }
-)";
-
-std::string consolidate(double mu_prep) {
-    return R"(
-[[stages]]
-name = "consolidate"
-steps = 200000
-output_interval = 500
-[stages.cell]
-max_strain_rate = "40 /s"
-[stages.consolidate]
-pressure = "100 kPa"
-friction = )" + std::to_string(mu_prep) + "\n";
-}
+std::string consolidate(double mu_prep) { return grainlab::testing::cell_consolidation(mu_prep); }
 
 // An axial test along z at `rate` (4 /s: inertia number about 8e-4 at 100 kPa) to `strain`.
 std::string axial(const std::string& protocol, double strain, const std::string& rate = "4 /s") {

@@ -21,29 +21,10 @@ namespace {
 using json = nlohmann::json;
 using grainlab::testing::SeriesCsv;
 
-const std::string cell_sample = grainlab::testing::soft_sand_scenario_head() + R"(
-[box]
-min = [0, 0, 0]
-max = ["12 mm", "12 mm", "12 mm"]
+const std::string cell_sample =
+    grainlab::testing::soft_sand_scenario_head() + grainlab::testing::periodic_sand_gas("12 mm", 300);
 
-[sample.gas]
-count = 300
-grading = { d50 = "1.2 mm", cu = 1.5 }
-)";
-
-std::string consolidate(double mu_prep) {
-    return R"(
-[[stages]]
-name = "consolidate"
-steps = 200000
-output_interval = 500
-[stages.cell]
-max_strain_rate = "40 /s"
-[stages.consolidate]
-pressure = "100 kPa"
-friction = )" +
-           std::to_string(mu_prep) + "\n";
-}
+std::string consolidate(double mu_prep) { return grainlab::testing::cell_consolidation(mu_prep); }
 
 // A drained test at 100 kPa and 4 /s (inertia number about 8e-4); `loading` and `stop` are
 // the extra lines of [stages.loading] and [stages.stop].
