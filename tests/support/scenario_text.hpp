@@ -28,11 +28,15 @@ inline std::string periodic_sand_gas(const std::string& side, int count) {
            "\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
 }
 
-// A stage "consolidate" that loads the periodic cell isotropically to 100 kPa with the
-// preparation friction `mu_prep`, at most `steps` per equilibrium.
-inline std::string cell_consolidation(double mu_prep, long long steps = 200000) {
+// A stage "consolidate" that loads the sample isotropically to 100 kPa with the preparation
+// friction `mu_prep`, at most `steps` per equilibrium: by the periodic cell (its strain rate
+// capped at 40 /s) or by the scenario's servo walls.
+enum class Loader { cell, servo_walls };
+inline std::string consolidation_stage(double mu_prep, long long steps = 200000,
+                                       Loader loader = Loader::cell) {
     return "\n[[stages]]\nname = \"consolidate\"\nsteps = " + std::to_string(steps) +
-           "\noutput_interval = 500\n[stages.cell]\nmax_strain_rate = \"40 /s\"\n"
+           "\noutput_interval = 500\n" +
+           (loader == Loader::cell ? "[stages.cell]\nmax_strain_rate = \"40 /s\"\n" : "") +
            "[stages.consolidate]\npressure = \"100 kPa\"\nfriction = " +
            std::to_string(mu_prep) + "\n";
 }

@@ -98,15 +98,9 @@ TEST_F(Consolidation, ServoWallsReachP0Isotropically) {
 count = 500
 grading = { d50 = "1.2 mm", cu = 1.5 }
 )";
-    const auto o = run("walls", materials + walls + R"(
-[[stages]]
-name = "consolidate"
-steps = 200000
-output_interval = 500
-[stages.consolidate]
-pressure = "100 kPa"
-friction = 0.1
-)");
+    const auto o = run("walls", materials + walls +
+                                    grainlab::testing::consolidation_stage(
+                                        0.1, 200000, grainlab::testing::Loader::servo_walls));
     expect_isotropic_at(o, "walls", 1e5);
 }
 

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 const std::string scenario = grainlab::testing::soft_sand_scenario_head() +
                              grainlab::testing::periodic_sand_gas("12 mm", 300) +
-                             grainlab::testing::cell_consolidation(0.1, 100000) + R"(
+                             grainlab::testing::consolidation_stage(0.1, 100000) + R"(
 
 [[stages]]
 name = "shear"

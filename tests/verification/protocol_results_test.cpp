@@ -15,15 +15,9 @@ namespace {
 
 using json = nlohmann::json;
 
-const std::string consolidate = R"(
-[[stages]]
-name = "consolidate"
-steps = 200000
-output_interval = 500
-[stages.consolidate]
-pressure = "100 kPa"
-friction = 0.1
-)";
+// Loaded by the cylinder's servo walls.
+const std::string consolidate = grainlab::testing::consolidation_stage(
+    0.1, 200000, grainlab::testing::Loader::servo_walls);
 
 class ProtocolResults : public grainlab::testing::ScratchDirTest {
   protected:
@@ -38,17 +32,9 @@ class ProtocolResults : public grainlab::testing::ScratchDirTest {
 };
 
 TEST_F(ProtocolResults, ProbesAndOedometerInThePeriodicCell) {
-    const json s = run("cell", grainlab::testing::soft_sand_scenario_head() + R"(
-[box]
-min = [0, 0, 0]
-max = ["14 mm", "14 mm", "14 mm"]
-
-[sample.gas]
-count = 500
-grading = { d50 = "1.2 mm", cu = 1.5 }
-)" + consolidate + R"(
-[stages.cell]
-max_strain_rate = "40 /s"
+    const json s = run("cell", grainlab::testing::soft_sand_scenario_head() +
+                                   grainlab::testing::periodic_sand_gas("14 mm", 500) +
+                                   grainlab::testing::consolidation_stage(0.1) + R"(
 
 [[stages]]
 name = "shear_probe"

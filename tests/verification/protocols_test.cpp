@@ -25,7 +25,7 @@ const std::string materials = grainlab::testing::soft_sand_scenario_head();
 
 const std::string cell = grainlab::testing::periodic_sand_gas("14 mm", 500);
 
-std::string consolidate(double mu_prep) { return grainlab::testing::cell_consolidation(mu_prep); }
+std::string consolidate(double mu_prep) { return grainlab::testing::consolidation_stage(mu_prep); }
 
 // An axial test along z at `rate` (4 /s: inertia number about 8e-4 at 100 kPa) to `strain`.
 std::string axial(const std::string& protocol, double strain, const std::string& rate = "4 /s") {
@@ -97,8 +97,9 @@ TEST_F(Protocols, CubeOfServoWallsRunsADrainedTest) {
     const std::string gas = "\n[sample.gas]\ncount = 500\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
     // Slower than in the cell: the walls' stress departs from the Love-Weber stress by the
     // particles' inertia, about 1.2% at 2 /s on this sample.
-    std::string stages = consolidate(0.1) + axial("drained_triaxial", 0.03, "1 /s");
-    stages.replace(stages.find("[stages.cell]\nmax_strain_rate = \"40 /s\"\n"), 40, "");
+    const std::string stages =
+        grainlab::testing::consolidation_stage(0.1, 200000, grainlab::testing::Loader::servo_walls) +
+        axial("drained_triaxial", 0.03, "1 /s");
     const auto rows = run("cube", materials + walls + gas + stages);
     // The walls' stress is noisy row to row on 500 spheres: judged on the mean of the test.
     double sx = 0.0, sy = 0.0;

@@ -24,7 +24,7 @@ using grainlab::testing::SeriesCsv;
 const std::string cell_sample =
     grainlab::testing::soft_sand_scenario_head() + grainlab::testing::periodic_sand_gas("12 mm", 300);
 
-std::string consolidate(double mu_prep) { return grainlab::testing::cell_consolidation(mu_prep); }
+std::string consolidate(double mu_prep) { return grainlab::testing::consolidation_stage(mu_prep); }
 
 // A drained test at 100 kPa and 4 /s (inertia number about 8e-4); `loading` and `stop` are
 // the extra lines of [stages.loading] and [stages.stop].
