@@ -382,17 +382,27 @@ TEST(MeshWall, CubeOfServoMeshFacesReaches100kPaWithAClosedLedger) {
     MeshCube cube = mesh_cube(target);
     engine::Simulation& sim = cube.sim;
     const std::size_t servos[] = {1, 3, 5}, top = 5;
-    bool reached = false;
-    for (int k = 0; k < 80000 && !reached; ++k) {
-        sim.step();
-        if (k % 100) continue;
-        // At rest: translational energy only (rattlers touching frictionless walls alone
-        // keep the spin they had, which loads nothing).
-        reached = sim.ledger().E_kin_t < 1e-4 * sim.ledger().stored();
-        for (std::size_t w : servos)
-            reached = reached && std::abs(servo_stress(sim, w) / target - 1.0) < 0.005;
-    }
-    ASSERT_TRUE(reached);
+    auto settle = [&] {
+        for (int k = 0; k < 80000; ++k) {
+            sim.step();
+            if (k % 100) continue;
+            // At rest: translational energy only (rattlers touching frictionless walls alone
+            // keep the spin they had, which loads nothing).
+            bool reached = sim.ledger().E_kin_t < 1e-4 * sim.ledger().stored();
+            for (std::size_t w : servos)
+                reached = reached && std::abs(servo_stress(sim, w) / target - 1.0) < 0.005;
+            if (reached) return true;
+        }
+        return false;
+    };
+    // Packed dense with a preparation friction of 0.1, then settled with the grains' 0.3, as
+    // in servo_walls_test.cpp, so that the shear does not collapse a loose structure.
+    auto preparation = soft_materials();
+    preparation[0].friction = 0.1;
+    sim.set_materials(preparation);
+    ASSERT_TRUE(settle());
+    sim.set_materials(soft_materials());
+    ASSERT_TRUE(settle());
     for (std::size_t w : servos) {
         EXPECT_NEAR(servo_stress(sim, w) / target, 1.0, 0.01);
         // Both triangles of every face carry contacts: the area in contact is the face.
@@ -430,7 +440,7 @@ TEST(MeshWall, CubeOfServoMeshFacesReaches100kPaWithAClosedLedger) {
     EXPECT_GT(servo_stress(sim, top), 1.1 * target);  // a deviator builds up
     EXPECT_LT(worst_hold, 0.01);
     EXPECT_GT(sim.ledger().W_boundary, 0.0);
-    EXPECT_LT(worst_error / sim.ledger().W_boundary, 1e-5);
+    EXPECT_LT(worst_error / sim.ledger().W_boundary, 1e-6);
 }
 
 }  // namespace

@@ -1,10 +1,13 @@
-// Issue 3 test 3 for wall-bounded samples: stress servos reach 100 kPa and 1 MPa within 1%
-// and hold them within 1% while the sample is compressed axially at a constant platen
-// velocity: a cube in six plane walls (three fixed, three servo, paper 000) and a cylinder
-// with platens and a radial servo wall (paper 001). The ledger closes through the shear.
+// Issue 3 tests 2 and 3 for wall-bounded samples: stress servos reach 100 kPa and 1 MPa
+// within 1% and hold them within 1% while the sample is compressed axially at a constant
+// platen velocity, and the ledger closes to 1e-6 of the boundary work through the isotropic
+// and the axial compression: a cube in six plane walls (three fixed, three servo, paper 000)
+// and a cylinder with platens and a radial servo wall (paper 001).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/time_step.hpp"
@@ -105,24 +108,71 @@ double axial_stress(const engine::Simulation& sim, std::size_t axial) {
     return wall.compression_force(sim.plane_walls().force[axial]) / *sim.geometry().face_area(2);
 }
 
-// `balance_tolerance`: 1e-6 of the stage's boundary work for the cylinder; the cube measures
-// about 7e-6 at 1 MPa (its corner particles make and break contacts with the servo walls as
-// they follow the load, each event a truncation error of the explicit step) and is held
-// to 1e-5 until that is improved.
-void check_servo(Rig rig, double target, double balance_tolerance) {
+void set_targets(engine::Simulation& sim, double target) {
+    for (auto& w : sim.walls())
+        if (w.servo.active) w.servo.target_stress = target;
+    for (auto& c : sim.cylinders()) c.servo.target_stress = target;
+}
+
+// The largest |energy_error| seen while a stage runs, over the boundary work at its end
+// (paper 002 eq 12 with the walls' work, eq 5). The work of a stage starts at zero, so a
+// ratio to the work done so far is meaningless in its first steps (as paper 002 notes of its
+// Fig. 5); the stage's own work is the scale.
+struct StageBalance {
+    double worst_error = 0.0;
+    void watch(const energy::EnergyLedger& l) {
+        worst_error = std::max(worst_error, std::abs(l.error()));
+    }
+    double relative(const energy::EnergyLedger& l) const { return worst_error / l.W_boundary; }
+};
+
+// Steps until every servo is within 0.5% of `target` and the translational kinetic energy
+// is below `rest` of the stored energy (rattlers touching frictionless walls alone keep the
+// spin they had, which loads nothing). False when `max_steps` pass first.
+bool consolidate(Rig& rig, double target, double rest, int max_steps, StageBalance& balance) {
     auto& sim = rig.sim;
-    // Consolidate until every servo is within 0.5% and the sample is at rest.
-    bool reached = false;
-    for (int k = 0; k < 80000 && !reached; ++k) {
+    for (int k = 0; k < max_steps; ++k) {
         sim.step();
+        balance.watch(sim.ledger());
         if (k % 100) continue;
-        reached = std::abs(axial_stress(sim, rig.axial_wall) / target - 1.0) < 0.005 &&
-                  sim.ledger().kinetic() < 1e-4 * sim.ledger().stored();
+        bool reached = std::abs(axial_stress(sim, rig.axial_wall) / target - 1.0) < 0.005 &&
+                       sim.ledger().E_kin_t < rest * sim.ledger().stored();
         for (double s : lateral_stresses(sim, rig.axial_wall))
             reached = reached && std::abs(s / target - 1.0) < 0.005;
+        if (reached) return true;
     }
-    ASSERT_TRUE(reached);
-    // Drained compression: the platen moves at a constant velocity, the lateral servos hold.
+    return false;
+}
+
+// Issue 3 tests 2 and 3 on one sample, as a laboratory sample is tested: the gas is first
+// packed dense at half the target with a preparation friction of 0.1, then brought to rest
+// there with the grains' friction 0.3 (not judged). Then, with local damping, each stage with
+// its ledger reset:
+// 1. an isotropic compression to the target by the servos (capped at 0.01 m/s, a strain rate
+//    of about 0.5 /s) until the sample is at rest;
+// 2. a drained axial compression to 1% at a constant platen velocity while the lateral
+//    servos hold the target.
+// Each stage keeps |energy_error| below 1e-6 of its boundary work.
+void check_servo(Rig rig, double target) {
+    auto& sim = rig.sim;
+    const auto test_materials = sim.materials();
+    auto preparation = test_materials;
+    preparation[0].friction = 0.1;
+    sim.set_materials(preparation);
+    set_targets(sim, 0.5 * target);
+    StageBalance unjudged;
+    ASSERT_TRUE(consolidate(rig, 0.5 * target, 1e-3, 80000, unjudged));
+
+    sim.set_materials(test_materials);
+    ASSERT_TRUE(consolidate(rig, 0.5 * target, 1e-4, 80000, unjudged));  // at rest
+    sim.reset_ledger();
+    set_targets(sim, target);
+    for (auto& w : sim.walls()) w.servo.max_speed = 0.01;
+    for (auto& c : sim.cylinders()) c.servo.max_speed = 0.01;
+    StageBalance isotropic;
+    ASSERT_TRUE(consolidate(rig, target, 1e-4, 80000, isotropic));
+    EXPECT_LT(isotropic.relative(sim.ledger()), 1e-6) << "isotropic compression";
+
     // A stiffer servo during shear keeps the lateral stress within 1% on this small sample.
     for (auto& w : sim.walls()) w.servo.relaxation = 0.8;
     for (auto& c : sim.cylinders()) c.servo.relaxation = 0.8;
@@ -133,11 +183,13 @@ void check_servo(Rig rig, double target, double balance_tolerance) {
     const double height = *sim.geometry().extent[2];
     // The lateral stress is judged as the output rows report it: averaged over blocks of
     // 100 steps (the wall forces of a 512-particle sample fluctuate by ~1% step to step).
-    double worst = 0.0, worst_error = 0.0;
+    double worst = 0.0;
     std::vector<double> block;
     int in_block = 0;
+    StageBalance shear;
     while (*sim.geometry().extent[2] > 0.99 * height) {
         sim.step();
+        shear.watch(sim.ledger());
         const auto lateral = lateral_stresses(sim, rig.axial_wall);
         block.resize(lateral.size(), 0.0);
         for (std::size_t k = 0; k < lateral.size(); ++k) block[k] += lateral[k];
@@ -146,14 +198,11 @@ void check_servo(Rig rig, double target, double balance_tolerance) {
             std::fill(block.begin(), block.end(), 0.0);
             in_block = 0;
         }
-        worst_error = std::max(worst_error, std::abs(sim.ledger().error()));
     }
-    // The balance is judged against the boundary work of the stage (at its start the work is
-    // zero and any ratio to it is meaningless, as paper 002 notes of its Fig. 5).
-    const double worst_balance = worst_error / sim.ledger().W_boundary;
     EXPECT_LT(worst, 0.01);
     EXPECT_GT(axial_stress(sim, rig.axial_wall), 1.1 * target);  // a deviator builds up
-    EXPECT_LT(worst_balance, balance_tolerance);
+    EXPECT_GT(sim.ledger().E_friction, 0.01 * sim.ledger().W_boundary);  // the grains slid
+    EXPECT_LT(shear.relative(sim.ledger()), 1e-6) << "axial compression";
     // Love-Weber agrees with the boundary forces on the mean lateral stress (within 2%).
     const auto& o = sim.observation();
     ASSERT_TRUE(o.has_stress);
@@ -161,10 +210,10 @@ void check_servo(Rig rig, double target, double balance_tolerance) {
     EXPECT_NEAR(0.5 * (sim.observation().stress[0] + sim.observation().stress[4]) / target, 1.0, 0.02);
 }
 
-TEST(ServoWalls, CubeHolds100kPa) { check_servo(cube(1e5), 1e5, 1e-5); }
-TEST(ServoWalls, CubeHolds1MPa) { check_servo(cube(1e6), 1e6, 1e-5); }
-TEST(ServoWalls, CylinderHolds100kPa) { check_servo(cylinder(1e5), 1e5, 1e-6); }
-TEST(ServoWalls, CylinderHolds1MPa) { check_servo(cylinder(1e6), 1e6, 1e-6); }
+TEST(ServoWalls, CubeHolds100kPa) { check_servo(cube(1e5), 1e5); }
+TEST(ServoWalls, CubeHolds1MPa) { check_servo(cube(1e6), 1e6); }
+TEST(ServoWalls, CylinderHolds100kPa) { check_servo(cylinder(1e5), 1e5); }
+TEST(ServoWalls, CylinderHolds1MPa) { check_servo(cylinder(1e6), 1e6); }
 
 }  // namespace
 }  // namespace grainlab
