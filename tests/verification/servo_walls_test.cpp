@@ -1,4 +1,5 @@
-// Issue 3 tests 2 and 3 for wall-bounded samples: stress servos reach 100 kPa and 1 MPa
+// Issue 3 tests 1 to 3 for wall-bounded samples: an elastic packing compressed and released
+// by servo walls gives back the walls' work; stress servos reach 100 kPa and 1 MPa
 // within 1% and hold them within 1% while the sample is compressed axially at a constant
 // platen velocity, and the ledger closes to 1e-6 of the boundary work through the isotropic
 // and the axial compression: a cube in six plane walls (three fixed, three servo, paper 000)
@@ -39,11 +40,12 @@ struct Rig {
     std::size_t axial_wall;  // index of the loading platen among the plane walls
 };
 
-testing::LatticeSample gas() {
+// A gas on a jittered lattice (spacing 2.3 radii) or, with `spacing` below 2, a jammed packing.
+testing::LatticeSample lattice(double spacing = 2.3, double jitter = 0.1) {
     testing::LatticeSpec spec;
     spec.cells_per_side = 8;
-    spec.spacing_ratio = 2.3;
-    spec.jitter_ratio = 0.1;
+    spec.spacing_ratio = spacing;
+    spec.jitter_ratio = jitter;
     return testing::lattice_sample(spec);
 }
 
@@ -54,8 +56,7 @@ engine::SimulationSettings settings(const ParticleStore& p) {
     return s;
 }
 
-Rig cube(double target) {
-    const auto sample = gas();
+Rig cube(double target, const testing::LatticeSample& sample = lattice()) {
     const double side = sample.box.length.x, gap = 1e-4;
     std::vector<PlaneWall> walls;
     for (int a = 0; a < 3; ++a) {
@@ -73,7 +74,7 @@ Rig cube(double target) {
 }
 
 Rig cylinder(double target) {
-    const auto sample = gas();
+    const auto sample = lattice();
     const double side = sample.box.length.x, gap = 1e-4;
     const Vec3 axis{0.5 * side, 0.5 * side, 0.0};
     const double radius = 0.5 * side * std::sqrt(2.0) + 2e-3;  // encloses the lattice
@@ -208,6 +209,48 @@ void check_servo(Rig rig, double target) {
     ASSERT_TRUE(o.has_stress);
     sim.step(true);
     EXPECT_NEAR(0.5 * (sim.observation().stress[0] + sim.observation().stress[4]) / target, 1.0, 0.02);
+}
+
+// Issue 3 test 1 for walls: a frictionless, undamped, elastic packing in the cube of six
+// walls, compressed by the three servo walls from rest at p0 to 1.2 p0 and released back to
+// p0: the walls' work returns to the change of stored plus kinetic energy within 1e-6 of its
+// peak (no energy leaves an elastic system but through the walls), and the walls come back.
+// The packing is jammed (lattice spacing 1.86 radii, as in periodic_cell_test.cpp) and
+// settled at p0 = 5 MPa: a looser frictionless packing rearranges as the walls push it and,
+// undamped, keeps the released energy as motion, which no longer is an elastic test.
+TEST(ServoWalls, ElasticCubeCompressedAndReleasedBalancesTheWallsWork) {
+    const double p0 = 5e6;
+    Rig rig = cube(p0, lattice(1.86, 0.05));
+    auto& sim = rig.sim;
+    auto frictionless = sim.materials();
+    frictionless[0].friction = 0.0;
+    sim.set_materials(frictionless);
+    sim.set_damping({.local_coefficient = 0.7});
+    StageBalance unjudged;
+    ASSERT_TRUE(consolidate(rig, p0, 1e-6, 80000, unjudged));
+    sim.set_damping({});
+    sim.reset_ledger();
+    for (auto& w : sim.walls()) w.servo.max_speed = 0.004;
+    const double start = sim.walls()[rig.axial_wall].point.z;
+    double peak = 0.0, deepest = 0.0;
+    auto run = [&](double target) {
+        set_targets(sim, target);
+        for (int k = 0; k < 15000; ++k) {
+            sim.step();
+            peak = std::max(peak, std::abs(sim.ledger().W_boundary));
+            deepest = std::max(deepest, start - sim.walls()[rig.axial_wall].point.z);
+        }
+    };
+    run(1.2 * p0);
+    EXPECT_NEAR(axial_stress(sim, rig.axial_wall) / (1.2 * p0), 1.0, 0.01);
+    run(p0);
+    const auto& l = sim.ledger();
+    EXPECT_GT(peak, 0.2 * l.initial_energy);  // a real compression
+    EXPECT_EQ(l.E_friction, 0.0);
+    EXPECT_EQ(l.E_damp_local, 0.0);  // none left over from the damped settling
+    EXPECT_NEAR(l.W_boundary, l.stored() + l.kinetic() - l.initial_energy, 1e-6 * peak);
+    EXPECT_LT(std::abs(l.W_boundary), 0.02 * peak);  // and it came back
+    EXPECT_LT(std::abs(start - sim.walls()[rig.axial_wall].point.z), 0.02 * deepest);
 }
 
 TEST(ServoWalls, CubeHolds100kPa) { check_servo(cube(1e5), 1e5); }

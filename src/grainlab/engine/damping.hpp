@@ -29,8 +29,12 @@ inline Vec3 local_damping_force(const Vec3& unbalanced, const Vec3& velocity, do
 inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
                                DissipativeForces& dissipative) {
     const bool local = s.local_coefficient > 0.0, viscous = s.viscous_rate > 0.0;
+    // A mechanism switched off since the last step (a stage without damping after one with
+    // it) must not leave its last forces for the kicks to book.
     if (local) dissipative.local.reset(p.size());
+    else dissipative.local.disable();
     if (viscous) dissipative.viscous.reset(p.size());
+    else dissipative.viscous.disable();
     if (!local && !viscous) return;
 #pragma omp parallel for schedule(dynamic, 1024) if (p.size() > 4096)
     for (std::size_t i = 0; i < p.size(); ++i) {

@@ -16,6 +16,10 @@ struct ForceTorque {
         force.assign(n, Vec3{});
         torque.assign(n, Vec3{});
     }
+    void disable() {
+        force = {};
+        torque = {};
+    }
 };
 
 struct DissipativeForces {
