@@ -165,8 +165,8 @@ TEST(SwapInvariance, SwappedStorageOfAColliderPairGivesMirroredContact) {
         engine::Simulation b(backward, materials, law, settings);
         ASSERT_EQ(a.pair_contacts().size(), 1u);
         ASSERT_EQ(b.pair_contacts().size(), 1u);
-        ASSERT_NE(a.particles().id[a.pair_contacts().first[0]],
-                  b.particles().id[b.pair_contacts().first[0]]);
+        ASSERT_NE(a.particles().id[a.pair_contacts().first(0)],
+                  b.particles().id[b.pair_contacts().first(0)]);
 
         double strain_peak = 0.0;
         for (int step = 0; step < 400; ++step) {

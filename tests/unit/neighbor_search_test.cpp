@@ -141,7 +141,7 @@ WallSet brute_force_walls(const ParticleStore& p, const std::vector<PlaneWall>& 
 PairSet listed_pairs(const ParticleStore& p, const PairContacts& pairs) {
     PairSet out;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const ParticleId a = p.id[pairs.first[k]], b = p.id[pairs.second[k]];
+        const ParticleId a = p.id[pairs.first(k)], b = p.id[pairs.second(k)];
         EXPECT_NE(a, b) << "a particle listed with itself";
         EXPECT_TRUE(out.insert(ordered(a, b)).second)
             << "pair (" << a << ", " << b << ") listed twice";
@@ -210,12 +210,12 @@ void expect_images_are_nearest(const ParticleStore& p, const PairContacts& pairs
                                const std::optional<PeriodicBox>& box, double side) {
     const auto shifts = box ? box->shift_table() : std::array<Vec3, 27>{};
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const std::uint32_t i = pairs.first[k], j = pairs.second[k];
+        const std::uint32_t i = pairs.first(k), j = pairs.second(k);
         if (!box) {
-            ASSERT_EQ(pairs.image[k], boundary::no_image);
+            ASSERT_EQ(pairs.image(k), boundary::no_image);
             continue;
         }
-        const Vec3 used = p.position[j] + shifts[pairs.image[k]] - p.position[i];
+        const Vec3 used = p.position[j] + shifts[pairs.image(k)] - p.position[i];
         const Vec3 nearest = minimum_image(p.position[j] - p.position[i], box);
         ASSERT_LE(norm(used - nearest), 1e-12 * side) << "pair " << k;
     }
@@ -256,7 +256,7 @@ BuildSummary expect_lists_match_brute_force(Cloud& c) {
     s.pairs = found_pairs.size();
     s.wall_candidates = found_walls.size();
     for (std::size_t k = 0; k < pairs.size(); ++k)
-        s.image_pairs += pairs.image[k] != boundary::no_image;
+        s.image_pairs += pairs.image(k) != boundary::no_image;
     return s;
 }
 
@@ -332,8 +332,9 @@ TEST(NeighborSearch, PairChunksOfATiltedCellNeverShareAParticleWithinAColour) {
     for (std::size_t colour = 0; colour < chunks.colours; ++colour) {
         owner.assign(c.particles.size(), chunks.count());
         for (std::size_t chunk = colour; chunk < chunks.count(); chunk += chunks.colours)
-            for (std::size_t k = chunks.start[chunk]; k < chunks.start[chunk + 1]; ++k)
-                for (const std::uint32_t body : {lists.pairs.first[k], lists.pairs.second[k]}) {
+            for (std::size_t k = lists.pairs.chunk_begin(chunk); k < lists.pairs.chunk_end(chunk);
+                 ++k)
+                for (const std::uint32_t body : {lists.pairs.first(k), lists.pairs.second(k)}) {
                     ASSERT_TRUE(owner[body] == chunks.count() || owner[body] == chunk)
                         << "particle " << body << " in chunks " << owner[body] << " and " << chunk;
                     owner[body] = chunk;
@@ -508,7 +509,7 @@ TEST(NeighborSearch, ListStaysCompleteWhileMovesStayBelowHalfSkin) {
 
         std::map<std::pair<ParticleId, ParticleId>, std::size_t> slot;
         for (std::size_t k = 0; k < pairs.size(); ++k)
-            slot[ordered(c.particles.id[pairs.first[k]], c.particles.id[pairs.second[k]])] = k;
+            slot[ordered(c.particles.id[pairs.first(k)], c.particles.id[pairs.second(k)])] = k;
         const auto shifts = c.box ? c.box->shift_table() : std::array<Vec3, 27>{};
         const auto& p = c.particles;
         std::size_t checked = 0;
@@ -521,10 +522,10 @@ TEST(NeighborSearch, ListStaysCompleteWhileMovesStayBelowHalfSkin) {
                 const auto it = slot.find(ordered(p.id[i], p.id[j]));
                 ASSERT_NE(it, slot.end()) << "pair " << p.id[i] << ", " << p.id[j] << " lost";
                 const std::size_t k = it->second;
-                const Vec3 used = p.position[pairs.second[k]] + shifts[pairs.image[k]] -
-                                  p.position[pairs.first[k]];
+                const Vec3 used = p.position[pairs.second(k)] + shifts[pairs.image(k)] -
+                                  p.position[pairs.first(k)];
                 const Vec3 nearest =
-                    minimum_image(p.position[pairs.second[k]] - p.position[pairs.first[k]], c.box);
+                    minimum_image(p.position[pairs.second(k)] - p.position[pairs.first(k)], c.box);
                 ASSERT_LE(norm(used - nearest), 1e-12 * c.side);
             }
         EXPECT_GT(checked, 500u);
@@ -583,12 +584,12 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
     };
     std::map<std::pair<ParticleId, ParticleId>, bool> first_was_lower;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const ParticleId a = c.particles.id[pairs.first[k]], b = c.particles.id[pairs.second[k]];
+        const ParticleId a = c.particles.id[pairs.first(k)], b = c.particles.id[pairs.second(k)];
         first_was_lower[ordered(a, b)] = a < b;
         if ((a + b) % 2) continue;
         contact::ContactHistory h = history_of(std::min(a, b), std::max(a, b));
         if (a > b) h.tangential_force = -h.tangential_force;
-        pairs.history[k] = h;
+        pairs.set_history(k, h);
     }
     for (std::size_t k = 0; k < walls.size(); ++k) {
         const ParticleId a = c.particles.id[walls.particle[k]];
@@ -607,11 +608,11 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
 
     std::size_t flipped = 0, kept = 0;
     for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const ParticleId a = c.particles.id[pairs.first[k]], b = c.particles.id[pairs.second[k]];
+        const ParticleId a = c.particles.id[pairs.first(k)], b = c.particles.id[pairs.second(k)];
         const auto key = ordered(a, b);
         ASSERT_TRUE(first_was_lower.count(key));
         ((a < b) != first_was_lower[key] ? flipped : kept) += 1;
-        const contact::ContactHistory& h = pairs.history[k];
+        const contact::ContactHistory h = pairs.history_of(k);
         if ((a + b) % 2) {
             EXPECT_EQ(h.tangential_force, Vec3{});
             EXPECT_EQ(h.tangential_strain_energy, 0.0);

@@ -39,7 +39,7 @@ double measured_restitution(contact::LawKind law, double restitution, bool again
     const auto& l = sim.ledger();
     *balance_rel = std::abs(l.error()) / l.largest_term();
     EXPECT_GT(l.E_damp_contact, 0.0);
-    EXPECT_EQ(sim.pair_contacts().history.empty() ? 0.0 : l.E_strain_n, 0.0);  // separated
+    EXPECT_EQ(sim.pair_contacts().size() == 0 ? 0.0 : l.E_strain_n, 0.0);  // separated
     return after / before.x;
 }
 

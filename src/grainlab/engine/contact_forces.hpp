@@ -25,12 +25,12 @@ struct SweepOptions {
     bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
 
-// The pairs [begin, end) in list order, booked into `tally`.
+// The pairs of chunk `chunk` in list order (row by row of its bodies), booked into `tally`.
 // `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
-void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
-                          std::size_t begin, std::size_t end, const std::array<Vec3, 27>& shifts,
+void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
+                          std::size_t chunk, const std::array<Vec3, 27>& shifts,
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
                           ContactTally& out, ForceTorque* dashpots,
                           std::vector<std::uint32_t>* contact_count,
@@ -38,74 +38,90 @@ void pair_forces_in_range(const Table& table, ParticleStore& p, neighbor::PairCo
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
-    for (std::size_t k = begin; k < end; ++k) {
-        const std::uint32_t i = pairs.first[k], j = pairs.second[k];
-        contact::ContactHistory& history = pairs.history[k];
-        const Vec3 branch = p.position[j] + shifts[pairs.image[k]] - p.position[i];
-        const double ri = p.radius[i], rj = p.radius[j];
-        const double reach = ri + rj;
-        const double dist2 = norm2(branch);
-        if (dist2 >= reach * reach) {
-            if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0) {
-                release_contact(history, tally);
-                if (friction_total) friction_total[k] = 0.0;
+    neighbor::HistoryPool& pool = pairs.history_pools[chunk];
+    const std::uint32_t bodies_end = pairs.chunks.first_body[chunk + 1];
+    for (std::uint32_t i = pairs.chunks.first_body[chunk]; i < bodies_end; ++i) {
+        const std::uint32_t row_end = pairs.row_start[i + 1];
+        for (std::uint32_t k = pairs.row_start[i]; k < row_end; ++k) {
+            const std::uint32_t partner = pairs.partner[k];
+            const std::uint32_t j = neighbor::partner_index(partner);
+            std::uint32_t& slot = pairs.history_slot[k];
+            const Vec3 branch =
+                p.position[j] + shifts[neighbor::partner_image(partner)] - p.position[i];
+            const double ri = p.radius[i], rj = p.radius[j];
+            const double reach = ri + rj;
+            const double dist2 = norm2(branch);
+            if (dist2 >= reach * reach) {
+                if (slot != neighbor::PairContacts::no_slot) {
+                    contact::ContactHistory& history = pool[slot];
+                    if (history.tangential_force != Vec3{} ||
+                        history.tangential_strain_energy != 0.0) {
+                        release_contact(history, tally);
+                        if (friction_total) friction_total[k] = 0.0;
+                    }
+                    pool.free(slot);
+                    slot = neighbor::PairContacts::no_slot;
+                }
+                continue;
             }
-            continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const double overlap = reach - dist;
-        const Vec3 n = branch * (1.0 / dist);
-        const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-        Vec3 v_rel = p.velocity[i] - p.velocity[j] +
-                     cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
-        if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
-            if constexpr (Options.shear)
-                v_rel -= velocity_gradient.velocity(branch);
-            else
-                v_rel -= velocity_gradient.normal_velocity(branch);
-        }
-        const double mi = p.mass[i], mj = p.mass[j];
-        const contact::ContactKinematics kin{n,     overlap,  ri * rj / reach, mi * mj / (mi + mj),
-                                             v_rel, time_step};
-        const contact::ContactResponse r =
-            Law::evaluate(table(p.material[i], p.material[j]), kin, history);
-        p.force[i] += r.force_on_i;
-        p.force[j] -= r.force_on_i;
-        const Vec3 moment = cross(n, r.force_on_i);
-        p.torque[i] += moment * arm_i;
-        p.torque[j] += moment * arm_j;
-        if (dashpots) {
-            const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
-            dashpots->force[i] += r.dashpot_on_i;
-            dashpots->force[j] -= r.dashpot_on_i;
-            dashpots->torque[i] += dashpot_moment * arm_i;
-            dashpots->torque[j] += dashpot_moment * arm_j;
-        }
-        tally.strain_normal += r.normal_strain_energy;
-        tally.strain_tangential += history.tangential_strain_energy;
-        tally.friction_step += r.friction_step;
-        if (friction_total) friction_total[k] += r.friction_step;
-        tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
-        if (growth_force) {
-            const double e = r.normal_strain_energy, rs = kin.effective_radius;
-            (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
-            (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
-        }
-        if constexpr (Options.stress) {
-            const Vec3 f_on_j = -r.force_on_i;
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
-            for (int a = 0; a < 3; ++a) {
-                const double reach_a = n[a] * branch[a];
-                tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
+            if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
+            contact::ContactHistory& history = pool[slot];
+            const double dist = std::sqrt(dist2);
+            const double overlap = reach - dist;
+            const Vec3 n = branch * (1.0 / dist);
+            const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+            Vec3 v_rel = p.velocity[i] - p.velocity[j] +
+                         cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+            if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
+                if constexpr (Options.shear)
+                    v_rel -= velocity_gradient.velocity(branch);
+                else
+                    v_rel -= velocity_gradient.normal_velocity(branch);
             }
-        }
-        if constexpr (Options.observe) {
-            ++tally.contacts;
-            tally.sliding += r.sliding ? 1 : 0;
-            tally.normal_force_sum += r.normal_force;
-            ++(*contact_count)[i];
-            ++(*contact_count)[j];
+            const double mi = p.mass[i], mj = p.mass[j];
+            const contact::ContactKinematics kin{
+                n, overlap, ri * rj / reach, mi * mj / (mi + mj), v_rel, time_step};
+            const contact::ContactResponse r =
+                Law::evaluate(table(p.material[i], p.material[j]), kin, history);
+            p.force[i] += r.force_on_i;
+            p.force[j] -= r.force_on_i;
+            const Vec3 moment = cross(n, r.force_on_i);
+            p.torque[i] += moment * arm_i;
+            p.torque[j] += moment * arm_j;
+            if (dashpots) {
+                const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
+                dashpots->force[i] += r.dashpot_on_i;
+                dashpots->force[j] -= r.dashpot_on_i;
+                dashpots->torque[i] += dashpot_moment * arm_i;
+                dashpots->torque[j] += dashpot_moment * arm_j;
+            }
+            tally.strain_normal += r.normal_strain_energy;
+            tally.strain_tangential += history.tangential_strain_energy;
+            tally.friction_step += r.friction_step;
+            if (friction_total) friction_total[k] += r.friction_step;
+            tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
+            if (growth_force) {
+                const double e = r.normal_strain_energy, rs = kin.effective_radius;
+                (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
+                (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
+            }
+            if constexpr (Options.stress) {
+                const Vec3 f_on_j = -r.force_on_i;
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b)
+                        tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
+                for (int a = 0; a < 3; ++a) {
+                    const double reach_a = n[a] * branch[a];
+                    tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
+                }
+            }
+            if constexpr (Options.observe) {
+                ++tally.contacts;
+                tally.sliding += r.sliding ? 1 : 0;
+                tally.normal_force_sum += r.normal_force;
+                ++(*contact_count)[i];
+                ++(*contact_count)[j];
+            }
         }
     }
     out.add(tally);
@@ -132,9 +148,8 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
 #pragma omp parallel for schedule(dynamic, 1) if (members > 1)
         for (std::size_t m = 0; m < members; ++m) {
             const std::size_t c = colour + colours * m;
-            pair_forces_in_range<Options>(table, p, pairs, chunks.start[c], chunks.start[c + 1],
-                                          shifts, velocity_gradient, time_step, chunk_tallies[c],
-                                          dashpots, contact_count, growth_force);
+            pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,
+                                          chunk_tallies[c], dashpots, contact_count, growth_force);
         }
     }
     for (const ContactTally& t : chunk_tallies) tally.add(t);

@@ -3,14 +3,16 @@
 // and the walls by name) then every field, in the order transfer_state() lists them.
 #include <fmt/format.h>
 
-#include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/observation_fields.hpp"
+#include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/state_archive.hpp"
 
 namespace grainlab::engine {
 namespace {
 
-constexpr char format_tag[] = "grainlab-state-4";  // 4: the cell's tilt and shear rates
+// 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
+// contact history in per-chunk pools.
+constexpr char format_tag[] = "grainlab-state-5";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -46,7 +48,8 @@ void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
     io(layout);
     if constexpr (Io::reading)
         if (layout != layout_signature())
-            io.fail(fmt::format("it was written by '{}', this is '{}'", layout, layout_signature()));
+            io.fail(
+                fmt::format("it was written by '{}', this is '{}'", layout, layout_signature()));
     io(particles);
     io(law);
     std::uint64_t walls = wall_names.size();
@@ -208,14 +211,17 @@ void Simulation::transfer_state(Io& io) {
     transfer(io, initial_geometry_);
     search_.transfer_state(io);
     settings_.skin = search_.skin();
-    io(pairs_.first);
-    io(pairs_.second);
-    io(pairs_.image);
-    io(pairs_.history);
+    io(pairs_.row_start);
+    io(pairs_.partner);
+    io(pairs_.history_slot);
+    std::uint64_t pools = pairs_.history_pools.size();
+    io(pools);
+    if constexpr (Io::reading) pairs_.history_pools.assign(pools, {});
+    for (neighbor::HistoryPool& pool : pairs_.history_pools) pool.transfer_state(io);
     io(pairs_.tracking_friction);
     io(pairs_.friction_total);
     io(pairs_.chunks.colours);  // the chunks fix the order of the force sums
-    io(pairs_.chunks.start);
+    io(pairs_.chunks.first_body);
     io(ledger_);
     transfer(io, tally_);
     transfer(io, observation_);

@@ -28,9 +28,12 @@ ContactColumns ContactColumns::of(const engine::Simulation& sim) {
     // the store alongside it finds each record's history (its per-contact ledger).
     const neighbor::PairContacts& pairs = sim.pair_contacts();
     std::size_t k = 0;
+    std::uint32_t row = 0;  // the first body of pair k
     for (const engine::ContactRecord& r : c.records) {
-        while (k < pairs.size() && !(pairs.first[k] == r.first && pairs.second[k] == r.second))
-            ++k;
+        for (; k < pairs.size(); ++k) {
+            while (pairs.row_start[row + 1] <= k) ++row;
+            if (row == r.first && pairs.second(k) == r.second) break;
+        }
         if (k == pairs.size())
             throw std::logic_error("contact snapshot out of the contact store's order");
         c.friction_dissipation.push_back(pairs.tracking_friction ? pairs.friction_total[k] : 0.0);

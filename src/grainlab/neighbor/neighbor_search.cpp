@@ -27,7 +27,7 @@ struct SavedHistory {
     std::vector<std::pair<Key, std::size_t>> index;  // sorted by key
     std::vector<contact::ContactHistory> history;
     std::vector<double> friction_total;  // while the pairs track it
-    std::vector<bool> first_is_lower;  // tangential force is stored as the force on `first`
+    std::vector<bool> first_is_lower;    // tangential force is stored as the force on `first`
 
     const std::pair<Key, std::size_t>* find(Key k) const {
         auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, std::size_t{0}));
@@ -91,23 +91,24 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
     double particle_move2 = 0.0;
     // A maximum is exact in any order, so these loops are parallel as they stand.
     if (stretch_change == 0.0) {
-#pragma omp parallel for schedule(dynamic, 1024) reduction(max \
-                                                    : particle_move2) if (particles.size() > 4096)
+#pragma omp parallel for schedule(dynamic, 1024) \
+    reduction(max                                \
+              : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i)
             particle_move2 =
                 std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
     } else {
         const Vec3 o = box->origin;
-#pragma omp parallel for schedule(dynamic, 1024) reduction(max \
-                                                    : particle_move2) if (particles.size() > 4096)
+#pragma omp parallel for schedule(dynamic, 1024) \
+    reduction(max                                \
+              : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i) {
             const Vec3 mapped = o + map.apply(reference_positions_[i] - o);
             particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
         }
     }
     const double particle_move = std::sqrt(particle_move2) + radius_growth;
-    if (2.0 * particle_move + (cutoff_ + 2.0 * radius_growth) * stretch_change > skin_)
-        return true;
+    if (2.0 * particle_move + (cutoff_ + 2.0 * radius_growth) * stretch_change > skin_) return true;
     return particle_move + wall_move > skin_;
 }
 
@@ -194,25 +195,22 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
 }
 
 namespace {
-// Stable counting sort of a freshly built list (no history yet) by its first body, the order
-// the force loop's chunks need (pair_chunks.hpp).
-void sort_by_first(PairContacts& pairs, std::size_t particles) {
-    std::vector<std::uint32_t> start(particles + 1, 0);
-    for (std::uint32_t i : pairs.first) ++start[i + 1];
+// The rows of a freshly built list (no history yet) from each pair's first body: a stable
+// counting sort by first body, the order the force loop's chunks need (pair_chunks.hpp; a
+// search of one cell reach already finds the pairs in that order), then the row offsets.
+void store_rows(PairContacts& pairs, const std::vector<std::uint32_t>& first,
+                std::size_t particles) {
+    std::vector<std::uint32_t>& start = pairs.row_start;
+    start.assign(particles + 1, 0);
+    for (std::uint32_t i : first) ++start[i + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
-    PairContacts sorted;
-    sorted.first.resize(pairs.size());
-    sorted.second.resize(pairs.size());
-    sorted.image.resize(pairs.size());
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const std::uint32_t slot = start[pairs.first[k]]++;
-        sorted.first[slot] = pairs.first[k];
-        sorted.second[slot] = pairs.second[k];
-        sorted.image[slot] = pairs.image[k];
+    if (!std::is_sorted(first.begin(), first.end())) {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        std::vector<std::uint32_t> sorted(pairs.size());
+        for (std::size_t k = 0; k < first.size(); ++k) sorted[fill[first[k]]++] = pairs.partner[k];
+        pairs.partner = std::move(sorted);
     }
-    sorted.history.resize(pairs.size());
-    sorted.tracking_friction = pairs.tracking_friction;
-    pairs = std::move(sorted);
+    pairs.history_slot.assign(pairs.size(), PairContacts::no_slot);
 }
 }  // namespace
 
@@ -221,6 +219,12 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
                                  PairContacts& pairs) {
     pairs.clear();
     const std::size_t n = particles.size();
+    if (n > max_listed_particles)
+        throw InputError(fmt::format(
+            "{} particles: the pair list indexes at most {} (27 bits, the image code takes the "
+            "other 5 of each pair's 32-bit partner word, neighbor/packed_partner.hpp)",
+            n, max_listed_particles));
+    std::vector<std::uint32_t> first;  // of each pair, until the rows are stored
     // Search class of each particle: how many cells its search reaches along each axis. A
     // particle within the cell's design radius reaches one cell; a larger one as many as its
     // reach 2 r + skin needs (wide gradings, cell_size.hpp).
@@ -292,17 +296,19 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
                                     else
                                         d = particles.position[hi] - particles.position[lo];
                                     const double reach_ij = ri + particles.radius[j] + skin_;
-                                    if (norm2(d) < reach_ij * reach_ij) pairs.add(lo, hi, code);
+                                    if (norm2(d) < reach_ij * reach_ij) {
+                                        first.push_back(lo);
+                                        pairs.partner.push_back(pack_partner(hi, code));
+                                    }
                                 }
                             }
                 }
             }
-    if (!uniform) sort_by_first(pairs, n);
+    store_rows(pairs, first, n);
 }
 
 void NeighborSearch::build_chunks(PairContacts& pairs) const {
-    std::vector<std::uint32_t>& start = pairs.chunks.start;
-    start.clear();
+    pairs.chunks.first_body.clear();
     if (pairs.size() == 0) return;
     const std::size_t layers = static_cast<std::size_t>(cells_[2]);
     const std::size_t cells_per_layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
@@ -335,36 +341,38 @@ void NeighborSearch::build_chunks(PairContacts& pairs) const {
     for (std::size_t c = 0; c < count; ++c)
         std::fill(chunk_of.begin() + particle_start[c], chunk_of.begin() + particle_start[c + 1],
                   static_cast<std::uint32_t>(c));
-    for (std::size_t k = 0; k < pairs.size() && count > 1; ++k) {
-        const std::size_t a = chunk_of[pairs.first[k]], b = chunk_of[pairs.second[k]];
-        const std::size_t apart = std::min((a + count - b) % count, (b + count - a) % count);
-        if (apart > 1) count = 1;
-    }
+    for (std::uint32_t i = 0; i < pairs.rows() && count > 1; ++i)
+        for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
+            const std::size_t a = chunk_of[i], b = chunk_of[pairs.second(k)];
+            const std::size_t apart = std::min((a + count - b) % count, (b + count - a) % count);
+            if (apart > 1) count = 1;
+        }
     if (count == 1) {
         particle_start = {0, particle_start.back()};
         colours = 1;
     }
     pairs.chunks.colours = colours;
-
-    start.resize(count + 1);
-    for (std::size_t c = 0; c < count; ++c)
-        start[c] = static_cast<std::uint32_t>(
-            std::lower_bound(pairs.first.begin(), pairs.first.end(), particle_start[c]) -
-            pairs.first.begin());
-    start[count] = static_cast<std::uint32_t>(pairs.size());
+    pairs.chunks.first_body = std::move(particle_start);
 }
 
 void NeighborSearch::rebuild(ParticleStore& particles,
                              const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) {
     // Save the history that exists, keyed by ids.
     SavedHistory saved_pairs;
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        if (!has_history(pairs.history[k])) continue;
-        const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
-        saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
-        saved_pairs.history.push_back(pairs.history[k]);
-        if (pairs.tracking_friction) saved_pairs.friction_total.push_back(pairs.friction_total[k]);
-        saved_pairs.first_is_lower.push_back(a < b);
+    for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
+        const HistoryPool& pool = pairs.history_pools[c];
+        for (std::uint32_t i = pairs.chunks.first_body[c]; i < pairs.chunks.first_body[c + 1]; ++i)
+            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
+                if (pairs.history_slot[k] == PairContacts::no_slot) continue;
+                const contact::ContactHistory& h = pool[pairs.history_slot[k]];
+                if (!has_history(h)) continue;
+                const ParticleId a = particles.id[i], b = particles.id[pairs.second(k)];
+                saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
+                saved_pairs.history.push_back(h);
+                if (pairs.tracking_friction)
+                    saved_pairs.friction_total.push_back(pairs.friction_total[k]);
+                saved_pairs.first_is_lower.push_back(a < b);
+            }
     }
     saved_pairs.sort();
 
@@ -373,16 +381,41 @@ void NeighborSearch::rebuild(ParticleStore& particles,
     pairs.shrink_to_fit();
     build_chunks(pairs);
     if (pairs.tracking_friction) pairs.friction_total.assign(pairs.size(), 0.0);
-    for (std::size_t k = 0; k < pairs.size(); ++k) {
-        const ParticleId a = particles.id[pairs.first[k]], b = particles.id[pairs.second[k]];
-        if (const auto* hit = saved_pairs.find(pair_key(a, b))) {
-            contact::ContactHistory h = saved_pairs.history[hit->second];
-            if (saved_pairs.first_is_lower[hit->second] != (a < b))
-                h.tangential_force = -h.tangential_force;
-            pairs.history[k] = h;
-            if (pairs.tracking_friction)
-                pairs.friction_total[k] = saved_pairs.friction_total[hit->second];
-        }
+    // Each chunk's pool gets room for its pairs that touch now or carry a history (the
+    // contacts of the next force sweep), then the carried histories, in list order.
+    const auto shifts = box ? box->shift_table() : std::array<Vec3, 27>{};
+    constexpr std::size_t not_carried = ~std::size_t{0};
+    std::vector<std::size_t> carried(pairs.size(), not_carried);  // index into saved_pairs
+    pairs.history_pools.assign(pairs.chunks.count(), {});
+    for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
+        const std::uint32_t bodies_begin = pairs.chunks.first_body[c];
+        const std::uint32_t bodies_end = pairs.chunks.first_body[c + 1];
+        std::size_t contacts = 0;
+        for (std::uint32_t i = bodies_begin; i < bodies_end; ++i)
+            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
+                const std::uint32_t j = pairs.second(k);
+                if (const auto* hit = saved_pairs.find(pair_key(particles.id[i], particles.id[j])))
+                    carried[k] = hit->second;
+                const Vec3 d =
+                    particles.position[j] + shifts[pairs.image(k)] - particles.position[i];
+                const double reach = particles.radius[i] + particles.radius[j];
+                if (carried[k] != not_carried || norm2(d) < reach * reach) ++contacts;
+            }
+        HistoryPool& pool = pairs.history_pools[c];
+        pool.reset(contacts);
+        for (std::uint32_t i = bodies_begin; i < bodies_end; ++i)
+            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
+                if (carried[k] == not_carried) continue;
+                const std::size_t saved = carried[k];
+                contact::ContactHistory h = saved_pairs.history[saved];
+                const bool first_is_lower = particles.id[i] < particles.id[pairs.second(k)];
+                if (saved_pairs.first_is_lower[saved] != first_is_lower)
+                    h.tangential_force = -h.tangential_force;
+                pairs.history_slot[k] = pool.take();
+                pool[pairs.history_slot[k]] = h;
+                if (pairs.tracking_friction)
+                    pairs.friction_total[k] = saved_pairs.friction_total[saved];
+            }
     }
 
     reference_positions_ = particles.position;

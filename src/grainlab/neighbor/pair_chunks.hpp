@@ -18,11 +18,12 @@ namespace grainlab::neighbor {
 
 struct PairChunks {
     std::size_t colours = 1;
-    // Pairs of chunk c are [start[c], start[c + 1]); empty when there are no pairs.
-    std::vector<std::uint32_t> start;
+    // Chunk c holds the rows (the pairs listed by first body) of the bodies
+    // [first_body[c], first_body[c + 1]); empty when there are no pairs.
+    std::vector<std::uint32_t> first_body;
 
-    std::size_t count() const { return start.empty() ? 0 : start.size() - 1; }
-    std::size_t bytes() const { return start.capacity() * sizeof(std::uint32_t); }
+    std::size_t count() const { return first_body.empty() ? 0 : first_body.size() - 1; }
+    std::size_t bytes() const { return first_body.capacity() * sizeof(std::uint32_t); }
 };
 
 }  // namespace grainlab::neighbor

@@ -1,0 +1,82 @@
+#pragma once
+// The tangential history of the touching pairs of one chunk of the pair list
+// (pair_chunks.hpp). A listed pair holds a slot index into its chunk's pool while its bodies
+// touch and `no_slot` otherwise, so the 32 bytes of history are spent on contacts only
+// (about two thirds of the listed pairs in a dense packing), not on every candidate.
+//
+// Each chunk is swept by exactly one thread, in list order, so taking and freeing slots of a
+// chunk's pool needs no locking and gives the same slots for any number of threads: a saved
+// state does not depend on the thread count either. The neighbour build reserves room for
+// the chunk's touching pairs plus a margin, so that the step loop essentially never
+// allocates; beyond it the pool grows by the same margin.
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "grainlab/contact/contact_state.hpp"
+
+namespace grainlab::neighbor {
+
+class HistoryPool {
+  public:
+    static constexpr std::uint32_t no_slot = std::numeric_limits<std::uint32_t>::max();
+
+    // Empties the pool, with room for `contacts` slots and the margin.
+    void reset(std::size_t contacts) {
+        std::vector<contact::ContactHistory> fresh;
+        fresh.reserve(room_for(contacts));
+        slots_ = std::move(fresh);
+        free_head_ = no_slot;
+    }
+
+    // A zeroed slot: the one freed last, else a new one.
+    std::uint32_t take() {
+        if (free_head_ != no_slot) {
+            const std::uint32_t slot = free_head_;
+            free_head_ = next_free(slot);
+            slots_[slot] = {};
+            return slot;
+        }
+        if (slots_.size() == slots_.capacity()) slots_.reserve(room_for(slots_.size()));
+        slots_.push_back({});
+        return static_cast<std::uint32_t>(slots_.size() - 1);
+    }
+
+    // Returns a slot whose bodies no longer touch.
+    void free(std::uint32_t slot) {
+        // A free slot holds the index of the next free one in its energy field: the free list
+        // costs no memory of its own (indices below 2^32 are exact in a double).
+        slots_[slot] = {};
+        slots_[slot].tangential_strain_energy = static_cast<double>(free_head_);
+        free_head_ = slot;
+    }
+
+    contact::ContactHistory& operator[](std::uint32_t slot) { return slots_[slot]; }
+    const contact::ContactHistory& operator[](std::uint32_t slot) const { return slots_[slot]; }
+
+    std::size_t bytes() const { return slots_.capacity() * sizeof(contact::ContactHistory); }
+
+    // The slots and the free list, exactly (engine/state_archive.hpp); a restored pool gets
+    // its margin back so that the resumed steps do not allocate either.
+    template <class Io>
+    void transfer_state(Io& io) {
+        io(slots_);
+        io(free_head_);
+        if constexpr (Io::reading) slots_.reserve(room_for(slots_.size()));
+    }
+
+  private:
+    // Contacts form and break between two builds; a dense packing at rest changes a few of
+    // its contacts, a compression gains some. 1/32 more and 8 slots cover both in practice.
+    static std::size_t room_for(std::size_t contacts) { return contacts + contacts / 32 + 8; }
+
+    std::uint32_t next_free(std::uint32_t slot) const {
+        return static_cast<std::uint32_t>(slots_[slot].tangential_strain_energy);
+    }
+
+    std::vector<contact::ContactHistory> slots_;
+    std::uint32_t free_head_ = no_slot;
+};
+
+}  // namespace grainlab::neighbor
