@@ -11,7 +11,7 @@ namespace grainlab::engine {
 namespace {
 
 // 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
-// contact history in per-chunk pools.
+// contact history in per-chunk pools, the reference positions as float offsets.
 constexpr char format_tag[] = "grainlab-state-5";
 
 // What must agree between the writing and the reading build for raw records to be read.

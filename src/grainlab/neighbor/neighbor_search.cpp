@@ -107,7 +107,10 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
             particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
         }
     }
-    const double particle_move = std::sqrt(particle_move2) + radius_growth;
+    // The reference positions are rounded by at most error(), and F stretches that rounding
+    // by at most 1 + |F - I|.
+    const double rounding = reference_positions_.error() * (1.0 + stretch_change);
+    const double particle_move = std::sqrt(particle_move2) + rounding + radius_growth;
     if (2.0 * particle_move + (cutoff_ + 2.0 * radius_growth) * stretch_change > skin_) return true;
     return particle_move + wall_move > skin_;
 }
@@ -418,7 +421,9 @@ void NeighborSearch::rebuild(ParticleStore& particles,
             }
     }
 
-    reference_positions_ = particles.position;
+    reference_positions_.store(particles.position);
+    // The cell grid is needed again only at the next build, which recomputes it.
+    std::vector<std::uint32_t>().swap(cell_start_);
     if (box) {
         reference_lengths_ = box->length;
         reference_tilt_ = box->tilt;
@@ -427,8 +432,7 @@ void NeighborSearch::rebuild(ParticleStore& particles,
 }
 
 std::size_t NeighborSearch::bytes() const {
-    return reference_positions_.capacity() * sizeof(Vec3) +
-           cell_start_.capacity() * sizeof(std::uint32_t);
+    return reference_positions_.bytes() + cell_start_.capacity() * sizeof(std::uint32_t);
 }
 
 }  // namespace grainlab::neighbor

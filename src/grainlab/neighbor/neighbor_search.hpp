@@ -9,6 +9,7 @@
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
+#include "grainlab/neighbor/reference_positions.hpp"
 
 namespace grainlab::neighbor {
 
@@ -43,7 +44,7 @@ class NeighborSearch {
     template <class Io>
     void transfer_state(Io& io) {
         io(builds_);
-        io(reference_positions_);
+        reference_positions_.transfer_state(io);
         io(reference_lengths_);
         io(reference_tilt_);
         io(cutoff_);
@@ -58,7 +59,7 @@ class NeighborSearch {
 
     double skin_;
     std::size_t builds_ = 0;
-    std::vector<Vec3> reference_positions_;
+    ReferencePositions reference_positions_;
     Vec3 reference_lengths_;
     Vec3 reference_tilt_;       // the cell's shape at the last build: H_ref (periodic_box.hpp)
     double cutoff_ = 0.0;       // 2 r_max + skin at the last build
@@ -68,7 +69,8 @@ class NeighborSearch {
     double cell_size_[3] = {0, 0, 0};
     int cells_[3] = {1, 1, 1};
     Vec3 lower_;
-    std::vector<std::uint32_t> cell_start_;  // particles of cell c are [start[c], start[c+1])
+    // Particles of cell c are [start[c], start[c+1]); kept during a build only.
+    std::vector<std::uint32_t> cell_start_;
 };
 
 }  // namespace grainlab::neighbor
