@@ -13,7 +13,6 @@ std::size_t ParticleStore::add_sphere(const Vec3& x, double r, double density,
     material.push_back(material_id);
     radius.push_back(r);
     mass.push_back(m);
-    inertia.push_back(0.4 * m * r * r);
     position.push_back(x);
     velocity.push_back(v);
     angular_velocity.push_back(w);
@@ -38,7 +37,6 @@ void ParticleStore::select(std::span<const std::size_t> order) {
     apply_order(material, order);
     apply_order(radius, order);
     apply_order(mass, order);
-    apply_order(inertia, order);
     apply_order(position, order);
     apply_order(velocity, order);
     apply_order(angular_velocity, order);

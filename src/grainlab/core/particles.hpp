@@ -17,7 +17,6 @@ struct ParticleStore {
     std::vector<std::uint16_t> material;
     std::vector<double> radius;
     std::vector<double> mass;
-    std::vector<double> inertia;  // moment of inertia, 2/5 m r^2 for a solid sphere
     std::vector<Vec3> position;
     std::vector<Vec3> velocity;
     std::vector<Vec3> angular_velocity;
@@ -25,6 +24,12 @@ struct ParticleStore {
     std::vector<Vec3> torque;
 
     std::size_t size() const { return id.size(); }
+
+    // Every particle is a solid sphere, so its moment of inertia is derived from its mass and
+    // radius rather than stored (8 bytes per particle); the same expression everywhere, so
+    // every reader sees the same value.
+    static double sphere_inertia(double m, double r) { return 0.4 * m * r * r; }
+    double inertia(std::size_t i) const { return sphere_inertia(mass[i], radius[i]); }
 
     // Appends a solid sphere of the given density; returns its storage index.
     std::size_t add_sphere(const Vec3& x, double r, double density, std::uint16_t material_id,

@@ -1,9 +1,9 @@
 #include "grainlab/engine/radius_growth.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <fmt/format.h>
 
 #include "grainlab/core/errors.hpp"
 
@@ -56,13 +56,12 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
         below = below || grown < target;
         if (dr == 0.0) continue;
         const double s = grown / r, s3 = s * s * s;
-        const double mass = p.mass[i] * s3, inertia = p.inertia[i] * s3 * s * s;
+        const double mass = p.mass[i] * s3, inertia = ParticleStore::sphere_inertia(mass, grown);
         kinetic += (mass - p.mass[i]) * norm2(p.velocity[i]) +
-                   (inertia - p.inertia[i]) * norm2(p.angular_velocity[i]);
+                   (inertia - p.inertia(i)) * norm2(p.angular_velocity[i]);
         strain += growth_force[i] * dr;
         p.radius[i] = grown;
-        p.mass[i] = mass;
-        p.inertia[i] = inertia;
+        p.mass[i] = mass;  // the inertia follows (ParticleStore::inertia)
         largest = std::max(largest, dr);
     }
     ledger.W_growth += 0.5 * kinetic + 0.5 * strain;
@@ -75,7 +74,8 @@ void RadiusGrowth::book_strain_work(const ParticleStore& p, std::span<const doub
                                     energy::EnergyLedger& ledger) const {
     if (!grew_) return;
     double strain = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) strain += growth_force[i] * increment_by_id_[p.id[i]];
+    for (std::size_t i = 0; i < p.size(); ++i)
+        strain += growth_force[i] * increment_by_id_[p.id[i]];
     ledger.W_growth += 0.5 * strain;
 }
 

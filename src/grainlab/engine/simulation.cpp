@@ -460,7 +460,7 @@ void Simulation::finish_observation() {
         if (i < contact_count_.size() && contact_count_[i] >= 2)
             o.kinetic_energy_mechanical +=
                 0.5 * (particles_.mass[i] * norm2(particles_.velocity[i]) +
-                       particles_.inertia[i] * norm2(particles_.angular_velocity[i]));
+                       particles_.inertia(i) * norm2(particles_.angular_velocity[i]));
         Vec3 f = particles_.force[i];  // contacts, walls, gravity and body damping
         if (dissipative_.local.enabled()) f -= dissipative_.local.force[i];
         if (dissipative_.viscous.enabled()) f -= dissipative_.viscous.force[i];
@@ -518,7 +518,7 @@ std::size_t Simulation::bytes() const {
     const auto& p = particles_;
     std::size_t b = p.id.capacity() * sizeof(ParticleId) +
                     p.material.capacity() * sizeof(std::uint16_t) +
-                    (p.radius.capacity() + p.mass.capacity() + p.inertia.capacity()) * sizeof(double) +
+                    (p.radius.capacity() + p.mass.capacity()) * sizeof(double) +
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes() + growth_force_.capacity() * sizeof(double);

@@ -11,7 +11,8 @@ namespace grainlab::engine {
 namespace {
 
 // 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
-// contact history in per-chunk pools, the reference positions as float offsets.
+// contact history in per-chunk pools, the reference positions as float offsets, no stored
+// moments of inertia.
 constexpr char format_tag[] = "grainlab-state-5";
 
 // What must agree between the writing and the reading build for raw records to be read.
@@ -28,7 +29,6 @@ void transfer_particles(Io& io, ParticleStore& p) {
     io(p.material);
     io(p.radius);
     io(p.mass);
-    io(p.inertia);
     io(p.position);
     io(p.velocity);
     io(p.angular_velocity);
