@@ -20,12 +20,15 @@ struct ForceTorque {
         force = {};
         torque = {};
     }
+    std::size_t bytes() const { return (force.capacity() + torque.capacity()) * sizeof(Vec3); }
 };
 
 struct DissipativeForces {
     ForceTorque local;    // Cundall local damping
     ForceTorque viscous;  // global viscous damping
     ForceTorque dashpot;  // contact dashpots, summed per particle
+
+    std::size_t bytes() const { return local.bytes() + viscous.bytes() + dashpot.bytes(); }
 };
 
 }  // namespace grainlab::engine

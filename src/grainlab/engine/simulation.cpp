@@ -522,6 +522,10 @@ std::size_t Simulation::bytes() const {
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes() + growth_force_.capacity() * sizeof(double);
+    // The dissipative forces kept apart for the kicks' booking (contact dashpots: 48 B per
+    // particle), the contact numbers of observed steps and the pair loop's scratch.
+    b += dissipative_.bytes() + contact_count_.capacity() * sizeof(std::uint32_t) +
+         chunk_tallies_.capacity() * sizeof(ContactTally);
     for (const auto* c : {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
         b += c->bytes();
     return b;
