@@ -145,7 +145,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
     const std::size_t colours = chunks.colours;
     for (std::size_t colour = 0; colour < std::min(colours, count); ++colour) {
         const std::size_t members = (count - colour + colours - 1) / colours;
-#pragma omp parallel for schedule(dynamic, 1) if (members > 1)
+#pragma omp parallel for schedule(static) if (members > 1)
         for (std::size_t m = 0; m < members; ++m) {
             const std::size_t c = colour + colours * m;
             pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,

@@ -36,7 +36,7 @@ inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
     if (viscous) dissipative.viscous.reset(p.size());
     else dissipative.viscous.disable();
     if (!local && !viscous) return;
-#pragma omp parallel for schedule(dynamic, 1024) if (p.size() > 4096)
+#pragma omp parallel for schedule(static) if (p.size() > 4096)
     for (std::size_t i = 0; i < p.size(); ++i) {
         Vec3 f{}, t{};
         if (local) {

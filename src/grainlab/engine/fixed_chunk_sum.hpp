@@ -17,9 +17,11 @@ Sum fixed_chunk_sum(std::size_t n, const Term& term) {
     const std::size_t chunk = std::max(min_chunk, (n + max_chunks - 1) / max_chunks);
     const std::size_t count = (n + chunk - 1) / chunk;
     std::array<Sum, max_chunks> partial{};
-    // Dynamic: on a shared machine a thread that loses its core leaves its chunks to the
-    // others instead of holding up the loop; who sums a chunk never changes its sum.
-#pragma omp parallel for schedule(dynamic, 1) if (count > 1)
+    // Static, as every particle and pair loop of the step: each thread keeps the same run of
+    // particles from loop to loop (the pair loop's chunks are runs of whole cell layers in
+    // storage order), so their data stays in its core's cache (docs/performance.md); who
+    // sums a chunk never changes its sum.
+#pragma omp parallel for schedule(static) if (count > 1)
     for (std::size_t c = 0; c < count; ++c) {
         Sum s{};
         const std::size_t end = std::min(n, (c + 1) * chunk);

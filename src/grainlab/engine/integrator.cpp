@@ -66,7 +66,7 @@ void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
 }
 
 void drift(ParticleStore& p, double time_step) {
-#pragma omp parallel for schedule(dynamic, 1024) if (p.size() > 4096)
+#pragma omp parallel for schedule(static) if (p.size() > 4096)
     for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += p.velocity[i] * time_step;
 }
 

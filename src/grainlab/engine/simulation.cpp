@@ -166,7 +166,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
     } else {
         dissipative_.dashpot = {};
     }
-#pragma omp parallel for schedule(dynamic, 1024) if (particles_.size() > 4096)
+#pragma omp parallel for schedule(static) if (particles_.size() > 4096)
     for (std::size_t i = 0; i < particles_.size(); ++i) {
         particles_.force[i] = settings_.gravity * particles_.mass[i];
         particles_.torque[i] = {};

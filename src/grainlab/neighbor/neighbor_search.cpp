@@ -91,7 +91,7 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
     double particle_move2 = 0.0;
     // A maximum is exact in any order, so these loops are parallel as they stand.
     if (stretch_change == 0.0) {
-#pragma omp parallel for schedule(dynamic, 1024) \
+#pragma omp parallel for schedule(static) \
     reduction(max                                \
               : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i)
@@ -99,7 +99,7 @@ bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                 std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
     } else {
         const Vec3 o = box->origin;
-#pragma omp parallel for schedule(dynamic, 1024) \
+#pragma omp parallel for schedule(static) \
     reduction(max                                \
               : particle_move2) if (particles.size() > 4096)
         for (std::size_t i = 0; i < particles.size(); ++i) {
