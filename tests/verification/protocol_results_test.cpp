@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/scenario_run.hpp"
 #include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
@@ -19,15 +19,10 @@ using json = nlohmann::json;
 const std::string consolidate = grainlab::testing::consolidation_stage(
     0.1, 200000, grainlab::testing::Loader::servo_walls);
 
-class ProtocolResults : public grainlab::testing::ScratchDirTest {
+class ProtocolResults : public grainlab::testing::ScenarioRunTest {
   protected:
     json run(const std::string& name, const std::string& scenario) {
-        write(name + ".toml", scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(
-                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
-                  0)
-            << slurp(dir_ / (name + ".log"));
-        return json::parse(slurp(dir_ / name / "summary.json"));
+        return run_scenario(name, scenario);
     }
 };
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scenario_run.hpp"
 #include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
@@ -36,16 +36,11 @@ std::string axial(const std::string& protocol, double strain, const std::string&
            "\n";
 }
 
-class Protocols : public grainlab::testing::ScratchDirTest {
+class Protocols : public grainlab::testing::ScenarioRunTest {
   protected:
     // Runs the scenario; returns the rows of its shear stage.
     SeriesCsv run(const std::string& name, const std::string& scenario) {
-        write(name + ".toml", scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(
-                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
-                  0)
-            << slurp(dir_ / (name + ".log"));
-        summary = json::parse(slurp(dir_ / name / "summary.json"));
+        summary = run_scenario(name, scenario);
         return SeriesCsv(dir_ / name / "shear.csv");
     }
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "support/scenario_run.hpp"
 #include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
 
 namespace {
 
@@ -78,16 +78,9 @@ double at(const Table& t, const std::string& column, std::size_t row) {
     return std::stod(t.at(column).at(row));
 }
 
-class ShearMicromechanics : public grainlab::testing::ScratchDirTest {
+class ShearMicromechanics : public grainlab::testing::ScenarioRunTest {
   protected:
-    json run() {
-        write("shear.toml", scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report shear.toml -o out",
-                                                  "out.log"),
-                  0)
-            << slurp(dir_ / "out.log");
-        return json::parse(slurp(dir_ / "out/summary.json"));
-    }
+    json run() { return run_scenario("out", scenario); }  // into dir_ / "out"
 };
 
 TEST_F(ShearMicromechanics, FabricRosesLayersAndWorkEquations) {

@@ -12,8 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "grainlab/analysis/linear_fit.hpp"
+#include "support/scenario_run.hpp"
 #include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
@@ -53,27 +54,14 @@ std::vector<double> axial_deviator(const SeriesCsv& rows) {
 
 // Least-squares slope of y against x.
 double slope(const std::vector<double>& x, const std::vector<double>& y) {
-    const double n = static_cast<double>(x.size());
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-        sx += x[k];
-        sy += y[k];
-        sxx += x[k] * x[k];
-        sxy += x[k] * y[k];
-    }
-    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    return grainlab::analysis::fit_line(x, y).slope;
 }
 
-class StopCriteria : public grainlab::testing::ScratchDirTest {
+class StopCriteria : public grainlab::testing::ScenarioRunTest {
   protected:
     // Runs the scenario; returns the rows of its shear stage and keeps that stage's results.
     SeriesCsv run(const std::string& name, const std::string& scenario) {
-        write(name + ".toml", scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(
-                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
-                  0)
-            << slurp(dir_ / (name + ".log"));
-        results = json::parse(slurp(dir_ / name / "summary.json")).at("stages").at(1).at("results");
+        results = run_scenario(name, scenario).at("stages").at(1).at("results");
         return SeriesCsv(dir_ / name / "shear.csv");
     }
 
