@@ -7,8 +7,7 @@
 #include <cmath>
 
 #include "grainlab/engine/simulation.hpp"
-#include "grainlab/engine/time_step.hpp"
-#include "support/lattice_packing.hpp"
+#include "support/lattice_simulation.hpp"
 #include "support/test_materials.hpp"
 
 namespace grainlab {
@@ -25,16 +24,7 @@ contact::Material sand(double friction) {
 }
 
 engine::Simulation loose_sample(LawKind law, double friction, double local_damping) {
-    testing::LatticeSpec spec;
-    spec.cells_per_side = 8;  // 512 spheres
-    spec.spacing_ratio = 2.3;
-    spec.jitter_ratio = 0.1;
-    const auto sample = testing::lattice_sample(spec);
-    const std::vector<contact::Material> materials{sand(friction)};
-    engine::SimulationSettings s;
-    s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
-    s.damping.local_coefficient = local_damping;
-    return engine::Simulation(sample.particles, materials, law, s, sample.box);
+    return testing::periodic_lattice_simulation(2.3, 0.1, sand(friction), law, local_damping);
 }
 
 boundary::CellLoading isotropic(double pressure, double max_rate) {
@@ -87,17 +77,7 @@ TEST_P(CellServo, ReachesAndHoldsTargetDuringAxialCompression) {
 // cell: the cell work returns to the change of stored plus kinetic energy within 1e-6 of
 // its peak, and W_volumetric + W_distortional = W_boundary.
 TEST(CellEnergy, ElasticCompressionAndReleaseIsReversible) {
-    testing::LatticeSpec spec;
-    spec.cells_per_side = 8;
-    spec.spacing_ratio = 1.86;
-    spec.jitter_ratio = 0.05;
-    const auto sample = testing::lattice_sample(spec);
-    const std::vector<contact::Material> materials{sand(0.0)};
-    engine::SimulationSettings s;
-    s.time_step = 0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials,
-                                                   sample.particles).stable;
-    s.damping.local_coefficient = 0.7;
-    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
+    auto sim = testing::periodic_lattice_simulation(1.86, 0.05, sand(0.0), LawKind::hertz_mindlin, 0.7);
     for (int k = 0; k < 20000; ++k) sim.step();
     sim.set_damping({});
     sim.reset_ledger();

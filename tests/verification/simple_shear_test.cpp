@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "grainlab/engine/simulation.hpp"
-#include "grainlab/engine/time_step.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/lattice_simulation.hpp"
 #include "support/test_materials.hpp"
 
 namespace grainlab {
@@ -72,16 +72,7 @@ TEST(SimpleShear, LatticeShearStressMatchesTheContactLaw) {
 
 // A jammed packing settled to rest (solid fraction 0.66).
 engine::Simulation settled_packing(LawKind law, double friction, double local_damping) {
-    testing::LatticeSpec spec;
-    spec.cells_per_side = 8;
-    spec.spacing_ratio = 1.86;
-    spec.jitter_ratio = 0.05;
-    const auto sample = testing::lattice_sample(spec);
-    const std::vector<contact::Material> materials{sand(friction)};
-    engine::SimulationSettings s;
-    s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
-    s.damping.local_coefficient = local_damping;
-    engine::Simulation sim(sample.particles, materials, law, s, sample.box);
+    auto sim = testing::periodic_lattice_simulation(1.86, 0.05, sand(friction), law, local_damping);
     for (int k = 0; k < 20000; ++k) sim.step();
     return sim;
 }
