@@ -19,30 +19,30 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     std::visit(
         [&](const auto& table) {
             using Law = typename std::decay_t<decltype(table)>::Law_t;
-            for (std::uint32_t i = 0; i < pairs.rows(); ++i)
-                for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
-                    const std::uint32_t j = pairs.second(k);
-                    const auto g = touching_pair(p, i, j, shifts[pairs.image(k)]);
-                    if (!g) continue;
-                    const auto& params = table(p.material[i], p.material[j]);
-                    contact::ContactHistory history = pairs.history_of(k);  // a copy: state is kept
-                    const contact::ContactResponse r = Law::evaluate(
-                        params, pair_kinematics(p, i, j, *g, velocity_gradient, 0.0), history);
-                    ContactRecord c;
-                    c.first = i;
-                    c.second = j;
-                    c.branch = g->branch;
-                    c.normal = g->normal;
-                    c.overlap = g->overlap;
-                    c.force_on_i = r.force_on_i;
-                    c.normal_force = r.normal_force;
-                    c.tangential_force = norm(r.force_on_i + g->normal * r.normal_force);
-                    const double limit = params.friction * r.normal_force;
-                    c.sliding =
-                        r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
-                                                         limit * (1.0 - coulomb_limit_tolerance));
-                    out.push_back(c);
-                }
+            pairs.for_each_pair([&](std::uint32_t i, std::size_t k,
+                                    const contact::ContactHistory& stored) {
+                const std::uint32_t j = pairs.second(k);
+                const auto g = touching_pair(p, i, j, shifts[pairs.image(k)]);
+                if (!g) return;
+                const auto& params = table(p.material[i], p.material[j]);
+                contact::ContactHistory history = stored;  // a copy: state is kept
+                const contact::ContactResponse r = Law::evaluate(
+                    params, pair_kinematics(p, i, j, *g, velocity_gradient, 0.0), history);
+                ContactRecord c;
+                c.first = i;
+                c.second = j;
+                c.branch = g->branch;
+                c.normal = g->normal;
+                c.overlap = g->overlap;
+                c.force_on_i = r.force_on_i;
+                c.normal_force = r.normal_force;
+                c.tangential_force = norm(r.force_on_i + g->normal * r.normal_force);
+                const double limit = params.friction * r.normal_force;
+                c.sliding =
+                    r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
+                                                     limit * (1.0 - coulomb_limit_tolerance));
+                out.push_back(c);
+            });
         },
         model);
     return out;

@@ -53,19 +53,18 @@ double removed_pair_strain_energy(const Table& table, const ParticleStore& p,
                                   const std::array<Vec3, 27>& shifts, const RemovalPlan& plan) {
     using Law = typename Table::Law_t;
     double energy = 0.0;
-    for (std::uint32_t i = 0; i < pairs.rows(); ++i)
-        for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
-            const std::uint32_t j = pairs.second(k);
-            if (!plan.removed[i] && !plan.removed[j]) continue;
-            const auto g = touching_pair(p, i, j, shifts[pairs.image(k)]);
-            if (!g) continue;
-            const contact::ContactKinematics kin = pair_kinematics(p, i, j, *g, nullptr, 0.0);
-            const contact::ContactHistory history = pairs.history_of(k);
-            energy += normal_strain_energy<Law>(table(p.material[i], p.material[j]), g->normal,
-                                                g->overlap, kin.effective_radius,
-                                                kin.effective_mass, history) +
-                      history.tangential_strain_energy;
-        }
+    pairs.for_each_pair([&](std::uint32_t i, std::size_t k,
+                            const contact::ContactHistory& history) {
+        const std::uint32_t j = pairs.second(k);
+        if (!plan.removed[i] && !plan.removed[j]) return;
+        const auto g = touching_pair(p, i, j, shifts[pairs.image(k)]);
+        if (!g) return;
+        const contact::ContactKinematics kin = pair_kinematics(p, i, j, *g, nullptr, 0.0);
+        energy += normal_strain_energy<Law>(table(p.material[i], p.material[j]), g->normal,
+                                            g->overlap, kin.effective_radius, kin.effective_mass,
+                                            history) +
+                  history.tangential_strain_energy;
+    });
     return energy;
 }
 

@@ -55,8 +55,21 @@ struct PairContacts {
         return static_cast<std::size_t>(after - chunks.first_body.begin() - 1);
     }
 
-    // The history of pair k (zero for a pair without a slot): for readers outside the force
-    // sweep, which keeps each chunk's pool at hand.
+    // Visits every pair in list order as visit(i, k, history), i the first body, with the
+    // pair's history (zero without a slot): the loop of readers outside the force sweep,
+    // which, like the sweep, walks chunk by chunk with the chunk's pool at hand.
+    template <class Visit>
+    void for_each_pair(Visit&& visit) const {
+        static const contact::ContactHistory none{};
+        for (std::size_t c = 0; c < chunks.count(); ++c) {
+            const HistoryPool& pool = history_pools[c];
+            for (std::uint32_t i = chunks.first_body[c]; i < chunks.first_body[c + 1]; ++i)
+                for (std::size_t k = row_start[i]; k < row_start[i + 1]; ++k)
+                    visit(i, k, history_slot[k] == no_slot ? none : pool[history_slot[k]]);
+        }
+    }
+    // The history of pair k (zero for a pair without a slot), by bisection: for checks and
+    // single look-ups.
     contact::ContactHistory history_of(std::size_t k) const {
         if (history_slot[k] == no_slot) return {};
         return history_pools[chunk_of(k)][history_slot[k]];
