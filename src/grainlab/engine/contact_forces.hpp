@@ -32,7 +32,7 @@ template <SweepOptions Options, class Table>
 void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                           std::size_t chunk, const std::array<Vec3, 27>& shifts,
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
-                          ContactTally& out, ForceTorque* dashpots,
+                          ContactTally& out, DashpotSums* dashpots,
                           std::vector<std::uint32_t>* contact_count,
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
@@ -70,8 +70,12 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             const double overlap = reach - dist;
             const Vec3 n = branch * (1.0 / dist);
             const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-            Vec3 v_rel = p.velocity[i] - p.velocity[j] +
-                         cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+            // The contact points' relative velocity as the kicks see the particles move
+            // (the dashpots' power is booked with it), then as the law sees it.
+            const Vec3 v_points =
+                p.velocity[i] - p.velocity[j] +
+                cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
+            Vec3 v_rel = v_points;
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 if constexpr (Options.shear)
                     v_rel -= velocity_gradient.velocity(branch);
@@ -90,10 +94,9 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             p.torque[j] += moment * arm_j;
             if (dashpots) {
                 const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
-                dashpots->force[i] += r.dashpot_on_i;
-                dashpots->force[j] -= r.dashpot_on_i;
-                dashpots->torque[i] += dashpot_moment * arm_i;
-                dashpots->torque[j] += dashpot_moment * arm_j;
+                dashpots->add_pair(i, j, r.dashpot_on_i, dashpot_moment * arm_i,
+                                   dashpot_moment * arm_j);
+                tally.dashpot_power += dot(r.dashpot_on_i, v_points);
             }
             tally.strain_normal += r.normal_strain_energy;
             tally.strain_tangential += history.tangential_strain_energy;
@@ -135,7 +138,7 @@ template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts,
                  const boundary::VelocityGradient& velocity_gradient, double time_step,
-                 ContactTally& tally, ForceTorque* dashpots,
+                 ContactTally& tally, DashpotSums* dashpots,
                  std::vector<std::uint32_t>* contact_count,
                  std::vector<ContactTally>& chunk_tallies,
                  std::vector<double>* growth_force = nullptr) {

@@ -26,8 +26,9 @@ struct KickWork {
 };
 
 template <bool Local, bool Viscous, bool Dashpot>
-void kick(ParticleStore& p, double h, const Vec3& gravity, const DissipativeForces& dissipative,
+void kick(ParticleStore& p, double h, const Vec3& gravity, DissipativeForces& dissipative,
           energy::EnergyLedger& ledger) {
+    const DashpotSums& dashpot = dissipative.dashpot;
     const KickWork work = fixed_chunk_sum<KickWork>(p.size(), [&](std::size_t i, KickWork& w) {
         const double m = p.mass[i];
         const double step_per_mass = h / m, step_per_inertia = h / p.inertia(i);
@@ -36,19 +37,24 @@ void kick(ParticleStore& p, double h, const Vec3& gravity, const DissipativeForc
         w.gravity += m * dot(gravity, v_mid);
         if constexpr (Local) w.local += part_work(dissipative.local, i, v_mid, w_mid);
         if constexpr (Viscous) w.viscous += part_work(dissipative.viscous, i, v_mid, w_mid);
-        if constexpr (Dashpot) w.dashpot += part_work(dissipative.dashpot, i, v_mid, w_mid);
+        if constexpr (Dashpot)  // the velocity change since the force loop, in units of dv
+            w.dashpot += dot(Vec3(dashpot.force[i]), dv) + dot(Vec3(dashpot.torque[i]), dw);
         p.velocity[i] += dv;
         p.angular_velocity[i] += dw;
     });
     ledger.W_gravity += h * work.gravity;
     ledger.E_damp_local -= h * work.local;
     ledger.E_damp_viscous -= h * work.viscous;
-    ledger.E_damp_contact -= h * work.dashpot;
+    if constexpr (Dashpot) {  // dissipative_forces.hpp: F_d . v_f + (k + 1/2) F_d . dv
+        ledger.E_damp_contact -=
+            h * (dashpot.power + (dashpot.kicks_since_forces + 0.5) * work.dashpot);
+        ++dissipative.dashpot.kicks_since_forces;
+    }
 }
 }  // namespace
 
 void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
-               const DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
     const double h = 0.5 * time_step;
     const int active = (dissipative.local.enabled() ? 1 : 0) |
                        (dissipative.viscous.enabled() ? 2 : 0) |

@@ -5,7 +5,8 @@
 // Energy booking. A half kick v -> v + h F/m (h = dt/2) changes the kinetic energy by
 // exactly h F . v_mid, v_mid = v + h F/(2m). F is the sum of contact, gravity and
 // dissipative forces, so booking h F_part . v_mid for gravity and for each dissipative part
-// makes those terms add up to the kinetic energy change to round-off. The force of step n,
+// makes those terms add up to the kinetic energy change to round-off (the contact dashpots'
+// share is split in two parts, see dissipative_forces.hpp). The force of step n,
 // dissipative parts included, acts unchanged in the half kicks on either side of it; then
 // its kick work is F_n . (x_{n+1} - x_{n-1}) / 2, the same central sum as the trapezoidal
 // work the contacts book, and the ledger closes to the discretisation error of the elastic
@@ -16,8 +17,9 @@
 
 namespace grainlab::engine {
 
+// Counts itself in dissipative.dashpot.kicks_since_forces.
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,
-               const DissipativeForces& dissipative, energy::EnergyLedger& ledger);
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger);
 
 void drift(ParticleStore& particles, double time_step);
 

@@ -158,13 +158,13 @@ void Simulation::remove_particles(std::span<const ParticleId> ids) {
 void Simulation::compute_forces(double kinematic_step, bool observe) {
     tally_ = {};
     if (observe) contact_count_.assign(particles_.size(), 0);
-    ForceTorque* dashpots = nullptr;
+    DashpotSums* dashpots = nullptr;
     if (contact_dashpots_) {
         dissipative_.dashpot.force.resize(particles_.size());
         dissipative_.dashpot.torque.resize(particles_.size());
         dashpots = &dissipative_.dashpot;
     } else {
-        dissipative_.dashpot = {};
+        dissipative_.dashpot.disable();
     }
 #pragma omp parallel for schedule(static) if (particles_.size() > 4096)
     for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -215,6 +215,10 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
                                 growth_force);
         },
         model_);
+    if (dashpots) {
+        dashpots->power = tally_.dashpot_power;
+        dashpots->kicks_since_forces = 0;
+    }
     apply_body_damping(particles_, settings_.damping, dissipative_);
 }
 

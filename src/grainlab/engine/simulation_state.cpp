@@ -102,6 +102,7 @@ void transfer(Io& io, ContactTally& t) {
     io(t.strain_normal);
     io(t.strain_tangential);
     io(t.friction_step);
+    io(t.dashpot_power);
     io(t.worst_overlap_ratio);
     io(t.worst_first);
     io(t.worst_second);
@@ -228,7 +229,10 @@ void Simulation::transfer_state(Io& io) {
     io(contact_count_);
     transfer_forces(io, dissipative_.local);
     transfer_forces(io, dissipative_.viscous);
-    transfer_forces(io, dissipative_.dashpot);
+    io(dissipative_.dashpot.force);
+    io(dissipative_.dashpot.torque);
+    io(dissipative_.dashpot.power);
+    io(dissipative_.dashpot.kicks_since_forces);
     transfer(io, cell_loading_);
     io(velocity_gradient_);
     io(previous_stress_sum_);

@@ -100,7 +100,7 @@ struct WallContactEvaluation {
     WallSet<Wall>& set;
     double time_step;
     ContactTally& tally;
-    ForceTorque* dashpots;
+    DashpotSums* dashpots;
     bool stress;
     std::uint32_t wall_number_offset;
     std::vector<double>* growth_force;  // dE_sn/dr per particle while radii grow, else null
@@ -112,8 +112,8 @@ struct WallContactEvaluation {
         const double ri = p.radius[i];
         const Vec3 n_pw = point.normal;  // from the particle towards the wall
         const double arm = ri - 0.5 * point.overlap;
-        const Vec3 v_rel =
-            p.velocity[i] - point.surface_velocity + cross(p.angular_velocity[i] * arm, n_pw);
+        const Vec3 v_point = p.velocity[i] + cross(p.angular_velocity[i] * arm, n_pw);
+        const Vec3 v_rel = v_point - point.surface_velocity;
         const contact::ContactKinematics kin{n_pw, point.overlap, ri, p.mass[i], v_rel, time_step};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], wall.material), kin, history);
@@ -125,6 +125,8 @@ struct WallContactEvaluation {
         if (dashpots) {
             dashpots->force[i] += r.dashpot_on_i;
             dashpots->torque[i] += cross(n_pw, r.dashpot_on_i) * arm;
+            // The power on the particle alone: book_work books the wall's side.
+            tally.dashpot_power += dot(r.dashpot_on_i, v_point);
             set.dashpot[w] += {r.dashpot_on_i, dot(r.dashpot_on_i, point.radial)};
         }
         tally.strain_normal += r.normal_strain_energy;
@@ -226,7 +228,7 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
 // Forces between particles and the walls of one shape; `growth_force` as for pair_forces.
 template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
-                 ContactTally& tally, ForceTorque* dashpots, bool stress,
+                 ContactTally& tally, DashpotSums* dashpots, bool stress,
                  std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr) {
     const std::size_t n = set.walls.size();
     set.force.assign(n, {});
