@@ -89,8 +89,11 @@ TEST_F(ExamplesRun, OedometerK0) {
 TEST_F(ExamplesRun, Paper000CubeMeshWalls) {
     SmallExample cube{
         "paper000_cube_mesh_walls.toml",
+        // The 300 grains have reached equilibrium within the example's 300,000 steps of
+        // consolidation and also only after 342,000: the count follows the round-off of the
+        // growth stage before it (a granular flow amplifies it), so the test allows 600,000.
         {"sample.gas.count=300", "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
-         "stages[2].stop.axial_strain=0.001"},
+         "stages[1].steps=600000", "stages[2].stop.axial_strain=0.001"},
         {"shear"}};
     const char* axes[] = {"x", "x", "y", "y", "z", "z"};
     for (int k = 0; k < 6; ++k)

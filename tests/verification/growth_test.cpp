@@ -164,7 +164,7 @@ void expect_same_state(const engine::Simulation& a, const engine::Simulation& b)
     for (std::size_t i = 0; i < p.size(); ++i) {
         ASSERT_EQ(p.id[i], q.id[i]);
         ASSERT_EQ(p.radius[i], q.radius[i]);
-        ASSERT_EQ(p.mass[i], q.mass[i]);
+        ASSERT_EQ(p.mass(i), q.mass(i));
         ASSERT_EQ(p.position[i], q.position[i]);
         ASSERT_EQ(p.velocity[i], q.velocity[i]);
         ASSERT_EQ(p.angular_velocity[i], q.angular_velocity[i]);

@@ -29,7 +29,7 @@ ImpactResult collide(double approach_speed, double dt_fraction) {
     p.add_sphere({-r - 1e-6, 0, 0}, r, m.density, 0, {0.5 * approach_speed, 0, 0});
     p.add_sphere({r + 1e-6, 0, 0}, r, m.density, 0, {-0.5 * approach_speed, 0, 0});
     const double estar = m.young_modulus() / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
-    const double rstar = 0.5 * r, mstar = 0.5 * p.mass[0];
+    const double rstar = 0.5 * r, mstar = 0.5 * p.mass(0);
     const double tc = 2.87 * std::pow(mstar * mstar / (rstar * estar * estar * approach_speed), 0.2);
     engine::SimulationSettings s;
     s.time_step = tc * dt_fraction;

@@ -89,7 +89,7 @@ void expect_same_as_plane(std::vector<Triangle> facets, Vec3 start) {
     const ParticleStore p = one_sphere(start);
     const auto s = settings(p, 0.7);
     engine::Simulation plane = on_plane(p, s), mesh = on_mesh(p, s, std::move(facets));
-    const double weight = plane.particles().mass[0] * g;
+    const double weight = plane.particles().mass(0) * g;
     double worst = 0.0;
     for (int k = 0; k < 4000; ++k) {
         plane.step();
@@ -244,7 +244,7 @@ TEST(MeshWall, SphereSlidingAcrossAnEdgeKeepsContinuousForces) {
     engine::Simulation sim = on_mesh(p, s, square(), wall_friction);
     engine::Simulation plane(p, materials(wall_friction), contact::LawKind::hertz_mindlin, s,
                              std::nullopt, {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1, {}}});
-    const double weight = sim.particles().mass[0] * g, friction = wall_friction * weight;
+    const double weight = sim.particles().mass(0) * g, friction = wall_friction * weight;
     Vec3 previous = sim.mesh_walls().force[0].force;
     double worst_normal = 0.0, worst_tangential = 0.0, worst_vs_plane = 0.0;
     bool crossed = false;
@@ -288,7 +288,7 @@ TEST(MeshWall, SphereRollingAcrossAnEdgeKeepsItsSpring) {
     engine::Simulation sim = on_mesh(p, s, square(), wall_friction);
     engine::Simulation plane(p, materials(wall_friction), contact::LawKind::hertz_mindlin, s,
                              std::nullopt, {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1, {}}});
-    const double weight = sim.particles().mass[0] * g;
+    const double weight = sim.particles().mass(0) * g;
     double worst_vs_plane = 0.0, mean_friction = 0.0;
     int steps = 0;
     for (; sim.particles().position[0].x < 2e-5 && steps < 200000; ++steps) {

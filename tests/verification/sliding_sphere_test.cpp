@@ -40,7 +40,7 @@ TEST_P(SlidingSphere, EndsRollingAtFiveSevenths) {
     p.velocity[0] = {v0, 0, 0};
     engine::Simulation sim(p, materials, GetParam(), s, std::nullopt,
                            {{"floor", {0, 0, 0}, {0, 0, 1}, {}, 1, {}}});
-    const double m = sim.particles().mass[0];
+    const double m = sim.particles().mass(0);
     // Sliding lasts 2 v0 / (7 mu g); run three times that.
     const double sliding_time = 2.0 * v0 / (7.0 * grain.friction * g);
     const long steps = static_cast<long>(3.0 * sliding_time / s.time_step);

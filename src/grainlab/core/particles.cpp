@@ -1,6 +1,11 @@
 #include "grainlab/core/particles.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <numbers>
 #include <numeric>
 
@@ -8,11 +13,18 @@ namespace grainlab {
 
 std::size_t ParticleStore::add_sphere(const Vec3& x, double r, double density,
                                       std::uint16_t material_id, const Vec3& v, const Vec3& w) {
-    const double m = density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    if (material_id >= material_density.size())
+        material_density.resize(material_id + 1, std::numeric_limits<double>::quiet_NaN());
+    double& stored = material_density[material_id];
+    if (std::isnan(stored))
+        stored = density;
+    else if (stored != density)
+        throw std::invalid_argument(fmt::format(
+            "material {} has density {} kg/m^3, a sphere of it was added with {} kg/m^3",
+            material_id, stored, density));
     id.push_back(static_cast<ParticleId>(id.size()));
     material.push_back(material_id);
     radius.push_back(r);
-    mass.push_back(m);
     position.push_back(x);
     velocity.push_back(v);
     angular_velocity.push_back(w);
@@ -36,7 +48,6 @@ void ParticleStore::select(std::span<const std::size_t> order) {
     apply_order(id, order);
     apply_order(material, order);
     apply_order(radius, order);
-    apply_order(mass, order);
     apply_order(position, order);
     apply_order(velocity, order);
     apply_order(angular_velocity, order);

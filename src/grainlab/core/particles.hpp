@@ -3,6 +3,7 @@
 // neighbour search sorts particles spatially; its `id` never does, so contact history and
 // output can follow a particle through any reordering.
 #include <cstdint>
+#include <numbers>
 #include <span>
 #include <vector>
 
@@ -16,22 +17,29 @@ struct ParticleStore {
     std::vector<ParticleId> id;
     std::vector<std::uint16_t> material;
     std::vector<double> radius;
-    std::vector<double> mass;
     std::vector<Vec3> position;
     std::vector<Vec3> velocity;
     std::vector<Vec3> angular_velocity;
     std::vector<Vec3> force;
     std::vector<Vec3> torque;
 
+    // The density of each material number in use (kg/m^3), NaN for numbers not in use.
+    std::vector<double> material_density;
+
     std::size_t size() const { return id.size(); }
 
-    // Every particle is a solid sphere, so its moment of inertia is derived from its mass and
-    // radius rather than stored (8 bytes per particle); the same expression everywhere, so
-    // every reader sees the same value.
+    // Every particle is a solid sphere of its material's density, so its mass and moment of
+    // inertia are derived from its radius rather than stored (16 bytes per particle); the
+    // same expressions everywhere, so every reader sees the same values.
+    static double sphere_mass(double density, double r) {
+        return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    }
     static double sphere_inertia(double m, double r) { return 0.4 * m * r * r; }
-    double inertia(std::size_t i) const { return sphere_inertia(mass[i], radius[i]); }
+    double mass(std::size_t i) const { return sphere_mass(material_density[material[i]], radius[i]); }
+    double inertia(std::size_t i) const { return sphere_inertia(mass(i), radius[i]); }
 
-    // Appends a solid sphere of the given density; returns its storage index.
+    // Appends a solid sphere of the given density; returns its storage index. Every sphere of
+    // one material has that material's density: a different one is an std::invalid_argument.
     std::size_t add_sphere(const Vec3& x, double r, double density, std::uint16_t material_id,
                            const Vec3& v = {}, const Vec3& w = {});
 

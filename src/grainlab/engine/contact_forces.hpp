@@ -82,7 +82,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 else
                     v_rel -= velocity_gradient.normal_velocity(branch);
             }
-            const double mi = p.mass[i], mj = p.mass[j];
+            const double mi = p.mass(i), mj = p.mass(j);
             const contact::ContactKinematics kin{
                 n, overlap, ri * rj / reach, mi * mj / (mi + mj), v_rel, time_step};
             const contact::ContactResponse r =

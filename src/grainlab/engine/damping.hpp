@@ -47,7 +47,7 @@ inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
             t += dissipative.local.torque[i];
         }
         if (viscous) {
-            dissipative.viscous.force[i] = p.velocity[i] * (-s.viscous_rate * p.mass[i]);
+            dissipative.viscous.force[i] = p.velocity[i] * (-s.viscous_rate * p.mass(i));
             dissipative.viscous.torque[i] = p.angular_velocity[i] * (-s.viscous_rate * p.inertia(i));
             f += dissipative.viscous.force[i];
             t += dissipative.viscous.torque[i];

@@ -30,7 +30,7 @@ void kick(ParticleStore& p, double h, const Vec3& gravity, DissipativeForces& di
           energy::EnergyLedger& ledger) {
     const DashpotSums& dashpot = dissipative.dashpot;
     const KickWork work = fixed_chunk_sum<KickWork>(p.size(), [&](std::size_t i, KickWork& w) {
-        const double m = p.mass[i];
+        const double m = p.mass(i);
         const double step_per_mass = h / m, step_per_inertia = h / p.inertia(i);
         const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
         const Vec3 v_mid = p.velocity[i] + dv * 0.5, w_mid = p.angular_velocity[i] + dw * 0.5;
@@ -90,7 +90,7 @@ struct KineticSums {
 void update_kinetic_energy(const ParticleStore& p, energy::EnergyLedger& ledger) {
     const KineticSums sums =
         fixed_chunk_sum<KineticSums>(p.size(), [&](std::size_t i, KineticSums& s) {
-            s.translational += p.mass[i] * norm2(p.velocity[i]);
+            s.translational += p.mass(i) * norm2(p.velocity[i]);
             s.rotational += p.inertia(i) * norm2(p.angular_velocity[i]);
         });
     ledger.E_kin_t = 0.5 * sums.translational;  // eq 27

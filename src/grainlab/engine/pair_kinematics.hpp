@@ -41,7 +41,7 @@ inline contact::ContactKinematics pair_kinematics(
                  cross(p.angular_velocity[i] * g.arm_i + p.angular_velocity[j] * g.arm_j, g.normal);
     if (velocity_gradient)  // j moves by L l relative to i in the affine field
         v_rel -= velocity_gradient->velocity(g.branch);
-    const double ri = p.radius[i], rj = p.radius[j], mi = p.mass[i], mj = p.mass[j];
+    const double ri = p.radius[i], rj = p.radius[j], mi = p.mass(i), mj = p.mass(j);
     return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
 }
 

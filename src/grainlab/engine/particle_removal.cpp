@@ -35,7 +35,7 @@ double removed_kinetic_energy(const ParticleStore& p, const RemovalPlan& plan) {
     double twice = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i)
         if (plan.removed[i])
-            twice += p.mass[i] * norm2(p.velocity[i]) + p.inertia(i) * norm2(p.angular_velocity[i]);
+            twice += p.mass(i) * norm2(p.velocity[i]) + p.inertia(i) * norm2(p.angular_velocity[i]);
     return 0.5 * twice;
 }
 

@@ -79,7 +79,7 @@ double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
                    const contact::ContactHistory& history) {
         energy +=
             normal_strain_energy<Law>(table(p.material[i], set.walls[w].material), point.normal,
-                                      point.overlap, p.radius[i], p.mass[i], history);
+                                      point.overlap, p.radius[i], p.mass(i), history);
     };
     if constexpr (boundary::MultiContactWall<Wall>) {
         std::vector<boundary::FeatureContact> resolved;

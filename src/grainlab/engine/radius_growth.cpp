@@ -55,13 +55,13 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
         increment_by_id_[id] = dr;
         below = below || grown < target;
         if (dr == 0.0) continue;
-        const double s = grown / r, s3 = s * s * s;
-        const double mass = p.mass[i] * s3, inertia = ParticleStore::sphere_inertia(mass, grown);
-        kinetic += (mass - p.mass[i]) * norm2(p.velocity[i]) +
+        const double mass =
+            ParticleStore::sphere_mass(p.material_density[p.material[i]], grown);
+        const double inertia = ParticleStore::sphere_inertia(mass, grown);
+        kinetic += (mass - p.mass(i)) * norm2(p.velocity[i]) +
                    (inertia - p.inertia(i)) * norm2(p.angular_velocity[i]);
         strain += growth_force[i] * dr;
-        p.radius[i] = grown;
-        p.mass[i] = mass;  // the inertia follows (ParticleStore::inertia)
+        p.radius[i] = grown;  // the mass and inertia follow (ParticleStore::mass, inertia)
         largest = std::max(largest, dr);
     }
     ledger.W_growth += 0.5 * kinetic + 0.5 * strain;

@@ -168,7 +168,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
     }
 #pragma omp parallel for schedule(static) if (particles_.size() > 4096)
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        particles_.force[i] = settings_.gravity * particles_.mass[i];
+        particles_.force[i] = settings_.gravity * particles_.mass(i);
         particles_.torque[i] = {};
         if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
     }
@@ -463,7 +463,7 @@ void Simulation::finish_observation() {
     for (std::size_t i = 0; i < n; ++i) {
         if (i < contact_count_.size() && contact_count_[i] >= 2)
             o.kinetic_energy_mechanical +=
-                0.5 * (particles_.mass[i] * norm2(particles_.velocity[i]) +
+                0.5 * (particles_.mass(i) * norm2(particles_.velocity[i]) +
                        particles_.inertia(i) * norm2(particles_.angular_velocity[i]));
         Vec3 f = particles_.force[i];  // contacts, walls, gravity and body damping
         if (dissipative_.local.enabled()) f -= dissipative_.local.force[i];
@@ -522,7 +522,7 @@ std::size_t Simulation::bytes() const {
     const auto& p = particles_;
     std::size_t b = p.id.capacity() * sizeof(ParticleId) +
                     p.material.capacity() * sizeof(std::uint16_t) +
-                    (p.radius.capacity() + p.mass.capacity()) * sizeof(double) +
+                    (p.radius.capacity() + p.material_density.capacity()) * sizeof(double) +
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes() + growth_force_.capacity() * sizeof(double);

@@ -28,7 +28,7 @@ void transfer_particles(Io& io, ParticleStore& p) {
     io(p.id);
     io(p.material);
     io(p.radius);
-    io(p.mass);
+    io(p.material_density);
     io(p.position);
     io(p.velocity);
     io(p.angular_velocity);

@@ -24,8 +24,8 @@ TimeStepEstimate estimate_time_step(contact::LawKind law,
     for (const auto& a : materials)
         for (const auto& b : materials)
             stiffest = std::max(stiffest, contact::LinearLaw::pair(a, b).normal_stiffness);
-    const double lightest =
-        particles.size() ? *std::min_element(particles.mass.begin(), particles.mass.end()) : 0.0;
+    double lightest = particles.size() ? std::numeric_limits<double>::infinity() : 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) lightest = std::min(lightest, particles.mass(i));
     estimate = std::sqrt(lightest / stiffest);
     return {estimate, fmt::format("sqrt(m_min / kn_max) = {:.4g} s", estimate)};
 }

@@ -114,7 +114,7 @@ struct WallContactEvaluation {
         const double arm = ri - 0.5 * point.overlap;
         const Vec3 v_point = p.velocity[i] + cross(p.angular_velocity[i] * arm, n_pw);
         const Vec3 v_rel = v_point - point.surface_velocity;
-        const contact::ContactKinematics kin{n_pw, point.overlap, ri, p.mass[i], v_rel, time_step};
+        const contact::ContactKinematics kin{n_pw, point.overlap, ri, p.mass(i), v_rel, time_step};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], wall.material), kin, history);
         p.force[i] += r.force_on_i;

@@ -29,8 +29,8 @@ SeriesLayout SeriesLayout::of(const engine::Simulation& sim, Protocol protocol) 
         diameters[i] = 2.0 * p.radius[i];
         const double r = p.radius[i];
         const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        mass += p.mass[i];
-        mass_density += p.mass[i] * (p.mass[i] / volume);
+        mass += p.mass(i);
+        mass_density += p.mass(i) * (p.mass(i) / volume);
     }
     layout.d50 = prep::grading_statistics(diameters).sizes.d50;
     layout.particle_density = mass > 0.0 ? mass_density / mass : 0.0;
