@@ -25,6 +25,10 @@ struct SweepOptions {
     bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
 
+// A particle's contact number, saturating: the observations only tell 0, 1 and more apart
+// (Thornton's mechanical coordination), so a byte is enough.
+inline void count_contact(std::uint8_t& count) { count += count < 255 ? 1 : 0; }
+
 // The pairs of chunk `chunk` in list order (row by row of its bodies), booked into `tally`.
 // `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
@@ -33,7 +37,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                           std::size_t chunk, const std::array<Vec3, 27>& shifts,
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
                           ContactTally& out, DashpotSums* dashpots,
-                          std::vector<std::uint32_t>* contact_count,
+                          std::vector<std::uint8_t>* contact_count,
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
@@ -122,8 +126,8 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 ++tally.contacts;
                 tally.sliding += r.sliding ? 1 : 0;
                 tally.normal_force_sum += r.normal_force;
-                ++(*contact_count)[i];
-                ++(*contact_count)[j];
+                count_contact((*contact_count)[i]);
+                count_contact((*contact_count)[j]);
             }
         }
     }
@@ -139,7 +143,7 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
                  const std::array<Vec3, 27>& shifts,
                  const boundary::VelocityGradient& velocity_gradient, double time_step,
                  ContactTally& tally, DashpotSums* dashpots,
-                 std::vector<std::uint32_t>* contact_count,
+                 std::vector<std::uint8_t>* contact_count,
                  std::vector<ContactTally>& chunk_tallies,
                  std::vector<double>* growth_force = nullptr) {
     const neighbor::PairChunks& chunks = pairs.chunks;

@@ -450,7 +450,7 @@ void Simulation::finish_observation() {
     o.coordination = n ? 2.0 * tally_.contacts / n : 0.0;
     // Thornton (2000): Zm = (2 C - N1) / (N - N0 - N1).
     std::size_t n0 = 0, n1 = 0;
-    for (std::uint32_t c : contact_count_) {
+    for (std::uint8_t c : contact_count_) {
         n0 += c == 0;
         n1 += c == 1;
     }
@@ -526,9 +526,9 @@ std::size_t Simulation::bytes() const {
                     (p.position.capacity() + p.velocity.capacity() + p.angular_velocity.capacity() +
                      p.force.capacity() + p.torque.capacity()) * sizeof(Vec3);
     b += pairs_.bytes() + search_.bytes() + growth_force_.capacity() * sizeof(double);
-    // The dissipative forces kept apart for the kicks' booking (contact dashpots: 48 B per
+    // The dissipative forces kept apart for the kicks' booking (contact dashpots: 24 B per
     // particle), the contact numbers of observed steps and the pair loop's scratch.
-    b += dissipative_.bytes() + contact_count_.capacity() * sizeof(std::uint32_t) +
+    b += dissipative_.bytes() + contact_count_.capacity() * sizeof(std::uint8_t) +
          chunk_tallies_.capacity() * sizeof(ContactTally);
     for (const auto* c : {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
         b += c->bytes();

@@ -200,7 +200,7 @@ private:
     ContactTally tally_;
     std::vector<ContactTally> chunk_tallies_;  // scratch of the parallel pair loop
     Observation observation_;
-    std::vector<std::uint32_t> contact_count_;
+    std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)
     DissipativeForces dissipative_;
     bool contact_dashpots_ = false;
     boundary::CellLoading cell_loading_;
