@@ -3,11 +3,13 @@
 // tangential history, G = 29 GPa, nu = 0.2, rho = 2650, mu = 0.25, e = 0.5, dt = 2e-7 s,
 // skin 0.2 mm, no gravity; untimed steps, then a timed stage. Figure of merit:
 // particle-steps per second of the timed stage only. Prints one machine-readable RESULT
-// line per run. A benchmark, not a test: nothing here judges the timings.
+// line per run. A benchmark, not a test: nothing here judges the timings. With --prepare,
+// the packing of N spheres is made here, the same kind as the peers' (graded_assembly.hpp,
+// peer_like_packing), for sizes the peers' folder does not hold (e.g. 1,000).
 //
 // usage: grainlab_bench [N | PREFIX] [--packings DIR] [--untimed S] [--timed S]
-//                       [--replicate K | KXxKYxKZ] [--repeat R] [--threads T]
-//                       [--grading-ratio Q [--particles M]]
+//                       [--prepare [--seed S]] [--replicate K | KXxKYxKZ] [--repeat R]
+//                       [--threads T] [--grading-ratio Q [--particles M]]
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -46,6 +49,10 @@ constexpr std::string_view usage =
     "                    relative to the repository root)\n"
     "  --untimed S       untimed steps before the timed stage (default: from the json)\n"
     "  --timed S         timed steps (default: from the json)\n"
+    "  --prepare         prepare a dense periodic packing of N spheres like the peers'\n"
+    "                    (radii 0.9-1.1 mm, frictionless compression to 1 MPa) with the\n"
+    "                    material, time step, skin and step counts of PACKINGS/dense_10000\n"
+    "  --seed S          seed of the prepared packing (default 1)\n"
     "  --replicate K     tile the periodic packing K x K x K times; KXxKYxKZ for a\n"
     "                    non-cubic tiling (e.g. 2x2x1 of the 50k packing = 200,000)\n"
     "  --repeat R        independent runs, each from the packing file state (default 1)\n"
@@ -64,6 +71,8 @@ struct Options {
     std::optional<int> threads;
     std::optional<double> grading_ratio;
     std::size_t graded_particles = 20000;
+    bool prepare = false;
+    std::uint64_t seed = 1;
 };
 
 long parse_integer(std::string_view text, std::string_view flag, long minimum) {
@@ -73,6 +82,11 @@ long parse_integer(std::string_view text, std::string_view flag, long minimum) {
         throw InputError(
             fmt::format("{}: expected an integer >= {}, found '{}'", flag, minimum, text));
     return value;
+}
+
+bool is_count(std::string_view text) {
+    return !text.empty() &&
+           std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 std::array<int, 3> parse_copies(const std::string_view text) {
@@ -110,6 +124,10 @@ Options parse_options(int argc, char** argv) {
             o.untimed = parse_integer(value(), arg, 0);
         } else if (arg == "--timed") {
             o.timed = parse_integer(value(), arg, 1);
+        } else if (arg == "--prepare") {
+            o.prepare = true;
+        } else if (arg == "--seed") {
+            o.seed = static_cast<std::uint64_t>(parse_integer(value(), arg, 0));
         } else if (arg == "--replicate") {
             o.copies = parse_copies(value());
         } else if (arg == "--repeat") {
@@ -127,6 +145,9 @@ Options parse_options(int argc, char** argv) {
             throw InputError(fmt::format("unknown argument '{}'\n{}", arg, usage));
         }
     }
+    if (o.prepare && !is_count(o.packing))
+        throw InputError(
+            fmt::format("--prepare: expected a number of spheres, found '{}'", o.packing));
     return o;
 }
 
@@ -148,12 +169,10 @@ std::optional<fs::path> repository_root() {
     return std::nullopt;
 }
 
-fs::path packing_prefix(const Options& o) {
-    const bool is_size =
-        !o.packing.empty() && std::all_of(o.packing.begin(), o.packing.end(),
-                                          [](unsigned char c) { return std::isdigit(c); });
-    if (!is_size) {
-        fs::path prefix = o.packing;
+// `packing` is a size N (dense_N in the packing folder) or a path prefix.
+fs::path packing_prefix(const Options& o, const std::string& packing) {
+    if (!is_count(packing)) {
+        fs::path prefix = packing;
         if (prefix.extension() == ".csv" || prefix.extension() == ".json")
             prefix.replace_extension();
         return prefix;
@@ -169,7 +188,7 @@ fs::path packing_prefix(const Options& o) {
                 "--packings DIR");
         dir = *root / ".." / "shared" / "bench" / "peers" / "packings";
     }
-    return fs::weakly_canonical(dir) / ("dense_" + o.packing);
+    return fs::weakly_canonical(dir) / ("dense_" + packing);
 }
 
 std::string copies_text(const std::array<int, 3>& c) {
@@ -196,6 +215,7 @@ struct RunFigures {
     double worst_error = 0.0, final_error = 0.0;
     engine::Observation observation;
     double pressure = 0.0;
+    double solid_fraction = 0.0;
     std::size_t bytes = 0, pair_bytes = 0, pairs = 0;
     double rebuild = 0.0;  // s, one neighbour-list build with its force evaluation (best of 3)
 };
@@ -237,6 +257,7 @@ RunFigures measure(const bench::DensePacking& packing, long untimed, long timed)
     const engine::Observation& obs = f.observation;
     f.pressure =
         obs.has_stress ? (obs.stress[0] + obs.stress[4] + obs.stress[8]) / 3.0 : std::nan("");
+    f.solid_fraction = 1.0 / (1.0 + obs.void_ratio);
     f.builds = sim.neighbor_builds();
     f.bytes = sim.bytes();
     f.pair_bytes = sim.pair_contacts().bytes();
@@ -261,12 +282,12 @@ void run_once(const bench::DensePacking& packing, const std::string& source, con
         "particle_steps_per_s={:.4e} bytes_per_particle={:.1f} "
         "pair_list_bytes_per_particle={:.1f} Z={:.4f} pairs_per_particle={:.3f} "
         "pressure_Pa={:.4e} neighbor_builds={} timed_builds={} energy_error_rel={:.3e} "
-        "energy_error_rel_max={:.3e}\n",
+        "energy_error_rel_max={:.3e} solid_fraction={:.4f}\n",
         packing.size(), source, copies_text(o.copies), threads, untimed, timed, f.wall,
         n * static_cast<double>(timed) / f.wall, static_cast<double>(f.bytes) / n,
         static_cast<double>(f.pair_bytes) / n, f.observation.coordination,
         static_cast<double>(f.pairs) / n, f.pressure, f.builds, f.timed_builds, f.final_error,
-        f.worst_error);
+        f.worst_error, f.solid_fraction);
     std::fflush(stdout);
 }
 
@@ -315,8 +336,22 @@ void run_grading(const bench::DensePacking& reference, const Options& o, long un
 int main(int argc, char** argv) {
     try {
         const Options o = parse_options(argc, argv);
-        const fs::path prefix = packing_prefix(o);
+        // The peers' reference packing: the one run, or the one whose kind --prepare makes.
+        const fs::path prefix = packing_prefix(o, o.prepare ? "10000" : o.packing);
         bench::DensePacking packing = bench::read_dense_packing(prefix);
+        std::string source = prefix.filename().string();
+        std::string origin = prefix.string();
+        if (o.prepare) {
+            const auto start = std::chrono::steady_clock::now();
+            packing = bench::peer_like_packing(
+                static_cast<std::size_t>(parse_integer(o.packing, "--prepare", 2)), packing,
+                o.seed);
+            const double seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            source = fmt::format("prepared_{}_seed{}", packing.size(), o.seed);
+            origin = fmt::format("prepared in {:.2f} s like {}, seed {},", seconds, prefix.string(),
+                                 o.seed);
+        }
         if (o.copies != std::array<int, 3>{1, 1, 1}) packing = bench::replicate(packing, o.copies);
         const long untimed = o.untimed.value_or(packing.untimed_steps);
         const long timed = o.timed.value_or(packing.timed_steps);
@@ -330,13 +365,12 @@ int main(int argc, char** argv) {
             "# grainlab dense packing benchmark: {} particles ({} tiled {}), periodic box "
             "{:.6g} x {:.6g} x {:.6g} m, hertz_mindlin G={:.4g} Pa nu={} rho={} mu={} e={}, "
             "dt={:.4g} s ({:.3f} of the stability estimate: {}), skin={:.4g} m\n",
-            packing.size(), prefix.string(), copies_text(o.copies), packing.box.length.x,
+            packing.size(), origin, copies_text(o.copies), packing.box.length.x,
             packing.box.length.y, packing.box.length.z, packing.material.shear_modulus,
             packing.material.poisson_ratio, packing.material.density, packing.material.friction,
             packing.material.restitution, packing.time_step, packing.time_step / estimate.stable,
             estimate.basis, packing.skin);
         std::fflush(stdout);
-        const std::string source = prefix.filename().string();
         for (int r = 0; r < o.repeat; ++r) {
             if (o.grading_ratio)
                 run_grading(packing, o, o.untimed.value_or(100), o.timed.value_or(500), threads);

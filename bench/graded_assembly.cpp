@@ -1,5 +1,7 @@
 #include "graded_assembly.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -7,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "grainlab/core/errors.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/time_step.hpp"
 
@@ -107,14 +110,15 @@ DensePacking graded_assembly(const GradedAssemblySpec& spec, const contact::Mate
     const std::vector<contact::Material> materials{material};
     const auto estimate =
         engine::estimate_time_step(contact::LawKind::hertz_mindlin, materials, make_particles(p));
-    p.time_step = engine::default_time_step_safety * estimate.stable;
+    p.time_step = spec.time_step.value_or(engine::default_time_step_safety * estimate.stable);
 
     // Isotropic compression of the gas by the cell's stress servo, with local damping, then
     // the state at rest: a packing like the peers' (dense, loaded, still).
     engine::SimulationSettings settings;
     settings.time_step = p.time_step;
     settings.skin = skin;
-    settings.damping.local_coefficient = 0.7;
+    settings.damping.local_coefficient = spec.local_damping;
+    settings.damping.viscous_rate = spec.viscous_damping_rate;
     // Frictionless, as the peers' packing was made: the fines then fill the voids between
     // the coarse grains instead of hanging as rattlers in a frictional skeleton.
     contact::Material preparation = material;
@@ -135,6 +139,36 @@ DensePacking graded_assembly(const GradedAssemblySpec& spec, const contact::Mate
         p.position[i] = q.position[i];
         p.radius[i] = q.radius[i];
     }
+    return p;
+}
+
+DensePacking peer_like_packing(std::size_t particles, const DensePacking& reference,
+                               std::uint64_t seed) {
+    if (reference.size() == 0)
+        throw InputError("peer_like_packing: the reference packing has no spheres");
+    const auto [r_min, r_max] =
+        std::minmax_element(reference.radius.begin(), reference.radius.end());
+    GradedAssemblySpec spec;
+    spec.particles = particles;
+    spec.size_ratio = 1.0;  // radii uniform in 0.9 .. 1.1 x smallest_radius
+    spec.smallest_radius = 0.5 * (*r_min + *r_max);
+    spec.solid_fraction = 0.30;  // of the gas: random sequential addition places all easily
+    spec.seed = seed;
+    spec.time_step = reference.time_step;
+    // Slow enough near jamming for a solid fraction of 0.635-0.64 and Z of 5.8-5.9 at 1 MPa
+    // within the steps (faster compression, or local damping, jams it looser). The viscous
+    // rate is the peers' (LAMMPS fix viscous 0.05 N s/m over the mass of a 1 mm sphere).
+    spec.strain_per_step = 2e-5;
+    spec.compression_steps = 20000;
+    spec.local_damping = 0.0;
+    spec.viscous_damping_rate = 4500.0;
+    DensePacking p = graded_assembly(spec, reference.material, reference.skin);
+    if (p.size() != particles)
+        throw InputError(fmt::format("peer_like_packing: the random gas holds {} of {} spheres",
+                                     p.size(), particles));
+    p.gravity = reference.gravity;
+    p.untimed_steps = reference.untimed_steps;
+    p.timed_steps = reference.timed_steps;
     return p;
 }
 
