@@ -4,32 +4,47 @@
 # medians are compared. Same packing (../shared/bench/peers/packings), contact law family
 # (Hertz with Mindlin-type tangential history), friction, restitution, time step, skin and
 # step counts; the differences that remain are listed in docs/performance.md. Then the cost
-# per particle-step of grainlab on replicated packings from 10,000 to 1,000,000 particles.
+# per particle-step of grainlab from 1,000 to 1,000,000 particles: 1k, 10k, 80k, 270k, 1M,
+# the 1,000 packing prepared by grainlab_bench --prepare (same kind as the peers': radii
+# 0.9-1.1 mm, frictionless compression to 1 MPa, same material, time step and skin), the
+# larger ones tilings of the peers' 10k packing.
 # Installs what it needs (Debian packages) and writes only under $OUT and the build folder.
 #
 # usage: tools/bench-vs-peers.sh [SIZES]           default SIZES: "10000 50000"
+#        SIZES="" tools/bench-vs-peers.sh          the cost curve only (no peer installed or run)
 # env: REPS=3, THREADS="1 2", PEERS="lammps_hertzhist liggghts" (add lammps_granular, yade
-#      if installed; WITH_YADE=1 installs it), OUT=/tmp/grainlab-vs-peers,
-#      FLAT="1x1x1 2x2x2 3x3x3 5x5x4" (tilings of the 10k packing for the cost curve),
-#      FLAT_STEPS=40 (timed steps of each tiling), PEERS_DIR=../shared/bench/peers
+#      if installed; WITH_YADE=1 installs it; PEERS="" runs grainlab alone),
+#      OUT=/tmp/grainlab-vs-peers, SIZES (when no argument is given),
+#      FLAT="prepared:1000 1x1x1 2x2x2 3x3x3 5x5x4" (the cost curve: KXxKYxKZ tiles the 10k
+#      packing, prepared:N is an N-sphere packing made by grainlab_bench --prepare,
+#      prepared:N:KXxKYxKZ its tiling), FLAT_STEPS=40 (timed steps of each point, at least
+#      FLAT_WORK/N), FLAT_WORK=400000 (particle-steps), PEERS_DIR=../shared/bench/peers,
+#      GRAINLAB_TARGETS=grainlab_bench (what is built)
 # prints: MEDIAN <code> N=<n> threads=<t> <particle-steps/s>
 #         RATIO <peer> N=<n> threads=<t> <grainlab / peer>
-#         FLAT N=<n> threads=<t> ns_per_particle_step=<x> vs_smallest=<y>
+#         FLAT N=<n> threads=<t> ns_per_particle_step=<x> vs_smallest=<y> Z=<z>
+#              pairs_per_particle=<p> source=<packing>
+#         FLAT_SPREAD threads=<t> points=<k> max_over_min=<r>
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 
-SIZES=${1:-"10000 50000"}
+SIZES=${1-${SIZES-"10000 50000"}}
 REPS=${REPS:-3}
 THREADS=${THREADS:-"1 2"}
 PEERS=${PEERS:-"lammps_hertzhist liggghts"}
 OUT=${OUT:-/tmp/grainlab-vs-peers}
-FLAT=${FLAT:-"1x1x1 2x2x2 3x3x3 5x5x4"}
+FLAT=${FLAT-"prepared:1000 1x1x1 2x2x2 3x3x3 5x5x4"}
 FLAT_STEPS=${FLAT_STEPS:-40}
+FLAT_WORK=${FLAT_WORK:-400000}
+GRAINLAB_TARGETS=${GRAINLAB_TARGETS-grainlab_bench}
 PEERS_DIR=${PEERS_DIR:-$GRAINLAB_ROOT/../shared/bench/peers}
 PEERS_DIR=$(cd "$PEERS_DIR" && pwd)
 
-peer_packages=(lammps liggghts openmpi-bin)
-[ "${WITH_YADE:-0}" = 1 ] && peer_packages+=(yade)
+peer_packages=()
+if [ -n "${SIZES// }" ] && [ -n "${PEERS// }" ]; then
+    peer_packages=(lammps liggghts openmpi-bin)
+    [ "${WITH_YADE:-0}" = 1 ] && peer_packages+=(yade)
+fi
 grainlab_install_packages "${peer_packages[@]}"
 grainlab_build
 bench="$GRAINLAB_BUILD/grainlab_bench"
@@ -68,18 +83,44 @@ for n in $SIZES; do
 done
 
 # Cost per particle-step against size: the 10k packing tiled (the same contact network per
-# particle at every size), few timed steps for the large tilings, median of REPS runs.
+# particle at every size) and a prepared packing of the same kind below 10k; few timed steps
+# for the large ones (at least FLAT_WORK particle-steps each), median of REPS runs. Z and the
+# pairs per particle show that the points are comparable.
+flat_point() {  # entry -> sets flat_n and flat_args
+    local entry=$1 size tiling=1x1x1 k
+    case $entry in
+        prepared:*)
+            IFS=: read -r _ size tiling <<< "$entry"
+            tiling=${tiling:-1x1x1}
+            flat_args=("$size" --prepare --replicate "$tiling") ;;
+        *)  size=10000 tiling=$entry
+            flat_args=(10000 --replicate "$tiling") ;;
+    esac
+    [[ $tiling == *x* ]] || tiling="${tiling}x${tiling}x${tiling}"
+    flat_n=$size
+    for k in ${tiling//x/ }; do flat_n=$((flat_n * k)); done
+}
 for t in $THREADS; do
-    smallest=""
-    for tiling in $FLAT; do
-        lines=$(OMP_NUM_THREADS=$t "$bench" 10000 --packings "$PEERS_DIR/packings" --threads "$t" \
-                    --replicate "$tiling" --untimed 20 --timed "$FLAT_STEPS" --repeat "$REPS" |
+    smallest="" flat_all="" points=0
+    for entry in $FLAT; do
+        flat_point "$entry"
+        steps=$(( (FLAT_WORK + flat_n - 1) / flat_n ))
+        [ "$steps" -ge "$FLAT_STEPS" ] || steps=$FLAT_STEPS
+        lines=$(OMP_NUM_THREADS=$t "$bench" "${flat_args[@]}" --packings "$PEERS_DIR/packings" \
+                    --threads "$t" --untimed 20 --timed "$steps" --repeat "$REPS" |
                     grep '^RESULT')
         echo "$lines" >> "$OUT/grainlab.log"
-        n=$(echo "$lines" | head -n 1 | field N)
+        first=$(echo "$lines" | head -n 1)
+        n=$(echo "$first" | field N)
         ns=$(echo "$lines" | field particle_steps_per_s | median | awk '{printf "%.2f", 1e9 / $1}')
         [ -n "$smallest" ] || smallest=$ns
-        awk -v n="$n" -v t="$t" -v ns="$ns" -v s="$smallest" \
-            'BEGIN{printf "FLAT N=%s threads=%s ns_per_particle_step=%s vs_smallest=%.3f\n", n, t, ns, ns / s}'
+        awk -v n="$n" -v t="$t" -v ns="$ns" -v s="$smallest" -v z="$(echo "$first" | field Z)" \
+            -v pairs="$(echo "$first" | field pairs_per_particle)" \
+            -v src="$(echo "$first" | field source)" \
+            'BEGIN{printf "FLAT N=%s threads=%s ns_per_particle_step=%s vs_smallest=%.3f Z=%.3f pairs_per_particle=%.3f source=%s\n", n, t, ns, ns / s, z, pairs, src}'
+        flat_all+=" $ns"
+        points=$((points + 1))
     done
+    echo "$flat_all" | tr ' ' '\n' | grep . | sort -g | awk -v t="$t" -v k="$points" \
+        '{v[NR]=$1} END{if (NR) printf "FLAT_SPREAD threads=%s points=%s max_over_min=%.3f\n", t, k, v[NR] / v[1]}'
 done

@@ -23,8 +23,11 @@ grainlab_install_packages() {
     fi
 }
 
+# GRAINLAB_TARGETS: the targets to build (space-separated; default: all).
 grainlab_build() {
     local dir="${1:-$GRAINLAB_BUILD}"; shift || true
+    local targets=()
+    for t in ${GRAINLAB_TARGETS:-}; do targets+=(--target "$t"); done
     cmake -S "$GRAINLAB_ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-    cmake --build "$dir" -j "$(nproc)"
+    cmake --build "$dir" -j "$(nproc)" "${targets[@]}"
 }
