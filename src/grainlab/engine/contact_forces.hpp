@@ -25,7 +25,8 @@ struct SweepOptions {
     bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
 
-// The pairs of chunk `chunk` in list order (row by row of its bodies), booked into `tally`.
+// The pairs of chunk `chunk` in list order (row by row of its bodies, block by block of its
+// history pools), booked into `tally`.
 // `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
@@ -38,14 +39,15 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
-    neighbor::HistoryPool& pool = pairs.history_pools[chunk];
+    neighbor::BlockPools<neighbor::HistoryPool> pools = pairs.block_pools(chunk);
     const std::uint32_t bodies_end = pairs.chunks.first_body[chunk + 1];
     for (std::uint32_t i = pairs.chunks.first_body[chunk]; i < bodies_end; ++i) {
         const std::uint32_t row_end = pairs.row_start[i + 1];
         for (std::uint32_t k = pairs.row_start[i]; k < row_end; ++k) {
             const std::uint32_t partner = pairs.partner[k];
             const std::uint32_t j = neighbor::partner_index(partner);
-            std::uint32_t& slot = pairs.history_slot[k];
+            neighbor::HistoryPool& pool = pools.at(k);
+            neighbor::PairContacts::Slot& slot = pairs.history_slot[k];
             const Vec3 branch =
                 p.position[j] + shifts[neighbor::partner_image(partner)] - p.position[i];
             const double ri = p.radius[i], rj = p.radius[j];

@@ -43,47 +43,50 @@ void compact_contacts(neighbor::PairContacts& pairs, const RemovalPlan& plan) {
     // The kept particles keep their relative order (plan.kept ascends), so the rows stay
     // ordered by first body and each pair keeps its lower index first.
     std::vector<std::uint32_t> row_start(plan.kept.size() + 1, 0);
-    // The layer chunks of the old storage order no longer apply; one chunk, with one history
-    // pool, runs the list serially in its order until the next neighbour build cuts new ones.
-    std::size_t contacts = 0;
-    for (const std::uint32_t slot : pairs.history_slot)
-        contacts += slot != neighbor::PairContacts::no_slot;
-    neighbor::HistoryPool pool;
-    pool.reset(contacts);
+    // The histories of the kept pairs that hold a slot, in list order, while the pools are
+    // cut anew.
+    std::vector<contact::ContactHistory> kept_history;
+    constexpr neighbor::PairContacts::Slot holds = 0;  // a kept pair with a history, for now
     std::size_t out = 0;
-    for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
-        const neighbor::HistoryPool& old_pool = pairs.history_pools[c];
-        for (std::uint32_t old_i = pairs.chunks.first_body[c];
-             old_i < pairs.chunks.first_body[c + 1]; ++old_i) {
-            const std::uint32_t i = plan.new_index[old_i];
-            for (std::size_t k = pairs.row_start[old_i]; k < pairs.row_start[old_i + 1]; ++k) {
-                const std::uint32_t j = plan.new_index[pairs.second(k)];
-                if (i == RemovalPlan::gone || j == RemovalPlan::gone) continue;
-                pairs.partner[out] = neighbor::pack_partner(j, pairs.image(k));
-                std::uint32_t slot = neighbor::PairContacts::no_slot;
-                if (pairs.history_slot[k] != neighbor::PairContacts::no_slot) {
-                    slot = pool.take();
-                    pool[slot] = old_pool[pairs.history_slot[k]];
-                }
-                pairs.history_slot[out] = slot;
-                if (pairs.tracking_friction) pairs.friction_total[out] = pairs.friction_total[k];
-                ++out;
-                ++row_start[i + 1];
-            }
+    pairs.for_each_pair_pool([&](std::uint32_t old_i, std::size_t k,
+                                 const neighbor::HistoryPool& old_pool) {
+        const std::uint32_t i = plan.new_index[old_i];
+        const std::uint32_t j = plan.new_index[pairs.second(k)];
+        if (i == RemovalPlan::gone || j == RemovalPlan::gone) return;
+        pairs.partner[out] = neighbor::pack_partner(j, pairs.image(k));
+        neighbor::PairContacts::Slot slot = neighbor::PairContacts::no_slot;
+        if (pairs.history_slot[k] != neighbor::PairContacts::no_slot) {
+            kept_history.push_back(old_pool[pairs.history_slot[k]]);
+            slot = holds;
         }
-    }
+        pairs.history_slot[out] = slot;
+        if (pairs.tracking_friction) pairs.friction_total[out] = pairs.friction_total[k];
+        ++out;
+        ++row_start[i + 1];
+    });
     for (std::size_t i = 0; i < plan.kept.size(); ++i) row_start[i + 1] += row_start[i];
     pairs.row_start = std::move(row_start);
     pairs.partner.resize(out);
     pairs.history_slot.resize(out);
     if (pairs.tracking_friction) pairs.friction_total.resize(out);
+    // The layer chunks of the old storage order no longer apply; one chunk runs the list
+    // serially in its order until the next neighbour build cuts new ones. Its blocks are as
+    // long as the old ones, their pools sized for the kept histories and filled in list order.
     pairs.chunks.colours = 1;
     pairs.chunks.first_body.clear();
-    pairs.history_pools.clear();
-    if (out > 0) {
-        pairs.chunks.first_body = {0, static_cast<std::uint32_t>(plan.kept.size())};
-        pairs.history_pools.push_back(std::move(pool));
-    }
+    if (out > 0) pairs.chunks.first_body = {0, static_cast<std::uint32_t>(plan.kept.size())};
+    pairs.cut_blocks(pairs.chunks.block_pairs);
+    std::vector<std::size_t> contacts(pairs.chunks.blocks(), 0);
+    for (std::size_t k = 0; k < out; ++k)
+        contacts[k / pairs.chunks.block_pairs] +=
+            pairs.history_slot[k] != neighbor::PairContacts::no_slot;
+    for (std::size_t b = 0; b < contacts.size(); ++b) pairs.history_pools[b].reset(contacts[b]);
+    std::size_t next = 0;
+    pairs.for_each_pair_pool([&](std::uint32_t, std::size_t k, neighbor::HistoryPool& pool) {
+        if (pairs.history_slot[k] == neighbor::PairContacts::no_slot) return;
+        pairs.history_slot[k] = pool.take();
+        pool[pairs.history_slot[k]] = kept_history[next++];
+    });
 }
 
 void compact_contacts(neighbor::WallContacts& contacts, const RemovalPlan& plan) {

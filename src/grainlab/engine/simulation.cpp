@@ -40,7 +40,8 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
       model_(contact::make_contact_model(law, materials_)),
       settings_(settings),
       box_(box),
-      search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_)) {
+      search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_),
+              settings.history_block_pairs) {
     settings_.skin = search_.skin();
     if (!(settings_.time_step > 0.0))
         throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));

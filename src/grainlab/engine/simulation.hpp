@@ -8,6 +8,7 @@
 //      body damping from those forces and the drift velocities
 //   5. half kick with the new forces; kinetic energy
 //   6. health check (finite values, overlap below the failure threshold)
+#include <cstdint>
 #include <istream>
 #include <optional>
 #include <ostream>
@@ -42,6 +43,10 @@ struct SimulationSettings {
     Vec3 gravity;
     DampingSettings damping;
     double failure_overlap_ratio = 0.5;  // overlap / smaller radius that counts as a blow-up
+    // Listed pairs per history block (neighbor/pair_chunks.hpp): any value gives the same
+    // results; the default, the most a 16-bit slot indexes, the fewest pools. Tests lower it
+    // to run many blocks on a small sample.
+    std::uint32_t history_block_pairs = neighbor::PairChunks::max_block_pairs;
 };
 
 // Micro and macro quantities of an observed step.

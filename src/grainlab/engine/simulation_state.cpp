@@ -12,8 +12,8 @@ namespace {
 
 // 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
-// moments of inertia.
-constexpr char format_tag[] = "grainlab-state-5";
+// moments of inertia; 6: 16-bit history slots into per-block pools.
+constexpr char format_tag[] = "grainlab-state-6";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -222,6 +222,13 @@ void Simulation::transfer_state(Io& io) {
     io(pairs_.friction_total);
     io(pairs_.chunks.colours);  // the chunks fix the order of the force sums
     io(pairs_.chunks.first_body);
+    io(pairs_.chunks.block_pairs);  // the blocks, which pool holds each slot
+    io(pairs_.chunks.first_block);
+    if constexpr (Io::reading)
+        if (pairs_.chunks.blocks() != pairs_.history_pools.size() ||
+            pairs_.chunks.block_pairs < 1 ||
+            pairs_.chunks.block_pairs > neighbor::PairChunks::max_block_pairs)
+            io.fail("its history blocks do not match its pools");
     io(ledger_);
     transfer(io, tally_);
     transfer(io, observation_);

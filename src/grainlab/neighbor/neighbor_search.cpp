@@ -78,6 +78,13 @@ CellMap cell_map(const boundary::PeriodicBox& box, const Vec3& lengths, const Ve
 }
 }  // namespace
 
+NeighborSearch::NeighborSearch(double skin, std::uint32_t block_pairs)
+    : skin_(skin), block_pairs_(block_pairs) {
+    if (block_pairs < 1 || block_pairs > PairChunks::max_block_pairs)
+        throw InputError(fmt::format("{} pairs per history block: the pools take 1 to {}",
+                                     block_pairs, PairChunks::max_block_pairs));
+}
+
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                                    const std::optional<boundary::PeriodicBox>& box,
                                    double wall_move, double radius_growth) const {
@@ -362,39 +369,31 @@ void NeighborSearch::rebuild(ParticleStore& particles,
                              const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) {
     // Save the history that exists, keyed by ids.
     SavedHistory saved_pairs;
-    for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
-        const HistoryPool& pool = pairs.history_pools[c];
-        for (std::uint32_t i = pairs.chunks.first_body[c]; i < pairs.chunks.first_body[c + 1]; ++i)
-            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
-                if (pairs.history_slot[k] == PairContacts::no_slot) continue;
-                const contact::ContactHistory& h = pool[pairs.history_slot[k]];
-                if (!has_history(h)) continue;
-                const ParticleId a = particles.id[i], b = particles.id[pairs.second(k)];
-                saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
-                saved_pairs.history.push_back(h);
-                if (pairs.tracking_friction)
-                    saved_pairs.friction_total.push_back(pairs.friction_total[k]);
-                saved_pairs.first_is_lower.push_back(a < b);
-            }
-    }
+    pairs.for_each_pair([&](std::uint32_t i, std::size_t k, const contact::ContactHistory& h) {
+        if (!has_history(h)) return;
+        const ParticleId a = particles.id[i], b = particles.id[pairs.second(k)];
+        saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
+        saved_pairs.history.push_back(h);
+        if (pairs.tracking_friction) saved_pairs.friction_total.push_back(pairs.friction_total[k]);
+        saved_pairs.first_is_lower.push_back(a < b);
+    });
     saved_pairs.sort();
 
     sort_by_cell(particles, box);
     build_pairs(particles, box, pairs);
     pairs.shrink_to_fit();
     build_chunks(pairs);
+    pairs.cut_blocks(block_pairs_);
     if (pairs.tracking_friction) pairs.friction_total.assign(pairs.size(), 0.0);
-    // Each chunk's pool gets room for its pairs that touch now or carry a history (the
+    // Each block's pool gets room for its pairs that touch now or carry a history (the
     // contacts of the next force sweep), then the carried histories, in list order.
     const auto shifts = box ? box->shift_table() : std::array<Vec3, 27>{};
     constexpr std::size_t not_carried = ~std::size_t{0};
     std::vector<std::size_t> carried(pairs.size(), not_carried);  // index into saved_pairs
-    pairs.history_pools.assign(pairs.chunks.count(), {});
+    std::vector<std::size_t> contacts(pairs.chunks.blocks(), 0);
     for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
-        const std::uint32_t bodies_begin = pairs.chunks.first_body[c];
-        const std::uint32_t bodies_end = pairs.chunks.first_body[c + 1];
-        std::size_t contacts = 0;
-        for (std::uint32_t i = bodies_begin; i < bodies_end; ++i)
+        const std::size_t pairs_begin = pairs.chunk_begin(c);
+        for (std::uint32_t i = pairs.chunks.first_body[c]; i < pairs.chunks.first_body[c + 1]; ++i)
             for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
                 const std::uint32_t j = pairs.second(k);
                 if (const auto* hit = saved_pairs.find(pair_key(particles.id[i], particles.id[j])))
@@ -402,24 +401,23 @@ void NeighborSearch::rebuild(ParticleStore& particles,
                 const Vec3 d =
                     particles.position[j] + shifts[pairs.image(k)] - particles.position[i];
                 const double reach = particles.radius[i] + particles.radius[j];
-                if (carried[k] != not_carried || norm2(d) < reach * reach) ++contacts;
-            }
-        HistoryPool& pool = pairs.history_pools[c];
-        pool.reset(contacts);
-        for (std::uint32_t i = bodies_begin; i < bodies_end; ++i)
-            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
-                if (carried[k] == not_carried) continue;
-                const std::size_t saved = carried[k];
-                contact::ContactHistory h = saved_pairs.history[saved];
-                const bool first_is_lower = particles.id[i] < particles.id[pairs.second(k)];
-                if (saved_pairs.first_is_lower[saved] != first_is_lower)
-                    h.tangential_force = -h.tangential_force;
-                pairs.history_slot[k] = pool.take();
-                pool[pairs.history_slot[k]] = h;
-                if (pairs.tracking_friction)
-                    pairs.friction_total[k] = saved_pairs.friction_total[saved];
+                if (carried[k] != not_carried || norm2(d) < reach * reach)
+                    ++contacts[pairs.chunks.first_block[c] +
+                               (k - pairs_begin) / pairs.chunks.block_pairs];
             }
     }
+    for (std::size_t b = 0; b < contacts.size(); ++b) pairs.history_pools[b].reset(contacts[b]);
+    pairs.for_each_pair_pool([&](std::uint32_t i, std::size_t k, HistoryPool& pool) {
+        if (carried[k] == not_carried) return;
+        const std::size_t saved = carried[k];
+        contact::ContactHistory h = saved_pairs.history[saved];
+        const bool first_is_lower = particles.id[i] < particles.id[pairs.second(k)];
+        if (saved_pairs.first_is_lower[saved] != first_is_lower)
+            h.tangential_force = -h.tangential_force;
+        pairs.history_slot[k] = pool.take();
+        pool[pairs.history_slot[k]] = h;
+        if (pairs.tracking_friction) pairs.friction_total[k] = saved_pairs.friction_total[saved];
+    });
 
     reference_positions_.store(particles.position);
     // The cell grid is needed again only at the next build, which recomputes it.

@@ -3,6 +3,7 @@
 // any particle has moved more than half the skin (or a wall and a particle together more
 // than the skin) since the last build. At each build particles are sorted by cell for
 // memory locality and the contact history is carried over by matching particle ids.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -15,7 +16,11 @@ namespace grainlab::neighbor {
 
 class NeighborSearch {
   public:
-    explicit NeighborSearch(double skin) : skin_(skin) {}
+    // `block_pairs`: the listed pairs per history block (pair_chunks.hpp), 1 to
+    // PairChunks::max_block_pairs. Any value gives the same results; the largest, the fewest
+    // pools. Tests lower it to run many blocks on a small sample.
+    explicit NeighborSearch(double skin,
+                            std::uint32_t block_pairs = PairChunks::max_block_pairs);
 
     double skin() const { return skin_; }
     std::size_t builds() const { return builds_; }
@@ -58,6 +63,7 @@ class NeighborSearch {
     void build_chunks(PairContacts& pairs) const;
 
     double skin_;
+    std::uint32_t block_pairs_;
     std::size_t builds_ = 0;
     ReferencePositions reference_positions_;
     Vec3 reference_lengths_;
