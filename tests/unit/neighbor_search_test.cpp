@@ -1,7 +1,8 @@
 // Property tests of the neighbour search: the Verlet lists must equal an O(N^2) brute-force
 // search on random polydisperse clouds (size ratio 20, open, fully and partially periodic
 // boxes, plane walls), the rebuild criterion must follow the half-skin rule, and contact
-// history must follow its pair through a rebuild that re-sorts the particles.
+// history must follow its pair through a rebuild that re-sorts the particles, in pools of
+// blocks of any length.
 //
 // Candidates are compared as sets of particle ids, because a rebuild sorts the store. The
 // brute-force reference uses the same strict test as the engine (|d|^2 < (ri + rj + skin)^2,
@@ -172,7 +173,8 @@ std::string describe_difference(const Set& expected, const Set& found) {
 // re-sorts the store and rebuilds the pairs, then the wall candidates are listed on the new
 // order with their history carried over by (particle id, wall).
 struct Lists {
-    explicit Lists(double skin) : search(skin) {}
+    explicit Lists(double skin, std::uint32_t block_pairs = PairChunks::max_block_pairs)
+        : search(skin, block_pairs) {}
     NeighborSearch search;
     PairContacts pairs;
     WallContacts walls;
@@ -569,10 +571,12 @@ TEST(NeighborSearch, ListMatchesBruteForceAfterMovesBeyondHalfSkin) {
 // every distance (so every pair survives) but reverses the cell order, so the re-sort flips
 // the storage order of pairs in different cells and keeps it within a cell (stable sort).
 // Each pair's history must come back by ids, its tangential force negated exactly when the
-// order flipped.
-TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
+// order flipped, whether the pools hold whole chunks or blocks of a few pairs.
+class PoolBlocks : public ::testing::TestWithParam<std::uint32_t> {};
+
+TEST_P(PoolBlocks, HistorySurvivesResortingRebuild) {
     Cloud c = medium_cloud(27, false);
-    Lists lists(c.skin);
+    Lists lists(c.skin, GetParam());
     lists.rebuild(c);
     PairContacts& pairs = lists.pairs;
     WallContacts& walls = lists.walls;
@@ -631,6 +635,46 @@ TEST(NeighborSearch, HistorySurvivesResortingRebuild) {
         const contact::ContactHistory& h = walls.history[k];
         EXPECT_EQ(h.tangential_force, (Vec3{1.0 * a, 2.0 * walls.wall[k], 3.0}));
         EXPECT_EQ(h.tangential_strain_energy, 0.5 * a);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(NeighborSearch, PoolBlocks,
+                         ::testing::Values(PairChunks::max_block_pairs, 7u, 1u));
+
+// Every chunk's pairs are cut into consecutive blocks of the set length, its last one
+// shorter, none crossing into the next chunk; each block has a pool.
+TEST(NeighborSearch, BlocksCutEveryChunkWithoutCrossingIt) {
+    CloudSpec spec;
+    spec.count = 10000;
+    spec.size_ratio = 1.2;
+    spec.solid_fraction = 0.5;
+    spec.periodic = std::array<bool, 3>{true, true, true};
+    spec.seed = 24;
+    Cloud c = random_cloud(spec);
+    for (const std::uint32_t block_pairs : {PairChunks::max_block_pairs, 100u, 7u}) {
+        SCOPED_TRACE(block_pairs);
+        Lists lists(c.skin, block_pairs);
+        lists.rebuild(c);
+        const PairContacts& pairs = lists.pairs;
+        const PairChunks& chunks = pairs.chunks;
+        ASSERT_GT(chunks.count(), 1u);
+        ASSERT_EQ(chunks.block_pairs, block_pairs);
+        ASSERT_EQ(chunks.first_block.size(), chunks.count() + 1);
+        ASSERT_EQ(chunks.first_block[0], 0u);
+        ASSERT_EQ(pairs.history_pools.size(), chunks.blocks());
+        for (std::size_t chunk = 0; chunk < chunks.count(); ++chunk) {
+            const std::size_t listed = pairs.chunk_end(chunk) - pairs.chunk_begin(chunk);
+            EXPECT_EQ(chunks.first_block[chunk + 1] - chunks.first_block[chunk],
+                      (listed + block_pairs - 1) / block_pairs);
+            for (std::size_t k = pairs.chunk_begin(chunk); k < pairs.chunk_end(chunk); ++k)
+                ASSERT_EQ(pairs.block_of(k), chunks.first_block[chunk] +
+                                                 (k - pairs.chunk_begin(chunk)) / block_pairs);
+        }
+        // One block per chunk at the default length on this sample, many at the others.
+        if (block_pairs == PairChunks::max_block_pairs)
+            EXPECT_EQ(chunks.blocks(), chunks.count());
+        else
+            EXPECT_GT(chunks.blocks(), 3 * chunks.count());
     }
 }
 
