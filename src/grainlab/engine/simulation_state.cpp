@@ -12,8 +12,8 @@ namespace {
 
 // 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
-// moments of inertia.
-constexpr char format_tag[] = "grainlab-state-5";
+// moments of inertia; 6: the reference positions as 16-bit fixed-point offsets.
+constexpr char format_tag[] = "grainlab-state-6";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
