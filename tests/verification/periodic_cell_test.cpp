@@ -72,12 +72,14 @@ TEST_P(CellServo, ReachesAndHoldsTargetDuringAxialCompression) {
     EXPECT_GT(stress(sim, 2), 1.2 * target);  // the sample carries a deviator
 }
 
-// Test 1: a frictionless, undamped, elastic packing (jammed, solid fraction 0.66, settled
-// to rest) compressed isotropically at a constant rate and released back to the initial
-// cell: the cell work returns to the change of stored plus kinetic energy within 1e-6 of
-// its peak, and W_volumetric + W_distortional = W_boundary.
+// Test 1: a frictionless, undamped, elastic packing (jammed, settled to rest) compressed
+// isotropically at a constant rate and released back to the initial cell: the cell work
+// returns to the change of stored plus kinetic energy within 1e-6 of its peak (measured
+// 5.0e-7), and W_volumetric + W_distortional = W_boundary. The lattice spacing is 1.83 radii:
+// at 1.86 the packing is barely jammed, and whether it rearranges during the cycle (the
+// released energy then stays as motion, 7.6e-4 of the peak) follows the round-off.
 TEST(CellEnergy, ElasticCompressionAndReleaseIsReversible) {
-    auto sim = testing::periodic_lattice_simulation(1.86, 0.05, sand(0.0), LawKind::hertz_mindlin, 0.7);
+    auto sim = testing::periodic_lattice_simulation(1.83, 0.05, sand(0.0), LawKind::hertz_mindlin, 0.7);
     for (int k = 0; k < 20000; ++k) sim.step();
     sim.set_damping({});
     sim.reset_ledger();
@@ -94,7 +96,7 @@ TEST(CellEnergy, ElasticCompressionAndReleaseIsReversible) {
     for (int k = 0; k < 4000; ++k) sim.step();
     const auto& l = sim.ledger();
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(sim.strain().normal[a], 0.0, 1e-8);  // (1 - x)(1 + x) != 1
-    EXPECT_GT(peak, 0.3 * l.initial_energy);  // a real compression
+    EXPECT_GT(peak, 0.15 * l.initial_energy);  // a real compression (0.20)
     EXPECT_NEAR(l.W_boundary, l.stored() + l.kinetic() - l.initial_energy, 1e-6 * peak);
     EXPECT_LT(std::abs(l.W_boundary), 1e-3 * peak);  // and it came back
     EXPECT_NEAR(l.W_boundary, sim.work_split().W_volumetric + sim.work_split().W_distortional,
