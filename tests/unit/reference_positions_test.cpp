@@ -1,6 +1,6 @@
 // The compressed reference positions of the rebuild criterion: every decoded position must
 // lie within error() of the stored one, error() must stay within the fixed-point rounding
-// bound (half a step of a power-of-two scale: span / 65534 per component), and a saved
+// bound (half a step of a power-of-two scale: span / 2,097,150 per component), and a saved
 // state must decode to the same bits.
 #include "grainlab/neighbor/reference_positions.hpp"
 
@@ -19,8 +19,8 @@ namespace {
 
 using testing::Random;
 
-// sqrt(3) components of span / 65534 each, with room for the double roundings.
-double rounding_bound(double span) { return std::sqrt(3.0) * span / 65534.0 * (1.0 + 1e-6); }
+// sqrt(3) components of span / 2,097,150 each, with room for the double roundings.
+double rounding_bound(double span) { return std::sqrt(3.0) * span / 2097150.0 * (1.0 + 1e-6); }
 
 void expect_within_error(const ReferencePositions& ref, const std::vector<Vec3>& x) {
     ASSERT_EQ(ref.size(), x.size());
@@ -50,8 +50,8 @@ TEST(ReferencePositions, CompactBlockRoundsFinely) {
     ReferencePositions ref;
     ref.store(x);
     expect_within_error(ref, x);
-    EXPECT_LE(ref.error(), rounding_bound(0.005));  // 1.3e-7 m
-    EXPECT_LE(ref.error(), 1.4e-7);
+    EXPECT_LE(ref.error(), rounding_bound(0.005));  // 4.1e-9 m
+    EXPECT_LE(ref.error(), 4.2e-9);
 }
 
 TEST(ReferencePositions, CoincidentAndEmptyStoresAreExact) {
@@ -65,14 +65,14 @@ TEST(ReferencePositions, CoincidentAndEmptyStoresAreExact) {
     EXPECT_EQ(ref.error(), 0.0);
 }
 
-TEST(ReferencePositions, BytesAreSixPerParticleAndPerBlockData) {
+TEST(ReferencePositions, BytesAreEightPerParticleAndPerBlockData) {
     std::vector<Vec3> x(6400);
     Random rng(3);
     for (Vec3& p : x) p = rng.in_cube(0.01);
     ReferencePositions ref;
     ref.store(x);
-    EXPECT_LE(ref.bytes(), x.size() * 6 + (x.size() / 64) * 32);
-    EXPECT_GE(ref.bytes(), x.size() * 6);
+    EXPECT_LE(ref.bytes(), x.size() * 8 + (x.size() / 64) * 32);
+    EXPECT_GE(ref.bytes(), x.size() * 8);
 }
 
 TEST(ReferencePositions, StateRoundTripDecodesIdentically) {

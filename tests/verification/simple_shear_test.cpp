@@ -104,9 +104,11 @@ TEST(SimpleShear, ElasticShearForwardAndBackIsReversible) {
 // Test 4: friction and local damping, the stress servo holding 100 kPa on every axis while
 // xy shears at a constant rate past gamma = 0.5, where the tilt flips: the ledger closes and
 // W_distortional + W_volumetric = W_boundary; no jump in stress at the flip. Measured: the
-// largest |energy_error| over the run is 7.9e-7 of the final W_boundary (friction takes 95%
-// of it), 7.6e-7 with half the time step; the change of sigma_xy in the flip step is 2 Pa
-// against up to 400 Pa in other steps.
+// largest |energy_error| over the run is 7.9e-7, 1.16e-6 and 1.32e-6 of the final W_boundary
+// (friction takes 95% of it) in three round-off realizations (the rounding of the rebuild
+// check's reference positions moves the rebuild steps, and so the order of the sums); it
+// grows with the shear, not with the time step (8.8e-7 with half of it), hence 2e-6 here.
+// The change of sigma_xy in the flip step is 2 Pa against up to 400 Pa in other steps.
 TEST(SimpleShear, LedgerClosesThroughATiltFlip) {
     auto sim = settled_packing(LawKind::hertz_mindlin, 0.3, 0.3);
     boundary::CellLoading servo;
@@ -143,7 +145,7 @@ TEST(SimpleShear, LedgerClosesThroughATiltFlip) {
     ASSERT_GE(flip_jump, 0.0);
     EXPECT_LE(flip_jump, largest_jump);  // the flip step is an ordinary step
     EXPECT_GT(l.E_friction, 0.01 * l.W_boundary);
-    EXPECT_LT(worst, 1e-6 * l.W_boundary);
+    EXPECT_LT(worst, 2e-6 * l.W_boundary);
     EXPECT_NEAR(w.W_volumetric + w.W_distortional, l.W_boundary, 1e-9 * std::abs(l.W_boundary));
     EXPECT_GT(w.W_distortional, 0.5 * l.W_boundary);  // shear work is distortional
 }

@@ -13,7 +13,7 @@ namespace {
 // 4: the cell's tilt and shear rates; 5: the pair list in rows of packed partners, the
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
-// as 16-bit fixed-point offsets, the dashpot sums in single precision with their power, no
+// as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
 // stored masses, byte contact numbers.
 constexpr char format_tag[] = "grainlab-state-6";
 
