@@ -117,11 +117,14 @@ TEST_F(StopCriteria, PeakDropStopsADenseSampleAfterItsPeak) {
 }
 
 TEST_F(StopCriteria, SteadyStateStopsWhenStressRatioAndVolumeAreFlat) {
-    // The default window and thresholds (docs/protocols.md): over the last 5% of axial
-    // strain the fitted eta changes by at most 0.02 and |d eps_v / d eps_a| <= 0.02.
-    const double window = 0.05, max_eta_change = 0.02, max_dilatancy_rate = 0.02;
-    const auto rows = run("steady", cell_sample + consolidate(0.3) +
-                                        drained("", "steady_state = true\naxial_strain = 0.4\n"));
+    // The default thresholds (docs/protocols.md) over a window of 10% of axial strain: the
+    // fitted eta changes by at most 0.02 and |d eps_v / d eps_a| <= 0.02. The default 5%
+    // window is too short for the stress fluctuations of 300 grains: depending on the
+    // round-off it has stopped at 15.4% or not before 40%.
+    const double window = 0.1, max_eta_change = 0.02, max_dilatancy_rate = 0.02;
+    const auto rows =
+        run("steady", cell_sample + consolidate(0.3) +
+                          drained("", "steady_state = true\nsteady_window = 0.1\naxial_strain = 0.4\n"));
     EXPECT_EQ(results.at("stopped_by"), "steady_state");
     const std::vector<double> axial = rows.change("eps_z"), volume = rows.change("eps_v");
     EXPECT_GE(axial.back(), window);
