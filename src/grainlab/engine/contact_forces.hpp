@@ -9,7 +9,6 @@
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
-#include "grainlab/core/vec3f.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
@@ -47,28 +46,15 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     neighbor::BlockPools<neighbor::HistoryPool> pools = pairs.block_pools(chunk);
     const std::uint32_t bodies_end = pairs.chunks.first_body[chunk + 1];
     for (std::uint32_t i = pairs.chunks.first_body[chunk]; i < bodies_end; ++i) {
-        const std::uint32_t row_begin = pairs.row_start[i], row_end = pairs.row_start[i + 1];
-        if (row_begin == row_end) continue;
-        // Body i is the same for the whole row: its data is read once and its sums are kept
-        // in registers, continued from and stored back to its arrays, which gives the very
-        // additions, in the very order, of adding to the arrays pair by pair (j != i).
-        const Vec3 x_i = p.position[i], v_i = p.velocity[i], w_i = p.angular_velocity[i];
-        const double ri = p.radius[i], mi = p.mass(i);
-        const std::uint16_t material_i = p.material[i];
-        Vec3 force_i = p.force[i], torque_i = p.torque[i];
-        Vec3f dashpot_force_i, dashpot_torque_i;
-        if (dashpots) {
-            dashpot_force_i = dashpots->force[i];
-            dashpot_torque_i = dashpots->torque[i];
-        }
-        std::uint8_t contacts_i = Options.observe ? (*contact_count)[i] : 0;
-        for (std::uint32_t k = row_begin; k < row_end; ++k) {
+        const std::uint32_t row_end = pairs.row_start[i + 1];
+        for (std::uint32_t k = pairs.row_start[i]; k < row_end; ++k) {
             const std::uint32_t partner = pairs.partner[k];
             const std::uint32_t j = neighbor::partner_index(partner);
             neighbor::HistoryPool& pool = pools.at(k);
             neighbor::PairContacts::Slot& slot = pairs.history_slot[k];
-            const Vec3 branch = p.position[j] + shifts[neighbor::partner_image(partner)] - x_i;
-            const double rj = p.radius[j];
+            const Vec3 branch =
+                p.position[j] + shifts[neighbor::partner_image(partner)] - p.position[i];
+            const double ri = p.radius[i], rj = p.radius[j];
             const double reach = ri + rj;
             const double dist2 = norm2(branch);
             if (dist2 >= reach * reach) {
@@ -93,7 +79,8 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             // The contact points' relative velocity as the kicks see the particles move
             // (the dashpots' power is booked with it), then as the law sees it.
             const Vec3 v_points =
-                v_i - p.velocity[j] + cross(w_i * arm_i + p.angular_velocity[j] * arm_j, n);
+                p.velocity[i] - p.velocity[j] +
+                cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
             Vec3 v_rel = v_points;
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 if constexpr (Options.shear)
@@ -101,22 +88,20 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 else
                     v_rel -= velocity_gradient.normal_velocity(branch);
             }
-            const double mj = p.mass(j);
+            const double mi = p.mass(i), mj = p.mass(j);
             const contact::ContactKinematics kin{
                 n, overlap, ri * rj / reach, mi * mj / (mi + mj), v_rel, time_step};
             const contact::ContactResponse r =
-                Law::evaluate(table(material_i, p.material[j]), kin, history);
-            force_i += r.force_on_i;
+                Law::evaluate(table(p.material[i], p.material[j]), kin, history);
+            p.force[i] += r.force_on_i;
             p.force[j] -= r.force_on_i;
             const Vec3 moment = cross(n, r.force_on_i);
-            torque_i += moment * arm_i;
+            p.torque[i] += moment * arm_i;
             p.torque[j] += moment * arm_j;
             if (dashpots) {
                 const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
-                dashpot_force_i += r.dashpot_on_i;
-                dashpots->force[j] -= r.dashpot_on_i;
-                dashpot_torque_i += dashpot_moment * arm_i;
-                dashpots->torque[j] += dashpot_moment * arm_j;
+                dashpots->add_pair(i, j, r.dashpot_on_i, dashpot_moment * arm_i,
+                                   dashpot_moment * arm_j);
                 tally.dashpot_power += dot(r.dashpot_on_i, v_points);
             }
             tally.strain_normal += r.normal_strain_energy;
@@ -143,17 +128,10 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 ++tally.contacts;
                 tally.sliding += r.sliding ? 1 : 0;
                 tally.normal_force_sum += r.normal_force;
-                count_contact(contacts_i);
+                count_contact((*contact_count)[i]);
                 count_contact((*contact_count)[j]);
             }
         }
-        p.force[i] = force_i;
-        p.torque[i] = torque_i;
-        if (dashpots) {
-            dashpots->force[i] = dashpot_force_i;
-            dashpots->torque[i] = dashpot_torque_i;
-        }
-        if constexpr (Options.observe) (*contact_count)[i] = contacts_i;
     }
     out.add(tally);
 }

@@ -44,6 +44,14 @@ struct DashpotSums {
         kicks_since_forces = 0;
     }
     void disable() { *this = {}; }
+    // A contact's dashpot force on i and the moments it exerts on i and j (j gets -f).
+    void add_pair(std::uint32_t i, std::uint32_t j, const Vec3& f, const Vec3& moment_i,
+                  const Vec3& moment_j) {
+        force[i] += f;
+        force[j] -= f;
+        torque[i] += moment_i;
+        torque[j] += moment_j;
+    }
     std::size_t bytes() const { return (force.capacity() + torque.capacity()) * sizeof(Vec3f); }
 };
 
