@@ -16,6 +16,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/particle_comparison.hpp"
 #include "support/test_materials.hpp"
 
 namespace grainlab::engine {
@@ -105,13 +106,7 @@ Outcome run(std::uint32_t block_pairs, int threads, std::uint32_t restore_into =
 }
 
 void expect_identical(const Outcome& a, const Outcome& b) {
-    ASSERT_EQ(a.particles.size(), b.particles.size());
-    EXPECT_EQ(a.particles.id, b.particles.id);
-    EXPECT_EQ(a.particles.position, b.particles.position);
-    EXPECT_EQ(a.particles.velocity, b.particles.velocity);
-    EXPECT_EQ(a.particles.angular_velocity, b.particles.angular_velocity);
-    EXPECT_EQ(a.particles.force, b.particles.force);
-    EXPECT_EQ(a.particles.torque, b.particles.torque);
+    grainlab::testing::expect_identical_particles(a.particles, b.particles);
     EXPECT_EQ(a.ledger, b.ledger);
     EXPECT_EQ(a.builds, b.builds);
     EXPECT_TRUE(a.histories == b.histories);

@@ -9,6 +9,7 @@
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "support/lattice_packing.hpp"
+#include "support/particle_comparison.hpp"
 #include "support/test_materials.hpp"
 
 namespace grainlab::engine {
@@ -55,13 +56,7 @@ Outcome run_with_threads(int threads) {
 }
 
 void expect_identical(const Outcome& a, const Outcome& b) {
-    ASSERT_EQ(a.particles.size(), b.particles.size());
-    EXPECT_EQ(a.particles.id, b.particles.id);
-    EXPECT_EQ(a.particles.position, b.particles.position);
-    EXPECT_EQ(a.particles.velocity, b.particles.velocity);
-    EXPECT_EQ(a.particles.angular_velocity, b.particles.angular_velocity);
-    EXPECT_EQ(a.particles.force, b.particles.force);
-    EXPECT_EQ(a.particles.torque, b.particles.torque);
+    grainlab::testing::expect_identical_particles(a.particles, b.particles);
     const energy::EnergyLedger& la = a.ledger;
     const energy::EnergyLedger& lb = b.ledger;
     EXPECT_EQ(la.W_boundary, lb.W_boundary);
