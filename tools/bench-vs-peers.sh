@@ -18,7 +18,7 @@
 #      FLAT="prepared:1000 1x1x1 2x2x2 3x3x3 5x5x4" (the cost curve: KXxKYxKZ tiles the 10k
 #      packing, prepared:N is an N-sphere packing made by grainlab_bench --prepare,
 #      prepared:N:KXxKYxKZ its tiling), FLAT_STEPS=40 (timed steps of each point, at least
-#      FLAT_WORK/N), FLAT_WORK=400000 (particle-steps), PEERS_DIR=../shared/bench/peers,
+#      FLAT_WORK/N), FLAT_WORK=4000000 (particle-steps), PEERS_DIR=../shared/bench/peers,
 #      GRAINLAB_TARGETS=grainlab_bench (what is built)
 # prints: MEDIAN <code> N=<n> threads=<t> <particle-steps/s>
 #         RATIO <peer> N=<n> threads=<t> <grainlab / peer>
@@ -35,7 +35,7 @@ PEERS=${PEERS:-"lammps_hertzhist liggghts"}
 OUT=${OUT:-/tmp/grainlab-vs-peers}
 FLAT=${FLAT-"prepared:1000 1x1x1 2x2x2 3x3x3 5x5x4"}
 FLAT_STEPS=${FLAT_STEPS:-40}
-FLAT_WORK=${FLAT_WORK:-400000}
+FLAT_WORK=${FLAT_WORK:-4000000}
 GRAINLAB_TARGETS=${GRAINLAB_TARGETS-grainlab_bench}
 PEERS_DIR=${PEERS_DIR:-$GRAINLAB_ROOT/../shared/bench/peers}
 PEERS_DIR=$(cd "$PEERS_DIR" && pwd)
@@ -83,9 +83,10 @@ for n in $SIZES; do
 done
 
 # Cost per particle-step against size: the 10k packing tiled (the same contact network per
-# particle at every size) and a prepared packing of the same kind below 10k; few timed steps
-# for the large ones (at least FLAT_WORK particle-steps each), median of REPS runs. Z and the
-# pairs per particle show that the points are comparable.
+# particle at every size) and a prepared packing of the same kind below 10k; at least
+# FLAT_WORK particle-steps each. The points run in rounds, every point once per round, so
+# that a slower spell of this shared machine falls on all of them alike; median of REPS
+# rounds. Z and the pairs per particle show that the points are comparable.
 flat_point() {  # entry -> sets flat_n and flat_args
     local entry=$1 size tiling=1x1x1 k
     case $entry in
@@ -101,20 +102,27 @@ flat_point() {  # entry -> sets flat_n and flat_args
     for k in ${tiling//x/ }; do flat_n=$((flat_n * k)); done
 }
 for t in $THREADS; do
+    declare -A flat_rates=() flat_first=()
+    for r in $(seq 1 "$REPS"); do
+        for entry in $FLAT; do
+            flat_point "$entry"
+            steps=$(( (FLAT_WORK + flat_n - 1) / flat_n ))
+            [ "$steps" -ge "$FLAT_STEPS" ] || steps=$FLAT_STEPS
+            line=$(OMP_NUM_THREADS=$t "$bench" "${flat_args[@]}" --packings "$PEERS_DIR/packings" \
+                       --threads "$t" --untimed 20 --timed "$steps" | grep '^RESULT')
+            echo "$line" >> "$OUT/grainlab.log"
+            [ -n "${flat_first[$entry]:-}" ] || flat_first[$entry]=$line
+            flat_rates[$entry]+="$(echo "$line" | field particle_steps_per_s) "
+        done
+    done
     smallest="" flat_all="" points=0
     for entry in $FLAT; do
-        flat_point "$entry"
-        steps=$(( (FLAT_WORK + flat_n - 1) / flat_n ))
-        [ "$steps" -ge "$FLAT_STEPS" ] || steps=$FLAT_STEPS
-        lines=$(OMP_NUM_THREADS=$t "$bench" "${flat_args[@]}" --packings "$PEERS_DIR/packings" \
-                    --threads "$t" --untimed 20 --timed "$steps" --repeat "$REPS" |
-                    grep '^RESULT')
-        echo "$lines" >> "$OUT/grainlab.log"
-        first=$(echo "$lines" | head -n 1)
-        n=$(echo "$first" | field N)
-        ns=$(echo "$lines" | field particle_steps_per_s | median | awk '{printf "%.2f", 1e9 / $1}')
+        first=${flat_first[$entry]}
+        ns=$(echo "${flat_rates[$entry]}" | tr ' ' '\n' | grep . | median |
+                 awk '{printf "%.2f", 1e9 / $1}')
         [ -n "$smallest" ] || smallest=$ns
-        awk -v n="$n" -v t="$t" -v ns="$ns" -v s="$smallest" -v z="$(echo "$first" | field Z)" \
+        awk -v n="$(echo "$first" | field N)" -v t="$t" -v ns="$ns" -v s="$smallest" \
+            -v z="$(echo "$first" | field Z)" \
             -v pairs="$(echo "$first" | field pairs_per_particle)" \
             -v src="$(echo "$first" | field source)" \
             'BEGIN{printf "FLAT N=%s threads=%s ns_per_particle_step=%s vs_smallest=%.3f Z=%.3f pairs_per_particle=%.3f source=%s\n", n, t, ns, ns / s, z, pairs, src}'
