@@ -1,5 +1,5 @@
 // The engine's results do not depend on the number of threads: forces, torques, positions,
-// velocities and every ledger term come out bit for bit the same with 1, 2 and 3 threads, on
+// velocities and every ledger term come out bit for bit the same with 1, 2, 3 and 5 threads, on
 // a sample large enough that the pair loop runs in several chunks and the particle sums in
 // several fixed chunks (neighbor/pair_chunks.hpp, engine/fixed_chunk_sum.hpp).
 #include <gtest/gtest.h>
@@ -75,7 +75,7 @@ void expect_identical(const Outcome& a, const Outcome& b) {
     EXPECT_EQ(a.observation.stress, b.observation.stress);
 }
 
-TEST(ThreadCount, ForcesStateAndLedgerAreBitIdenticalFor1To3Threads) {
+TEST(ThreadCount, ForcesStateAndLedgerAreBitIdenticalFor1To5Threads) {
     const Outcome one = run_with_threads(1);
     // The sample must exercise the parallel paths: several pair chunks, contacts, energy.
     EXPECT_GE(one.chunks, 6u);
@@ -84,7 +84,7 @@ TEST(ThreadCount, ForcesStateAndLedgerAreBitIdenticalFor1To3Threads) {
     EXPECT_GT(one.ledger.E_friction, 0.0);
     EXPECT_GT(one.ledger.E_damp_contact, 0.0);
     EXPECT_NE(one.ledger.W_boundary, 0.0);
-    for (int threads : {2, 3}) {
+    for (int threads : {2, 3, 5}) {  // 5: more threads than colour groups
         SCOPED_TRACE(threads);
         expect_identical(one, run_with_threads(threads));
     }

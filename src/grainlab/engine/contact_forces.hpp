@@ -9,9 +9,11 @@
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
+#include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
+#include "grainlab/engine/threads.hpp"
 #include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
@@ -136,32 +138,45 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     out.add(tally);
 }
 
-// All pairs, chunk by chunk in the colour order of neighbor/pair_chunks.hpp: the chunks of
-// one colour in parallel, each into its own tally, then the tallies summed in chunk order.
-// Forces, torques and ledger terms are the same for any number of threads.
-// `chunk_tallies` is scratch, kept by the caller so that a step allocates nothing.
+// All pairs, chunk by chunk in the order of chunk_sweep.hpp: conflicting chunks in colour
+// order, each chunk into its own tally, then the tallies summed in chunk order. Forces,
+// torques and ledger terms are the same for any number of threads (and the same as
+// sweeping the colours one after the other).
+// `sweep` is scratch, kept by the caller so that a step allocates nothing.
 template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts,
                  const boundary::VelocityGradient& velocity_gradient, double time_step,
                  ContactTally& tally, DashpotSums* dashpots,
-                 std::vector<std::uint8_t>* contact_count,
-                 std::vector<ContactTally>& chunk_tallies,
+                 std::vector<std::uint8_t>* contact_count, ChunkSweep& sweep,
                  std::vector<double>* growth_force = nullptr) {
-    const neighbor::PairChunks& chunks = pairs.chunks;
-    const std::size_t count = chunks.count();
-    chunk_tallies.assign(count, ContactTally{});
-    const std::size_t colours = chunks.colours;
-    for (std::size_t colour = 0; colour < std::min(colours, count); ++colour) {
-        const std::size_t members = (count - colour + colours - 1) / colours;
-#pragma omp parallel for schedule(static) if (members > 1)
-        for (std::size_t m = 0; m < members; ++m) {
-            const std::size_t c = colour + colours * m;
-            pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,
-                                          chunk_tallies[c], dashpots, contact_count, growth_force);
+    const std::size_t count = pairs.chunks.count();
+    sweep.prepare(count, pairs.chunks.colours);
+    sweep.tallies.assign(count, ContactTally{});
+    const auto run = [&](std::size_t c) {
+        pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,
+                                      sweep.tallies[c], dashpots, contact_count, growth_force);
+    };
+    const int threads = count > 1 ? max_threads() : 1;
+    if (threads == 1) {
+        for (const std::uint32_t c : sweep.order()) run(c);
+    } else {
+        sweep.start_sweep();
+#pragma omp parallel num_threads(threads)
+        {
+            std::size_t first = 0, last = 0;  // the team may be smaller than asked for
+            sweep.owned_run(thread_number(), team_size(), first, last);
+            for (const std::uint32_t c : sweep.order()) {
+                if (c < first || c >= last) continue;
+                for (const std::uint32_t* q = sweep.predecessors_begin(c);
+                     q != sweep.predecessors_end(c); ++q)
+                    if (*q < first || *q >= last) sweep.wait_for(*q);
+                run(c);
+                sweep.mark_done(c);
+            }
         }
     }
-    for (const ContactTally& t : chunk_tallies) tally.add(t);
+    for (const ContactTally& t : sweep.tallies) tally.add(t);
 }
 
 }  // namespace grainlab::engine

@@ -189,7 +189,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
             auto sweep = [&]<SweepOptions Options>() {
                 pair_forces<Options>(table, particles_, pairs_, shifts, velocity_gradient_,
                                      kinematic_step, tally_, dashpots,
-                                     Options.observe ? &contact_count_ : nullptr, chunk_tallies_,
+                                     Options.observe ? &contact_count_ : nullptr, chunk_sweep_,
                                      growth_force);
             };
             // The shear product only where the cell shears: the diagonal and rigid cells
@@ -530,7 +530,7 @@ std::size_t Simulation::bytes() const {
     // The dissipative forces kept apart for the kicks' booking (contact dashpots: 24 B per
     // particle), the contact numbers of observed steps and the pair loop's scratch.
     b += dissipative_.bytes() + contact_count_.capacity() * sizeof(std::uint8_t) +
-         chunk_tallies_.capacity() * sizeof(ContactTally);
+         chunk_sweep_.bytes();
     for (const auto* c : {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
         b += c->bytes();
     return b;

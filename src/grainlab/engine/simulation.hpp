@@ -27,6 +27,7 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/energy/work_split.hpp"
+#include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
@@ -203,7 +204,7 @@ private:
     neighbor::PairContacts pairs_;
     energy::EnergyLedger ledger_;
     ContactTally tally_;
-    std::vector<ContactTally> chunk_tallies_;  // scratch of the parallel pair loop
+    ChunkSweep chunk_sweep_;  // order and scratch of the pair loop
     Observation observation_;
     std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)
     DissipativeForces dissipative_;

@@ -13,4 +13,10 @@ int set_thread_count(int threads);
 
 bool built_with_openmp();
 
+// The threads a parallel region would start now (1 without OpenMP).
+int max_threads();
+// Inside a parallel region: this thread's number and the team's size (0 and 1 outside).
+int thread_number();
+int team_size();
+
 }  // namespace grainlab::engine
