@@ -12,8 +12,6 @@ double part_work(const ForceTorque& part, std::size_t i, const Vec3& v_mid, cons
 }  // namespace
 
 namespace {
-// The kick, compiled once per combination of active dissipative parts so that a run without
-// damping pays no branch or zero product per particle.
 struct KickWork {
     double gravity = 0.0, local = 0.0, viscous = 0.0, dashpot = 0.0;
     KickWork& operator+=(const KickWork& o) {
@@ -25,11 +23,46 @@ struct KickWork {
     }
 };
 
-template <bool Local, bool Viscous, bool Dashpot>
-void kick(ParticleStore& p, double h, const Vec3& gravity, DissipativeForces& dissipative,
+struct KineticSums {
+    double translational = 0.0, rotational = 0.0;
+    KineticSums& operator+=(const KineticSums& o) {
+        translational += o.translational;
+        rotational += o.rotational;
+        return *this;
+    }
+};
+
+void add_kinetic_energy(const ParticleStore& p, std::size_t i, double mass, KineticSums& s) {
+    s.translational += mass * norm2(p.velocity[i]);
+    s.rotational += p.inertia(i) * norm2(p.angular_velocity[i]);
+}
+
+void book_kinetic_energy(const KineticSums& sums, energy::EnergyLedger& ledger) {
+    ledger.E_kin_t = 0.5 * sums.translational;  // eq 27
+    ledger.E_kin_r = 0.5 * sums.rotational;     // eq 28
+}
+
+struct KickSums {
+    KickWork work;
+    KineticSums kinetic;  // with AfterKick::kinetic_energy only
+    KickSums& operator+=(const KickSums& o) {
+        work += o.work;
+        kinetic += o.kinetic;
+        return *this;
+    }
+};
+
+// The kick, compiled once per combination of active dissipative parts so that a run without
+// damping pays no branch or zero product per particle, and per follow-up: a drift or the
+// kinetic energy in the same pass over the particles (the same operations in the same order
+// as separate loops, each sum in the same fixed chunks: the same bits).
+template <bool Local, bool Viscous, bool Dashpot, AfterKick After>
+void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeForces& dissipative,
           energy::EnergyLedger& ledger) {
     const DashpotSums& dashpot = dissipative.dashpot;
-    const KickWork work = fixed_chunk_sum<KickWork>(p.size(), [&](std::size_t i, KickWork& w) {
+    const double h = 0.5 * time_step;
+    const KickSums sums = fixed_chunk_sum<KickSums>(p.size(), [&](std::size_t i, KickSums& s) {
+        KickWork& w = s.work;
         const double m = p.mass(i);
         const double step_per_mass = h / m, step_per_inertia = h / p.inertia(i);
         const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
@@ -41,7 +74,10 @@ void kick(ParticleStore& p, double h, const Vec3& gravity, DissipativeForces& di
             w.dashpot += dot(Vec3(dashpot.force[i]), dv) + dot(Vec3(dashpot.torque[i]), dw);
         p.velocity[i] += dv;
         p.angular_velocity[i] += dw;
+        if constexpr (After == AfterKick::drift) p.position[i] += p.velocity[i] * time_step;
+        if constexpr (After == AfterKick::kinetic_energy) add_kinetic_energy(p, i, m, s.kinetic);
     });
+    const KickWork& work = sums.work;
     ledger.W_gravity += h * work.gravity;
     ledger.E_damp_local -= h * work.local;
     ledger.E_damp_viscous -= h * work.viscous;
@@ -50,24 +86,45 @@ void kick(ParticleStore& p, double h, const Vec3& gravity, DissipativeForces& di
             h * (dashpot.power + (dashpot.kicks_since_forces + 0.5) * work.dashpot);
         ++dissipative.dashpot.kicks_since_forces;
     }
+    if constexpr (After == AfterKick::kinetic_energy) book_kinetic_energy(sums.kinetic, ledger);
 }
-}  // namespace
 
-void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
+template <AfterKick After>
+void kick_with(ParticleStore& p, double time_step, const Vec3& gravity,
                DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
-    const double h = 0.5 * time_step;
     const int active = (dissipative.local.enabled() ? 1 : 0) |
                        (dissipative.viscous.enabled() ? 2 : 0) |
                        (dissipative.dashpot.enabled() ? 4 : 0);
     switch (active) {
-        case 0: return kick<false, false, false>(p, h, gravity, dissipative, ledger);
-        case 1: return kick<true, false, false>(p, h, gravity, dissipative, ledger);
-        case 2: return kick<false, true, false>(p, h, gravity, dissipative, ledger);
-        case 3: return kick<true, true, false>(p, h, gravity, dissipative, ledger);
-        case 4: return kick<false, false, true>(p, h, gravity, dissipative, ledger);
-        case 5: return kick<true, false, true>(p, h, gravity, dissipative, ledger);
-        case 6: return kick<false, true, true>(p, h, gravity, dissipative, ledger);
-        default: return kick<true, true, true>(p, h, gravity, dissipative, ledger);
+        case 0:
+            return kick<false, false, false, After>(p, time_step, gravity, dissipative, ledger);
+        case 1:
+            return kick<true, false, false, After>(p, time_step, gravity, dissipative, ledger);
+        case 2:
+            return kick<false, true, false, After>(p, time_step, gravity, dissipative, ledger);
+        case 3:
+            return kick<true, true, false, After>(p, time_step, gravity, dissipative, ledger);
+        case 4:
+            return kick<false, false, true, After>(p, time_step, gravity, dissipative, ledger);
+        case 5:
+            return kick<true, false, true, After>(p, time_step, gravity, dissipative, ledger);
+        case 6:
+            return kick<false, true, true, After>(p, time_step, gravity, dissipative, ledger);
+        default:
+            return kick<true, true, true, After>(p, time_step, gravity, dissipative, ledger);
+    }
+}
+}  // namespace
+
+void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after) {
+    switch (after) {
+        case AfterKick::nothing:
+            return kick_with<AfterKick::nothing>(p, time_step, gravity, dissipative, ledger);
+        case AfterKick::drift:
+            return kick_with<AfterKick::drift>(p, time_step, gravity, dissipative, ledger);
+        case AfterKick::kinetic_energy:
+            return kick_with<AfterKick::kinetic_energy>(p, time_step, gravity, dissipative, ledger);
     }
 }
 
@@ -76,25 +133,12 @@ void drift(ParticleStore& p, double time_step) {
     for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += p.velocity[i] * time_step;
 }
 
-namespace {
-struct KineticSums {
-    double translational = 0.0, rotational = 0.0;
-    KineticSums& operator+=(const KineticSums& o) {
-        translational += o.translational;
-        rotational += o.rotational;
-        return *this;
-    }
-};
-}  // namespace
-
 void update_kinetic_energy(const ParticleStore& p, energy::EnergyLedger& ledger) {
-    const KineticSums sums =
-        fixed_chunk_sum<KineticSums>(p.size(), [&](std::size_t i, KineticSums& s) {
-            s.translational += p.mass(i) * norm2(p.velocity[i]);
-            s.rotational += p.inertia(i) * norm2(p.angular_velocity[i]);
-        });
-    ledger.E_kin_t = 0.5 * sums.translational;  // eq 27
-    ledger.E_kin_r = 0.5 * sums.rotational;     // eq 28
+    book_kinetic_energy(fixed_chunk_sum<KineticSums>(p.size(),
+                                                     [&](std::size_t i, KineticSums& s) {
+                                                         add_kinetic_energy(p, i, p.mass(i), s);
+                                                     }),
+                        ledger);
 }
 
 }  // namespace grainlab::engine

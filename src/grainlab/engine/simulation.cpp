@@ -229,8 +229,7 @@ void Simulation::step(bool observe) {
     if (deforming)
         velocity_gradient_ = cell_velocity_gradient(cell_loading_, tally_.stress_sum,
                                                     tally_.axis_stiffness_sum, box_->volume(), dt);
-    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
-    drift(particles_, dt);
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_, AfterKick::drift);
     growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
     bool cell_flipped = false;
@@ -256,8 +255,8 @@ void Simulation::step(bool observe) {
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
-    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_);
-    update_kinetic_energy(particles_, ledger_);
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
+              AfterKick::kinetic_energy);
     ++step_count_;
     time_ += dt;
     check_health();
