@@ -1,5 +1,7 @@
 #include "grainlab/engine/integrator.hpp"
 
+#include <array>
+
 #include "grainlab/engine/fixed_chunk_sum.hpp"
 
 namespace grainlab::engine {
@@ -95,24 +97,14 @@ void kick_with(ParticleStore& p, double time_step, const Vec3& gravity,
     const int active = (dissipative.local.enabled() ? 1 : 0) |
                        (dissipative.viscous.enabled() ? 2 : 0) |
                        (dissipative.dashpot.enabled() ? 4 : 0);
-    switch (active) {
-        case 0:
-            return kick<false, false, false, After>(p, time_step, gravity, dissipative, ledger);
-        case 1:
-            return kick<true, false, false, After>(p, time_step, gravity, dissipative, ledger);
-        case 2:
-            return kick<false, true, false, After>(p, time_step, gravity, dissipative, ledger);
-        case 3:
-            return kick<true, true, false, After>(p, time_step, gravity, dissipative, ledger);
-        case 4:
-            return kick<false, false, true, After>(p, time_step, gravity, dissipative, ledger);
-        case 5:
-            return kick<true, false, true, After>(p, time_step, gravity, dissipative, ledger);
-        case 6:
-            return kick<false, true, true, After>(p, time_step, gravity, dissipative, ledger);
-        default:
-            return kick<true, true, true, After>(p, time_step, gravity, dissipative, ledger);
-    }
+    using Kick =
+        void (*)(ParticleStore&, double, const Vec3&, DissipativeForces&, energy::EnergyLedger&);
+    static constexpr std::array<Kick, 8> kicks{
+        kick<false, false, false, After>, kick<true, false, false, After>,
+        kick<false, true, false, After>,  kick<true, true, false, After>,
+        kick<false, false, true, After>,  kick<true, false, true, After>,
+        kick<false, true, true, After>,   kick<true, true, true, After>};
+    kicks[active](p, time_step, gravity, dissipative, ledger);
 }
 }  // namespace
 
