@@ -14,10 +14,10 @@
 // then again one whole phase later, when their own layer's turn comes; from a few hundred
 // thousand particles on they are no longer in the cache by then. This sweep takes, of the
 // chunks whose conflicting predecessors are done, the one of lowest index: 0, 1, 4, 2, 5,
-// 3, 8, 6, ... for four colours, the layers nearly in storage order, two behind at most.
-// With several threads each thread takes a run of whole colour groups (colours consecutive
-// chunks starting at colour 0) and sweeps its chunks in that order, waiting only for
-// predecessors that another thread owns, at the ends of its run. Every wait is for a chunk
+// 3, 8, 6, ... for four colours: nearly storage order, every chunk within three places of
+// its index. With several threads each thread takes a run of whole colour groups (colours
+// consecutive chunks starting at colour 0) and sweeps its chunks in that order, waiting
+// only for predecessors that another thread owns, at the ends of its run. Every wait is for a chunk
 // earlier in one global order that every thread follows, so the earliest unfinished chunk
 // can always run: no thread waits forever.
 #include <atomic>
