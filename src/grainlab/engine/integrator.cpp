@@ -55,7 +55,7 @@ struct KickSums {
 };
 
 // The kick, compiled once per combination of active dissipative parts so that a run without
-// damping pays no branch or zero product per particle, and per follow-up: a drift or the
+// damping pays no branch or zero product per particle, and per follow-up: the drift or the
 // kinetic energy in the same pass over the particles (the same operations in the same order
 // as separate loops, each sum in the same fixed chunks: the same bits).
 template <bool Local, bool Viscous, bool Dashpot, AfterKick After>
@@ -111,18 +111,11 @@ void kick_with(ParticleStore& p, double time_step, const Vec3& gravity,
 void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
                DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after) {
     switch (after) {
-        case AfterKick::nothing:
-            return kick_with<AfterKick::nothing>(p, time_step, gravity, dissipative, ledger);
         case AfterKick::drift:
             return kick_with<AfterKick::drift>(p, time_step, gravity, dissipative, ledger);
         case AfterKick::kinetic_energy:
             return kick_with<AfterKick::kinetic_energy>(p, time_step, gravity, dissipative, ledger);
     }
-}
-
-void drift(ParticleStore& p, double time_step) {
-#pragma omp parallel for schedule(static) if (p.size() > 4096)
-    for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += p.velocity[i] * time_step;
 }
 
 void update_kinetic_energy(const ParticleStore& p, energy::EnergyLedger& ledger) {

@@ -18,16 +18,13 @@
 namespace grainlab::engine {
 
 // What a half kick also does to each particle right after kicking it, in the same pass over
-// the arrays: the drift that follows the first half kick, or the kinetic energy after the
-// second. The results are those of calling drift or update_kinetic_energy after it.
-enum class AfterKick { nothing, drift, kinetic_energy };
+// the arrays: the drift x += v dt that follows the first half kick, or the kinetic energy
+// after the second (the same sums as update_kinetic_energy).
+enum class AfterKick { drift, kinetic_energy };
 
 // Counts itself in dissipative.dashpot.kicks_since_forces.
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,
-               DissipativeForces& dissipative, energy::EnergyLedger& ledger,
-               AfterKick after = AfterKick::nothing);
-
-void drift(ParticleStore& particles, double time_step);
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after);
 
 void update_kinetic_energy(const ParticleStore& particles, energy::EnergyLedger& ledger);
 
