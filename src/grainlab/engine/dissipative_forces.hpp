@@ -37,12 +37,6 @@ struct DashpotSums {
     int kicks_since_forces = 0;
 
     bool enabled() const { return !force.empty(); }
-    void reset(std::size_t n) {
-        force.assign(n, Vec3f{});
-        torque.assign(n, Vec3f{});
-        power = 0.0;
-        kicks_since_forces = 0;
-    }
     void disable() { *this = {}; }
     // A contact's dashpot force on i and the moments it exerts on i and j (j gets -f).
     void add_pair(std::uint32_t i, std::uint32_t j, const Vec3& f, const Vec3& moment_i,
