@@ -29,6 +29,7 @@ endif()
 # results are the same IEEE values.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-fno-math-errno)
+include(cmake/TargetArch.cmake)
 
 # Shared-memory parallelism over particles and contacts. Results do not depend on the number
 # of threads (see docs/ARCHITECTURE.md, Determinism).
