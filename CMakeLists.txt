@@ -26,9 +26,12 @@ if(GRAINLAB_SANITIZE)
 endif()
 # No -ffast-math: the energy ledger relies on IEEE round-off behaviour. -fno-math-errno only
 # lets std::sqrt compile to the bare instruction (no errno call on a negative argument); the
-# results are the same IEEE values.
+# results are the same IEEE values. -fno-trapping-math lets the compiler compute both sides
+# of a select (the batched contact law runs in SIMD lanes, engine/contact_batch.hpp); it
+# changes no value, only whether a division by zero on the side not taken could trap, and
+# grainlab enables no floating-point traps.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-fno-math-errno)
+add_compile_options(-fno-math-errno -fno-trapping-math)
 include(cmake/TargetArch.cmake)
 
 # Shared-memory parallelism over particles and contacts. Results do not depend on the number

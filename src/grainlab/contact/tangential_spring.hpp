@@ -17,14 +17,15 @@ struct TangentialOutcome {
 };
 
 // Rotates the stored spring force into the current contact plane, keeping its magnitude
-// (the spring rotates with the contact, as in LAMMPS and PFC).
+// (the spring rotates with the contact, as in LAMMPS and PFC). A spring of zero stays as it
+// is, one along the normal has no direction in the plane and is dropped. Written with selects
+// rather than early returns, so that the batched force loop vectorises (contact_batch.hpp).
 inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& normal) {
     const double magnitude2 = norm2(spring);
-    if (magnitude2 == 0.0) return spring;
     const Vec3 projected = spring - normal * dot(spring, normal);
     const double projected2 = norm2(projected);
-    if (projected2 == 0.0) return {};
-    return projected * std::sqrt(magnitude2 / projected2);
+    const Vec3 rotated = projected * std::sqrt(magnitude2 / projected2);
+    return select(magnitude2 == 0.0, spring, select(projected2 == 0.0, Vec3{}, rotated));
 }
 
 // Energy split. With F_old the rotated spring force, F_trial = F_old - kt d (eq 2) and F_new
@@ -34,8 +35,9 @@ inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& normal) {
 //   delta E_f  = (F_old + F_new)/2 . (F_trial - F_new) / kt      (eq 29)
 // Eq 29 is written with magnitudes; the projection used here is identical when the forces
 // are colinear (steady sliding) and makes the split exact, so the ledger closes.
-// Inlined into every force loop; the outcome is built once at the end rather than zeroed
-// first (zeroing the struct showed up as a block store in the hottest loop).
+// Inlined into every force loop. Both outcomes, sliding and sticking, are computed and one
+// is selected (no branch), so that the batched force loop runs it in SIMD lanes
+// (engine/contact_batch.hpp); the selected values are those the branches would give.
 [[gnu::always_inline]] inline TangentialOutcome update_tangential_spring(
     ContactHistory& history, const ContactKinematics& k, double tangential_stiffness,
     double tangential_damping, double friction, double normal_force) {
@@ -43,41 +45,41 @@ inline Vec3 rotate_into_plane(const Vec3& spring, const Vec3& normal) {
     const Vec3 v_tangential = k.relative_velocity - v_normal;
     const Vec3 displacement = v_tangential * k.time_step;  // delta alpha_t of eq 2
     const Vec3 old_spring = rotate_into_plane(history.tangential_force, k.normal);
-    if (tangential_stiffness <= 0.0) {
-        history.tangential_force = {};
-        return {Vec3{}, Vec3{}, 0.0, 0.0, false};
-    }
     const double compliance = 1.0 / tangential_stiffness;  // one division for both energies
     const Vec3 trial_spring = old_spring - displacement * tangential_stiffness;
     const double limit = friction * normal_force;  // eq 4
     const double trial2 = norm2(trial_spring);
-    Vec3 new_spring = trial_spring, force, dashpot;
-    double friction_step = 0.0;
     const bool sliding = trial2 > limit * limit;
-    if (sliding) {
-        // Slip is decided on the spring alone (PFC), so the spring never holds more than
-        // the displacement gave it and the friction increment is never negative.
-        new_spring = trial_spring * (limit / std::sqrt(trial2));
-        force = new_spring;  // the dashpot does not act while sliding
-        const Vec3 mean = (old_spring + new_spring) * 0.5;
-        friction_step = dot(mean, trial_spring - new_spring) * compliance;
-    } else {
-        // Sticking: the dashpot adds to the spring, scaled down if needed so that the
-        // applied force stays within mu Fn; its work is booked by the integrator's kicks.
-        dashpot = v_tangential * (-tangential_damping);
-        const double total2 = norm2(trial_spring + dashpot);
-        if (total2 > limit * limit) {
-            const double b2 = norm2(dashpot), ab = dot(trial_spring, dashpot);
-            const double root = std::sqrt(std::max(0.0, ab * ab - b2 * (trial2 - limit * limit)));
-            dashpot *= b2 > 0.0 ? std::clamp((root - ab) / b2, 0.0, 1.0) : 0.0;
-        }
-        force = trial_spring + dashpot;
-    }
+    // Sliding: slip is decided on the spring alone (PFC), so the spring never holds more than
+    // the displacement gave it and the friction increment is never negative; the dashpot
+    // does not act.
+    const Vec3 slid_spring = trial_spring * (limit / std::sqrt(trial2));
+    // Sticking: the dashpot adds to the spring, scaled down if needed so that the applied
+    // force stays within mu Fn; its work is booked by the integrator's kicks.
+    const Vec3 full_dashpot = v_tangential * (-tangential_damping);
+    const double total2 = norm2(trial_spring + full_dashpot);
+    const double b2 = norm2(full_dashpot), ab = dot(trial_spring, full_dashpot);
+    const double root = std::sqrt(std::max(0.0, ab * ab - b2 * (trial2 - limit * limit)));
+    const double shrink = (root - ab) / b2;
+    const double dashpot_scale = b2 > 0.0 ? std::clamp(shrink, 0.0, 1.0) : 0.0;
+    const Vec3 sticking_dashpot =
+        select(total2 > limit * limit, full_dashpot * dashpot_scale, full_dashpot);
+
+    const Vec3 new_spring = select(sliding, slid_spring, trial_spring);
+    const Vec3 dashpot = select(sliding, Vec3{}, sticking_dashpot);
+    const Vec3 force = select(sliding, slid_spring, trial_spring + sticking_dashpot);
     const Vec3 mean = (old_spring + new_spring) * 0.5;
+    const double slip_energy = dot(mean, trial_spring - new_spring) * compliance;
     const double strain_step = dot(mean, new_spring - old_spring) * compliance;
-    history.tangential_force = new_spring;
-    history.tangential_strain_energy += strain_step;
-    return {force, dashpot, strain_step, friction_step, sliding};
+    const double friction_step = sliding ? slip_energy : 0.0;
+    // No tangential stiffness (a frictionless linear law): no spring, no energy.
+    const bool no_spring = tangential_stiffness <= 0.0;
+    history.tangential_force = select(no_spring, Vec3{}, new_spring);
+    const double stored = history.tangential_strain_energy + strain_step;
+    history.tangential_strain_energy = no_spring ? history.tangential_strain_energy : stored;
+    return {select(no_spring, Vec3{}, force), select(no_spring, Vec3{}, dashpot),
+            no_spring ? 0.0 : strain_step, no_spring ? 0.0 : friction_step,
+            sliding && !no_spring};
 }
 
 }  // namespace grainlab::contact

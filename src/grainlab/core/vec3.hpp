@@ -45,5 +45,10 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 constexpr double norm2(const Vec3& a) { return dot(a, a); }
 inline double norm(const Vec3& a) { return std::sqrt(norm2(a)); }
+// a where `take_a`, else b, component by component: a select, not a branch, so that loops
+// over contacts vectorise (both sides are computed anyway).
+constexpr Vec3 select(bool take_a, const Vec3& a, const Vec3& b) {
+    return {take_a ? a.x : b.x, take_a ? a.y : b.y, take_a ? a.z : b.z};
+}
 
 }  // namespace grainlab

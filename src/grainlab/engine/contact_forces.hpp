@@ -10,6 +10,7 @@
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/chunk_sweep.hpp"
+#include "grainlab/engine/contact_batch.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
@@ -31,8 +32,67 @@ struct SweepOptions {
 // (Thornton's mechanical coordination), so a byte is enough.
 inline void count_contact(std::uint8_t& count) { count += count < 255 ? 1 : 0; }
 
+// Books the pairs of `batch` (evaluated) in lane order, which is list order: forces,
+// torques, history and ledger terms as a pair-by-pair loop would.
+template <SweepOptions Options, class Law>
+void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, ContactTally& tally,
+                        double* friction_total, DashpotSums* dashpots,
+                        std::vector<std::uint8_t>* contact_count,
+                        std::vector<double>* growth_force) {
+    for (std::size_t l = 0; l < batch.count; ++l) {
+        const auto column = [l](const double (&c)[3][ContactBatch<Law>::capacity]) {
+            return Vec3{c[0][l], c[1][l], c[2][l]};
+        };
+        const std::uint32_t i = batch.first[l], j = batch.second[l];
+        const Vec3 force = column(batch.force);
+        p.force[i] += force;
+        p.force[j] -= force;
+        p.torque[i] += column(batch.torque_i);
+        p.torque[j] += column(batch.torque_j);
+        if (dashpots) {
+            dashpots->add_pair(i, j, column(batch.dashpot), column(batch.dashpot_torque_i),
+                               column(batch.dashpot_torque_j));
+            tally.dashpot_power += batch.dashpot_power[l];
+        }
+        contact::ContactHistory& history = (*batch.pool[l])[batch.slot[l]];
+        history.tangential_force = column(batch.spring);
+        history.tangential_strain_energy = batch.spring_energy[l];
+        const double overlap = batch.overlap[l];
+        const double ri = batch.radius_i[l], rj = batch.radius_j[l];
+        tally.strain_normal += batch.normal_strain_energy[l];
+        tally.strain_tangential += history.tangential_strain_energy;
+        tally.friction_step += batch.friction_step[l];
+        if (friction_total) friction_total[batch.pair[l]] += batch.friction_step[l];
+        tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
+        if (growth_force) {
+            const double e = batch.normal_strain_energy[l], rs = batch.effective_radius[l];
+            (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
+            (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
+        }
+        if constexpr (Options.stress) {
+            const Vec3 f_on_j = -force, branch = column(batch.branch), n = column(batch.normal);
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
+            for (int a = 0; a < 3; ++a) {
+                const double reach_a = n[a] * branch[a];
+                tally.axis_stiffness_sum[a] += batch.normal_stiffness[l] * reach_a * reach_a;
+            }
+        }
+        if constexpr (Options.observe) {
+            ++tally.contacts;
+            tally.sliding += batch.sliding[l] ? 1 : 0;
+            tally.normal_force_sum += batch.normal_force[l];
+            count_contact((*contact_count)[i]);
+            count_contact((*contact_count)[j]);
+        }
+    }
+}
+
 // The pairs of chunk `chunk` in list order (row by row of its bodies, block by block of its
-// history pools), booked into `tally`.
+// history pools), booked into `tally`. Touching pairs are gathered into batches and the law
+// runs over a batch at once (contact_batch.hpp); a batch is booked before anything else
+// enters the tally (a pair's release, a pair of other materials), so that every sum is
+// added in list order.
 // `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
 template <SweepOptions Options, class Table>
@@ -44,7 +104,15 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                           std::vector<double>* growth_force) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
+    ContactBatch<Law> batch;
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
+    const auto book_batch = [&] {
+        if (batch.count == 0) return;
+        batch.template evaluate<Options.affine>(time_step);
+        book_contact_batch<Options>(batch, p, tally, friction_total, dashpots, contact_count,
+                                    growth_force);
+        batch.count = 0;
+    };
     neighbor::BlockPools<neighbor::HistoryPool> pools = pairs.block_pools(chunk);
     const std::uint32_t bodies_end = pairs.chunks.first_body[chunk + 1];
     for (std::uint32_t i = pairs.chunks.first_body[chunk]; i < bodies_end; ++i) {
@@ -58,12 +126,12 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 p.position[j] + shifts[neighbor::partner_image(partner)] - p.position[i];
             const double ri = p.radius[i], rj = p.radius[j];
             const double reach = ri + rj;
-            const double dist2 = norm2(branch);
-            if (dist2 >= reach * reach) {
+            if (norm2(branch) >= reach * reach) {
                 if (slot != neighbor::PairContacts::no_slot) {
                     contact::ContactHistory& history = pool[slot];
                     if (history.tangential_force != Vec3{} ||
                         history.tangential_strain_energy != 0.0) {
+                        book_batch();
                         release_contact(history, tally);
                         if (friction_total) friction_total[k] = 0.0;
                     }
@@ -72,69 +140,44 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 }
                 continue;
             }
+            const auto* params = &table(p.material[i], p.material[j]);
+            if (params != batch.params) {
+                book_batch();
+                batch.params = params;
+            }
             if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
             contact::ContactHistory& history = pool[slot];
-            const double dist = std::sqrt(dist2);
-            const double overlap = reach - dist;
-            const Vec3 n = branch * (1.0 / dist);
-            const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-            // The contact points' relative velocity as the kicks see the particles move
-            // (the dashpots' power is booked with it), then as the law sees it.
-            const Vec3 v_points =
-                p.velocity[i] - p.velocity[j] +
-                cross(p.angular_velocity[i] * arm_i + p.angular_velocity[j] * arm_j, n);
-            Vec3 v_rel = v_points;
+            const std::size_t l = batch.count++;
+            const Vec3 gap = p.velocity[i] - p.velocity[j];
+            Vec3 affine;
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 if constexpr (Options.shear)
-                    v_rel -= velocity_gradient.velocity(branch);
+                    affine = velocity_gradient.velocity(branch);
                 else
-                    v_rel -= velocity_gradient.normal_velocity(branch);
+                    affine = velocity_gradient.normal_velocity(branch);
             }
-            const double mi = p.mass(i), mj = p.mass(j);
-            const contact::ContactKinematics kin{
-                n, overlap, ri * rj / reach, mi * mj / (mi + mj), v_rel, time_step};
-            const contact::ContactResponse r =
-                Law::evaluate(table(p.material[i], p.material[j]), kin, history);
-            p.force[i] += r.force_on_i;
-            p.force[j] -= r.force_on_i;
-            const Vec3 moment = cross(n, r.force_on_i);
-            p.torque[i] += moment * arm_i;
-            p.torque[j] += moment * arm_j;
-            if (dashpots) {
-                const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
-                dashpots->add_pair(i, j, r.dashpot_on_i, dashpot_moment * arm_i,
-                                   dashpot_moment * arm_j);
-                tally.dashpot_power += dot(r.dashpot_on_i, v_points);
+            for (int c = 0; c < 3; ++c) {
+                batch.branch[c][l] = branch[c];
+                batch.velocity_gap[c][l] = gap[c];
+                batch.spin_i[c][l] = p.angular_velocity[i][c];
+                batch.spin_j[c][l] = p.angular_velocity[j][c];
+                batch.affine_velocity[c][l] = affine[c];
+                batch.spring[c][l] = history.tangential_force[c];
             }
-            tally.strain_normal += r.normal_strain_energy;
-            tally.strain_tangential += history.tangential_strain_energy;
-            tally.friction_step += r.friction_step;
-            if (friction_total) friction_total[k] += r.friction_step;
-            tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
-            if (growth_force) {
-                const double e = r.normal_strain_energy, rs = kin.effective_radius;
-                (*growth_force)[i] += strain_radius_derivative<Law>(e, overlap, rs, ri);
-                (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
-            }
-            if constexpr (Options.stress) {
-                const Vec3 f_on_j = -r.force_on_i;
-                for (int a = 0; a < 3; ++a)
-                    for (int b = 0; b < 3; ++b)
-                        tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
-                for (int a = 0; a < 3; ++a) {
-                    const double reach_a = n[a] * branch[a];
-                    tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
-                }
-            }
-            if constexpr (Options.observe) {
-                ++tally.contacts;
-                tally.sliding += r.sliding ? 1 : 0;
-                tally.normal_force_sum += r.normal_force;
-                count_contact((*contact_count)[i]);
-                count_contact((*contact_count)[j]);
-            }
+            batch.spring_energy[l] = history.tangential_strain_energy;
+            batch.radius_i[l] = ri;
+            batch.radius_j[l] = rj;
+            batch.mass_i[l] = p.mass(i);
+            batch.mass_j[l] = p.mass(j);
+            batch.first[l] = i;
+            batch.second[l] = j;
+            batch.pair[l] = k;
+            batch.pool[l] = &pool;
+            batch.slot[l] = slot;
+            if (batch.full()) book_batch();
         }
     }
+    book_batch();
     out.add(tally);
 }
 

@@ -1,0 +1,110 @@
+#pragma once
+// Touching particle pairs gathered in structure-of-arrays form, so that the contact law runs
+// over several pairs at once, one pair per SIMD lane. The pair loop (contact_forces.hpp)
+// gathers the pairs in list order, `evaluate` runs the law over the batch, and the loop then
+// scatters the forces and ledger terms in the same order. Every lane does the operations a
+// pair-by-pair loop would do (the law is written with selects, not branches), and the sums
+// are added in pair order, so the results are those of that loop, bit for bit.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "grainlab/contact/contact_state.hpp"
+#include "grainlab/neighbor/history_pool.hpp"
+
+namespace grainlab::engine {
+
+// Lanes per batch: enough for the loop to run at full SIMD width with a short tail, few
+// enough that a batch (about 14 KB) stays in the L1 cache.
+inline constexpr std::size_t contact_batch_capacity = 32;
+
+template <class Law>
+struct ContactBatch {
+    static constexpr std::size_t capacity = contact_batch_capacity;
+    using Column = double[capacity];
+    using Columns3 = double[3][capacity];  // x, y, z of a vector per lane
+
+    std::size_t count = 0;
+    // The law's parameters, the same for every lane (a pair of other materials starts a
+    // new batch).
+    const typename Law::PairParams* params = nullptr;
+
+    // Gathered per pair.
+    alignas(64) Columns3 branch;        // x_j + shift - x_i
+    alignas(64) Columns3 velocity_gap;  // v_i - v_j
+    alignas(64) Columns3 spin_i, spin_j;
+    alignas(64) Columns3 affine_velocity;  // of j relative to i in a deforming cell
+    alignas(64) Column radius_i, radius_j, mass_i, mass_j;
+    alignas(64) Columns3 spring;   // history: tangential spring force, in and out
+    alignas(64) Column spring_energy;  // history: E_st, in and out
+    std::uint32_t first[capacity], second[capacity], pair[capacity];
+    // Where the pair's history lives: a pool and a slot, not an address, since a later pair
+    // of the batch may take a slot that moves the pool's storage.
+    neighbor::HistoryPool* pool[capacity];
+    neighbor::HistoryPool::Slot slot[capacity];
+
+    // Computed per pair.
+    alignas(64) Columns3 normal, force, dashpot;  // force and dashpot part on i
+    alignas(64) Columns3 torque_i, torque_j, dashpot_torque_i, dashpot_torque_j;
+    alignas(64) Column overlap, effective_radius, dashpot_power, normal_force, normal_stiffness,
+        normal_strain_energy, friction_step;
+    bool sliding[capacity];
+
+    bool full() const { return count == capacity; }
+
+    // Runs the law over every lane. With `Affine` the relative velocity the law sees is less
+    // the affine velocity (the kicks' contact-point velocity, with which the dashpots' power
+    // is booked, keeps it).
+    template <bool Affine>
+    void evaluate(double time_step) {
+        const typename Law::PairParams law = *params;
+#pragma GCC ivdep
+        for (std::size_t l = 0; l < count; ++l) {
+            const Vec3 b{branch[0][l], branch[1][l], branch[2][l]};
+            const double ri = radius_i[l], rj = radius_j[l];
+            const double reach = ri + rj;
+            const double dist = std::sqrt(norm2(b));
+            const double a = reach - dist;
+            const Vec3 n = b * (1.0 / dist);
+            const double arm_i = ri - 0.5 * a, arm_j = rj - 0.5 * a;
+            const Vec3 w_i{spin_i[0][l], spin_i[1][l], spin_i[2][l]};
+            const Vec3 w_j{spin_j[0][l], spin_j[1][l], spin_j[2][l]};
+            const Vec3 v_points = Vec3{velocity_gap[0][l], velocity_gap[1][l], velocity_gap[2][l]} +
+                                  cross(w_i * arm_i + w_j * arm_j, n);
+            Vec3 v_rel = v_points;
+            if constexpr (Affine)
+                v_rel -= Vec3{affine_velocity[0][l], affine_velocity[1][l], affine_velocity[2][l]};
+            const double mi = mass_i[l], mj = mass_j[l];
+            const double rs = ri * rj / reach;
+            const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
+            contact::ContactHistory h{{spring[0][l], spring[1][l], spring[2][l]},
+                                      spring_energy[l]};
+            const contact::ContactResponse r = Law::evaluate(law, kin, h);
+            const Vec3 moment = cross(n, r.force_on_i);
+            const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
+            const Vec3 ti = moment * arm_i, tj = moment * arm_j;
+            const Vec3 dti = dashpot_moment * arm_i, dtj = dashpot_moment * arm_j;
+            for (int c = 0; c < 3; ++c) {
+                normal[c][l] = n[c];
+                force[c][l] = r.force_on_i[c];
+                dashpot[c][l] = r.dashpot_on_i[c];
+                torque_i[c][l] = ti[c];
+                torque_j[c][l] = tj[c];
+                dashpot_torque_i[c][l] = dti[c];
+                dashpot_torque_j[c][l] = dtj[c];
+                spring[c][l] = h.tangential_force[c];
+            }
+            spring_energy[l] = h.tangential_strain_energy;
+            overlap[l] = a;
+            effective_radius[l] = rs;
+            dashpot_power[l] = dot(r.dashpot_on_i, v_points);
+            normal_force[l] = r.normal_force;
+            normal_stiffness[l] = r.normal_stiffness;
+            normal_strain_energy[l] = r.normal_strain_energy;
+            friction_step[l] = r.friction_step;
+            sliding[l] = r.sliding;
+        }
+    }
+};
+
+}  // namespace grainlab::engine
