@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "grainlab/contact/contact_state.hpp"
+#include "grainlab/core/particles.hpp"
 #include "grainlab/neighbor/history_pool.hpp"
 
 namespace grainlab::engine {
@@ -28,13 +29,14 @@ struct ContactBatch {
     // The law's parameters, the same for every lane (a pair of other materials starts a
     // new batch).
     const typename Law::PairParams* params = nullptr;
+    double density_i = 0.0, density_j = 0.0;  // of the two materials (the masses follow)
 
     // Gathered per pair.
     alignas(64) Columns3 branch;        // x_j + shift - x_i
     alignas(64) Columns3 velocity_gap;  // v_i - v_j
     alignas(64) Columns3 spin_i, spin_j;
     alignas(64) Columns3 affine_velocity;  // of j relative to i in a deforming cell
-    alignas(64) Column radius_i, radius_j, mass_i, mass_j;
+    alignas(64) Column radius_i, radius_j;
     alignas(64) Columns3 spring;   // history: tangential spring force, in and out
     alignas(64) Column spring_energy;  // history: E_st, in and out
     std::uint32_t first[capacity], second[capacity], pair[capacity];
@@ -54,8 +56,8 @@ struct ContactBatch {
 
     // Runs the law over every lane. With `Affine` the relative velocity the law sees is less
     // the affine velocity (the kicks' contact-point velocity, with which the dashpots' power
-    // is booked, keeps it).
-    template <bool Affine>
+    // is booked, keeps it); with `Dashpots` the dashpot force, moments and power are kept.
+    template <bool Affine, bool Dashpots>
     void evaluate(double time_step) {
         const typename Law::PairParams law = *params;
 #pragma GCC ivdep
@@ -74,30 +76,35 @@ struct ContactBatch {
             Vec3 v_rel = v_points;
             if constexpr (Affine)
                 v_rel -= Vec3{affine_velocity[0][l], affine_velocity[1][l], affine_velocity[2][l]};
-            const double mi = mass_i[l], mj = mass_j[l];
+            const double mi = ParticleStore::sphere_mass(density_i, ri);
+            const double mj = ParticleStore::sphere_mass(density_j, rj);
             const double rs = ri * rj / reach;
             const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
             contact::ContactHistory h{{spring[0][l], spring[1][l], spring[2][l]},
                                       spring_energy[l]};
             const contact::ContactResponse r = Law::evaluate(law, kin, h);
             const Vec3 moment = cross(n, r.force_on_i);
-            const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
             const Vec3 ti = moment * arm_i, tj = moment * arm_j;
-            const Vec3 dti = dashpot_moment * arm_i, dtj = dashpot_moment * arm_j;
             for (int c = 0; c < 3; ++c) {
                 normal[c][l] = n[c];
                 force[c][l] = r.force_on_i[c];
-                dashpot[c][l] = r.dashpot_on_i[c];
                 torque_i[c][l] = ti[c];
                 torque_j[c][l] = tj[c];
-                dashpot_torque_i[c][l] = dti[c];
-                dashpot_torque_j[c][l] = dtj[c];
                 spring[c][l] = h.tangential_force[c];
+            }
+            if constexpr (Dashpots) {
+                const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
+                const Vec3 dti = dashpot_moment * arm_i, dtj = dashpot_moment * arm_j;
+                for (int c = 0; c < 3; ++c) {
+                    dashpot[c][l] = r.dashpot_on_i[c];
+                    dashpot_torque_i[c][l] = dti[c];
+                    dashpot_torque_j[c][l] = dtj[c];
+                }
+                dashpot_power[l] = dot(r.dashpot_on_i, v_points);
             }
             spring_energy[l] = h.tangential_strain_energy;
             overlap[l] = a;
             effective_radius[l] = rs;
-            dashpot_power[l] = dot(r.dashpot_on_i, v_points);
             normal_force[l] = r.normal_force;
             normal_stiffness[l] = r.normal_stiffness;
             normal_strain_energy[l] = r.normal_strain_energy;

@@ -108,7 +108,10 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
     const auto book_batch = [&] {
         if (batch.count == 0) return;
-        batch.template evaluate<Options.affine>(time_step);
+        if (dashpots)
+            batch.template evaluate<Options.affine, true>(time_step);
+        else
+            batch.template evaluate<Options.affine, false>(time_step);
         book_contact_batch<Options>(batch, p, tally, friction_total, dashpots, contact_count,
                                     growth_force);
         batch.count = 0;
@@ -144,6 +147,8 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             if (params != batch.params) {
                 book_batch();
                 batch.params = params;
+                batch.density_i = p.material_density[p.material[i]];
+                batch.density_j = p.material_density[p.material[j]];
             }
             if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
             contact::ContactHistory& history = pool[slot];
@@ -167,8 +172,6 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             batch.spring_energy[l] = history.tangential_strain_energy;
             batch.radius_i[l] = ri;
             batch.radius_j[l] = rj;
-            batch.mass_i[l] = p.mass(i);
-            batch.mass_j[l] = p.mass(j);
             batch.first[l] = i;
             batch.second[l] = j;
             batch.pair[l] = k;
