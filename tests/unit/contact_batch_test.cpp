@@ -104,16 +104,25 @@ void expect_lanes_match_pairs(const std::vector<contact::Material>& materials, s
         const auto lane = [l](const double (&column)[3][contact_batch_capacity]) {
             return Vec3{column[0][l], column[1][l], column[2][l]};
         };
+        // The dashpot columns hold single precision, as the per-particle sums take them.
+        const auto float_lane = [l](const float (&column)[3][contact_batch_capacity]) {
+            return Vec3{column[0][l], column[1][l], column[2][l]};
+        };
+        const auto to_float = [](const Vec3& v) {
+            return Vec3{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+        };
         // Exact equality: the lanes must round as the pair-by-pair operations do.
         EXPECT_EQ(lane(batch.normal), g->normal);
         EXPECT_EQ(batch.overlap[l], g->overlap);
         EXPECT_EQ(batch.effective_radius[l], kin.effective_radius);
         EXPECT_EQ(lane(batch.force), r.force_on_i);
-        EXPECT_EQ(lane(batch.dashpot), r.dashpot_on_i);
+        EXPECT_EQ(float_lane(batch.dashpot), to_float(r.dashpot_on_i));
         EXPECT_EQ(lane(batch.torque_i), cross(g->normal, r.force_on_i) * g->arm_i);
         EXPECT_EQ(lane(batch.torque_j), cross(g->normal, r.force_on_i) * g->arm_j);
-        EXPECT_EQ(lane(batch.dashpot_torque_i), cross(g->normal, r.dashpot_on_i) * g->arm_i);
-        EXPECT_EQ(lane(batch.dashpot_torque_j), cross(g->normal, r.dashpot_on_i) * g->arm_j);
+        EXPECT_EQ(float_lane(batch.dashpot_torque_i),
+                  to_float(cross(g->normal, r.dashpot_on_i) * g->arm_i));
+        EXPECT_EQ(float_lane(batch.dashpot_torque_j),
+                  to_float(cross(g->normal, r.dashpot_on_i) * g->arm_j));
         // The dashpots' power is booked with the contact points' velocity the kicks see,
         // without the affine part.
         const contact::ContactKinematics kicks_kin =

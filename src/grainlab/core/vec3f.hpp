@@ -21,6 +21,18 @@ struct Vec3f {
         z -= static_cast<float>(o.z);
         return *this;
     }
+    Vec3f& operator+=(const Vec3f& o) {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+        return *this;
+    }
+    Vec3f& operator-=(const Vec3f& o) {
+        x -= o.x;
+        y -= o.y;
+        z -= o.z;
+        return *this;
+    }
     explicit operator Vec3() const { return {double(x), double(y), double(z)}; }
 };
 

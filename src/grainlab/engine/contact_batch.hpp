@@ -46,8 +46,11 @@ struct ContactBatch {
     neighbor::HistoryPool::Slot slot[capacity];
 
     // Computed per pair.
-    alignas(64) Columns3 normal, force, dashpot;  // force and dashpot part on i
-    alignas(64) Columns3 torque_i, torque_j, dashpot_torque_i, dashpot_torque_j;
+    alignas(64) Columns3 normal, force, torque_i, torque_j;  // force on i, moments on i, j
+    // The dashpot part of the force on i and its moments, rounded to single precision as the
+    // per-particle dashpot sums take them (dissipative_forces.hpp).
+    using FloatColumns3 = float[3][capacity];
+    alignas(64) FloatColumns3 dashpot, dashpot_torque_i, dashpot_torque_j;
     alignas(64) Column overlap, effective_radius, dashpot_power, normal_force, normal_stiffness,
         normal_strain_energy, friction_step;
     bool sliding[capacity];
@@ -96,9 +99,9 @@ struct ContactBatch {
                 const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
                 const Vec3 dti = dashpot_moment * arm_i, dtj = dashpot_moment * arm_j;
                 for (int c = 0; c < 3; ++c) {
-                    dashpot[c][l] = r.dashpot_on_i[c];
-                    dashpot_torque_i[c][l] = dti[c];
-                    dashpot_torque_j[c][l] = dtj[c];
+                    dashpot[c][l] = static_cast<float>(r.dashpot_on_i[c]);
+                    dashpot_torque_i[c][l] = static_cast<float>(dti[c]);
+                    dashpot_torque_j[c][l] = static_cast<float>(dtj[c]);
                 }
                 dashpot_power[l] = dot(r.dashpot_on_i, v_points);
             }

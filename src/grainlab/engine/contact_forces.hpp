@@ -43,6 +43,9 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
         const auto column = [l](const double (&c)[3][ContactBatch<Law>::capacity]) {
             return Vec3{c[0][l], c[1][l], c[2][l]};
         };
+        const auto float_column = [l](const float (&c)[3][ContactBatch<Law>::capacity]) {
+            return Vec3f{c[0][l], c[1][l], c[2][l]};
+        };
         const std::uint32_t i = batch.first[l], j = batch.second[l];
         const Vec3 force = column(batch.force);
         p.force[i] += force;
@@ -50,8 +53,9 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
         p.torque[i] += column(batch.torque_i);
         p.torque[j] += column(batch.torque_j);
         if (dashpots) {
-            dashpots->add_pair(i, j, column(batch.dashpot), column(batch.dashpot_torque_i),
-                               column(batch.dashpot_torque_j));
+            dashpots->add_pair(i, j, float_column(batch.dashpot),
+                               float_column(batch.dashpot_torque_i),
+                               float_column(batch.dashpot_torque_j));
             tally.dashpot_power += batch.dashpot_power[l];
         }
         contact::ContactHistory& history = (*batch.pool[l])[batch.slot[l]];
@@ -154,19 +158,16 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             contact::ContactHistory& history = pool[slot];
             const std::size_t l = batch.count++;
             const Vec3 gap = p.velocity[i] - p.velocity[j];
-            Vec3 affine;
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
-                if constexpr (Options.shear)
-                    affine = velocity_gradient.velocity(branch);
-                else
-                    affine = velocity_gradient.normal_velocity(branch);
+                const Vec3 affine = Options.shear ? velocity_gradient.velocity(branch)
+                                                  : velocity_gradient.normal_velocity(branch);
+                for (int c = 0; c < 3; ++c) batch.affine_velocity[c][l] = affine[c];
             }
             for (int c = 0; c < 3; ++c) {
                 batch.branch[c][l] = branch[c];
                 batch.velocity_gap[c][l] = gap[c];
                 batch.spin_i[c][l] = p.angular_velocity[i][c];
                 batch.spin_j[c][l] = p.angular_velocity[j][c];
-                batch.affine_velocity[c][l] = affine[c];
                 batch.spring[c][l] = history.tangential_force[c];
             }
             batch.spring_energy[l] = history.tangential_strain_energy;

@@ -38,9 +38,11 @@ struct DashpotSums {
 
     bool enabled() const { return !force.empty(); }
     void disable() { *this = {}; }
-    // A contact's dashpot force on i and the moments it exerts on i and j (j gets -f).
-    void add_pair(std::uint32_t i, std::uint32_t j, const Vec3& f, const Vec3& moment_i,
-                  const Vec3& moment_j) {
+    // A contact's dashpot force on i and the moments it exerts on i and j (j gets -f),
+    // already rounded to single precision (the batched force loop rounds them in its SIMD
+    // lanes; the sums are the same as adding the double values one by one).
+    void add_pair(std::uint32_t i, std::uint32_t j, const Vec3f& f, const Vec3f& moment_i,
+                  const Vec3f& moment_j) {
         force[i] += f;
         force[j] -= f;
         torque[i] += moment_i;
