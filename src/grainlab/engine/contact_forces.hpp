@@ -124,14 +124,20 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     const std::uint32_t bodies_end = pairs.chunks.first_body[chunk + 1];
     for (std::uint32_t i = pairs.chunks.first_body[chunk]; i < bodies_end; ++i) {
         const std::uint32_t row_end = pairs.row_start[i + 1];
+        // Body i's data, read once for its row (the batch's stores might otherwise, for all
+        // the compiler knows, change it between pairs).
+        const Vec3 position_i = p.position[i], velocity_i = p.velocity[i];
+        const Vec3 spin_i = p.angular_velocity[i];
+        const double ri = p.radius[i];
+        const std::uint16_t material_i = p.material[i];
         for (std::uint32_t k = pairs.row_start[i]; k < row_end; ++k) {
             const std::uint32_t partner = pairs.partner[k];
             const std::uint32_t j = neighbor::partner_index(partner);
             neighbor::HistoryPool& pool = pools.at(k);
             neighbor::PairContacts::Slot& slot = pairs.history_slot[k];
             const Vec3 branch =
-                p.position[j] + shifts[neighbor::partner_image(partner)] - p.position[i];
-            const double ri = p.radius[i], rj = p.radius[j];
+                p.position[j] + shifts[neighbor::partner_image(partner)] - position_i;
+            const double rj = p.radius[j];
             const double reach = ri + rj;
             if (norm2(branch) >= reach * reach) {
                 if (slot != neighbor::PairContacts::no_slot) {
@@ -147,17 +153,17 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 }
                 continue;
             }
-            const auto* params = &table(p.material[i], p.material[j]);
+            const auto* params = &table(material_i, p.material[j]);
             if (params != batch.params) {
                 book_batch();
                 batch.params = params;
-                batch.density_i = p.material_density[p.material[i]];
+                batch.density_i = p.material_density[material_i];
                 batch.density_j = p.material_density[p.material[j]];
             }
             if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
             contact::ContactHistory& history = pool[slot];
             const std::size_t l = batch.count++;
-            const Vec3 gap = p.velocity[i] - p.velocity[j];
+            const Vec3 gap = velocity_i - p.velocity[j];
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 const Vec3 affine = Options.shear ? velocity_gradient.velocity(branch)
                                                   : velocity_gradient.normal_velocity(branch);
@@ -166,7 +172,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             for (int c = 0; c < 3; ++c) {
                 batch.branch[c][l] = branch[c];
                 batch.velocity_gap[c][l] = gap[c];
-                batch.spin_i[c][l] = p.angular_velocity[i][c];
+                batch.spin_i[c][l] = spin_i[c];
                 batch.spin_j[c][l] = p.angular_velocity[j][c];
                 batch.spring[c][l] = history.tangential_force[c];
             }
