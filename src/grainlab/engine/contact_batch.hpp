@@ -63,7 +63,14 @@ struct ContactBatch {
     template <bool Affine, bool Dashpots>
     void evaluate(double time_step) {
         const typename Law::PairParams law = *params;
+        // The lanes are independent (no lane reads what another writes): vectorise without
+        // run-time alias checks. `-fopt-info-vec` on simulation.cpp shows that this loop is
+        // vectorised; a branch in the law (rather than a select) would keep it scalar.
+#if defined(__clang__)
+#pragma clang loop vectorize(assume_safety)
+#elif defined(__GNUC__)
 #pragma GCC ivdep
+#endif
         for (std::size_t l = 0; l < count; ++l) {
             const Vec3 b{branch[0][l], branch[1][l], branch[2][l]};
             const double ri = radius_i[l], rj = radius_j[l];
