@@ -29,9 +29,11 @@ endif()
 # results are the same IEEE values. -fno-trapping-math lets the compiler compute both sides
 # of a select (the batched contact law runs in SIMD lanes, engine/contact_batch.hpp); it
 # changes no value, only whether a division by zero on the side not taken could trap, and
-# grainlab enables no floating-point traps.
+# grainlab enables no floating-point traps. -ffp-contract=off: a product is rounded before
+# it is added (no FMA, whose single rounding would change the bits with the instruction set;
+# GCC fuses in C++ even in ISO mode when the target has FMA).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
-add_compile_options(-fno-math-errno -fno-trapping-math)
+add_compile_options(-fno-math-errno -fno-trapping-math -ffp-contract=off)
 include(cmake/TargetArch.cmake)
 
 # Shared-memory parallelism over particles and contacts. Results do not depend on the number

@@ -76,14 +76,12 @@ void expect_lanes_match_pairs(const std::vector<contact::Material>& materials, s
                         random.uniform(0.0, 1e-9)};
 
         const Vec3 branch = p.position[1] - p.position[0];
-        for (int c = 0; c < 3; ++c) {
-            batch.branch[c][l] = branch[c];
-            batch.velocity_gap[c][l] = (p.velocity[0] - p.velocity[1])[c];
-            batch.spin_i[c][l] = p.angular_velocity[0][c];
-            batch.spin_j[c][l] = p.angular_velocity[1][c];
-            batch.affine_velocity[c][l] = gradient.velocity(branch)[c];
-            batch.spring[c][l] = histories[l].tangential_force[c];
-        }
+        batch.set_lane(batch.branch, l, branch);
+        batch.set_lane(batch.velocity_gap, l, p.velocity[0] - p.velocity[1]);
+        batch.set_lane(batch.spin_i, l, p.angular_velocity[0]);
+        batch.set_lane(batch.spin_j, l, p.angular_velocity[1]);
+        batch.set_lane(batch.affine_velocity, l, gradient.velocity(branch));
+        batch.set_lane(batch.spring, l, histories[l].tangential_force);
         batch.spring_energy[l] = histories[l].tangential_strain_energy;
         batch.radius_i[l] = ri;
         batch.radius_j[l] = rj;
@@ -101,12 +99,13 @@ void expect_lanes_match_pairs(const std::vector<contact::Material>& materials, s
             pair_kinematics(p, 0, 1, *g, Affine ? &gradient : nullptr, time_step);
         ContactHistory h = histories[l];
         const contact::ContactResponse r = Law::evaluate(table(0, 1), kin, h);
-        const auto lane = [l](const double (&column)[3][contact_batch_capacity]) {
-            return Vec3{column[0][l], column[1][l], column[2][l]};
+        using Batch = ContactBatch<Law>;
+        const auto lane = [l](const typename Batch::Columns3& column) {
+            return Batch::lane(column, l);
         };
         // The dashpot columns hold single precision, as the per-particle sums take them.
-        const auto float_lane = [l](const float (&column)[3][contact_batch_capacity]) {
-            return Vec3{column[0][l], column[1][l], column[2][l]};
+        const auto float_lane = [l](const typename Batch::FloatColumns3& column) {
+            return Vec3(Batch::lane(column, l));
         };
         const auto to_float = [](const Vec3& v) {
             return Vec3{static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};

@@ -1,4 +1,4 @@
-// The build rounds every product before the sum (cmake/TargetArch.cmake: -ffp-contract=off),
+// The build rounds every product before the sum (CMakeLists.txt: -ffp-contract=off),
 // so that a run gives the same bits whatever instruction set the build targets. With FMA
 // contraction a*b + c would round once; here the two are told apart by a case where the
 // product's rounding is visible.

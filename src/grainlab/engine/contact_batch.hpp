@@ -11,12 +11,13 @@
 
 #include "grainlab/contact/contact_state.hpp"
 #include "grainlab/core/particles.hpp"
+#include "grainlab/core/vec3f.hpp"
 #include "grainlab/neighbor/history_pool.hpp"
 
 namespace grainlab::engine {
 
 // Lanes per batch: enough for the loop to run at full SIMD width with a short tail, few
-// enough that a batch (about 14 KB) stays in the L1 cache.
+// enough that a batch (about 12 KB) stays in the L1 cache.
 inline constexpr std::size_t contact_batch_capacity = 32;
 
 template <class Law>
@@ -24,6 +25,22 @@ struct ContactBatch {
     static constexpr std::size_t capacity = contact_batch_capacity;
     using Column = double[capacity];
     using Columns3 = double[3][capacity];  // x, y, z of a vector per lane
+    using FloatColumns3 = float[3][capacity];
+
+    // Lane l of a vector column, read or written.
+    static Vec3 lane(const Columns3& c, std::size_t l) { return {c[0][l], c[1][l], c[2][l]}; }
+    static Vec3f lane(const FloatColumns3& c, std::size_t l) { return {c[0][l], c[1][l], c[2][l]}; }
+    static void set_lane(Columns3& c, std::size_t l, const Vec3& v) {
+        c[0][l] = v.x;
+        c[1][l] = v.y;
+        c[2][l] = v.z;
+    }
+    // Rounded to single precision.
+    static void set_lane(FloatColumns3& c, std::size_t l, const Vec3& v) {
+        c[0][l] = static_cast<float>(v.x);
+        c[1][l] = static_cast<float>(v.y);
+        c[2][l] = static_cast<float>(v.z);
+    }
 
     std::size_t count = 0;
     // The law's parameters, the same for every lane (a pair of other materials starts a
@@ -49,7 +66,6 @@ struct ContactBatch {
     alignas(64) Columns3 normal, force, torque_i, torque_j;  // force on i, moments on i, j
     // The dashpot part of the force on i and its moments, rounded to single precision as the
     // per-particle dashpot sums take them (dissipative_forces.hpp).
-    using FloatColumns3 = float[3][capacity];
     alignas(64) FloatColumns3 dashpot, dashpot_torque_i, dashpot_torque_j;
     alignas(64) Column overlap, effective_radius, dashpot_power, normal_force, normal_stiffness,
         normal_strain_energy, friction_step;
@@ -72,44 +88,34 @@ struct ContactBatch {
 #pragma GCC ivdep
 #endif
         for (std::size_t l = 0; l < count; ++l) {
-            const Vec3 b{branch[0][l], branch[1][l], branch[2][l]};
+            const Vec3 b = lane(branch, l);
             const double ri = radius_i[l], rj = radius_j[l];
             const double reach = ri + rj;
             const double dist = std::sqrt(norm2(b));
             const double a = reach - dist;
             const Vec3 n = b * (1.0 / dist);
             const double arm_i = ri - 0.5 * a, arm_j = rj - 0.5 * a;
-            const Vec3 w_i{spin_i[0][l], spin_i[1][l], spin_i[2][l]};
-            const Vec3 w_j{spin_j[0][l], spin_j[1][l], spin_j[2][l]};
-            const Vec3 v_points = Vec3{velocity_gap[0][l], velocity_gap[1][l], velocity_gap[2][l]} +
-                                  cross(w_i * arm_i + w_j * arm_j, n);
+            const Vec3 v_points = lane(velocity_gap, l) +
+                                  cross(lane(spin_i, l) * arm_i + lane(spin_j, l) * arm_j, n);
             Vec3 v_rel = v_points;
-            if constexpr (Affine)
-                v_rel -= Vec3{affine_velocity[0][l], affine_velocity[1][l], affine_velocity[2][l]};
+            if constexpr (Affine) v_rel -= lane(affine_velocity, l);
             const double mi = ParticleStore::sphere_mass(density_i, ri);
             const double mj = ParticleStore::sphere_mass(density_j, rj);
             const double rs = ri * rj / reach;
             const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
-            contact::ContactHistory h{{spring[0][l], spring[1][l], spring[2][l]},
-                                      spring_energy[l]};
+            contact::ContactHistory h{lane(spring, l), spring_energy[l]};
             const contact::ContactResponse r = Law::evaluate(law, kin, h);
             const Vec3 moment = cross(n, r.force_on_i);
-            const Vec3 ti = moment * arm_i, tj = moment * arm_j;
-            for (int c = 0; c < 3; ++c) {
-                normal[c][l] = n[c];
-                force[c][l] = r.force_on_i[c];
-                torque_i[c][l] = ti[c];
-                torque_j[c][l] = tj[c];
-                spring[c][l] = h.tangential_force[c];
-            }
+            set_lane(normal, l, n);
+            set_lane(force, l, r.force_on_i);
+            set_lane(torque_i, l, moment * arm_i);
+            set_lane(torque_j, l, moment * arm_j);
+            set_lane(spring, l, h.tangential_force);
             if constexpr (Dashpots) {
                 const Vec3 dashpot_moment = cross(n, r.dashpot_on_i);
-                const Vec3 dti = dashpot_moment * arm_i, dtj = dashpot_moment * arm_j;
-                for (int c = 0; c < 3; ++c) {
-                    dashpot[c][l] = static_cast<float>(r.dashpot_on_i[c]);
-                    dashpot_torque_i[c][l] = static_cast<float>(dti[c]);
-                    dashpot_torque_j[c][l] = static_cast<float>(dtj[c]);
-                }
+                set_lane(dashpot, l, r.dashpot_on_i);
+                set_lane(dashpot_torque_i, l, dashpot_moment * arm_i);
+                set_lane(dashpot_torque_j, l, dashpot_moment * arm_j);
                 dashpot_power[l] = dot(r.dashpot_on_i, v_points);
             }
             spring_energy[l] = h.tangential_strain_energy;

@@ -39,27 +39,22 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
                         double* friction_total, DashpotSums* dashpots,
                         std::vector<std::uint8_t>* contact_count,
                         std::vector<double>* growth_force) {
+    using Batch = ContactBatch<Law>;
     for (std::size_t l = 0; l < batch.count; ++l) {
-        const auto column = [l](const double (&c)[3][ContactBatch<Law>::capacity]) {
-            return Vec3{c[0][l], c[1][l], c[2][l]};
-        };
-        const auto float_column = [l](const float (&c)[3][ContactBatch<Law>::capacity]) {
-            return Vec3f{c[0][l], c[1][l], c[2][l]};
-        };
         const std::uint32_t i = batch.first[l], j = batch.second[l];
-        const Vec3 force = column(batch.force);
+        const Vec3 force = Batch::lane(batch.force, l);
         p.force[i] += force;
         p.force[j] -= force;
-        p.torque[i] += column(batch.torque_i);
-        p.torque[j] += column(batch.torque_j);
+        p.torque[i] += Batch::lane(batch.torque_i, l);
+        p.torque[j] += Batch::lane(batch.torque_j, l);
         if (dashpots) {
-            dashpots->add_pair(i, j, float_column(batch.dashpot),
-                               float_column(batch.dashpot_torque_i),
-                               float_column(batch.dashpot_torque_j));
+            dashpots->add_pair(i, j, Batch::lane(batch.dashpot, l),
+                               Batch::lane(batch.dashpot_torque_i, l),
+                               Batch::lane(batch.dashpot_torque_j, l));
             tally.dashpot_power += batch.dashpot_power[l];
         }
         contact::ContactHistory& history = (*batch.pool[l])[batch.slot[l]];
-        history.tangential_force = column(batch.spring);
+        history.tangential_force = Batch::lane(batch.spring, l);
         history.tangential_strain_energy = batch.spring_energy[l];
         const double overlap = batch.overlap[l];
         const double ri = batch.radius_i[l], rj = batch.radius_j[l];
@@ -74,7 +69,8 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
             (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
         }
         if constexpr (Options.stress) {
-            const Vec3 f_on_j = -force, branch = column(batch.branch), n = column(batch.normal);
+            const Vec3 f_on_j = -force, branch = Batch::lane(batch.branch, l);
+            const Vec3 n = Batch::lane(batch.normal, l);
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
             for (int a = 0; a < 3; ++a) {
@@ -163,19 +159,16 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
             contact::ContactHistory& history = pool[slot];
             const std::size_t l = batch.count++;
-            const Vec3 gap = velocity_i - p.velocity[j];
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 const Vec3 affine = Options.shear ? velocity_gradient.velocity(branch)
                                                   : velocity_gradient.normal_velocity(branch);
-                for (int c = 0; c < 3; ++c) batch.affine_velocity[c][l] = affine[c];
+                batch.set_lane(batch.affine_velocity, l, affine);
             }
-            for (int c = 0; c < 3; ++c) {
-                batch.branch[c][l] = branch[c];
-                batch.velocity_gap[c][l] = gap[c];
-                batch.spin_i[c][l] = spin_i[c];
-                batch.spin_j[c][l] = p.angular_velocity[j][c];
-                batch.spring[c][l] = history.tangential_force[c];
-            }
+            batch.set_lane(batch.branch, l, branch);
+            batch.set_lane(batch.velocity_gap, l, velocity_i - p.velocity[j]);
+            batch.set_lane(batch.spin_i, l, spin_i);
+            batch.set_lane(batch.spin_j, l, p.angular_velocity[j]);
+            batch.set_lane(batch.spring, l, history.tangential_force);
             batch.spring_energy[l] = history.tangential_strain_energy;
             batch.radius_i[l] = ri;
             batch.radius_j[l] = rj;
