@@ -61,7 +61,7 @@ struct KickSums {
 template <bool Local, bool Viscous, bool Dashpot, AfterKick After>
 void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeForces& dissipative,
           energy::EnergyLedger& ledger) {
-    const DashpotSums& dashpot = dissipative.dashpot;
+    DashpotSums& dashpot = dissipative.dashpot;
     const double h = 0.5 * time_step;
     const KickSums sums = fixed_chunk_sum<KickSums>(p.size(), [&](std::size_t i, KickSums& s) {
         KickWork& w = s.work;
@@ -77,7 +77,13 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
             w.dashpot += dot(Vec3(dashpot.force[i]), dv) + dot(Vec3(dashpot.torque[i]), dw);
         p.velocity[i] += dv;
         p.angular_velocity[i] += dw;
-        if constexpr (After == AfterKick::drift) p.position[i] += p.velocity[i] * time_step;
+        if constexpr (After != AfterKick::kinetic_energy)
+            p.position[i] += p.velocity[i] * time_step;
+        if constexpr (After == AfterKick::drift_and_restart_forces) {
+            p.force[i] = gravity * m;  // as Simulation::compute_forces starts them
+            p.torque[i] = {};
+            if constexpr (Dashpot) dashpot.force[i] = dashpot.torque[i] = {};
+        }
         if constexpr (After == AfterKick::kinetic_energy) add_kinetic_energy(p, i, m, s.kinetic);
     });
     const KickWork& work = sums.work;
@@ -87,7 +93,7 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
     if constexpr (Dashpot) {  // dissipative_forces.hpp: F_d . v_f + (k + 1/2) F_d . dv
         ledger.E_damp_contact -=
             h * (dashpot.power + (dashpot.kicks_since_forces + 0.5) * work.dashpot);
-        ++dissipative.dashpot.kicks_since_forces;
+        ++dashpot.kicks_since_forces;
     }
     if constexpr (After == AfterKick::kinetic_energy) book_kinetic_energy(sums.kinetic, ledger);
 }
@@ -114,6 +120,9 @@ void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
     switch (after) {
         case AfterKick::drift:
             return kick_with<AfterKick::drift>(p, time_step, gravity, dissipative, ledger);
+        case AfterKick::drift_and_restart_forces:
+            return kick_with<AfterKick::drift_and_restart_forces>(p, time_step, gravity,
+                                                                  dissipative, ledger);
         case AfterKick::kinetic_energy:
             return kick_with<AfterKick::kinetic_energy>(p, time_step, gravity, dissipative, ledger);
     }

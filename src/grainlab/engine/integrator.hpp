@@ -20,7 +20,11 @@ namespace grainlab::engine {
 // What a half kick also does to each particle right after kicking it, in the same pass over
 // the arrays: the drift x += v dt that follows the first half kick, or the kinetic energy
 // after the second (the same sums as update_kinetic_energy).
-enum class AfterKick { drift, kinetic_energy };
+// drift_and_restart_forces also starts the particle's next force sums where the force
+// evaluation would (weight m g, no torque, no dashpot sums): the first half kick is the last
+// reader of the step's forces, so the evaluation then needs no pass of its own over them.
+// Only for a step that keeps every radius (the weight is that of the mass before growth).
+enum class AfterKick { drift, drift_and_restart_forces, kinetic_energy };
 
 // Counts itself in dissipative.dashpot.kicks_since_forces.
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,

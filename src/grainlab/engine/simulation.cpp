@@ -156,7 +156,7 @@ void Simulation::remove_particles(std::span<const ParticleId> ids) {
     refresh_forces();
 }
 
-void Simulation::compute_forces(double kinematic_step, bool observe) {
+void Simulation::compute_forces(double kinematic_step, bool observe, bool forces_started) {
     tally_ = {};
     if (observe) contact_count_.assign(particles_.size(), 0);
     DashpotSums* dashpots = nullptr;
@@ -167,11 +167,15 @@ void Simulation::compute_forces(double kinematic_step, bool observe) {
     } else {
         dissipative_.dashpot.disable();
     }
+    // A dashpot array that was empty until now is zero as resized; one that was not, the
+    // started kick zeroed (the particle count does not change within a step).
+    if (!forces_started) {
 #pragma omp parallel for schedule(static) if (particles_.size() > 4096)
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-        particles_.force[i] = settings_.gravity * particles_.mass(i);
-        particles_.torque[i] = {};
-        if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
+        for (std::size_t i = 0; i < particles_.size(); ++i) {
+            particles_.force[i] = settings_.gravity * particles_.mass(i);
+            particles_.torque[i] = {};
+            if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
+        }
     }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     const bool deforming = cell_loading_.deforms();
@@ -229,7 +233,10 @@ void Simulation::step(bool observe) {
     if (deforming)
         velocity_gradient_ = cell_velocity_gradient(cell_loading_, tally_.stress_sum,
                                                     tally_.axis_stiffness_sum, box_->volume(), dt);
-    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_, AfterKick::drift);
+    // A step that keeps every radius starts the next force sums in the first kick's pass.
+    const bool start_forces_in_kick = !growth_.growing();
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
+              start_forces_in_kick ? AfterKick::drift_and_restart_forces : AfterKick::drift);
     growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
     bool cell_flipped = false;
@@ -246,7 +253,7 @@ void Simulation::step(bool observe) {
     if (cell_flipped ||
         search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build()))
         rebuild_lists();
-    compute_forces(dt, observe);
+    compute_forces(dt, observe, start_forces_in_kick);
     growth_.book_strain_work(particles_, growth_force_, ledger_);
     planes_.book_work(ledger_);
     cylinders_.book_work(ledger_);

@@ -180,7 +180,9 @@ public:
 private:
     template <class Io>
     void transfer_state(Io& io);
-    void compute_forces(double kinematic_step, bool observe);
+    // `forces_started`: the first half kick of this step has already set every particle's
+    // force, torque and dashpot sums to their starting values (AfterKick::drift_and_restart_forces).
+    void compute_forces(double kinematic_step, bool observe, bool forces_started = false);
     void refresh_forces();
     void finish_observation();
     void book_cell_work(const Vec3& stretch);
