@@ -4,7 +4,8 @@
 // closed to the integrator's second-order truncation; with no contacts W_growth is exactly
 // the kinetic energy change of the mass change; and a simulation saved mid-growth continues
 // bit for bit once restored. Measured: max |energy_error| below 2e-4 of the largest term
-// (W_growth) for a growth over 3,000 steps at 0.2 x the estimate, falling as dt^2.
+// (W_growth) for a growth over 3,000 steps at 0.2 x the estimate, falling as dt^2. Under
+// gravity a growing gas falls with exactly g: each step's weight is its grown mass's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -141,6 +142,36 @@ TEST_P(Growth, WithoutContactsGrowthWorkIsTheKineticEnergyChange) {
     EXPECT_NEAR(l.W_growth, change, 1e-13 * l.kinetic());
     EXPECT_EQ(l.stored(), 0.0);
     EXPECT_LT(std::abs(l.error()), 1e-13 * l.largest_term());
+}
+
+TEST_P(Growth, UnderGravityAGrowingGasFallsWithG) {
+    // The same gas falling while it grows: a step that grows radii starts its force sums
+    // after the growth (engine/simulation.cpp), so each sphere's weight is that of its grown
+    // mass and its velocity changes by exactly g dt per step (Verlet is exact for a constant
+    // acceleration); a weight of the mass before the step's growth would fall short by
+    // 3 rate dt of g dt in each of the 200 growing steps.
+    const auto sample = half_size_sample(6.0, 0.5);
+    engine::SimulationSettings s = settings_for(GetParam(), sample.particles, 0.2);
+    s.damping.local_coefficient = 0.0;  // it would hold back the fall, the only unbalanced force
+    const Vec3 g{0.0, 0.0, -9.81};
+    s.gravity = g;
+    engine::Simulation sim(sample.particles, {testing::grain({})}, GetParam(), s, sample.box);
+    sim.set_growth_factor(1.2, std::log(1.2) / (200 * s.time_step));
+    const int steps = 300;
+    for (int k = 0; k < steps; ++k) sim.step(true);
+    EXPECT_EQ(sim.observation().contacts, 0u);
+    EXPECT_FALSE(sim.growing());
+    const auto& p = sim.particles();
+    const double fall = std::abs(g.z) * steps * s.time_step;  // |g| t
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 start = sample.particles.velocity[p.id[i]];
+        EXPECT_EQ(p.velocity[i].x, start.x) << "particle " << p.id[i];
+        EXPECT_EQ(p.velocity[i].y, start.y) << "particle " << p.id[i];
+        ASSERT_NEAR(start.z - p.velocity[i].z, fall, 1e-9 * fall) << "particle " << p.id[i];
+    }
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.W_gravity, 0.0);
+    EXPECT_LT(std::abs(l.error()), 1e-12 * l.largest_term());
 }
 
 TEST(GrowthInput, ShrinkingAndBadRatesAreRefused) {
