@@ -79,11 +79,8 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
         p.angular_velocity[i] += dw;
         if constexpr (After != AfterKick::kinetic_energy)
             p.position[i] += p.velocity[i] * time_step;
-        if constexpr (After == AfterKick::drift_and_restart_forces) {
-            p.force[i] = gravity * m;  // as Simulation::compute_forces starts them
-            p.torque[i] = {};
-            if constexpr (Dashpot) dashpot.force[i] = dashpot.torque[i] = {};
-        }
+        if constexpr (After == AfterKick::drift_and_restart_forces)
+            start_force_sums(p, i, m, gravity, Dashpot ? &dashpot : nullptr);
         if constexpr (After == AfterKick::kinetic_energy) add_kinetic_energy(p, i, m, s.kinetic);
     });
     const KickWork& work = sums.work;

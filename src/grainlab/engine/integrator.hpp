@@ -26,6 +26,16 @@ namespace grainlab::engine {
 // Only for a step that keeps every radius (the weight is that of the mass before growth).
 enum class AfterKick { drift, drift_and_restart_forces, kinetic_energy };
 
+// Where particle i's force sums start before the force evaluation adds to them: its weight
+// m g, no torque, no dashpot force or moment. Written by Simulation::compute_forces, or by
+// the first half kick with AfterKick::drift_and_restart_forces.
+inline void start_force_sums(ParticleStore& p, std::size_t i, double mass, const Vec3& gravity,
+                             DashpotSums* dashpots) {
+    p.force[i] = gravity * mass;
+    p.torque[i] = {};
+    if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
+}
+
 // Counts itself in dissipative.dashpot.kicks_since_forces.
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,
                DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after);

@@ -171,11 +171,8 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     // started kick zeroed (the particle count does not change within a step).
     if (!forces_started) {
 #pragma omp parallel for schedule(static) if (particles_.size() > 4096)
-        for (std::size_t i = 0; i < particles_.size(); ++i) {
-            particles_.force[i] = settings_.gravity * particles_.mass(i);
-            particles_.torque[i] = {};
-            if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
-        }
+        for (std::size_t i = 0; i < particles_.size(); ++i)
+            start_force_sums(particles_, i, particles_.mass(i), settings_.gravity, dashpots);
     }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     const bool deforming = cell_loading_.deforms();
