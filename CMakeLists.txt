@@ -89,6 +89,9 @@ foreach(suite unit verification)
     gtest_discover_tests(grainlab_${suite}_tests PROPERTIES LABELS ${suite} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+# The set-up scripts' own checks (stubbed package tools; nothing is installed).
+add_test(NAME tools.setup_packages COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/setup_packages_test.sh)
+set_tests_properties(tools.setup_packages PROPERTIES LABELS tools)
 
 if(GRAINLAB_BUILD_BENCH)
   # bench/*_bench.cpp are the benchmark programs; the other sources (packing readers, tiling,

@@ -7,7 +7,13 @@ GRAINLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
 GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
                    nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-                   libomp-dev python3 python3-numpy python3-matplotlib python3-vtk9)
+                   libomp-dev python3 python3-numpy python3-matplotlib)
+
+# The VTK reader of the verification tests needs Python's `vtk` module. Debian ships it in
+# python3-vtk9 and, for ParaView users, in python3-paraview; the two conflict, so the one that
+# is already importable is used and python3-vtk9 is installed only when neither is there.
+"${GRAINLAB_SYSTEM_PYTHON:-/usr/bin/python3}" -c "import vtk" 2>/dev/null ||
+    GRAINLAB_PACKAGES+=(python3-vtk9)
 
 grainlab_install_packages() {
     local missing=()
@@ -19,7 +25,14 @@ grainlab_install_packages() {
         local sudo=""
         [ "$(id -u)" -eq 0 ] || sudo="sudo"
         $sudo apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+        # --no-remove: the set-up never removes a package the machine has (apt-get stops
+        # with its reason instead, e.g. a conflict with something already installed).
+        if ! DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends \
+                --no-remove "${missing[@]}"; then
+            echo "error: could not install ${missing[*]} without removing installed packages;" \
+                 "install them by hand or resolve the conflict apt-get reported above" >&2
+            return 1
+        fi
     fi
 }
 
