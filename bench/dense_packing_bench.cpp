@@ -10,6 +10,7 @@
 // usage: grainlab_bench [N | PREFIX] [--packings DIR] [--untimed S] [--timed S]
 //                       [--prepare [--seed S]] [--replicate K | KXxKYxKZ] [--repeat R]
 //                       [--threads T] [--grading-ratio Q [--particles M]]
+//                       [--observed-rows K]
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,6 +32,7 @@
 
 #include "dense_packing.hpp"
 #include "graded_assembly.hpp"
+#include "observed_row_cost.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/threads.hpp"
@@ -60,7 +62,10 @@ constexpr std::string_view usage =
     "  --grading-ratio Q instead of the packing: random assemblies (graded_assembly.hpp) of\n"
     "                    size ratio Q and of a narrow grading, same material, skin 0.1 d_min;\n"
     "                    prints the cost per contact of each and their ratio (GRADING lines)\n"
-    "  --particles M     particles of those assemblies (default 20000)\n";
+    "  --particles M     particles of those assemblies (default 20000)\n"
+    "  --observed-rows K instead of the timed stage: K steps each without observing,\n"
+    "                    observed, observed with a time-series row, and with a row and a\n"
+    "                    VTK snapshot (OBSERVED_ROW line: the cost of each)\n";
 
 struct Options {
     std::string packing = "10000";
@@ -71,6 +76,7 @@ struct Options {
     std::optional<int> threads;
     std::optional<double> grading_ratio;
     std::size_t graded_particles = 20000;
+    std::optional<long> observed_rows;
     bool prepare = false;
     std::uint64_t seed = 1;
 };
@@ -136,6 +142,8 @@ Options parse_options(int argc, char** argv) {
             o.threads = static_cast<int>(parse_integer(value(), arg, 1));
         } else if (arg == "--grading-ratio") {
             o.grading_ratio = static_cast<double>(parse_integer(value(), arg, 1));
+        } else if (arg == "--observed-rows") {
+            o.observed_rows = parse_integer(value(), arg, 1);
         } else if (arg == "--particles") {
             o.graded_particles = static_cast<std::size_t>(parse_integer(value(), arg, 100));
         } else if (!arg.starts_with("-") && !have_packing) {
@@ -372,7 +380,9 @@ int main(int argc, char** argv) {
             estimate.basis, packing.skin);
         std::fflush(stdout);
         for (int r = 0; r < o.repeat; ++r) {
-            if (o.grading_ratio)
+            if (o.observed_rows)
+                bench::run_observed_rows(packing, untimed, *o.observed_rows, threads);
+            else if (o.grading_ratio)
                 run_grading(packing, o, o.untimed.value_or(100), o.timed.value_or(500), threads);
             else
                 run_once(packing, source, o, untimed, timed, threads);

@@ -518,7 +518,7 @@ def format_value(v):
 
 
 SUMMARY_KEYS = ["steps", "rows", "Z", "Zm", "sliding_fraction", "p", "q", "eta", "void_ratio",
-                "energy_error_rel"]
+                "energy_error_rel", "energy_error_stage", "energy_error_rel_cumulative"]
 
 
 def stage_table(run, stage):

@@ -181,8 +181,17 @@ TEST(StageResults, EnergyIsTheStageShareOfTheLedger) {
     EXPECT_DOUBLE_EQ(e.at("W_boundary_stage").get<double>(), 2.0);
     EXPECT_NEAR(e.at("energy_error_stage").get<double>(), 0.02, 1e-12);
     EXPECT_NEAR(e.at("energy_error_rel").get<double>(), 0.01, 1e-12);
-    // No boundary work in the stage: no ratio (rather than a sentinel).
+    // No boundary work in the stage: the error is judged against the largest change of
+    // another term (here the friction, 0.98 J).
     rows.back().ledger.W_boundary = 1.0;
+    rows.back().ledger.E_friction = 1.98;
+    EXPECT_NEAR(stage_results(Protocol::drained_triaxial, rows)
+                    .at("energy")
+                    .at("energy_error_rel")
+                    .get<double>(),
+                -1.0, 1e-12);
+    // Nothing changed in the stage: no ratio (rather than a sentinel).
+    rows.back().ledger = rows.front().ledger;
     EXPECT_FALSE(
         stage_results(Protocol::drained_triaxial, rows).at("energy").contains("energy_error_rel"));
 }

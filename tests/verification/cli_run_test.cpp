@@ -143,6 +143,11 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
     EXPECT_EQ(s.at("status"), "complete");
     EXPECT_EQ(s.at("grainlab_version"), GRAINLAB_VERSION);
     EXPECT_EQ(s.at("law"), "hertz_mindlin");
+    // The material echo holds the Hertz constants, not the linear law's defaults.
+    const json& sand = s.at("materials").at(0);
+    EXPECT_EQ(sand.at("shear_modulus"), 29e9);
+    EXPECT_FALSE(sand.contains("normal_stiffness"));
+    EXPECT_FALSE(sand.contains("shear_stiffness"));
     EXPECT_EQ(s.at("particle_count"), 60);
     EXPECT_EQ(s.at("time_step").at("mode"), "auto");
     EXPECT_DOUBLE_EQ(s.at("time_step").at("value").get<double>(),
@@ -167,12 +172,25 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
         EXPECT_EQ(std::stod(last[c]), st.at("ledger").at(columns[c]).get<double>()) << columns[c];
     EXPECT_EQ(std::stod(last[column("Z")]), st.at("Z").get<double>());
     EXPECT_EQ(std::stod(last[column("p")]), st.at("p").get<double>());
-    // energy_error_rel = energy_error / the largest ledger term; an elastic gas closes it.
+    // energy_error_rel is the stage's own: the change of energy_error over the stage's rows
+    // over the largest change of a ledger term; energy_error_rel_cumulative the run's,
+    // energy_error over the largest ledger term. An elastic gas closes both.
+    const auto& first_row = second[1];
+    double largest_change = 0.0;
+    for (std::size_t c = column("W_boundary"); c < error; ++c)
+        largest_change =
+            std::max(largest_change, std::abs(std::stod(last[c]) - std::stod(first_row[c])));
+    const double stage_error = std::stod(last[error]) - std::stod(first_row[error]);
+    EXPECT_DOUBLE_EQ(st.at("energy_error_stage").get<double>(), stage_error);
+    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(),
+                     largest_change > 0.0 ? stage_error / largest_change : 0.0);
+    EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
     double largest = std::abs(st.at("ledger").at("initial_energy").get<double>());
     for (std::size_t c = column("W_boundary"); c < error; ++c)
         largest = std::max(largest, std::abs(std::stod(last[c])));
-    EXPECT_DOUBLE_EQ(st.at("energy_error_rel").get<double>(), std::stod(last[error]) / largest);
-    EXPECT_LT(std::abs(st.at("energy_error_rel").get<double>()), 1e-6);
+    EXPECT_DOUBLE_EQ(st.at("energy_error_rel_cumulative").get<double>(),
+                     std::stod(last[error]) / largest);
+    EXPECT_LT(std::abs(st.at("energy_error_rel_cumulative").get<double>()), 1e-6);
     EXPECT_GT(std::stod(last[column("E_kin_t")]), 0.0);  // still moving
 
     // Stress sanity: p = trace / 3 and the void ratio of 60 spheres in the box.
@@ -275,6 +293,9 @@ output_interval = 40
     EXPECT_EQ(s.at("time_step").at("mode"), "explicit");
     EXPECT_EQ(s.at("materials").at(2).at("name"), "sand_wall");  // the default wall material
     EXPECT_EQ(s.at("materials").at(2).at("friction"), 0.0);
+    EXPECT_EQ(s.at("materials").at(0).at("normal_stiffness"), 1e5);  // the linear constants
+    EXPECT_FALSE(s.at("materials").at(0).contains("shear_modulus"));
+    EXPECT_FALSE(s.at("materials").at(0).contains("poisson_ratio"));
     EXPECT_FALSE(s.at("stages").at(0).contains("p"));
 }
 

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/series_csv.hpp"
 
 namespace {
 
@@ -132,6 +134,23 @@ state = "first/sample-shear_a.state"
 
 TEST_F(SampleState, ServoWallCubeRestartsBitForBit) {
     expect_split_run_identical(cube_walls(), wall_shear);
+}
+
+// A state saved with local damping on, continued by a scenario without damping: the saved
+// damping forces are not applied, so no damping is booked at all (not even in the first
+// half kick), and the balance still closes.
+TEST_F(SampleState, ContinuingWithoutDampingBooksNone) {
+    ASSERT_EQ(run("first", head + cell + gas + consolidate), 0) << log("first");
+    std::string undamped_head = head;
+    const std::string damped = "local = 0.3";
+    undamped_head.replace(undamped_head.find(damped), damped.size(), "local = 0");
+    ASSERT_EQ(run("second", undamped_head + cell + from_state + cell_shear), 0) << log("second");
+    const grainlab::testing::SeriesCsv shear(dir_ / "second/shear.csv");
+    ASSERT_GE(shear.rows(), 2u);
+    for (std::size_t r = 0; r < shear.rows(); ++r)
+        EXPECT_EQ(shear.at(r, "E_damp_local"), shear.front("E_damp_local")) << "row " << r;
+    EXPECT_LT(std::abs(shear.back("energy_error") - shear.front("energy_error")),
+              1e-6 * std::abs(shear.back("W_boundary") - shear.front("W_boundary")));
 }
 
 TEST_F(SampleState, StateThatDoesNotFitTheScenarioIsRefused) {

@@ -15,7 +15,6 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     const boundary::VelocityGradient* velocity_gradient =
         sim.cell_loading().deforms() ? &sim.velocity_gradient() : nullptr;
     std::vector<ContactRecord> out;
-    const contact::ContactModel model = contact::make_contact_model(sim.law(), sim.materials());
     std::visit(
         [&](const auto& table) {
             using Law = typename std::decay_t<decltype(table)>::Law_t;
@@ -44,7 +43,7 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
                 out.push_back(c);
             });
         },
-        model);
+        sim.contact_model());
     return out;
 }
 

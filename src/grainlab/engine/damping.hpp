@@ -13,6 +13,7 @@ namespace grainlab::engine {
 struct DampingSettings {
     double local_coefficient = 0.0;  // Cundall coefficient, 0..1
     double viscous_rate = 0.0;       // global viscous damping, 1/s: F = -rate m v
+    bool operator==(const DampingSettings&) const = default;
 };
 
 // F_d = -local |F| sign(v), component by component.
@@ -54,6 +55,18 @@ inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
         }
         p.force[i] += f;
         p.torque[i] += t;
+    }
+}
+
+// Takes the body damping of the last evaluation out of the particles' forces and torques
+// (the inverse of apply_body_damping, before new settings are applied to the same forces).
+inline void remove_body_damping(ParticleStore& p, DissipativeForces& dissipative) {
+    for (const ForceTorque* part : {&dissipative.local, &dissipative.viscous}) {
+        if (!part->enabled()) continue;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            p.force[i] -= part->force[i];
+            p.torque[i] -= part->torque[i];
+        }
     }
 }
 

@@ -75,6 +75,20 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
     contact_dashpots_ = any_dashpot(materials_);
 }
 
+void Simulation::set_damping(const DampingSettings& damping) {
+    if (damping == settings_.damping) return;  // the same forces, the same bits
+    settings_.damping = damping;
+    redamp_present_forces();
+}
+
+// The velocities are those at the end of the last step rather than those its drift used:
+// the damping forces differ from a regular step's by O(dt), and the kicks book whatever
+// they apply, so the ledger stays closed.
+void Simulation::redamp_present_forces() {
+    remove_body_damping(particles_, dissipative_);
+    apply_body_damping(particles_, settings_.damping, dissipative_);
+}
+
 void Simulation::track_pair_friction(bool on) {
     pairs_.tracking_friction = on;
     pairs_.friction_total.assign(on ? pairs_.size() : 0, 0.0);

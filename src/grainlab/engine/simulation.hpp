@@ -111,6 +111,9 @@ public:
     const SimulationSettings& settings() const { return settings_; }
     const std::vector<contact::Material>& materials() const { return materials_; }
     contact::LawKind law() const { return law_; }
+    // The law's per-material-pair tables, built when the materials are set (never per step:
+    // the Hertz dashpot calibration alone is an integration per material pair).
+    const contact::ContactModel& contact_model() const { return model_; }
     long long step_count() const { return step_count_; }
     double time() const { return time_; }
     std::size_t neighbor_builds() const { return search_.builds(); }
@@ -124,8 +127,10 @@ public:
     // servo targets, and that every active servo has an area to load (InputError).
     void validate_walls() const;
 
-    // Changes body damping from the next step on (e.g. none during shearing).
-    void set_damping(const DampingSettings& damping) { settings_.damping = damping; }
+    // Changes body damping from the next step on (e.g. none during shearing). The present
+    // forces, which the next step's first half kick applies, are damped anew with the new
+    // settings, so that a stage without damping books none.
+    void set_damping(const DampingSettings& damping);
 
     // Loads the periodic cell (strain-rate or stress control per axis, strain-rate control of
     // the shear components xy, xz, yz) from the next step.
@@ -184,6 +189,8 @@ private:
     // force, torque and dashpot sums to their starting values (AfterKick::drift_and_restart_forces).
     void compute_forces(double kinematic_step, bool observe, bool forces_started = false);
     void refresh_forces();
+    // Replaces the body damping in the present forces by that of settings_.damping.
+    void redamp_present_forces();
     void finish_observation();
     void book_cell_work(const Vec3& stretch);
     void rebuild_lists();

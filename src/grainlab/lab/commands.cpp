@@ -230,9 +230,12 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
-            fmt::print(log, "stage '{}' done: {} steps, Z = {:.4g}, energy_error_rel = {:+.3e}\n",
+            fmt::print(log,
+                       "stage '{}' done: {} steps, Z = {:.4g}, stage energy_error_rel = {:+.3e} "
+                       "(cumulative since the first stage {:+.3e})\n",
                        stage.name, result.steps, result.observation.coordination,
-                       relative_energy_error(result.ledger));
+                       energy::stage_balance(result.start_ledger, result.ledger).relative(),
+                       energy::cumulative_relative_error(result.ledger));
         }
         current_stage.clear();
         io::write_file_atomically(outdir / "summary.json", summary.complete());

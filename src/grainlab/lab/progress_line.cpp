@@ -29,10 +29,10 @@ void ProgressLine::update(long long k, const engine::Simulation& sim, bool done)
     const double fraction = double(k) / max_steps_;
     const double eta = done ? 0.0 : elapsed / k * (max_steps_ - k);
     const std::string figures =
-        fmt::format("step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel = {:+.2e}  elapsed "
+        fmt::format("step {}/{} ({:.0f}%)  t = {:.6g} s  energy_error_rel (cumulative) = {:+.2e}  elapsed "
                     "{:.1f} s  ETA {:.1f} s{}",
                     k, max_steps_, 100.0 * fraction, sim.time(),
-                    relative_energy_error(sim.ledger()), elapsed, eta,
+                    energy::cumulative_relative_error(sim.ledger()), elapsed, eta,
                     done && k < max_steps_ ? "  (done)" : "");
     if (terminal_) {
         constexpr int width = 24;

@@ -1,6 +1,7 @@
 #include "grainlab/lab/run_summary.hpp"
 
 #include "grainlab/analysis/stress_invariants.hpp"
+#include "grainlab/energy/stage_balance.hpp"
 
 #ifndef GRAINLAB_VERSION
 #define GRAINLAB_VERSION "unknown"
@@ -20,15 +21,22 @@ void RunSummary::set_scenario(const io::Scenario& s) {
     head_["law"] = io::law_name(s.simulation.law);
     head_["seed"] = s.simulation.seed;
     json materials = json::array();
-    for (const auto& m : s.materials)  // in SI, with the default wall material if added
-        materials.push_back({{"name", m.name},
-                             {"density", m.density},
-                             {"shear_modulus", m.shear_modulus},
-                             {"poisson_ratio", m.poisson_ratio},
-                             {"friction", m.friction},
-                             {"restitution", m.restitution},
-                             {"normal_stiffness", m.normal_stiffness},
-                             {"shear_stiffness", m.shear_stiffness}});
+    // In SI, with the default wall material if added; only the elastic constants of the run's
+    // law (a default of the other law's never ran, so it is not echoed).
+    const bool hertz = s.simulation.law == contact::LawKind::hertz_mindlin;
+    for (const auto& m : s.materials) {
+        json material = {{"name", m.name}, {"density", m.density}};
+        if (hertz) {
+            material["shear_modulus"] = m.shear_modulus;
+            material["poisson_ratio"] = m.poisson_ratio;
+        } else {
+            material["normal_stiffness"] = m.normal_stiffness;
+            material["shear_stiffness"] = m.shear_stiffness;
+        }
+        material["friction"] = m.friction;
+        material["restitution"] = m.restitution;
+        materials.push_back(material);
+    }
     head_["materials"] = materials;
     // What --set changed (the echo shows the values that ran); resume applies them again.
     if (!s.overrides.empty()) {
@@ -58,6 +66,7 @@ void RunSummary::add_stage(const StageResult& r) {
         ledger[std::string(energy::EnergyLedger::column_names[k])] = values[k];
     ledger["initial_energy"] = r.ledger.initial_energy;
     const auto& o = r.observation;
+    const energy::StageBalance balance = energy::stage_balance(r.start_ledger, r.ledger);
     json stage = {{"name", r.name},
                   {"steps", r.steps},
                   {"first_step", r.first_step},
@@ -68,7 +77,10 @@ void RunSummary::add_stage(const StageResult& r) {
                   {"rows", r.rows},
                   {"final_particles", "sample-" + r.name + ".csv"},
                   {"ledger", ledger},
-                  {"energy_error_rel", relative_energy_error(r.ledger)},
+                  // The stage's own balance; the ledger above is cumulative.
+                  {"energy_error_rel", balance.relative()},
+                  {"energy_error_stage", balance.error},
+                  {"energy_error_rel_cumulative", energy::cumulative_relative_error(r.ledger)},
                   {"contacts", o.contacts},
                   {"Z", o.coordination},
                   {"Zm", o.mechanical_coordination},

@@ -14,6 +14,7 @@
 #include "grainlab/analysis/steady_state.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/analysis/triaxial_series.hpp"
+#include "grainlab/energy/stage_balance.hpp"
 
 namespace grainlab::lab {
 
@@ -137,10 +138,11 @@ json energy_of(std::span<const io::SeriesRow> rows) {
     for (std::size_t k = 0; k < values.size(); ++k)
         ledger[std::string(energy::EnergyLedger::column_names[k])] = values[k];
     // The ledger is cumulative since the run started: the stage's share is the difference.
-    const double work = last.W_boundary - first.W_boundary;
-    const double error = last.error() - first.error();
-    json energy = {{"ledger", ledger}, {"W_boundary_stage", work}, {"energy_error_stage", error}};
-    if (work != 0.0) energy["energy_error_rel"] = error / work;
+    const energy::StageBalance balance = energy::stage_balance(first, last);
+    json energy = {{"ledger", ledger},
+                   {"W_boundary_stage", last.W_boundary - first.W_boundary},
+                   {"energy_error_stage", balance.error}};
+    if (balance.scale > 0.0) energy["energy_error_rel"] = balance.relative();
     return energy;
 }
 

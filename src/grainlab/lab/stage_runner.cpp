@@ -21,11 +21,6 @@ long long stage_steps(const io::Stage& stage, double time_step) {
     return std::max(1LL, static_cast<long long>(n));
 }
 
-double relative_energy_error(const energy::EnergyLedger& ledger) {
-    const double scale = ledger.largest_term();
-    return scale > 0.0 ? ledger.error() / scale : 0.0;
-}
-
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
                   long long interval,
                   const std::function<bool(const engine::Simulation&)>& observed,
@@ -135,6 +130,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     r.last_step = sim.step_count();
     r.end_time = sim.time();
     r.ledger = sim.ledger();
+    r.start_ledger = series.rows() ? series.written().front().ledger : r.ledger;
     r.observation = sim.observation();
     r.rows = series.rows();
     return r;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/energy/stage_balance.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/series_row.hpp"
@@ -26,6 +27,7 @@ struct StageResult {
     long long steps = 0;
     long long first_step = 0, last_step = 0;  // global step counts
     double start_time = 0.0, end_time = 0.0;  // s
+    energy::EnergyLedger start_ledger;        // at the stage's first row
     energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
     engine::Observation observation;          // at the last step
     std::size_t rows = 0;
@@ -37,9 +39,6 @@ using io::SeriesRow;
 
 // The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
 long long stage_steps(const io::Stage& stage, double time_step);
-
-// energy_error relative to the largest ledger term (signed; 0 for an empty ledger).
-double relative_energy_error(const energy::EnergyLedger& ledger);
 
 // Advances at most `max_steps` steps, observing every `interval` steps and the last one;
 // `observed(sim)` is called after each observed step and returns true to stop there;
