@@ -131,6 +131,10 @@ void expect_lanes_match_pairs(const std::vector<contact::Material>& materials, s
         EXPECT_EQ(batch.normal_stiffness[l], r.normal_stiffness);
         EXPECT_EQ(batch.normal_strain_energy[l], r.normal_strain_energy);
         EXPECT_EQ(batch.friction_step[l], r.friction_step);
+        if constexpr (ContactBatch<Law>::books_stiffness_work)
+            EXPECT_EQ(batch.stiffness_work[l], r.stiffness_work);
+        else
+            EXPECT_EQ(r.stiffness_work, 0.0);
         EXPECT_EQ(batch.sliding[l], r.sliding);
         EXPECT_EQ(lane(batch.spring), h.tangential_force);
         EXPECT_EQ(batch.spring_energy[l], h.tangential_strain_energy);
@@ -148,6 +152,9 @@ TEST(ContactBatch, HertzMindlinLanesGiveThePairByPairBits) {
     const auto materials = two_materials(1e6);
     expect_lanes_match_pairs<contact::HertzMindlinLaw, false>(materials, contact_batch_capacity, 1);
     expect_lanes_match_pairs<contact::HertzMindlinLaw, false>(materials, 13, 2);
+    expect_lanes_match_pairs<contact::HertzMindlinTotalLaw, false>(materials,
+                                                                   contact_batch_capacity, 5);
+    expect_lanes_match_pairs<contact::HertzMindlinTotalLaw, true>(materials, 11, 6);
 }
 
 TEST(ContactBatch, LanesGiveThePairByPairBitsInADeformingCell) {

@@ -5,9 +5,9 @@
 //    and through the engine's force loops (force = -grad E with respect to a position);
 //  - material mixing: identical materials reduce to the like-material formulas, unlike ones
 //    follow the effective-modulus and series-stiffness rules (1e-14);
-//  - tangential spring: |Ft| <= mu Fn after slip (1e-12), the energy split
-//    dE_st + dE_f = -(F_old + F_new)/2 . d exact to round-off (1e-12 of the terms), and
-//    friction dissipation >= 0 while sliding.
+//  - tangential spring, both forms: |Ft| <= mu Fn after slip (1e-12), the energy split
+//    dE_st + dE_f - dW_kt = -(F_old + F_new)/2 . d exact to round-off (1e-12 of the terms),
+//    and friction dissipation >= 0 while sliding.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -380,18 +380,32 @@ void expect_coulomb_limit_and_exact_split(const typename Law::PairParams& p, boo
             EXPECT_EQ(r.friction_step, 0.0);
         }
         // The energy split: with F_old the spring rotated into the current plane,
-        // dE_st + dE_f = -(F_old + F_new)/2 . d exactly (to round-off of the terms).
+        // dE_st + dE_f - dW_kt = -(F_old + F_new)/2 . d exactly (to round-off of the terms);
+        // dW_kt is zero in the incremental form.
         const Vec3 old_spring = rotate_into_plane(s.before.tangential_force, k.normal);
         const Vec3 v_t = k.relative_velocity - k.normal * dot(k.relative_velocity, k.normal);
         const Vec3 d = v_t * k.time_step;
         const Vec3 mean = (old_spring + s.after.tangential_force) * 0.5;
         const double received = -dot(mean, d);
-        const double scale =
-            std::abs(r.tangential_energy_step) + std::abs(r.friction_step) + norm(mean) * norm(d);
-        EXPECT_NEAR(r.tangential_energy_step + r.friction_step, received, 1e-12 * scale);
-        // The history accumulates exactly the returned increments.
-        EXPECT_EQ(s.after.tangential_strain_energy,
-                  s.before.tangential_strain_energy + r.tangential_energy_step);
+        const double scale = std::abs(r.tangential_energy_step) + std::abs(r.friction_step) +
+                             std::abs(r.stiffness_work) + norm(mean) * norm(d) +
+                             std::abs(s.before.tangential_strain_energy);
+        EXPECT_NEAR(r.tangential_energy_step + r.friction_step - r.stiffness_work, received,
+                    1e-12 * scale);
+        if constexpr (Law::tangential_form == TangentialForm::incremental) {
+            // The history accumulates exactly the returned increments.
+            EXPECT_EQ(s.after.tangential_strain_energy,
+                      s.before.tangential_strain_energy + r.tangential_energy_step);
+            EXPECT_EQ(r.stiffness_work, 0.0);
+        } else {
+            // The total form keeps the closed form E_st = |Ft|^2 / (2 kt).
+            const double kt = 8.0 * p.effective_shear * std::sqrt(k.effective_radius * k.overlap);
+            EXPECT_NEAR(s.after.tangential_strain_energy,
+                        norm2(s.after.tangential_force) / (2.0 * kt),
+                        1e-13 * s.after.tangential_strain_energy);
+            EXPECT_NEAR(s.after.tangential_strain_energy,
+                        s.before.tangential_strain_energy + r.tangential_energy_step, 1e-12 * scale);
+        }
         // Rotation into the new plane keeps the magnitude and removes the normal part.
         EXPECT_NEAR(norm(old_spring), norm(s.before.tangential_force),
                     1e-14 * norm(s.before.tangential_force));
@@ -409,6 +423,8 @@ TEST(TangentialSpring, CoulombLimitAndExactEnergySplit) {
         const auto hertz = HertzMindlinLaw::pair(m, m);
         expect_coulomb_limit_and_exact_split<HertzMindlinLaw>(hertz, false, damped);
         expect_coulomb_limit_and_exact_split<HertzMindlinLaw>(hertz, true, damped);
+        expect_coulomb_limit_and_exact_split<HertzMindlinTotalLaw>(hertz, false, damped);
+        expect_coulomb_limit_and_exact_split<HertzMindlinTotalLaw>(hertz, true, damped);
         m.normal_stiffness = 2e6;
         m.shear_stiffness = 1.5e6;
         const auto linear = LinearLaw::pair(m, m);
@@ -459,6 +475,8 @@ TEST(TangentialSpring, FrictionDissipationIsNonNegativeWhileSliding) {
     // kt at the smallest overlap of the history bounds the scale (mu Fn)^2 / kt from above.
     expect_sliding_dissipates<HertzMindlinLaw>(hertz,
                                                8 * hertz.effective_shear * std::sqrt(7e-4 * 2e-6));
+    expect_sliding_dissipates<HertzMindlinTotalLaw>(
+        hertz, 8 * hertz.effective_shear * std::sqrt(7e-4 * 2e-6));
     m.shear_stiffness = 1.5e6;
     const auto linear = LinearLaw::pair(m, m);
     expect_sliding_dissipates<LinearLaw>(linear, linear.shear_stiffness);

@@ -51,7 +51,7 @@ TEST_F(StageSeriesCsvTest, OptionalColumnsFollowTheLedgerInContractOrder) {
                                               "gamma_xz", "gamma_yz"}));
     const auto bare = StageSeriesCsv::columns(SeriesLayout{});
     // step,time; Z,Zm,sliding; the ledger; fabric_dev(_sliding); eigenvalues; rose c_v
-    EXPECT_EQ(bare.size(), 2u + 3u + 13u + 2u + 6u + 2u);
+    EXPECT_EQ(bare.size(), 2u + 3u + 14u + 2u + 6u + 2u);
     EXPECT_EQ(bare.back(), "rose_cv_dissipation");
 }
 

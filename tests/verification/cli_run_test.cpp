@@ -109,6 +109,7 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "E_damp_contact",
                                            "W_growth",
                                            "E_removed",
+                                           "W_tangential_stiffness",
                                            "energy_error",
                                            "W_distortional",
                                            "W_volumetric",
@@ -276,7 +277,7 @@ output_interval = 40
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
     // ...,energy_error,fabric_dev,fabric_dev_sliding, the six fabric eigenvalues and the two
     // rose c_v: no volume, so no inertia number.
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 13u + 2u + 6u + 2u);  // the ledger has 13 columns
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 14u + 2u + 6u + 2u);  // the ledger has 14 columns
     EXPECT_EQ(rows[0].back(), "rose_cv_dissipation");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95

@@ -116,5 +116,54 @@ TEST_P(EnergyBalance, ViolentRelaxationErrorIsSecondOrderInTheStep) {
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance, testing::both_laws, testing::LawName());
 
+// Both tangential forms of the Hertz-Mindlin law on a settled, prestressed frictional packing
+// sheared by the periodic cell (simple shear to 1 %, then back by half, so contacts load,
+// slide and unload): the ledger closes to 1e-6 of its largest term; the total form books a
+// W_tangential_stiffness, the incremental one none.
+class TangentialFormBalance : public ::testing::TestWithParam<contact::TangentialForm> {};
+
+TEST_P(TangentialFormBalance, ShearedPackingClosesTheLedger) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 8;
+    spec.spacing_ratio = 1.86;
+    spec.jitter_ratio = 0.05;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<Material> materials{sand(0.3)};
+    engine::SimulationSettings s;
+    s.time_step =
+        0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials, sample.particles).stable;
+    s.damping.local_coefficient = 0.7;
+    s.tangential_form = GetParam();
+    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
+    for (int k = 0; k < 4000; ++k) sim.step();
+    sim.set_damping({.local_coefficient = 0.1});
+    sim.reset_ledger();
+    boundary::CellLoading shear;
+    const int steps = 3000;
+    shear.shear_rate = {0.01 / (steps * s.time_step), 0.0, 0.0};
+    sim.set_cell_loading(shear);
+    double worst = worst_balance(sim, steps);
+    shear.shear_rate = -shear.shear_rate;
+    sim.set_cell_loading(shear);
+    worst = std::max(worst, worst_balance(sim, steps / 2));
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.W_boundary, 0.0);
+    EXPECT_GT(l.E_friction, 0.0);
+    EXPECT_LT(worst, 1e-6) << "final error " << l.error() << " J of " << l.largest_term() << " J";
+    if (GetParam() == contact::TangentialForm::total)
+        EXPECT_NE(l.W_tangential_stiffness, 0.0);
+    else
+        EXPECT_EQ(l.W_tangential_stiffness, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothForms, TangentialFormBalance,
+                         ::testing::Values(contact::TangentialForm::incremental,
+                                           contact::TangentialForm::total),
+                         [](const ::testing::TestParamInfo<contact::TangentialForm>& info) {
+                             return info.param == contact::TangentialForm::total
+                                        ? std::string("total")
+                                        : std::string("incremental");
+                         });
+
 }  // namespace
 }  // namespace grainlab

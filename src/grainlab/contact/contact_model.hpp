@@ -35,10 +35,14 @@ private:
 
 enum class LawKind { linear, hertz_mindlin };
 
-using ContactModel = std::variant<PairTable<LinearLaw>, PairTable<HertzMindlinLaw>>;
+using ContactModel = std::variant<PairTable<LinearLaw>, PairTable<HertzMindlinLaw>,
+                                  PairTable<HertzMindlinTotalLaw>>;
 
-inline ContactModel make_contact_model(LawKind kind, const std::vector<Material>& materials) {
+// The linear law has one tangential form (linear_law.hpp), the Hertz-Mindlin law both.
+inline ContactModel make_contact_model(LawKind kind, const std::vector<Material>& materials,
+                                       TangentialForm form = TangentialForm::incremental) {
     if (kind == LawKind::linear) return PairTable<LinearLaw>(materials);
+    if (form == TangentialForm::total) return PairTable<HertzMindlinTotalLaw>(materials);
     return PairTable<HertzMindlinLaw>(materials);
 }
 

@@ -30,6 +30,7 @@ struct ContactResponse {
     double normal_strain_energy;    // E_sn of this contact now (closed form, eq 31)
     double tangential_energy_step;  // delta E_st this step (eq 33)
     double friction_step;           // delta E_f this step (eq 29)
+    double stiffness_work;          // delta W_kt this step (total tangential form; else 0)
     bool sliding;                   // |Ft trial| > mu |Fn| (eq 4 invoked)
 };
 

@@ -4,7 +4,7 @@
 // written for unlike bodies with the usual mixing, 1/E* = sum (1 - nu^2)/E and
 // 1/G* = sum (2 - nu)/G: Fn = 4/3 E* sqrt(R*) alpha^(3/2), kt = 8 G* sqrt(R* alpha), which
 // reduces to eqs 1 and 3 for like materials. Optional Tsuji-type dashpots set from the
-// restitution.
+// restitution. The tangential spring is incremental (eq 2) or total (tangential_spring.hpp).
 #include <cmath>
 #include <numbers>
 
@@ -14,18 +14,23 @@
 
 namespace grainlab::contact {
 
-struct HertzMindlinLaw {
-    struct PairParams {
-        double effective_young;  // E*
-        double effective_shear;  // G*
-        double friction;
-        double damping_factor;   // 2 sqrt(5/6) beta
-        // The dashpots c = damping_factor sqrt(m* k) with k = 2 E* a (normal) and 8 G* a
-        // (tangential) share sqrt(m* a); these are the remaining factors, so that a contact
-        // takes one square root for both.
-        double normal_damping_scale;      // damping_factor sqrt(2 E*)
-        double tangential_damping_scale;  // damping_factor sqrt(8 G*)
-    };
+// Per material pair, the same for both tangential forms.
+struct HertzMindlinParams {
+    double effective_young;  // E*
+    double effective_shear;  // G*
+    double friction;
+    double damping_factor;   // 2 sqrt(5/6) beta
+    // The dashpots c = damping_factor sqrt(m* k) with k = 2 E* a (normal) and 8 G* a
+    // (tangential) share sqrt(m* a); these are the remaining factors, so that a contact
+    // takes one square root for both.
+    double normal_damping_scale;      // damping_factor sqrt(2 E*)
+    double tangential_damping_scale;  // damping_factor sqrt(8 G*)
+};
+
+template <TangentialForm Form>
+struct HertzMindlin {
+    static constexpr TangentialForm tangential_form = Form;
+    using PairParams = HertzMindlinParams;
 
     static constexpr const char* name = "hertz_mindlin";
     // E_sn = 8/15 E* sqrt(R*) alpha^(5/2) (eq 31 with eq 1) (engine/growth_force.hpp).
@@ -58,10 +63,13 @@ struct HertzMindlinLaw {
         const double root_mass_radius = std::sqrt(k.effective_mass * contact_radius);
         const NormalSpring spring{fn, 0.4 * fn * k.overlap,  // eq 31: E_sn = 2/5 Fn alpha
                                   p.normal_damping_scale * root_mass_radius, normal_tangent};
-        return assemble_response(k, spring, history, kt,
+        return assemble_response<Form>(k, spring, history, kt,
                                  p.tangential_damping_scale * root_mass_radius, p.friction);
     }
 };
+
+using HertzMindlinLaw = HertzMindlin<TangentialForm::incremental>;
+using HertzMindlinTotalLaw = HertzMindlin<TangentialForm::total>;
 
 // Rayleigh time of a sphere of radius r (Li et al. 2005 form used by LIGGGHTS and PFC users):
 // T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766).

@@ -10,7 +10,10 @@
 
 namespace grainlab::contact {
 
+// The tangential spring is the incremental one: with a constant ks the total form
+// (tangential_spring.hpp) gives the same forces and energies, so the law has one form.
 struct LinearLaw {
+    static constexpr TangentialForm tangential_form = TangentialForm::incremental;
     struct PairParams {
         double normal_stiffness;  // kn of the contact (bodies' stiffnesses in series)
         double shear_stiffness;   // ks of the contact

@@ -16,6 +16,7 @@ struct NormalSpring {
 };
 
 // Inlined into every force loop: as a call it costs a quarter of the pair loop.
+template <TangentialForm Form = TangentialForm::incremental>
 [[gnu::always_inline]] inline ContactResponse assemble_response(
     const ContactKinematics& k, const NormalSpring& spring, ContactHistory& history,
     double tangential_stiffness, double tangential_damping, double friction) {
@@ -23,7 +24,7 @@ struct NormalSpring {
     // No tension: the dashpot may at most cancel the spring (paper 001, linear model).
     const double normal_force =
         std::max(0.0, spring.elastic_force + spring.damping * approach_speed);
-    const TangentialOutcome t = update_tangential_spring(
+    const TangentialOutcome t = update_tangential_spring<Form>(
         history, k, tangential_stiffness, tangential_damping, friction, normal_force);
     return {t.force - k.normal * normal_force,
             t.dashpot - k.normal * (normal_force - spring.elastic_force),
@@ -32,6 +33,7 @@ struct NormalSpring {
             spring.strain_energy,
             t.strain_step,
             t.friction_step,
+            t.stiffness_work,
             t.sliding};
 }
 

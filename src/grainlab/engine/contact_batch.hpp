@@ -23,6 +23,9 @@ inline constexpr std::size_t contact_batch_capacity = 32;
 template <class Law>
 struct ContactBatch {
     static constexpr std::size_t capacity = contact_batch_capacity;
+    // Only the total tangential form books a W_kt; the incremental laws' lanes skip it.
+    static constexpr bool books_stiffness_work =
+        Law::tangential_form == contact::TangentialForm::total;
     using Column = double[capacity];
     using Columns3 = double[3][capacity];  // x, y, z of a vector per lane
     using FloatColumns3 = float[3][capacity];
@@ -68,7 +71,7 @@ struct ContactBatch {
     // per-particle dashpot sums take them (dissipative_forces.hpp).
     alignas(64) FloatColumns3 dashpot, dashpot_torque_i, dashpot_torque_j;
     alignas(64) Column overlap, effective_radius, dashpot_power, normal_force, normal_stiffness,
-        normal_strain_energy, friction_step;
+        normal_strain_energy, friction_step, stiffness_work;
     bool sliding[capacity];
 
     bool full() const { return count == capacity; }
@@ -125,6 +128,7 @@ struct ContactBatch {
             normal_stiffness[l] = r.normal_stiffness;
             normal_strain_energy[l] = r.normal_strain_energy;
             friction_step[l] = r.friction_step;
+            if constexpr (books_stiffness_work) stiffness_work[l] = r.stiffness_work;
             sliding[l] = r.sliding;
         }
     }

@@ -61,6 +61,7 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
         tally.strain_normal += batch.normal_strain_energy[l];
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += batch.friction_step[l];
+        if constexpr (Batch::books_stiffness_work) tally.stiffness_work += batch.stiffness_work[l];
         if (friction_total) friction_total[batch.pair[l]] += batch.friction_step[l];
         tally.note_overlap(overlap, std::min(ri, rj), i, j, false);
         if (growth_force) {

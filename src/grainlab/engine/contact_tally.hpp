@@ -13,6 +13,7 @@ struct ContactTally {
     double strain_normal = 0.0;      // sum of E_sn (state)
     double strain_tangential = 0.0;  // sum of per-contact E_st (state, eq 35)
     double friction_step = 0.0;      // eq 29 summed, plus residuals of opened contacts
+    double stiffness_work = 0.0;     // delta W_kt summed (total tangential form only)
     double dashpot_power = 0.0;      // sum of F_d . v over the contacts (dissipative_forces.hpp)
     double worst_overlap_ratio = 0.0;  // overlap / smaller radius
     std::uint32_t worst_first = 0, worst_second = 0;  // storage indices (second: wall index)
@@ -48,6 +49,7 @@ struct ContactTally {
         strain_normal += o.strain_normal;
         strain_tangential += o.strain_tangential;
         friction_step += o.friction_step;
+        stiffness_work += o.stiffness_work;
         dashpot_power += o.dashpot_power;
         if (o.worst_overlap_ratio > worst_overlap_ratio) {
             worst_overlap_ratio = o.worst_overlap_ratio;

@@ -37,7 +37,7 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
     : particles_(std::move(particles)),
       materials_(std::move(materials)),
       law_(law),
-      model_(contact::make_contact_model(law, materials_)),
+      model_(contact::make_contact_model(law, materials_, settings.tangential_form)),
       settings_(settings),
       box_(box),
       search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_),
@@ -71,7 +71,7 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
         throw InputError(fmt::format("expected {} materials, found {}", materials_.size(),
                                      materials.size()));
     materials_ = std::move(materials);
-    model_ = contact::make_contact_model(law_, materials_);
+    model_ = contact::make_contact_model(law_, materials_, settings_.tangential_form);
     contact_dashpots_ = any_dashpot(materials_);
 }
 
@@ -116,6 +116,7 @@ void Simulation::refresh_forces() {
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
+    ledger_.W_tangential_stiffness += tally_.stiffness_work;
     finish_observation();
 }
 
@@ -273,6 +274,7 @@ void Simulation::step(bool observe) {
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
+    ledger_.W_tangential_stiffness += tally_.stiffness_work;
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
               AfterKick::kinetic_energy);
     ++step_count_;

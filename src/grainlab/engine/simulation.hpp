@@ -43,6 +43,8 @@ struct SimulationSettings {
     double skin = 0.0;       // m; 0 picks 0.1 x the mean diameter
     Vec3 gravity;
     DampingSettings damping;
+    // The tangential spring's form (contact/tangential_spring.hpp): incremental or total.
+    contact::TangentialForm tangential_form = contact::TangentialForm::incremental;
     double failure_overlap_ratio = 0.5;  // overlap / smaller radius that counts as a blow-up
     // Listed pairs per history block (neighbor/pair_chunks.hpp): any value gives the same
     // results; the default, the most a 16-bit slot indexes, the fewest pools. Tests lower it

@@ -104,6 +104,7 @@ void transfer(Io& io, ContactTally& t) {
     io(t.strain_normal);
     io(t.strain_tangential);
     io(t.friction_step);
+    io(t.stiffness_work);
     io(t.dashpot_power);
     io(t.worst_overlap_ratio);
     io(t.worst_first);

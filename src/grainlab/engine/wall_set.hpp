@@ -132,6 +132,7 @@ struct WallContactEvaluation {
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
+        tally.stiffness_work += r.stiffness_work;
         tally.note_overlap(point.overlap, ri, i, wall_number_offset + w, true);
         if (growth_force)
             (*growth_force)[i] +=

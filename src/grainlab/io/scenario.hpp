@@ -27,6 +27,7 @@ namespace grainlab::io {
 
 struct SimulationSection {
     contact::LawKind law = contact::LawKind::hertz_mindlin;
+    contact::TangentialForm tangential = contact::TangentialForm::incremental;
     std::optional<double> time_step;  // s; empty = "auto"
     double time_step_safety = 0.2;    // applied to the stability estimate when "auto"
     bool force_time_step = false;     // allow an explicit step above the estimate

@@ -58,7 +58,7 @@ contact::MaterialIndex material_index(TableReader& t, std::string_view key,
 
 SimulationSection read_simulation(TableReader t) {
     t.accept_only({"law", "time_step", "time_step_safety", "force_time_step", "skin", "gravity",
-                   "seed", "failure_overlap_ratio"});
+                   "seed", "failure_overlap_ratio", "tangential"});
     SimulationSection s;
     const std::string law = t.string("law");
     if (law == "hertz_mindlin")
@@ -67,6 +67,16 @@ SimulationSection read_simulation(TableReader t) {
         s.law = contact::LawKind::linear;
     else
         fail_name(t, "law", law, {"hertz_mindlin", "linear"}, "a contact law");
+    if (t.node("tangential")) {
+        const std::string form = t.string("tangential");
+        if (form == "incremental")
+            s.tangential = contact::TangentialForm::incremental;
+        else if (form == "total")
+            s.tangential = contact::TangentialForm::total;
+        else
+            fail_name(t, "tangential", form, {"incremental", "total"},
+                      "a tangential spring form");
+    }
 
     if (const toml::node* n = t.node("time_step")) {
         const auto* text = n->as_string();

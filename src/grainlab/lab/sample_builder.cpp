@@ -194,6 +194,7 @@ PreparedRun prepare_run(const io::Scenario& s) {
     settings.gravity = s.simulation.gravity;
     settings.damping = s.simulation.damping;
     settings.failure_overlap_ratio = s.simulation.failure_overlap_ratio;
+    settings.tangential_form = s.simulation.tangential;
     try {
         run.simulation = std::make_unique<engine::Simulation>(std::move(particles), s.materials,
                                                               s.simulation.law, settings,
