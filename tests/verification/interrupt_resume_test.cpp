@@ -30,6 +30,8 @@ confining = "100 kPa"
 axial_strain_rate = "4 /s"
 [stages.stop]
 axial_strain = 0.04
+[stages.damping]
+local = 0.05  # the stage's own, not the scenario's 0.3: the saved state carries it
 )";
 
 class InterruptResume : public grainlab::testing::ScratchDirTest {

@@ -89,6 +89,16 @@ void Simulation::redamp_present_forces() {
     apply_body_damping(particles_, settings_.damping, dissipative_);
 }
 
+void Simulation::set_gravity(const Vec3& gravity) {
+    if (gravity == settings_.gravity) return;
+    remove_body_damping(particles_, dissipative_);
+    const Vec3 change = gravity - settings_.gravity;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        particles_.force[i] += change * particles_.mass(i);
+    settings_.gravity = gravity;
+    apply_body_damping(particles_, settings_.damping, dissipative_);
+}
+
 void Simulation::track_pair_friction(bool on) {
     pairs_.tracking_friction = on;
     pairs_.friction_total.assign(on ? pairs_.size() : 0, 0.0);

@@ -133,6 +133,9 @@ public:
     // forces, which the next step's first half kick applies, are damped anew with the new
     // settings, so that a stage without damping books none.
     void set_damping(const DampingSettings& damping);
+    // Changes gravity from the next step on; the present forces get the new weight (their
+    // body damping evaluated anew), so that the kicks book the work of the gravity that acts.
+    void set_gravity(const Vec3& gravity);
 
     // Loads the periodic cell (strain-rate or stress control per axis, strain-rate control of
     // the shear components xy, xz, yz) from the next step.
@@ -178,7 +181,8 @@ public:
     // restored simulation continues bit for bit as this one would.
     void save_state(std::ostream& out) const;
     // Restores a state into a simulation built from the same boundaries (names and kinds)
-    // and law; the materials, gravity and damping stay this simulation's. Throws
+    // and law; the materials stay this simulation's, the damping and gravity are the state's
+    // (those of the stage it was saved in: set_damping and set_gravity change them). Throws
     // InputError naming `source` when the state does not fit.
     void restore_state(std::istream& in, const std::string& source);
     // The particles of a saved state (to build the simulation it is restored into).

@@ -197,6 +197,10 @@ void Simulation::transfer_state(Io& io) {
     if constexpr (Io::reading)
         if (particles_.size() != particles) io.fail("its particle arrays disagree with its header");
     io(settings_.time_step);
+    // The body forces the saved forces were evaluated with (a stage may set its own).
+    io(settings_.damping.local_coefficient);
+    io(settings_.damping.viscous_rate);
+    io(settings_.gravity);
     bool has_box = box_.has_value();
     io(has_box);
     if constexpr (Io::reading)
@@ -265,12 +269,6 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     StateReader reader(in, source);
     transfer_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
-    // The damping is this scenario's too: a state saved with a mechanism on, continued
-    // with it off (or the reverse), must not apply or book the saved state's damping.
-    const DampingSettings& damping = settings_.damping;
-    if (dissipative_.local.enabled() != (damping.local_coefficient > 0.0) ||
-        dissipative_.viscous.enabled() != (damping.viscous_rate > 0.0))
-        redamp_present_forces();
     for (std::uint16_t m : particles_.material)
         if (m >= materials_.size())
             reader.fail(fmt::format("a particle has material {}, the scenario has {} materials", m,

@@ -183,6 +183,10 @@ struct Stage {
     // Applied at the stage start, before its loading: removal, then growth.
     std::optional<Removal> remove;
     std::optional<Growth> grow;
+    // Body damping and gravity while the stage runs: the stage's `[stages.damping]` and
+    // `gravity`, else the scenario's [damping] and [simulation] gravity.
+    engine::DampingSettings damping;
+    Vec3 gravity;
 };
 
 struct Scenario {

@@ -285,7 +285,8 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate", "protocol", "loading", "stop", "grow", "remove", "work_equations"});
+         "consolidate", "protocol", "loading", "stop", "grow", "remove", "work_equations",
+         "damping", "gravity"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -363,6 +364,9 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                            r->boolean_or("smallest", false),
                            scenario.simulation.seed + scenario.stages.size() + 1};
     }
+    auto damping = t.optional_table("damping");
+    s.damping = damping ? read_damping(*damping) : scenario.simulation.damping;
+    s.gravity = t.optional_vector("gravity", dim::acceleration).value_or(scenario.simulation.gravity);
     read_protocol(t, s);
     return s;
 }

@@ -77,6 +77,9 @@ void RunSummary::add_stage(const StageResult& r) {
                   {"end_time", r.end_time},
                   {"time_series", r.name + ".csv"},
                   {"rows", r.rows},
+                  {"damping",
+                   {{"local", r.damping.local_coefficient}, {"viscous", r.damping.viscous_rate}}},
+                  {"gravity", {r.gravity.x, r.gravity.y, r.gravity.z}},
                   {"final_particles", "sample-" + r.name + ".csv"},
                   {"ledger", ledger},
                   // The stage's own balance; the ledger above is cumulative.

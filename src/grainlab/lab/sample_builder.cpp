@@ -209,6 +209,11 @@ PreparedRun prepare_run(const io::Scenario& s) {
         // The saved state carries its time step: the run goes on with it, bit for bit.
         std::ifstream in(state->path, std::ios::binary);
         run.simulation->restore_state(in, state->path.string());
+        // This scenario's damping and gravity from now on, not those the state was saved with
+        // (the saved forces' body damping and weight are replaced, so none of the state's
+        // damping is applied or booked).
+        run.simulation->set_damping(s.simulation.damping);
+        run.simulation->set_gravity(s.simulation.gravity);
         const double saved = run.simulation->settings().time_step;
         if (s.simulation.time_step && *s.simulation.time_step != saved)
             throw InputError(fmt::format(

@@ -42,8 +42,8 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
 
 namespace {
 
-// What the stage sets before it runs: wall velocities and servos, removal (returns the
-// particles removed), growth, the cell loading of a generic stage.
+// What the stage sets before it runs: wall velocities and servos, damping and gravity,
+// removal (returns the particles removed), growth, the cell loading of a generic stage.
 std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::ostream& progress) {
     for (const auto& [wall, velocity] : stage.wall_velocities)
         sim.walls()[wall].velocity = velocity;
@@ -52,6 +52,8 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
+    sim.set_damping(stage.damping);
+    sim.set_gravity(stage.gravity);
     std::size_t removed = 0;
     if (stage.remove) {
         const auto ids = stage.remove->smallest
@@ -131,6 +133,8 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     r.end_time = sim.time();
     r.ledger = sim.ledger();
     r.start_ledger = series.rows() ? series.written().front().ledger : r.ledger;
+    r.damping = sim.settings().damping;
+    r.gravity = sim.settings().gravity;
     r.observation = sim.observation();
     r.rows = series.rows();
     return r;

@@ -28,6 +28,8 @@ struct StageResult {
     long long first_step = 0, last_step = 0;  // global step counts
     double start_time = 0.0, end_time = 0.0;  // s
     energy::EnergyLedger start_ledger;        // at the stage's first row
+    engine::DampingSettings damping;          // body damping and gravity the stage ran with
+    Vec3 gravity;
     energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
     engine::Observation observation;          // at the last step
     std::size_t rows = 0;
