@@ -69,12 +69,21 @@ TEST_F(ExamplesRun, Paper001CylinderLinear) {
          {"shear"}});
 }
 
-// 250 of the 1000 spheres in a cell of 14 mm / 4^(1/3) = 8.8 mm, to 1% axial strain.
+// 250 of the 1000 spheres in a cell of 14 mm / 4^(1/3) = 8.8 mm, to 1% axial strain. As in
+// paper 002 the shear runs without damping: friction is its only dissipation.
 TEST_F(ExamplesRun, Paper002PeriodicMuPrep) {
     run_to_completion({"paper002_periodic_mu_prep.toml",
                        {"sample.gas.count=250", "box.max=[\"8.8 mm\", \"8.8 mm\", \"8.8 mm\"]",
                         "stages[1].stop.axial_strain=0.01"},
                        {"shear"}});
+    const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+    const json& shear = summary.at("stages").at(1);
+    EXPECT_EQ(shear.at("damping").at("local"), 0.0);
+    EXPECT_EQ(shear.at("gravity"), json::array({0.0, 0.0, 0.0}));
+    EXPECT_EQ(summary.at("scenario").at("stages").at(1).at("stop").at("axial_strain"), 0.01);
+    const json& first = summary.at("stages").at(0).at("ledger");
+    EXPECT_EQ(shear.at("ledger").at("E_damp_local"), first.at("E_damp_local"));
+    EXPECT_EQ(shear.at("ledger").at("E_damp_viscous"), 0.0);
 }
 
 // 250 of the 500 spheres in a cell of 14 mm / 2^(1/3) = 11.1 mm; loading and unloading.
