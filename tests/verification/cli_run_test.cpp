@@ -126,7 +126,9 @@ TEST_F(CliRun, WritesTheColumnsRowsAndSummaryOfEachStage) {
                                            "rose_cv_dissipation",
                                            "gamma_xy",
                                            "gamma_xz",
-                                           "gamma_yz"};
+                                           "gamma_yz",
+                                           "axial_strain_cumulative",
+                                           "eps_v_cumulative"};
     const auto first = table("out/first.csv"), second = table("out/second.csv");
     ASSERT_EQ(first.size(), 1u + 4u);   // header + steps 0, 100, 200, 300
     ASSERT_EQ(second.size(), 1u + 4u);  // header + steps 300, 400, 500, 550 (the last step)

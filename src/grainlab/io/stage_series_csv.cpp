@@ -61,6 +61,8 @@ std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
                        "fabric_sliding_3", "rose_cv", "rose_cv_dissipation"});
     // Engineering shear strains of the cell (boundaries.md), positive along the shear rate.
     if (layout.stress) c.insert(c.end(), {"gamma_xy", "gamma_xz", "gamma_yz"});
+    // The strains above are the stage's own; these run from the first stage on.
+    if (layout.stress) c.insert(c.end(), {"axial_strain_cumulative", "eps_v_cumulative"});
     return c;
 }
 
@@ -71,8 +73,12 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
     const engine::Observation& o = r.observation;
     fmt::format_to(out, "{},{}", r.step, r.time);
     const auto& s = o.stress;
+    // Strains from the stage's first row (the first row written), the reference of its
+    // results (E50, nu50, psi); the boundaries' strains since the first stage are cumulative.
+    const boundary::StrainMeasures& start =
+        written_.empty() ? o.strain : written_.front().observation.strain;
+    const boundary::StrainMeasures e{o.strain.normal - start.normal, o.strain.shear - start.shear};
     if (layout_.stress) {
-        const auto& e = o.strain;
         fmt::format_to(out, ",{},{},{},{},{},{}", e.normal.z, e.normal.x, e.normal.y, e.normal.z,
                        e.volumetric(), e.deviatoric());
         using analysis::shear;
@@ -102,8 +108,8 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
     for (double v : r.fabric_sliding) fmt::format_to(out, ",{}", v);
     fmt::format_to(out, ",{},{}", r.rose_cv, r.rose_cv_dissipation);
     if (layout_.stress) {
-        const Vec3& gamma = o.strain.shear;
-        fmt::format_to(out, ",{},{},{}", gamma.x, gamma.y, gamma.z);
+        fmt::format_to(out, ",{},{},{}", e.shear.x, e.shear.y, e.shear.z);
+        fmt::format_to(out, ",{},{}", o.strain.normal.z, o.strain.volumetric());
     }
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));

@@ -1,8 +1,9 @@
 #pragma once
 // The time series of one stage, OUTDIR/<stage>.csv, with the DESIGN.md column names that
-// apply: step,time; then, where the boundaries define the sample's volume, the strains,
-// sxx,syy,szz,sxy,sxz,syz,p,q,eta,void_ratio; then Z,Zm,sliding_fraction and the energy
-// ledger; then, in this order where they apply (examples/README.md):
+// apply: step,time; then, where the boundaries define the sample's volume, the strains from
+// the stage's first row, sxx,syy,szz,sxy,sxz,syz,p,q,eta,void_ratio; then Z,Zm,
+// sliding_fraction and the energy ledger; then, in this order where they apply
+// (examples/README.md):
 //   W_distortional,W_volumetric  a fully periodic box (booked by the deforming cell, paper
 //                                002 eqs 6-7 and 13-14; zero while the cell does not deform)
 //   inertia_number               where there is a volume
@@ -11,6 +12,9 @@
 //   fabric_1,fabric_2,fabric_3   eigenvalues of the fabric tensor (paper 002, eq 38, over N_c),
 //   fabric_sliding_1,..._3       largest first, of all and of the sliding contacts
 //   rose_cv,rose_cv_dissipation  c_v of the 36 x-z and y-z rose bins: contacts, dissipation
+//   gamma_xy,gamma_xz,gamma_yz   the cell's shear strains from the stage's first row
+//   axial_strain_cumulative,     axial and volumetric strain since the first stage, where
+//   eps_v_cumulative             there is a volume
 // Numbers are written in the shortest form that reads back to the same double.
 #include <cstddef>
 #include <filesystem>
