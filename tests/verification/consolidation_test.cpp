@@ -1,5 +1,7 @@
 // Issue 4, tests 2-4: isotropic consolidation through the binary. The periodic cell and a
-// cube of servo walls reach p0 within 1% with principal stresses within 2% of each other;
+// cube of servo walls reach p0 within 1% with principal stresses within 2% of each other,
+// the cell isotropic in the full tensor (q/p below 2%, shear stresses included: its shear is
+// servoed to zero; without that servo this sample kept sxy = 3.4% of p, q/p = 6.2%);
 // a lower preparation friction gives a denser sample; a target void ratio inside the
 // reachable range is hit within its tolerance, and one outside it (denser than random close
 // packing for equal spheres) stops with status 2 and the range found.
@@ -83,6 +85,13 @@ TEST_F(Consolidation, PeriodicCellReachesP0Isotropically) {
     const auto o = run("cell", materials + periodic_sample(500, 14, narrow_grading) +
                                    consolidation("friction = 0.1\n"));
     expect_isotropic_at(o, "cell", 1e5);
+    const grainlab::testing::SeriesCsv csv(dir_ / "cell" / "consolidate.csv");
+    const double p = csv.back("p");
+    EXPECT_LE(csv.back("q") / p, 0.02);
+    for (const char* shear : {"sxy", "sxz", "syz"})
+        EXPECT_LE(std::abs(csv.back(shear)) / p, 0.005) << shear;
+    EXPECT_LE(stage(o).at("results").at("phases").back().at("equilibrium").at("anisotropy"),
+              0.02);
     // Both phases are reported: mu_prep, then the test friction.
     const json& phases = stage(o).at("results").at("phases");
     ASSERT_EQ(phases.size(), 2u);

@@ -18,6 +18,15 @@ boundary::VelocityGradient cell_velocity_gradient(const boundary::CellLoading& l
         gradient.normal[a] = -compression_rate;
     }
     gradient.shear = loading.shear_rate;  // engineering shear rates: L_xy = d(gamma_xy)/dt
+    for (int k = 0; k < 3; ++k) {
+        if (!loading.shear_servo[k]) continue;
+        const boundary::ShearPlane& plane = boundary::shear_planes[k];
+        const int a = plane.first_axis, b = plane.second_axis;
+        const double shear_stress = 0.5 * (stress_sum[3 * a + b] + stress_sum[3 * b + a]) / volume;
+        gradient.shear[k] = boundary::servo_shear_rate(
+            shear_stress, loading.target_shear_stress[k], axis_stiffness_sum[a] / volume,
+            axis_stiffness_sum[b] / volume, time_step, loading);
+    }
     return gradient;
 }
 

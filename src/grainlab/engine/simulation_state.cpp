@@ -95,6 +95,8 @@ void transfer(Io& io, boundary::CellLoading& c) {
         io(a.target_stress);
     }
     io(c.shear_rate);
+    io(c.shear_servo);
+    io(c.target_shear_stress);
     io(c.servo_relaxation);
     io(c.max_strain_rate);
 }

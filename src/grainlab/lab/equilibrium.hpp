@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
@@ -16,7 +17,7 @@ namespace grainlab::lab {
 
 struct EquilibriumState {
     double stress_error = std::numeric_limits<double>::infinity();  // |p - p0| / p0
-    double anisotropy = std::numeric_limits<double>::infinity();    // max_a |s_aa - p| / p
+    double anisotropy = std::numeric_limits<double>::infinity();    // IsotropyMeasure
     double unbalanced_force_ratio = std::numeric_limits<double>::infinity();
     // Kinetic energy of the mechanically active particles over the strain energy.
     double kinetic_ratio = std::numeric_limits<double>::infinity();
@@ -27,23 +28,36 @@ struct EquilibriumState {
     }
 };
 
-// The normal stresses are those of the Love-Weber tensor (compression positive); the sample
-// needs boundaries that define its volume. In a cylinder (`axisymmetric`) the radial wall
-// holds only the mean radial stress, so the isotropy compares (sxx + syy)/2 and szz.
+// How far from isotropic a state is, by what its boundaries can control:
+//  - full_tensor: q / p of the whole Love-Weber tensor, shear stresses included (paper 002
+//    eq 11): the periodic cell servoes its shear as well as its normal stresses;
+//  - normal_stresses: max_a |s_aa / p - 1| along the walls' axes. Rigid plane walls cannot
+//    relax a shear stress (an uneven traction along a frictionless wall holds one), so a
+//    box of servo walls is judged on the stresses its servos control;
+//  - axisymmetric: a cylinder's radial wall holds only the mean radial stress, so the
+//    measure compares (sxx + syy)/2 and szz.
+enum class IsotropyMeasure { full_tensor, normal_stresses, axisymmetric };
+
+// The stresses are those of the Love-Weber tensor (compression positive); the sample needs
+// boundaries that define its volume.
 inline EquilibriumState equilibrium_state(const engine::Observation& o,
                                           const energy::EnergyLedger& ledger, double target,
-                                          bool axisymmetric = false) {
+                                          IsotropyMeasure measure) {
     EquilibriumState s;
     if (!o.has_stress) return s;
     const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
     s.stress_error = std::abs(p / target - 1.0);
-    s.anisotropy = 0.0;
-    const double radial = 0.5 * (o.stress[0] + o.stress[4]);
-    const double normal[3] = {axisymmetric ? radial : o.stress[0],
-                              axisymmetric ? radial : o.stress[4], o.stress[8]};
-    for (double sigma : normal)
-        s.anisotropy = p > 0.0 ? std::max(s.anisotropy, std::abs(sigma / p - 1.0))
-                               : std::numeric_limits<double>::infinity();
+    s.anisotropy = std::numeric_limits<double>::infinity();
+    if (p > 0.0 && measure == IsotropyMeasure::full_tensor)
+        s.anisotropy = analysis::deviator_stress(o.stress) / p;
+    if (p > 0.0 && measure != IsotropyMeasure::full_tensor) {
+        const bool axisymmetric = measure == IsotropyMeasure::axisymmetric;
+        const double radial = 0.5 * (o.stress[0] + o.stress[4]);
+        const double normal[3] = {axisymmetric ? radial : o.stress[0],
+                                  axisymmetric ? radial : o.stress[4], o.stress[8]};
+        s.anisotropy = 0.0;
+        for (double sigma : normal) s.anisotropy = std::max(s.anisotropy, std::abs(sigma / p - 1.0));
+    }
     s.unbalanced_force_ratio = o.unbalanced_force_ratio;
     const double strain = ledger.E_strain_n + ledger.E_strain_t;
     s.kinetic_ratio = strain > 0.0 ? o.kinetic_energy_mechanical / strain : std::numeric_limits<double>::infinity();

@@ -17,6 +17,10 @@ void load_isotropically(engine::Simulation& sim, const std::optional<boundary::C
     if (fully_periodic_without_walls(sim)) {
         boundary::CellLoading loading = cell_rates.value_or(boundary::CellLoading{});
         for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
+        // Isotropic in the full tensor: the cell's shear stresses are servoed to zero too.
+        loading.shear_servo = {true, true, true};
+        loading.target_shear_stress = {};
+        loading.shear_rate = {};
         sim.set_cell_loading(loading);
         return;
     }
@@ -36,11 +40,14 @@ EquilibriumRun equilibrate(engine::Simulation& sim, const io::Stage& stage,
                            std::vector<SeriesRow>& rows, std::ostream& progress) {
     EquilibriumRun run;
     bool reached = false;
+    const IsotropyMeasure measure = fully_periodic_without_walls(sim) ? IsotropyMeasure::full_tensor
+                                    : sim.cylinders().empty()       ? IsotropyMeasure::normal_stresses
+                                                                    : IsotropyMeasure::axisymmetric;
     run.steps = advance(
         sim, label, max_steps, stage.output_interval,
         [&](const engine::Simulation& s) {
             rows.push_back(SeriesRow::of(s));
-            run.state = equilibrium_state(s.observation(), s.ledger(), pressure, !s.cylinders().empty());
+            run.state = equilibrium_state(s.observation(), s.ledger(), pressure, measure);
             reached = run.state.meets(criteria);
             return reached;
         },
