@@ -279,8 +279,10 @@ output_interval = 40
     EXPECT_EQ(rows[0][2], "Z");  // step,time,Z,...
     // ...,energy_error,fabric_dev,fabric_dev_sliding, the six fabric eigenvalues and the two
     // rose c_v: no volume, so no inertia number.
-    EXPECT_EQ(rows[0].size(), 2u + 3u + 14u + 2u + 6u + 2u);  // the ledger has 14 columns
-    EXPECT_EQ(rows[0].back(), "rose_cv_dissipation");
+    // The floor's seven columns close the row.
+    EXPECT_EQ(rows[0].size(), 2u + 3u + 14u + 2u + 6u + 2u + 7u);  // the ledger has 14 columns
+    EXPECT_EQ(rows[0][rows[0].size() - 8], "rose_cv_dissipation");
+    EXPECT_EQ(rows[0].back(), "wall_floor_contacts");
     EXPECT_EQ(rows.back()[0], "95");  // 0.95 ms / 10 us
     EXPECT_EQ(rows.size(), 1u + 4u);  // 0, 40, 80, 95
 

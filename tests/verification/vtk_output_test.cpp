@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <numbers>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -150,8 +151,12 @@ void check_contacts(const json& vtp, const std::map<std::string, double>& row,
     EXPECT_NEAR(double(n), contacts, 1e-9 * contacts);
     ASSERT_EQ(vtp.at("points").size(), 2 * n);
     for (const char* name : {"particle_ids", "normal_force", "tangential_force", "normal", "force",
-                             "overlap", "sliding"})
+                             "overlap", "sliding", "wall_contact", "wall"})
         ASSERT_EQ(data.at(name).size(), n) << name;
+    for (std::size_t k = 0; k < n; ++k) {  // a periodic box: particle pairs only
+        EXPECT_EQ(data["wall_contact"][k], 0);
+        EXPECT_EQ(data["wall"][k], -1);
+    }
 
     std::array<double, 9> love_weber{};  // sum of f_a l_b, force on j, branch i -> j
     std::size_t sliding = 0, across_faces = 0;
@@ -267,6 +272,53 @@ TEST_F(VtkOutput, SnapshotsReadBackByVtkMatchTheRunsOtherOutputs) {
         }
     }
     EXPECT_GT(sliding, 0u);  // the sliding flag was exercised
+}
+
+// A sphere at rest on a floor: the contact file holds its wall contact, from its centre to
+// the floor's surface, marked as a wall contact of wall 0, carrying the sphere's weight.
+TEST_F(VtkOutput, WallContactsAreInTheContactNetwork) {
+    write("ball.csv", "x,y,z,r\n0,0,0.001,0.001\n");
+    write("ball.toml", R"(
+[simulation]
+law = "linear"
+time_step = "2e-6 s"
+gravity = [0, 0, -9.81]
+[damping]
+local = 0.7
+[[materials]]
+name = "steel"
+density = 7800
+friction = 0.3
+normal_stiffness = "1e6 N/m"
+shear_stiffness = "1e6 N/m"
+[[walls]]
+name = "floor"
+point = [0, 0, 0]
+normal = [0, 0, 1]
+[sample]
+csv = "ball.csv"
+[[stages]]
+name = "settle"
+steps = 20000
+output_interval = 5000
+[output]
+vtk_interval = 20000
+)");
+    ASSERT_EQ(run("ball.toml", "out"), 0) << slurp(dir_ / "out.log");
+    const json collection = read_collection(dir_ / "out/vtk/settle.pvd");
+    const json& vtp = collection.at("datasets").back();
+    ASSERT_EQ(vtp.at("cells").size(), 1u);
+    const json& data = vtp.at("cell_data");
+    EXPECT_EQ(data["wall_contact"][0], 1);
+    EXPECT_EQ(data["wall"][0], 0);
+    EXPECT_EQ(data["particle_ids"][0][0], data["particle_ids"][0][1]);
+    const double weight = 7800.0 * 4.0 / 3.0 * std::numbers::pi * 1e-9 * 9.81;
+    EXPECT_NEAR(data["normal_force"][0].get<double>(), weight, 1e-9 * weight);
+    const json& points = vtp.at("points");
+    const double overlap = data["overlap"][0].get<double>();
+    EXPECT_GT(overlap, 0.0);
+    EXPECT_NEAR(distance(points[0], points[1]), 0.001 - overlap, 1e-15);
+    EXPECT_NEAR(points[1][2].get<double>(), 0.0, 1e-15);  // on the floor
 }
 
 TEST_F(VtkOutput, ARunWithoutSnapshotsRemovesThoseOfAnEarlierRun) {

@@ -47,4 +47,27 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     return out;
 }
 
+std::vector<ContactRecord> wall_contact_snapshot(const Simulation& sim) {
+    std::vector<ContactRecord> out;
+    if (sim.walls().empty() && sim.cylinders().empty() && sim.meshes().empty()) return out;
+    // Copies: the force loop sums into the particles and the walls and updates the history.
+    ParticleStore p = sim.particles();
+    auto planes = sim.plane_walls();
+    auto cylinders = sim.cylinder_walls();
+    auto meshes = sim.mesh_walls();
+    ContactTally tally;
+    const auto planes_count = static_cast<std::uint32_t>(planes.size());
+    const auto cylinders_count = static_cast<std::uint32_t>(cylinders.size());
+    std::visit(
+        [&](const auto& table) {
+            wall_forces(table, p, planes, 0.0, tally, nullptr, false, 0, nullptr, &out);
+            wall_forces(table, p, cylinders, 0.0, tally, nullptr, false, planes_count, nullptr,
+                        &out);
+            wall_forces(table, p, meshes, 0.0, tally, nullptr, false,
+                        planes_count + cylinders_count, nullptr, &out);
+        },
+        sim.contact_model());
+    return out;
+}
+
 }  // namespace grainlab::engine

@@ -33,6 +33,7 @@
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/radius_growth.hpp"
 #include "grainlab/engine/sample_geometry.hpp"
+#include "grainlab/engine/wall_reading.hpp"
 #include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/neighbor_search.hpp"
 
@@ -97,6 +98,9 @@ public:
     std::vector<boundary::MeshWall>& meshes() { return meshes_.walls; }
     // Force each plane wall exerts on the particles in the last step.
     std::vector<Vec3> wall_forces() const;
+    // Every wall (planes, cylinders, meshes, in that order) as its servo sees it after the
+    // last step: force, compressive stress over the servo's area, position, contacts.
+    std::vector<WallReading> wall_readings() const;
     const WallSet<boundary::PlaneWall>& plane_walls() const { return planes_; }
     const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
     // Mesh walls; contact_area holds each mesh's area in contact in the last step.
@@ -201,6 +205,12 @@ private:
     void book_cell_work(const Vec3& stretch);
     void rebuild_lists();
     void update_wall_servos();
+    // The area each wall's servo loads: the sample box's face a plane wall closes, the
+    // cylinder's lateral area over the sample height, a mesh's area in contact (paper 000;
+    // the whole mesh, or the face it closes, where its servo says so).
+    double plane_servo_area(std::size_t w, const SampleGeometry& g) const;
+    double cylinder_servo_area(std::size_t w, const SampleGeometry& g) const;
+    double mesh_servo_area(std::size_t w, const SampleGeometry& g) const;
 
     void check_health() const;
     const std::string& wall_name(std::uint32_t wall_number) const;

@@ -17,6 +17,7 @@
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/engine/contact_record.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
@@ -104,6 +105,7 @@ struct WallContactEvaluation {
     bool stress;
     std::uint32_t wall_number_offset;
     std::vector<double>* growth_force;  // dE_sn/dr per particle while radii grow, else null
+    std::vector<ContactRecord>* record = nullptr;  // each contact, when given (snapshots)
 
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                     contact::ContactHistory& history) const {
@@ -142,6 +144,22 @@ struct WallContactEvaluation {
             const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
+        }
+        if (record) {
+            ContactRecord c;
+            c.first = i;
+            c.second = wall_number_offset + w;
+            c.wall = static_cast<std::int32_t>(c.second);
+            c.branch = n_pw * (ri - point.overlap);  // to the wall's surface
+            c.normal = n_pw;
+            c.overlap = point.overlap;
+            c.force_on_i = r.force_on_i;
+            c.normal_force = r.normal_force;
+            c.tangential_force = norm(r.force_on_i + n_pw * r.normal_force);
+            const double limit = table(p.material[i], wall.material).friction * r.normal_force;
+            c.sliding = r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
+                                                         limit * (1.0 - coulomb_limit_tolerance));
+            record->push_back(c);
         }
     }
 };
@@ -230,15 +248,19 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
 template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
                  ContactTally& tally, DashpotSums* dashpots, bool stress,
-                 std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr) {
+                 std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr,
+                 std::vector<ContactRecord>* record = nullptr) {
     const std::size_t n = set.walls.size();
     set.force.assign(n, {});
     set.dashpot.assign(n, {});
     set.stiffness.assign(n, 0.0);
     set.contact_count.assign(n, 0);
     auto& contacts = set.contacts;
-    const WallContactEvaluation<Table, Wall> evaluate{
-        table, p, set, time_step, tally, dashpots, stress, wall_number_offset, growth_force};
+    const WallContactEvaluation<Table, Wall> evaluate{table,  p,
+                                                      set,    time_step,
+                                                      tally,  dashpots,
+                                                      stress, wall_number_offset,
+                                                      growth_force, record};
     if constexpr (boundary::MultiContactWall<Wall>) {
         FeatureRunScratch scratch;
         for (std::size_t begin = 0; begin < contacts.size();) {

@@ -165,15 +165,31 @@ contact::MaterialIndex default_wall_material(std::vector<contact::Material>& mat
     return static_cast<contact::MaterialIndex>(materials.size() - 1);
 }
 
+bool portable_name(const std::string& name) {
+    if (name.empty() || name.front() == '.' || name.size() > 100) return false;
+    for (char c : name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+            return false;
+    return true;
+}
+
+// Wall names head the walls' columns in the stage CSV (wall_<name>_fx, ...) and must be
+// unique among plane, cylinder and mesh walls.
+void check_wall_name(const TableReader& t, const std::string& name, std::set<std::string>& names) {
+    if (!portable_name(name))
+        t.fail("name", "a name of letters, digits, '_', '-' or '.' (it heads CSV columns)",
+               fmt::format("\"{}\"", name));
+    if (!names.insert(name).second)
+        t.fail("name", "a name no other wall has", fmt::format("\"{}\" again", name));
+}
+
 boundary::PlaneWall read_wall(TableReader t, std::size_t index,
                               std::vector<contact::Material>& materials,
                               std::set<std::string>& names) {
     t.accept_only({"name", "point", "normal", "velocity", "material", "servo"});
     boundary::PlaneWall w;
     w.name = t.optional_string("name").value_or(fmt::format("wall{}", index));
-    if (w.name.empty()) t.fail("name", "a non-empty name", "\"\"");
-    if (!names.insert(w.name).second)
-        t.fail("name", "a name no other wall has", fmt::format("\"{}\" again", w.name));
+    check_wall_name(t, w.name, names);
     w.point = t.vector("point", dim::length);
     const Vec3 normal = t.vector("normal", dim::none);
     if (!(norm(normal) > 0.0)) t.fail("normal", "a non-zero vector", "[0, 0, 0]");
@@ -272,13 +288,6 @@ std::variant<CsvSample, GasSample, StateSample> read_sample(
     return c;
 }
 
-bool valid_stage_name(const std::string& name) {
-    if (name.empty() || name.front() == '.' || name.size() > 100) return false;
-    for (char c : name)
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-            return false;
-    return true;
-}
 
 Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
                  const Scenario& scenario) {
@@ -290,7 +299,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
-    if (!valid_stage_name(s.name))
+    if (!portable_name(s.name))
         t.fail("name", "a file-name-safe name (letters, digits, '_', '-', '.')",
                fmt::format("\"{}\"", s.name));
     // "sample-<stage>.csv" holds a stage's final particles, so no stage may be named so.
@@ -421,9 +430,7 @@ Scenario read_scenario(const std::filesystem::path& file,
         const auto material = t.has("material") ? material_index(t, "material", s.materials)
                                                 : default_wall_material(s.materials);
         s.cylinders.push_back(read_cylinder(t, material));
-        if (!wall_names.insert(s.cylinders.back().name).second)
-            t.fail("name", "a name no other wall has",
-                   fmt::format("\"{}\" again", s.cylinders.back().name));
+        check_wall_name(t, s.cylinders.back().name, wall_names);
     }
 
     for (auto& t : root.array_of_tables("meshes")) {
@@ -432,9 +439,7 @@ Scenario read_scenario(const std::filesystem::path& file,
         const auto material = t.has("material") ? material_index(t, "material", s.materials)
                                                 : default_wall_material(s.materials);
         s.meshes.push_back(read_mesh_wall(t, file.parent_path(), material));
-        if (!wall_names.insert(s.meshes.back().name).second)
-            t.fail("name", "a name no other wall has",
-                   fmt::format("\"{}\" again", s.meshes.back().name));
+        check_wall_name(t, s.meshes.back().name, wall_names);
     }
 
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);

@@ -13,6 +13,7 @@ SeriesRow SeriesRow::of(const engine::Simulation& sim) {
     row.observation = sim.observation();
     row.ledger = sim.ledger();
     row.work_split = sim.work_split();
+    row.walls = sim.wall_readings();
     const ContactColumns contacts = ContactColumns::of(sim);
     const analysis::Fabric all = analysis::fabric(contacts.normal);
     const analysis::Fabric sliding = analysis::sliding_fabric(contacts.set(false));

@@ -4,6 +4,7 @@
 // consolidation trial are kept in memory and written only if the trial is accepted, by which
 // time the simulation has moved on.
 #include <array>
+#include <vector>
 
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/energy/work_split.hpp"
@@ -25,6 +26,7 @@ struct SeriesRow {
     // of the contact counts, and of the frictional dissipation of the per-contact ledger.
     double rose_cv = 0.0;
     double rose_cv_dissipation = 0.0;
+    std::vector<engine::WallReading> walls;  // every wall, as engine::Simulation lists them
 
     // The present state of `sim` (its last step must have been observed). The fabric is that
     // of the contact normals of engine::contact_snapshot (paper 002, eq 38); the roses bin

@@ -19,6 +19,7 @@ SeriesLayout SeriesLayout::of(const engine::Simulation& sim, Protocol protocol) 
     // Only the cell books the split; a fully periodic box is the one that can be a cell.
     layout.work_split = box && box->periodic[0] && box->periodic[1] && box->periodic[2];
     layout.earth_pressure = layout.stress && protocol == Protocol::oedometer;
+    for (const engine::WallReading& w : sim.wall_readings()) layout.walls.push_back(w.name);
     const ParticleStore& p = sim.particles();
     if (p.size() == 0) return layout;
     std::vector<double> diameters(p.size());
@@ -63,6 +64,9 @@ std::vector<std::string> StageSeriesCsv::columns(const SeriesLayout& layout) {
     if (layout.stress) c.insert(c.end(), {"gamma_xy", "gamma_xz", "gamma_yz"});
     // The strains above are the stage's own; these run from the first stage on.
     if (layout.stress) c.insert(c.end(), {"axial_strain_cumulative", "eps_v_cumulative"});
+    for (const std::string& wall : layout.walls)
+        for (const char* part : {"fx", "fy", "fz", "stress", "area", "position", "contacts"})
+            c.push_back(fmt::format("wall_{}_{}", wall, part));
     return c;
 }
 
@@ -111,6 +115,9 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
         fmt::format_to(out, ",{},{},{}", e.shear.x, e.shear.y, e.shear.z);
         fmt::format_to(out, ",{},{}", o.strain.normal.z, o.strain.volumetric());
     }
+    for (const engine::WallReading& w : r.walls)
+        fmt::format_to(out, ",{},{},{},{},{},{},{}", w.force.x, w.force.y, w.force.z, w.stress,
+                       w.area, w.position, w.contacts);
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
     written_.push_back(r);

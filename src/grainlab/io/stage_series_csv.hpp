@@ -15,6 +15,9 @@
 //   gamma_xy,gamma_xz,gamma_yz   the cell's shear strains from the stage's first row
 //   axial_strain_cumulative,     axial and volumetric strain since the first stage, where
 //   eps_v_cumulative             there is a volume
+//   wall_<name>_fx,_fy,_fz,      per wall: the force it exerts on the particles (N), the
+//   _stress,_area,_position,     compressive stress its servo sees (Pa) over the area it
+//   _contacts                    uses (m2), its position (m) and its particle contacts
 // Numbers are written in the shortest form that reads back to the same double.
 #include <cstddef>
 #include <filesystem>
@@ -35,6 +38,7 @@ struct SeriesLayout {
     bool earth_pressure = false;    // K0
     double d50 = 0.0;               // m, median diameter of the grading by mass
     double particle_density = 0.0;  // kg/m3, mass-weighted mean
+    std::vector<std::string> walls;  // names of the walls, whose columns close the row
 
     // For a stage of `protocol` run on `sim` (its particles as they are when it starts).
     static SeriesLayout of(const engine::Simulation& sim, Protocol protocol);

@@ -14,14 +14,18 @@ void write_vtk_contacts(std::ostream& out, const ParticleStore& p,
     std::vector<Vec3> points, normals, forces;
     std::vector<ParticleId> ids;
     std::vector<double> normal_force, tangential_force, overlap;
-    std::vector<std::uint8_t> sliding;
+    std::vector<std::uint8_t> sliding, wall_contact;
+    std::vector<std::int32_t> wall_number;
     points.reserve(2 * n);
     ids.reserve(2 * n);
     for (const engine::ContactRecord& c : contacts) {
         points.push_back(p.position[c.first]);
         points.push_back(p.position[c.first] + c.branch);
         ids.push_back(p.id[c.first]);
-        ids.push_back(p.id[c.second]);
+        // A wall contact's second point lies on the wall: it carries the particle's id.
+        ids.push_back(c.wall < 0 ? p.id[c.second] : p.id[c.first]);
+        wall_contact.push_back(c.wall < 0 ? 0 : 1);
+        wall_number.push_back(c.wall);
         normals.push_back(c.normal);
         forces.push_back(c.force_on_i);
         normal_force.push_back(c.normal_force);
@@ -43,6 +47,8 @@ void write_vtk_contacts(std::ostream& out, const ParticleStore& p,
     vtk::data_array(text, "force", forces);
     vtk::data_array<double>(text, "overlap", overlap);
     vtk::data_array<std::uint8_t>(text, "sliding", sliding);
+    vtk::data_array<std::uint8_t>(text, "wall_contact", wall_contact);
+    vtk::data_array<std::int32_t>(text, "wall", wall_number);
     fmt::format_to(std::back_inserter(text), "</CellData>\n<Points>\n");
     vtk::data_array(text, "position", points);
     fmt::format_to(std::back_inserter(text), "</Points>\n<Lines>\n");

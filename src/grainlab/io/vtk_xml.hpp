@@ -25,6 +25,8 @@ constexpr const char* type_name() {
         return "UInt16";
     else if constexpr (std::same_as<T, std::uint32_t>)
         return "UInt32";
+    else if constexpr (std::same_as<T, std::int32_t>)
+        return "Int32";
     else if constexpr (std::same_as<T, std::int64_t>)
         return "Int64";
     else

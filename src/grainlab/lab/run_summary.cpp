@@ -86,7 +86,7 @@ void RunSummary::add_stage(const StageResult& r) {
                   {"energy_error_rel", balance.relative()},
                   {"energy_error_stage", balance.error},
                   {"energy_error_rel_cumulative", energy::cumulative_relative_error(r.ledger)},
-                  {"contacts", o.contacts},
+                  {"contacts", o.contacts},  // particle pairs (wall contacts apart, below)
                   {"Z", o.coordination},
                   {"Zm", o.mechanical_coordination},
                   {"sliding_fraction", o.sliding_fraction}};
@@ -96,6 +96,21 @@ void RunSummary::add_stage(const StageResult& r) {
         stage["eta"] = analysis::stress_ratio(o.stress);
         stage["void_ratio"] = o.void_ratio;
         stage["porosity"] = o.void_ratio / (1.0 + o.void_ratio);
+    }
+    if (!r.walls.empty()) {
+        std::size_t wall_contacts = 0;
+        json walls = json::array();
+        for (const engine::WallReading& w : r.walls) {
+            wall_contacts += w.contacts;
+            walls.push_back({{"name", w.name},
+                             {"contacts", w.contacts},
+                             {"force", {w.force.x, w.force.y, w.force.z}},
+                             {"stress", w.stress},
+                             {"area", w.area},
+                             {"position", w.position}});
+        }
+        stage["wall_contacts"] = wall_contacts;
+        stage["walls"] = walls;
     }
     if (!r.results.empty()) stage["results"] = r.results;
     stages_.push_back(stage);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <istream>
 #include <ostream>
 
@@ -13,14 +14,15 @@
 namespace grainlab::lab {
 namespace {
 
-constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '3'};
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '4'};
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
 // this size stops the build until it is (the Observation is checked where its fields are
 // listed, engine/observation_fields.hpp).
 static_assert(sizeof(io::SeriesRow) == 16 + sizeof(engine::Observation) +
                                            sizeof(energy::EnergyLedger) +
-                                           sizeof(energy::WorkSplit) + 16 + 6 * 8 + 16,
+                                           sizeof(energy::WorkSplit) + 16 + 6 * 8 + 16 +
+                                           sizeof(std::vector<engine::WallReading>),
               "list the new SeriesRow field in visit_row");
 
 struct Writer {
@@ -54,6 +56,11 @@ void visit_row(Io& io, Row& r) {
     io(r.fabric_sliding);
     io(r.rose_cv);
     io(r.rose_cv_dissipation);
+    // Only a test in a periodic cell without walls is resumed mid-stage
+    // (resumable_mid_stage), so its rows hold no wall; the count says so.
+    std::uint64_t walls = r.walls.size();
+    io(walls);
+    if (walls != 0) throw InputError("a progress record with walls cannot be resumed");
 }
 
 // A rose diagram's bins field by field (the plane is known from its place).

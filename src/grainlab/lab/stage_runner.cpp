@@ -136,6 +136,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     r.damping = sim.settings().damping;
     r.gravity = sim.settings().gravity;
     r.observation = sim.observation();
+    r.walls = sim.wall_readings();
     r.rows = series.rows();
     return r;
 }

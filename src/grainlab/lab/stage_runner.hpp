@@ -32,6 +32,7 @@ struct StageResult {
     Vec3 gravity;
     energy::EnergyLedger ledger;              // at the last step (cumulative since the start)
     engine::Observation observation;          // at the last step
+    std::vector<engine::WallReading> walls;   // at the last step
     std::size_t rows = 0;
     nlohmann::ordered_json results = nlohmann::ordered_json::object();  // stage-specific
 };

@@ -59,7 +59,10 @@ void VtkSnapshots::take(const engine::Simulation& sim) {
     }
     {
         io::AtomicFile file(folder_ / contacts);
-        io::write_vtk_contacts(file.stream(), sim.particles(), engine::contact_snapshot(sim));
+        std::vector<engine::ContactRecord> contacts = engine::contact_snapshot(sim);
+        const std::vector<engine::ContactRecord> walls = engine::wall_contact_snapshot(sim);
+        contacts.insert(contacts.end(), walls.begin(), walls.end());
+        io::write_vtk_contacts(file.stream(), sim.particles(), contacts);
         file.commit();
     }
     collection_.add(sim.time(), {particles, contacts});
