@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,7 +54,13 @@ TEST(ScenarioBoundaries, PeriodicCellConsolidatesAndShears) {
     EXPECT_NEAR(sheared.at("sxx") / 5e5, 1.0, 0.01);
     EXPECT_NEAR(sheared.at("syy") / 5e5, 1.0, 0.01);
     EXPECT_GT(sheared.at("szz"), 1.1 * 5e5);  // a deviator
-    EXPECT_GT(sheared.at("eps_z"), 0.015);            // 0.5 /s over 40,000 steps
+    // The stage's own strain: 0.5 /s over its 40,000 steps (natural strain at a constant
+    // natural strain rate), from 0 at its first row.
+    std::ifstream summary_file(out / "summary.json");
+    const auto summary = nlohmann::json::parse(summary_file);
+    const double shear_time = summary.at("stages").at(1).at("time").get<double>();
+    EXPECT_NEAR(sheared.at("eps_z") / (0.5 * shear_time), 1.0, 1e-6);  // -ln(1 - r dt) per step
+    EXPECT_GT(sheared.at("axial_strain_cumulative"), sheared.at("eps_z"));  // and the consolidation's
     EXPECT_GT(sheared.at("W_boundary"), consolidated.at("W_boundary"));
     fs::remove_all(out);
 }

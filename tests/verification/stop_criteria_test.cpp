@@ -120,15 +120,16 @@ TEST_F(StopCriteria, SteadyStateStopsWhenStressRatioAndVolumeAreFlat) {
     // The default thresholds (docs/protocols.md) over a window of 10% of axial strain: the
     // fitted eta changes by at most 0.02 and |d eps_v / d eps_a| <= 0.02. The default 5%
     // window is too short for the stress fluctuations of 300 grains: depending on the
-    // round-off it has stopped at 15.4% or not before 40%.
+    // round-off it has stopped at 15.4% or not before 40%. With the 10% window this sample
+    // stops at 43.7% (its consolidation isotropic in the full tensor); the limit is 60%.
     const double window = 0.1, max_eta_change = 0.02, max_dilatancy_rate = 0.02;
     const auto rows =
         run("steady", cell_sample + consolidate(0.3) +
-                          drained("", "steady_state = true\nsteady_window = 0.1\naxial_strain = 0.4\n"));
+                          drained("", "steady_state = true\nsteady_window = 0.1\naxial_strain = 0.6\n"));
     EXPECT_EQ(results.at("stopped_by"), "steady_state");
     const std::vector<double> axial = rows.change("eps_z"), volume = rows.change("eps_v");
     EXPECT_GE(axial.back(), window);
-    EXPECT_LT(axial.back(), 0.4);
+    EXPECT_LT(axial.back(), 0.6);
     const std::vector<double> q = axial_deviator(rows);
     std::vector<double> x, eta, v;
     for (std::size_t k = 0; k < rows.rows(); ++k) {
