@@ -71,6 +71,7 @@ set_source_files_properties(src/grainlab/report/report_command.cpp PROPERTIES CO
 install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 install(FILES share/grainlab/report_runs.py share/grainlab/report_critical_state.py
+              share/grainlab/report_roses.py share/grainlab/report_tables.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 
 enable_testing()

@@ -41,7 +41,9 @@ plt = None  # matplotlib.pyplot, imported once the arguments are known to be goo
 
 # The modules next to this script (Python puts the script's folder first on the path).
 from report_critical_state import REFERENCE_PRESSURE, critical_state  # noqa: E402
+from report_roses import figure_rose, rose_files  # noqa: E402
 from report_runs import BadInput, Series, read_run, run_labels  # noqa: E402
+from report_tables import stage_table, table_html  # noqa: E402
 
 
 def import_pyplot():
@@ -57,7 +59,19 @@ def import_pyplot():
 DPI = 100
 FIGURE_SIZE = (6.4, 3.3)
 LEDGER_TERMS = ["W_boundary", "W_gravity", "E_kin_t", "E_kin_r", "E_strain_n", "E_strain_t",
-                "E_friction", "E_damp_local", "E_damp_viscous", "E_damp_contact"]
+                "E_friction", "E_damp_local", "E_damp_viscous", "E_damp_contact", "W_growth",
+                "E_removed", "W_tangential_stiffness"]
+# The ledger in words, in two groups of their own scale: what goes in and is dissipated
+# (cumulative in the stage), and what is stored (states).
+FLOW_TERMS = [("W_boundary", "work of the boundaries"), ("W_gravity", "work of gravity"),
+              ("W_growth", "work of radius growth"),
+              ("W_tangential_stiffness", "work of the tangential stiffening (total form)"),
+              ("E_friction", "frictional dissipation"), ("E_damp_local", "local damping"),
+              ("E_damp_viscous", "viscous damping"), ("E_damp_contact", "contact dashpots"),
+              ("E_removed", "removed with particles")]
+STORED_TERMS = [("E_strain_n", "normal strain energy"),
+                ("E_strain_t", "tangential strain energy"),
+                ("E_kin_t", "kinetic energy, translation"), ("E_kin_r", "kinetic energy, rotation")]
 # Where |W_boundary| is below this fraction of its largest value the error is not divided by
 # it (it starts at zero), paper 002 Fig 5.
 ERROR_DENOMINATOR_FLOOR = 1e-3
@@ -69,10 +83,19 @@ LINE_STYLES = ["-", "--", ":", "-."]
 # Figures. Each takes the series of one stage from every run ([(label, Series)]) and returns a
 # matplotlib figure, or a string saying why there is nothing to draw.
 
+def isotropic(s):
+    """A stage that strains the sample without shearing it (a consolidation, an isotropic
+    test): its deviatoric strain stays small against its volumetric strain."""
+    if not (s.has("eps_q") and s.has("eps_v")):
+        return False
+    return np.nanmax(np.abs(s["eps_q"])) < 0.2 * max(np.nanmax(np.abs(s["eps_v"])), 1e-300)
+
+
 def abscissa(entries):
-    """Axial strain in % where every run has it (and it moves), else time; both from the
-    start of the stage (the columns count from the start of the run)."""
-    if all(s.has("axial_strain") and np.ptp(s["axial_strain"]) > 0 for _, s in entries):
+    """Axial strain in % where every run has it (and it moves) and the stage shears, else
+    time; both from the start of the stage."""
+    if all(s.has("axial_strain") and np.ptp(s["axial_strain"]) > 0 and not isotropic(s)
+           for _, s in entries):
         return "axial_strain", "axial strain ε_a in the stage (%)", 100.0
     return "time", "time in the stage (s)", 1.0
 
@@ -146,8 +169,8 @@ def panels(rows, columns=1, width=FIGURE_SIZE[0], row_height=2.4, sharex=True, *
     height = rows * row_height + 0.9
     fig, axes = plt.subplots(rows, columns, figsize=(width, height), dpi=DPI, squeeze=False,
                              sharex=sharex, subplot_kw=subplot_kw or None)
-    fig.subplots_adjust(left=0.85 / width, right=1 - 0.3 / width, bottom=0.55 / height,
-                        top=1 - 0.35 / height, hspace=0.45 if subplot_kw else 0.12,
+    fig.subplots_adjust(left=1.05 / width, right=1 - 0.3 / width, bottom=0.6 / height,
+                        top=1 - 0.35 / height, hspace=0.45 if subplot_kw else 0.15,
                         wspace=0.35)
     return fig, list(axes.flat)
 
@@ -171,21 +194,49 @@ def figure_volumetric(entries):
     x = abscissa(entries)
     fig, (ax,) = panels(1)
     draw(ax, entries, [("eps_v", "ε_v")], x, y_scale=100.0)
-    ax.set_ylabel("volumetric strain ε_v in the stage (%), compression +")
+    ax.set_ylabel("ε_v in the stage (%)")
     ax.set_xlabel(x[1])
     return fig
 
 
-def figure_energy(entries):
-    terms = [t for t in LEDGER_TERMS
-             if any(s.has(t) and np.abs(stage_values(s, t)).max() > 0 for _, s in entries)]
-    if not terms:
-        return "no energy ledger columns"
-    x = abscissa(entries)
+def figure_compression(entries):
+    """e against p′ on a log axis (the compression curve of an oedometer or isotropic test),
+    over the rows that carry a mean stress (a consolidation's gas phase has none)."""
+    if not any(s.has("void_ratio") and s.has("p") and isotropic(s) for _, s in entries):
+        return "not an isotropic stage (the compression curve e – log p′ is drawn for those)"
     fig, (ax,) = panels(1)
-    draw(ax, entries, [(t, t) for t in terms], x)
-    ax.set_ylabel("energy (J)")
-    ax.set_xlabel(x[1])
+    for r, (label, s) in enumerate(entries):
+        if not (s.has("void_ratio") and s.has("p")):
+            continue
+        loaded = s["p"] > 0
+        ax.semilogx(s["p"][loaded] * 1e-3, s["void_ratio"][loaded], color=f"C{r}",
+                    marker="." if loaded.sum() < 30 else None, label=label)
+    if len(entries) > 1:
+        ax.legend(fontsize="x-small")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.set_xlabel("mean stress p′ (kPa)")
+    ax.set_ylabel("void ratio e")
+    return fig
+
+
+def present(entries, terms):
+    return [(t, name) for t, name in terms
+            if any(s.has(t) and np.abs(stage_values(s, t)).max() > 0 for _, s in entries)]
+
+
+def figure_energy(entries):
+    flows, stored = present(entries, FLOW_TERMS), present(entries, STORED_TERMS)
+    if not flows and not stored:
+        return "no energy ledger columns (or every term is zero)"
+    x = abscissa(entries)
+    fig, axes = panels(int(bool(flows)) + int(bool(stored)), row_height=2.6)
+    if flows:
+        draw(axes[0], entries, flows, x)
+        axes[0].set_ylabel("in the stage (J)")
+    if stored:
+        draw(axes[-1], entries, stored, x)
+        axes[-1].set_ylabel("stored, kinetic (J)")
+    axes[-1].set_xlabel(x[1])
     return fig
 
 
@@ -214,8 +265,10 @@ def figure_energy_error(entries):
         plt.close(fig)
         return "the ledger terms are all zero: no energy balance to check"
     uses_boundary = all(s.has("W_boundary") and np.ptp(s["W_boundary"]) > 0 for _, s in entries)
-    ax.set_ylabel("energy_error (% of " +
-                  ("W_boundary)" if uses_boundary else "the largest ledger term)"))
+    ax.set_ylabel("balance error (%)")
+    ax.set_title("energy error of the stage, % of " +
+                 ("its boundary work" if uses_boundary else "the largest ledger term"),
+                 fontsize="small")
     ax.set_xlabel(x[1])
     return fig
 
@@ -305,8 +358,12 @@ def figure_work_equations(entries):
     if not any(s.has("W_modified_cam_clay") for _, s in entries):
         return "no work equations (<stage>_work.csv)"
     x = shear_abscissa(entries)
-    differences = [(f"{c}_minus_friction", legend) for c, legend in WORK_EQUATIONS]
-    for column, _ in WORK_EQUATIONS:
+    # The lower panel: how far each work equation's prediction of the dissipation is from the
+    # frictional dissipation (paper 002 Fig 16). dΨ2 is a free energy, not a prediction of the
+    # dissipation: its difference from E_f would read as an error it is not, so it is left out.
+    predictions = [(c, legend) for c, legend in WORK_EQUATIONS if c != "W_free_energy"]
+    differences = [(f"{c}_minus_friction", legend) for c, legend in predictions]
+    for column, _ in predictions:
         entries = with_column(entries, f"{column}_minus_friction",
                               lambda s, c=column: s[c] - s["E_friction"]
                               if s.has(c) and s.has("E_friction") else None)
@@ -336,8 +393,9 @@ def figure_dilatancy(entries):
 
 WORK_FIGURES = [
     ("work-equations", figure_work_equations,
-     "Work equations against deviatoric strain and their differences from the frictional "
-     "dissipation (paper 002 Figs 15, 16)"),
+     "Work equations against deviatoric strain (top) and, for those that predict the "
+     "dissipation, their difference from the frictional dissipation E_f (bottom; paper 002 "
+     "Figs 15, 16)"),
     ("dilatancy", figure_dilatancy,
      "Plastic dilatancy D^p with the Cam Clay flow rule M − η, rate of frictional dissipation "
      "and D^p + η (paper 002 Fig 14)"),
@@ -346,10 +404,17 @@ WORK_FIGURES = [
 
 FIGURES = [
     ("stress", figure_stress, "Stress ratio η = q/p′ and deviator stress q (paper 002 Fig 3a)"),
-    ("volumetric", figure_volumetric, "Volumetric strain ε_v (paper 002 Fig 3b)"),
-    ("energy", figure_energy, "Energy ledger terms (paper 002 Fig 6)"),
+    ("volumetric", figure_volumetric,
+     "Volumetric strain ε_v in the stage, compression positive (paper 002 Fig 3b)"),
+    ("compression", figure_compression,
+     "Compression curve: void ratio against the mean stress on a log scale"),
+    ("energy", figure_energy,
+     "Energy ledger in the stage: work done on the sample and what friction and damping "
+     "dissipated (top), stored and kinetic energy (bottom); terms that stay zero are left "
+     "out (paper 002 Fig 6)"),
     ("energy-error", figure_energy_error,
-     "Energy balance error as a percentage of the boundary work (paper 002 Fig 5)"),
+     "Energy balance error of the stage as a percentage of its boundary work (paper 002 "
+     "Fig 5)"),
     ("coordination", figure_coordination,
      "Coordination number Z, mechanical coordination number Z_m and sliding fraction "
      "(paper 002 Fig 4)"),
@@ -358,64 +423,6 @@ FIGURES = [
     ("work", figure_work, "Boundary work, its volumetric and distortional parts and the work "
      "equations, with frictional dissipation (paper 002 Figs 7 and 15)"),
 ]
-
-
-# ---------------------------------------------------------------------------------------------
-# Rose diagrams: <stage>-rose.csv or rose-<stage>.csv with columns plane (xy, xz, yz), bin
-# (0..17, 10 degrees each) and one column per quantity.
-
-ROSE_QUANTITIES = [("friction_dissipation", "frictional dissipation (J), Fig 8"),
-                   ("contacts", "contacts, Fig 10"),
-                   ("mean_normal_force", "mean |F_n| (N), Fig 10"),
-                   ("mean_force_ratio", "mean |F_t|/|F_n|, Fig 11"),
-                   ("sliding_fraction", "sliding fraction, Fig 11")]
-ROSE_PLANES = ["xy", "xz", "yz"]
-# What grainlab run writes (roses/<stage>_end.csv, _peak.csv), then older names.
-ROSE_FILES = [("end", "roses/{stage}_end.csv", "at the end of the stage"),
-              ("peak", "roses/{stage}_peak.csv", "at the peak of q/p′"),
-              ("", "{stage}-rose.csv", ""), ("", "rose-{stage}.csv", "")]
-
-
-def rose_files(run, stage):
-    """[(figure suffix, path, when)] of the stage's rose diagrams in the run folder."""
-    found, suffixes = [], set()
-    for suffix, pattern, when in ROSE_FILES:
-        path = run.folder / pattern.format(stage=stage)
-        if path.is_file() and suffix not in suffixes:
-            found.append((suffix, path, when))
-            suffixes.add(suffix)
-    return found
-
-
-def read_rose(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
-    table = {}
-    for row in rows:
-        plane, k = row.get("plane", "").strip(), int(float(row["bin"]))
-        for column, _ in ROSE_QUANTITIES:
-            if row.get(column) not in (None, ""):
-                table.setdefault(column, {}).setdefault(plane, {})[k] = float(row[column])
-    return table
-
-
-def figure_rose(path):
-    table = read_rose(path)
-    quantities = [(c, legend) for c, legend in ROSE_QUANTITIES if c in table]
-    if not quantities:
-        return f"{path.name}: none of the columns {', '.join(c for c, _ in ROSE_QUANTITIES)}"
-    fig, axes = panels(len(quantities), 3, width=7.5, sharex=False, projection="polar")
-    width = math.pi / 18
-    for k, (column, legend) in enumerate(quantities):
-        for ax, plane in zip(axes[3 * k:3 * k + 3], ROSE_PLANES):
-            bins = table[column].get(plane, {})
-            theta = np.array([(k + 0.5) * width for k in bins] * 2)
-            theta[len(bins):] += math.pi  # a direction and its opposite: the rose is symmetric
-            ax.bar(theta, list(bins.values()) * 2, width=width, color="C0", edgecolor="k",
-                   linewidth=0.3)
-            ax.set_title(f"{plane[0]}–{plane[1]}: {legend}", fontsize="small")
-            ax.set_yticklabels([])
-    return fig
 
 
 def figure_critical_state(result):
@@ -488,7 +495,7 @@ def render_stage(runs, stage, figure_dir, notes):
         figures.append(save(fig, figure_dir / f"{stage}-{key}.png", stage, caption))
     for index, run in enumerate(runs):
         for suffix, path, when in rose_files(run, stage):
-            fig = figure_rose(path)
+            fig = figure_rose(plt, path, DPI)
             name = f"{stage}-rose" + (f"-{suffix}" if suffix else "") + \
                 ("" if len(runs) == 1 else f"-{index + 1}")
             if isinstance(fig, str):
@@ -501,34 +508,6 @@ def render_stage(runs, stage, figure_dir, notes):
         notes.append(f"rose diagrams: no roses/{stage}_end.csv in the run folder (written by "
                      "shearing protocol stages)")
     return figures
-
-
-def table_html(rows):
-    cells = "".join(f"<tr><th>{html.escape(str(k))}</th><td>{html.escape(format_value(v))}"
-                    "</td></tr>" for k, v in rows)
-    return f"<table>{cells}</table>"
-
-
-def format_value(v):
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    if isinstance(v, (dict, list)):
-        return json.dumps(v)
-    return str(v)
-
-
-SUMMARY_KEYS = ["steps", "rows", "Z", "Zm", "sliding_fraction", "p", "q", "eta", "void_ratio",
-                "energy_error_rel", "energy_error_stage", "energy_error_rel_cumulative"]
-
-
-def stage_table(run, stage):
-    entry = run.results.get(stage)
-    if entry is None:
-        return f"<p class=note>{html.escape(run.label)}: stage not in summary.json " \
-               "(it did not finish).</p>"
-    rows = [(k, entry[k]) for k in SUMMARY_KEYS if k in entry]
-    rows += [(f"results.{k}", v) for k, v in entry.get("results", {}).items()]
-    return f"<h4>{html.escape(run.label)}</h4>" + table_html(rows)
 
 
 def figure_html(fig):

@@ -153,9 +153,19 @@ class Report : public grainlab::testing::ScratchDirTest {
 
 TEST_F(Report, RunEndsWithAReportOfEveryStage) {
     run_tiny("dense", "500 kPa", "");
-    expect_figures("dense", {"consolidate", "shear"});
+    const auto curves = expect_figures("dense", {"consolidate", "shear"});
     EXPECT_FALSE(manifest("dense").at("partial").get<bool>());
     const std::string html = slurp(dir_ / "dense/report.html");
+    // The isotropic stage has its compression curve, e against log p', the shear none.
+    EXPECT_EQ(curves.count("consolidate-compression.png"), 1u);
+    EXPECT_EQ(curves.count("shear-compression.png"), 0u);
+    // Energy in two panels: work and dissipation, stored and kinetic energy.
+    EXPECT_GE(curves.at("shear-energy.png"), 4);
+    // Tables with names and units, not JSON.
+    EXPECT_EQ(html.find("&quot;"), std::string::npos);
+    EXPECT_NE(html.find("<th>mean stress p′ (kPa)</th>"), std::string::npos);
+    EXPECT_NE(html.find("<th>energy balance error of the stage, relative</th>"),
+              std::string::npos);
     EXPECT_EQ(html.find("Partial results"), std::string::npos);
     // The run writes the fabric columns, so they are drawn; data it does not write yet are
     // named as absent.
@@ -328,7 +338,9 @@ TEST_F(Report, DrawsFabricWorkAndRoseDiagramsWhereTheRunHasThem) {
     }
     EXPECT_EQ(figures["shear-rose-end.png"].at("curves"), 5 * 3 * 36);
     EXPECT_EQ(figures["shear-rose-peak.png"].at("curves"), 5 * 3 * 36);
-    EXPECT_EQ(figures["shear-work-equations.png"].at("curves"), 7 + 6);
+    // Six work equations and E_f above; below, the five that predict the dissipation less
+    // E_f (dPsi2 is a free energy, not such a prediction).
+    EXPECT_EQ(figures["shear-work-equations.png"].at("curves"), 7 + 5);
     EXPECT_EQ(figures["shear-dilatancy.png"].at("curves"), 4);
     for (const auto& [name, f] : figures) EXPECT_GT(f.at("colours").get<int>(), 2) << name;
     // No stresses in this series: said, not drawn.
