@@ -135,6 +135,9 @@ def draw(ax, entries, quantities, x, y_scale=1.0):
         add_legend(ax, [label for label, _ in entries],
                    {k: quantities[k][1] for k in sorted(drawn)})
     ax.grid(True, alpha=0.3)
+    # Short tick labels (a power of ten above the axis), so that the axis label stays inside
+    # the figure's margin.
+    ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
     return drawn
 
 
@@ -361,8 +364,9 @@ def figure_work_equations(entries):
     # The lower panel: how far each work equation's prediction of the dissipation is from the
     # frictional dissipation (paper 002 Fig 16). dΨ2 is a free energy, not a prediction of the
     # dissipation: its difference from E_f would read as an error it is not, so it is left out.
+    # (Listed all the same, its column left absent, so each equation keeps its colour.)
     predictions = [(c, legend) for c, legend in WORK_EQUATIONS if c != "W_free_energy"]
-    differences = [(f"{c}_minus_friction", legend) for c, legend in predictions]
+    differences = [(f"{c}_minus_friction", legend) for c, legend in WORK_EQUATIONS]
     for column, _ in predictions:
         entries = with_column(entries, f"{column}_minus_friction",
                               lambda s, c=column: s[c] - s["E_friction"]
