@@ -62,6 +62,20 @@ inline std::string servo_wall_cube(const std::string& side = "12 mm",
     return walls;
 }
 
+// One steel sphere (the sample "ball.csv" the test writes) above a floor wall "floor" at z = 0,
+// linear law (kn = ks = 1e6 N/m per body), gravity -9.81 m/s2 along z, a step of 2 us, local
+// damping `local_damping` (none at 0); the stages follow.
+inline std::string steel_ball_over_floor(double local_damping) {
+    return std::string("\n[simulation]\nlaw = \"linear\"\ntime_step = \"2e-6 s\"\n"
+                       "gravity = [0, 0, -9.81]\n") +
+           (local_damping > 0.0 ? "[damping]\nlocal = " + std::to_string(local_damping) + "\n"
+                                : std::string()) +
+           "[[materials]]\nname = \"steel\"\ndensity = 7800\nfriction = 0.3\n"
+           "normal_stiffness = \"1e6 N/m\"\nshear_stiffness = \"1e6 N/m\"\n"
+           "[[walls]]\nname = \"floor\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\n"
+           "[sample]\ncsv = \"ball.csv\"\n";
+}
+
 // Runs `grainlab ARGS` in `dir` with stderr to `dir/log`; returns the exit status.
 inline int run_grainlab(const std::filesystem::path& dir, const std::string& args,
                         const std::string& log) {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "grainlab/engine/simulation.hpp"
 #include "support/law_param.hpp"
@@ -59,22 +60,33 @@ double violent_relaxation_error(LawKind law, double step_fraction) {
     return std::abs(sim.ledger().error()) / sim.ledger().largest_term();
 }
 
-class EnergyBalance : public ::testing::TestWithParam<LawKind> {};
-
-TEST_P(EnergyBalance, DensePackingRelaxingUnderLocalDamping) {
-    // Solid fraction 0.66, above random close packing: it jams with a prestress.
+// A dense frictional lattice packing (solid fraction 0.66, above random close packing: it
+// jams with a prestress) settled under local damping 0.7 for `steps` steps.
+std::unique_ptr<engine::Simulation> settled_dense_packing(LawKind law, int cells_per_side,
+                                                          int steps,
+                                                          contact::TangentialForm form) {
     testing::LatticeSpec spec;
-    spec.cells_per_side = 10;
+    spec.cells_per_side = cells_per_side;
     spec.spacing_ratio = 1.86;
     spec.jitter_ratio = 0.05;
     const auto sample = testing::lattice_sample(spec);
     const std::vector<Material> materials{sand(0.3)};
-    const LawKind law = GetParam();
     engine::SimulationSettings s;
     s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
     s.damping.local_coefficient = 0.7;
-    engine::Simulation sim(sample.particles, materials, law, s, sample.box);
-    for (int k = 0; k < 6000; ++k) sim.step();  // a settled, prestressed frictional packing
+    s.tangential_form = form;
+    auto sim = std::make_unique<engine::Simulation>(sample.particles, materials, law, s,
+                                                    sample.box);
+    for (int k = 0; k < steps; ++k) sim->step();
+    return sim;
+}
+
+class EnergyBalance : public ::testing::TestWithParam<LawKind> {};
+
+TEST_P(EnergyBalance, DensePackingRelaxingUnderLocalDamping) {
+    const auto settled =
+        settled_dense_packing(GetParam(), 10, 6000, contact::TangentialForm::incremental);
+    engine::Simulation& sim = *settled;
     // A small isotropic strain increment (1e-5), then relaxation with the ledger checked.
     for (auto& x : sim.particles().position) x *= 1.0 - 1e-5;
     sim.reset_ledger();
@@ -123,24 +135,13 @@ INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance, testing::both_laws, testing::L
 class TangentialFormBalance : public ::testing::TestWithParam<contact::TangentialForm> {};
 
 TEST_P(TangentialFormBalance, ShearedPackingClosesTheLedger) {
-    testing::LatticeSpec spec;
-    spec.cells_per_side = 8;
-    spec.spacing_ratio = 1.86;
-    spec.jitter_ratio = 0.05;
-    const auto sample = testing::lattice_sample(spec);
-    const std::vector<Material> materials{sand(0.3)};
-    engine::SimulationSettings s;
-    s.time_step =
-        0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials, sample.particles).stable;
-    s.damping.local_coefficient = 0.7;
-    s.tangential_form = GetParam();
-    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
-    for (int k = 0; k < 4000; ++k) sim.step();
+    const auto settled = settled_dense_packing(LawKind::hertz_mindlin, 8, 4000, GetParam());
+    engine::Simulation& sim = *settled;
     sim.set_damping({.local_coefficient = 0.1});
     sim.reset_ledger();
     boundary::CellLoading shear;
     const int steps = 3000;
-    shear.shear_rate = {0.01 / (steps * s.time_step), 0.0, 0.0};
+    shear.shear_rate = {0.01 / (steps * sim.settings().time_step), 0.0, 0.0};
     sim.set_cell_loading(shear);
     double worst = worst_balance(sim, steps);
     shear.shear_rate = -shear.shear_rate;

@@ -65,23 +65,7 @@ local = 0
 // first half kick), gravity does no more work, and the balance is the first stage's.
 TEST_F(StageBodyForces, GravitySwitchedOffBetweenStages) {
     write("ball.csv", "x,y,z,r,vx,vy,vz\n0,0,0.5,0.001,0.1,0,2\n");
-    const std::string scenario = R"(
-[simulation]
-law = "linear"
-time_step = "2e-6 s"
-gravity = [0, 0, -9.81]
-[[materials]]
-name = "steel"
-density = 7800
-friction = 0.3
-normal_stiffness = "1e6 N/m"
-shear_stiffness = "1e6 N/m"
-[[walls]]
-name = "floor"
-point = [0, 0, 0]
-normal = [0, 0, 1]
-[sample]
-csv = "ball.csv"
+    const std::string scenario = grainlab::testing::steel_ball_over_floor(0.0) + R"(
 [[stages]]
 name = "rise"
 steps = 1000

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "grainlab/io/particle_csv.hpp"
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace {
@@ -278,25 +279,7 @@ TEST_F(VtkOutput, SnapshotsReadBackByVtkMatchTheRunsOtherOutputs) {
 // the floor's surface, marked as a wall contact of wall 0, carrying the sphere's weight.
 TEST_F(VtkOutput, WallContactsAreInTheContactNetwork) {
     write("ball.csv", "x,y,z,r\n0,0,0.001,0.001\n");
-    write("ball.toml", R"(
-[simulation]
-law = "linear"
-time_step = "2e-6 s"
-gravity = [0, 0, -9.81]
-[damping]
-local = 0.7
-[[materials]]
-name = "steel"
-density = 7800
-friction = 0.3
-normal_stiffness = "1e6 N/m"
-shear_stiffness = "1e6 N/m"
-[[walls]]
-name = "floor"
-point = [0, 0, 0]
-normal = [0, 0, 1]
-[sample]
-csv = "ball.csv"
+    write("ball.toml", grainlab::testing::steel_ball_over_floor(0.7) + R"(
 [[stages]]
 name = "settle"
 steps = 20000

@@ -34,25 +34,7 @@ class WallSeries : public grainlab::testing::ScratchDirTest {
 
 TEST_F(WallSeries, SphereAtRestOnAFloorWeighsOnIt) {
     write("ball.csv", "x,y,z,r\n0,0,0.001,0.001\n");  // touching the floor
-    ASSERT_EQ(run(R"(
-[simulation]
-law = "linear"
-time_step = "2e-6 s"
-gravity = [0, 0, -9.81]
-[damping]
-local = 0.7
-[[materials]]
-name = "steel"
-density = 7800
-friction = 0.3
-normal_stiffness = "1e6 N/m"
-shear_stiffness = "1e6 N/m"
-[[walls]]
-name = "floor"
-point = [0, 0, 0]
-normal = [0, 0, 1]
-[sample]
-csv = "ball.csv"
+    ASSERT_EQ(run(grainlab::testing::steel_ball_over_floor(0.7) + R"(
 [[stages]]
 name = "settle"
 steps = 20000
