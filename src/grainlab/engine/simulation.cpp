@@ -11,6 +11,7 @@
 #include "grainlab/engine/cell_deformation.hpp"
 #include "grainlab/engine/contact_forces.hpp"
 #include "grainlab/engine/integrator.hpp"
+#include "grainlab/engine/servo_area.hpp"
 #include "grainlab/engine/particle_removal.hpp"
 #include "grainlab/neighbor/wall_candidates.hpp"
 
@@ -378,63 +379,10 @@ void Simulation::update_wall_servos() {
             }
         return norm(hi - lo);
     };
-    update_servos(planes_, dt, [&](std::size_t w) { return plane_servo_area(w, g); }, reach_of);
-    update_servos(cylinders_, dt, [&](std::size_t w) { return cylinder_servo_area(w, g); },
+    update_servos(planes_, dt, [&](std::size_t w) { return servo_area(planes_, w, g); }, reach_of);
+    update_servos(cylinders_, dt, [&](std::size_t w) { return servo_area(cylinders_, w, g); },
                   reach_of);
-    update_servos(meshes_, dt, [&](std::size_t w) { return mesh_servo_area(w, g); }, reach_of);
-}
-
-double Simulation::plane_servo_area(std::size_t w, const SampleGeometry& g) const {
-    int sign = 0;
-    const auto axis = aligned_axis(planes_.walls[w].normal, sign);
-    return axis ? g.face_area(*axis).value_or(0.0) : 0.0;
-}
-
-double Simulation::cylinder_servo_area(std::size_t w, const SampleGeometry& g) const {
-    return cylinders_.walls[w].area(g.extent[2].value_or(0.0));
-}
-
-// Paper 000: the target force is the target stress times the area in contact (or the whole
-// mesh with whole_wall_area). A mesh that touches nothing aims at its whole area, so that it
-// approaches the sample at max_speed.
-double Simulation::mesh_servo_area(std::size_t w, const SampleGeometry& g) const {
-    const boundary::MeshWall& m = meshes_.walls[w];
-    if (m.servo.sample_face_area)
-        if (const auto face = m.aligned_face())
-            if (const auto area = g.face_area(face->axis)) return *area;
-    const double touched = w < meshes_.contact_area.size() ? meshes_.contact_area[w] : 0.0;
-    return m.servo.whole_wall_area || touched == 0.0 ? m.total_area() : touched;
-}
-
-std::vector<WallReading> Simulation::wall_readings() const {
-    const SampleGeometry g = geometry();
-    std::vector<WallReading> out;
-    auto read = [&](const auto& set, WallKind kind, auto&& area_of, auto&& position_of) {
-        for (std::size_t w = 0; w < set.walls.size(); ++w) {
-            WallReading r;
-            r.name = set.walls[w].name;
-            r.kind = kind;
-            if (w < set.force.size()) {
-                r.force = set.force[w].force;
-                r.normal_force = set.walls[w].compression_force(set.force[w]);
-            }
-            r.area = area_of(w);
-            r.stress = r.area > 0.0 ? r.normal_force / r.area : 0.0;
-            r.position = position_of(set.walls[w]);
-            r.contacts = w < set.contact_count.size() ? set.contact_count[w] : 0;
-            out.push_back(r);
-        }
-    };
-    read(planes_, WallKind::plane, [&](std::size_t w) { return plane_servo_area(w, g); },
-         [](const boundary::PlaneWall& p) { return dot(p.normal, p.point); });
-    read(cylinders_, WallKind::cylinder, [&](std::size_t w) { return cylinder_servo_area(w, g); },
-         [](const boundary::CylinderWall& c) { return c.radius; });
-    read(meshes_, WallKind::mesh, [&](std::size_t w) { return mesh_servo_area(w, g); },
-         [](const boundary::MeshWall& m) {
-             if (const auto face = m.aligned_face()) return face->position;
-             return dot(m.reference_point(), m.servo_axis);
-         });
-    return out;
+    update_servos(meshes_, dt, [&](std::size_t w) { return servo_area(meshes_, w, g); }, reach_of);
 }
 
 std::vector<Vec3> Simulation::wall_forces() const {

@@ -205,12 +205,6 @@ private:
     void book_cell_work(const Vec3& stretch);
     void rebuild_lists();
     void update_wall_servos();
-    // The area each wall's servo loads: the sample box's face a plane wall closes, the
-    // cylinder's lateral area over the sample height, a mesh's area in contact (paper 000;
-    // the whole mesh, or the face it closes, where its servo says so).
-    double plane_servo_area(std::size_t w, const SampleGeometry& g) const;
-    double cylinder_servo_area(std::size_t w, const SampleGeometry& g) const;
-    double mesh_servo_area(std::size_t w, const SampleGeometry& g) const;
 
     void check_health() const;
     const std::string& wall_name(std::uint32_t wall_number) const;
