@@ -100,8 +100,11 @@ template <TangentialForm Form = TangentialForm::incremental>
     const double slip_energy = dot(mean, trial_spring - new_spring) * compliance;
     double strain_step = dot(mean, new_spring - old_spring) * compliance;
     double stiffness_work = 0.0;
+    // The total form keeps the closed form E_st itself (the next step reads kt_old from it).
+    const double closed_form_energy =
+        Form == TangentialForm::total ? 0.5 * norm2(new_spring) * compliance : 0.0;
     if constexpr (Form == TangentialForm::total) {
-        strain_step = 0.5 * norm2(new_spring) * compliance - history.tangential_strain_energy;
+        strain_step = closed_form_energy - history.tangential_strain_energy;
         // (kt - kt_old) xi_old . xi_new / 2 with xi = -F / kt.
         stiffness_work = 0.5 * (tangential_stiffness - 1.0 / old_compliance) *
                          dot(old_spring, new_spring) * old_compliance * compliance;
@@ -110,9 +113,8 @@ template <TangentialForm Form = TangentialForm::incremental>
     // No tangential stiffness (a frictionless linear law): no spring, no energy.
     const bool no_spring = tangential_stiffness <= 0.0;
     history.tangential_force = select(no_spring, Vec3{}, new_spring);
-    // The total form keeps the closed form itself (the next step reads kt_old from it).
     const double stored = Form == TangentialForm::total
-                              ? 0.5 * norm2(new_spring) * compliance
+                              ? closed_form_energy
                               : history.tangential_strain_energy + strain_step;
     history.tangential_strain_energy = no_spring ? history.tangential_strain_energy : stored;
     return {select(no_spring, Vec3{}, force), select(no_spring, Vec3{}, dashpot),

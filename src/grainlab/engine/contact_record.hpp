@@ -3,6 +3,7 @@
 // a particle pair, or a particle and a wall.
 #include <cstdint>
 
+#include "grainlab/contact/contact_state.hpp"
 #include "grainlab/core/vec3.hpp"
 
 namespace grainlab::engine {
@@ -24,5 +25,27 @@ struct ContactRecord {
 };
 
 inline constexpr double coulomb_limit_tolerance = 1e-9;
+
+// The record of a contact the law has just evaluated (`r`, leaving `history`) between i and
+// j (or wall `wall`, second = its number) with `friction` the pair's coefficient.
+inline ContactRecord contact_record(std::uint32_t first, std::uint32_t second, std::int32_t wall,
+                                    const Vec3& branch, const Vec3& normal, double overlap,
+                                    const contact::ContactResponse& r,
+                                    const contact::ContactHistory& history, double friction) {
+    ContactRecord c;
+    c.first = first;
+    c.second = second;
+    c.wall = wall;
+    c.branch = branch;
+    c.normal = normal;
+    c.overlap = overlap;
+    c.force_on_i = r.force_on_i;
+    c.normal_force = r.normal_force;
+    c.tangential_force = norm(r.force_on_i + normal * r.normal_force);
+    const double limit = friction * r.normal_force;
+    c.sliding = r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
+                                                 limit * (1.0 - coulomb_limit_tolerance));
+    return c;
+}
 
 }  // namespace grainlab::engine

@@ -27,20 +27,8 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
                 contact::ContactHistory history = stored;  // a copy: state is kept
                 const contact::ContactResponse r = Law::evaluate(
                     params, pair_kinematics(p, i, j, *g, velocity_gradient, 0.0), history);
-                ContactRecord c;
-                c.first = i;
-                c.second = j;
-                c.branch = g->branch;
-                c.normal = g->normal;
-                c.overlap = g->overlap;
-                c.force_on_i = r.force_on_i;
-                c.normal_force = r.normal_force;
-                c.tangential_force = norm(r.force_on_i + g->normal * r.normal_force);
-                const double limit = params.friction * r.normal_force;
-                c.sliding =
-                    r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
-                                                     limit * (1.0 - coulomb_limit_tolerance));
-                out.push_back(c);
+                out.push_back(contact_record(i, j, -1, g->branch, g->normal, g->overlap, r,
+                                             history, params.friction));
             });
         },
         sim.contact_model());

@@ -8,31 +8,27 @@ namespace grainlab::engine {
 std::vector<WallReading> Simulation::wall_readings() const {
     const SampleGeometry g = geometry();
     std::vector<WallReading> out;
-    auto read = [&](const auto& set, WallKind kind, auto&& area_of, auto&& position_of) {
+    auto read = [&](const auto& set, auto&& position_of) {
         for (std::size_t w = 0; w < set.walls.size(); ++w) {
             WallReading r;
             r.name = set.walls[w].name;
-            r.kind = kind;
             if (w < set.force.size()) {
                 r.force = set.force[w].force;
                 r.normal_force = set.walls[w].compression_force(set.force[w]);
             }
-            r.area = area_of(w);
+            r.area = servo_area(set, w, g);
             r.stress = r.area > 0.0 ? r.normal_force / r.area : 0.0;
             r.position = position_of(set.walls[w]);
             r.contacts = w < set.contact_count.size() ? set.contact_count[w] : 0;
             out.push_back(r);
         }
     };
-    read(planes_, WallKind::plane, [&](std::size_t w) { return servo_area(planes_, w, g); },
-         [](const boundary::PlaneWall& p) { return dot(p.normal, p.point); });
-    read(cylinders_, WallKind::cylinder, [&](std::size_t w) { return servo_area(cylinders_, w, g); },
-         [](const boundary::CylinderWall& c) { return c.radius; });
-    read(meshes_, WallKind::mesh, [&](std::size_t w) { return servo_area(meshes_, w, g); },
-         [](const boundary::MeshWall& m) {
-             if (const auto face = m.aligned_face()) return face->position;
-             return dot(m.reference_point(), m.servo_axis);
-         });
+    read(planes_, [](const boundary::PlaneWall& p) { return dot(p.normal, p.point); });
+    read(cylinders_, [](const boundary::CylinderWall& c) { return c.radius; });
+    read(meshes_, [](const boundary::MeshWall& m) {
+        if (const auto face = m.aligned_face()) return face->position;
+        return dot(m.reference_point(), m.servo_axis);
+    });
     return out;
 }
 

@@ -9,15 +9,12 @@
 
 namespace grainlab::engine {
 
-enum class WallKind { plane, cylinder, mesh };
-
 struct WallReading {
     std::string name;
-    WallKind kind = WallKind::plane;
     Vec3 force;                // N, exerted by the wall on the particles in the last step
     double normal_force = 0.0;  // N, its compressive part (along the normal, inwards radial,
                                 // along a mesh's servo axis), as the servo measures it
-    double area = 0.0;          // m2, the area the servo loads (engine/simulation.cpp)
+    double area = 0.0;          // m2, the area the servo loads (engine/servo_area.hpp)
     double stress = 0.0;        // Pa, normal_force / area (0 without an area)
     // m: a plane's offset along its normal (n . point), a cylinder's radius, a mesh's offset
     // along its servo axis (or its plane coordinate for a box face).

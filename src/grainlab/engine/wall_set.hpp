@@ -146,20 +146,11 @@ struct WallContactEvaluation {
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
         }
         if (record) {
-            ContactRecord c;
-            c.first = i;
-            c.second = wall_number_offset + w;
-            c.wall = static_cast<std::int32_t>(c.second);
-            c.branch = n_pw * (ri - point.overlap);  // to the wall's surface
-            c.normal = n_pw;
-            c.overlap = point.overlap;
-            c.force_on_i = r.force_on_i;
-            c.normal_force = r.normal_force;
-            c.tangential_force = norm(r.force_on_i + n_pw * r.normal_force);
-            const double limit = table(p.material[i], wall.material).friction * r.normal_force;
-            c.sliding = r.sliding || (limit > 0.0 && norm(history.tangential_force) >=
-                                                         limit * (1.0 - coulomb_limit_tolerance));
-            record->push_back(c);
+            const std::uint32_t number = wall_number_offset + w;
+            record->push_back(contact_record(i, number, static_cast<std::int32_t>(number),
+                                             n_pw * (ri - point.overlap),  // to the surface
+                                             n_pw, point.overlap, r, history,
+                                             table(p.material[i], wall.material).friction));
         }
     }
 };
