@@ -34,6 +34,7 @@
 #include "graded_assembly.hpp"
 #include "observed_row_cost.hpp"
 #include "grainlab/core/errors.hpp"
+#include "grainlab/energy/stage_balance.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "grainlab/engine/time_step.hpp"
@@ -213,8 +214,7 @@ int active_threads(const Options& o) {
 }
 
 double relative_balance_error(const energy::EnergyLedger& l) {
-    const double scale = l.largest_term();
-    return scale > 0.0 ? std::abs(l.error()) / scale : 0.0;
+    return std::abs(energy::cumulative_relative_error(l));
 }
 
 struct RunFigures {

@@ -9,23 +9,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/scenario_run.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
 
 using grainlab::testing::SeriesCsv;
 
-class StageBodyForces : public grainlab::testing::ScratchDirTest {
-  protected:
-    int run(const std::string& scenario) {
-        write("s.toml", scenario);
-        return grainlab::testing::run_grainlab(dir_, "run --no-report s.toml -o out", "out.log");
-    }
-    std::string log() { return slurp(dir_ / "out.log"); }
-    nlohmann::json summary() { return nlohmann::json::parse(slurp(dir_ / "out/summary.json")); }
-};
+class StageBodyForces : public grainlab::testing::ScenarioRunTest {};
 
 // Settle with local damping (the scenario's 0.3), then shear without: not a joule of
 // damping is booked in the shear, and its balance closes.
@@ -42,11 +33,10 @@ z = { strain_rate = "2 /s" }
 [stages.damping]
 local = 0
 )";
-    ASSERT_EQ(run(grainlab::testing::soft_sand_scenario_head() +
-                  grainlab::testing::periodic_sand_gas("12 mm", 300) +
-                  grainlab::testing::consolidation_stage(0.1, 100000) + shear),
-              0)
-        << log();
+    const auto s = run_scenario("out", grainlab::testing::soft_sand_scenario_head() +
+                                           grainlab::testing::periodic_sand_gas("12 mm", 300) +
+                                           grainlab::testing::consolidation_stage(0.1, 100000) +
+                                           shear);
     const SeriesCsv consolidation(dir_ / "out/consolidate.csv");
     EXPECT_GT(consolidation.back("E_damp_local"), consolidation.front("E_damp_local"));
     const SeriesCsv rows(dir_ / "out/shear.csv");
@@ -55,7 +45,6 @@ local = 0
         EXPECT_EQ(rows.at(r, "E_damp_local"), rows.front("E_damp_local")) << "row " << r;
     EXPECT_GT(rows.back("E_friction"), rows.front("E_friction"));
     EXPECT_LT(std::abs(rows.stage_energy_error_rel()), 1e-5);
-    const auto s = summary();
     EXPECT_EQ(s.at("stages").at(0).at("damping").at("local"), 0.3);
     EXPECT_EQ(s.at("stages").at(1).at("damping").at("local"), 0.0);
 }
@@ -80,7 +69,7 @@ name = "fall"
 steps = 1000
 output_interval = 250
 )";
-    ASSERT_EQ(run(scenario), 0) << log();
+    const auto s = run_scenario("out", scenario);
     const SeriesCsv rise(dir_ / "out/rise.csv"), drift(dir_ / "out/drift.csv"),
         fall(dir_ / "out/fall.csv");
     EXPECT_GT(rise.back("W_gravity"), rise.front("W_gravity") - 1.0);  // a column, read
@@ -95,7 +84,6 @@ output_interval = 250
     // Free flight: the only error is the round-off of the kicks (on the kinetic energy).
     const double scale = rise.front("E_kin_t");
     EXPECT_LT(std::abs(fall.back("energy_error")), 1e-12 * scale + 1e-18);
-    const auto s = summary();
     EXPECT_EQ(s.at("stages").at(1).at("gravity"), nlohmann::json::array({0.0, 0.0, 0.0}));
     EXPECT_EQ(s.at("stages").at(2).at("gravity").at(2), -9.81);
 }

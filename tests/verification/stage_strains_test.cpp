@@ -8,20 +8,19 @@
 #include <cmath>
 #include <string>
 
-#include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/scenario_run.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
 
 using grainlab::testing::SeriesCsv;
 
-class StageStrains : public grainlab::testing::ScratchDirTest {};
+class StageStrains : public grainlab::testing::ScenarioRunTest {};
 
 TEST_F(StageStrains, ShearAfterConsolidationStartsAtZero) {
-    write("s.toml", grainlab::testing::soft_sand_scenario_head() +
-                        grainlab::testing::periodic_sand_gas("12 mm", 300) +
-                        grainlab::testing::consolidation_stage(0.1, 100000) + R"(
+    run_scenario("out", grainlab::testing::soft_sand_scenario_head() +
+                            grainlab::testing::periodic_sand_gas("12 mm", 300) +
+                            grainlab::testing::consolidation_stage(0.1, 100000) + R"(
 [[stages]]
 name = "shear"
 protocol = "drained_triaxial"
@@ -33,8 +32,6 @@ axial_strain_rate = "4 /s"
 [stages.stop]
 axial_strain = 0.01
 )");
-    ASSERT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report s.toml -o out", "log"), 0)
-        << slurp(dir_ / "log");
     const SeriesCsv consolidation(dir_ / "out/consolidate.csv"), shear(dir_ / "out/shear.csv");
     // The consolidation strains the cell (a gas compressed to a packing).
     EXPECT_GT(consolidation.back("eps_v"), 0.1);

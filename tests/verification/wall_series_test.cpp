@@ -14,8 +14,7 @@
 #include <numbers>
 #include <string>
 
-#include "support/scenario_text.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/scenario_run.hpp"
 #include "support/series_csv.hpp"
 
 namespace {
@@ -23,32 +22,23 @@ namespace {
 using grainlab::testing::SeriesCsv;
 using json = nlohmann::json;
 
-class WallSeries : public grainlab::testing::ScratchDirTest {
-  protected:
-    int run(const std::string& scenario) {
-        write("s.toml", scenario);
-        return grainlab::testing::run_grainlab(dir_, "run --no-report s.toml -o out", "out.log");
-    }
-    std::string log() { return slurp(dir_ / "out.log"); }
-};
+class WallSeries : public grainlab::testing::ScenarioRunTest {};
 
 TEST_F(WallSeries, SphereAtRestOnAFloorWeighsOnIt) {
     write("ball.csv", "x,y,z,r\n0,0,0.001,0.001\n");  // touching the floor
-    ASSERT_EQ(run(grainlab::testing::steel_ball_over_floor(0.7) + R"(
+    const json summary = run_scenario("out", grainlab::testing::steel_ball_over_floor(0.7) + R"(
 [[stages]]
 name = "settle"
 steps = 20000
 output_interval = 5000
-)"),
-              0)
-        << log();
+)");
     const double weight = 7800.0 * 4.0 / 3.0 * std::numbers::pi * 1e-9 * 9.81;
     const SeriesCsv rows(dir_ / "out/settle.csv");
     EXPECT_NEAR(rows.back("wall_floor_fz"), weight, 1e-9 * weight);
     EXPECT_EQ(rows.back("wall_floor_fx"), 0.0);
     EXPECT_EQ(rows.back("wall_floor_contacts"), 1.0);
     EXPECT_EQ(rows.back("wall_floor_position"), 0.0);
-    const json stage = json::parse(slurp(dir_ / "out/summary.json")).at("stages").at(0);
+    const json& stage = summary.at("stages").at(0);
     EXPECT_EQ(stage.at("contacts"), 0);
     EXPECT_EQ(stage.at("wall_contacts"), 1);
     EXPECT_EQ(stage.at("walls").at(0).at("name"), "floor");
@@ -56,15 +46,13 @@ output_interval = 5000
 }
 
 TEST_F(WallSeries, ServoWallsCarryTheirTargetStress) {
-    ASSERT_EQ(run(grainlab::testing::soft_sand_scenario_head() +
-                  grainlab::testing::servo_wall_cube("14 mm") + R"(
+    run_scenario("out", grainlab::testing::soft_sand_scenario_head() +
+                            grainlab::testing::servo_wall_cube("14 mm") + R"(
 [sample.gas]
 count = 500
 grading = { d50 = "1.2 mm", cu = 1.5 }
 )" + grainlab::testing::consolidation_stage(0.1, 200000,
-                                            grainlab::testing::Loader::servo_walls)),
-              0)
-        << log();
+                                            grainlab::testing::Loader::servo_walls));
     const SeriesCsv rows(dir_ / "out/consolidate.csv");
     const double lx = rows.back("wall_maxx_position") + rows.back("wall_minx_position");
     const double ly = rows.back("wall_maxy_position") + rows.back("wall_miny_position");
