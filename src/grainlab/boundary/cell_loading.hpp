@@ -9,6 +9,7 @@
 // shear stress (zero in an isotropic consolidation), servo-controlled.
 #include <array>
 
+#include "grainlab/boundary/servo_rule.hpp"
 #include "grainlab/core/vec3.hpp"
 
 namespace grainlab::boundary {
@@ -45,10 +46,8 @@ inline double servo_strain_rate(double stress, double target, double axis_stiffn
                                 double time_step, const CellLoading& loading) {
     // Too little stress: compress (positive rate); too much: expand.
     if (!(axis_stiffness > 0.0)) return stress < target ? loading.max_strain_rate : 0.0;
-    double rate = loading.servo_relaxation * (target - stress) / (axis_stiffness * time_step);
-    if (rate > loading.max_strain_rate) rate = loading.max_strain_rate;
-    if (rate < -loading.max_strain_rate) rate = -loading.max_strain_rate;
-    return rate;
+    return servo_rate(target - stress, axis_stiffness, time_step, loading.servo_relaxation,
+                      loading.max_strain_rate);
 }
 
 // Engineering shear rate of a servo-controlled plane. A positive rate L_xy lowers s_xy at
@@ -62,10 +61,8 @@ inline double servo_shear_rate(double shear_stress, double target, double first_
                                const CellLoading& loading) {
     const double stiffness = (first_axis_stiffness + second_axis_stiffness) / 6.0;
     if (!(stiffness > 0.0)) return 0.0;  // no contact network: nothing to relax
-    double rate = loading.servo_relaxation * (shear_stress - target) / (stiffness * time_step);
-    if (rate > loading.max_strain_rate) rate = loading.max_strain_rate;
-    if (rate < -loading.max_strain_rate) rate = -loading.max_strain_rate;
-    return rate;
+    return servo_rate(shear_stress - target, stiffness, time_step, loading.servo_relaxation,
+                      loading.max_strain_rate);
 }
 
 }  // namespace grainlab::boundary

@@ -78,6 +78,8 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
                 const double reach_a = n[a] * branch[a];
                 tally.axis_stiffness_sum[a] += batch.normal_stiffness[l] * reach_a * reach_a;
             }
+            // Both radii grow by eps r: the overlap by eps (ri + rj).
+            tally.growth_stiffness_sum += batch.normal_stiffness[l] * (ri + rj) * norm(branch);
         }
         if constexpr (Options.observe) {
             ++tally.contacts;

@@ -22,6 +22,9 @@ struct ContactTally {
     // Steps that need the stress (observed steps, deforming or servo-controlled cells).
     std::array<double, 9> stress_sum{};  // sum of f_a l_b (force on j, branch i->j) = V sigma
     Vec3 axis_stiffness_sum;             // sum of k n_a^2 l_a^2 (servo gains)
+    // sum of k (d overlap / d eps) |l|: the change of trace(V sigma) per unit relative growth
+    // eps of every radius at fixed centres (the gain of the growth servo, lab/growth_stage.hpp)
+    double growth_stiffness_sum = 0.0;
 
     // Observed steps only.
     std::size_t contacts = 0;
@@ -59,6 +62,7 @@ struct ContactTally {
         }
         for (std::size_t k = 0; k < stress_sum.size(); ++k) stress_sum[k] += o.stress_sum[k];
         axis_stiffness_sum += o.axis_stiffness_sum;
+        growth_stiffness_sum += o.growth_stiffness_sum;
         contacts += o.contacts;
         sliding += o.sliding;
         normal_force_sum += o.normal_force_sum;

@@ -27,6 +27,8 @@ void RadiusGrowth::start(const ParticleStore& p, std::span<const double> target_
                 p.id[i], target, p.radius[i]));
     }
     target_by_id_.assign(target_by_id.begin(), target_by_id.end());
+    start_by_id_.assign(target_by_id_.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) start_by_id_[p.id[i]] = p.radius[i];
     increment_by_id_.assign(target_by_id_.size(), 0.0);
     growing_ = false;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -40,21 +42,31 @@ void RadiusGrowth::stop() {
     rate_ = 0.0;
 }
 
+void RadiusGrowth::set_rate(double rate) {
+    if (!std::isfinite(rate))
+        throw InputError(fmt::format("growth rate must be finite, found {} 1/s", rate));
+    rate_ = rate;
+    // Whether some radius can still move this way is known after the next grow(); until
+    // then the step must treat the masses as changing.
+    growing_ = rate != 0.0 && !target_by_id_.empty();
+}
+
 void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const double> growth_force,
                         energy::EnergyLedger& ledger) {
     grew_ = false;
     if (!growing_) return;
     const double factor = 1.0 + rate_ * time_step;
     double kinetic = 0.0, strain = 0.0, largest = 0.0;
-    bool below = false;
+    bool room = false, changed = false;  // room: a radius can still move in the rate's sense
     for (std::size_t i = 0; i < p.size(); ++i) {
         const ParticleId id = p.id[i];
-        const double r = p.radius[i], target = target_by_id_[id];
-        const double grown = std::min(target, r * factor);
+        const double r = p.radius[i], target = target_by_id_[id], floor = start_by_id_[id];
+        const double grown = std::min(target, std::max(floor, r * factor));
         const double dr = grown - r;
         increment_by_id_[id] = dr;
-        below = below || grown < target;
+        room = room || (rate_ > 0.0 ? grown < target : rate_ < 0.0 && grown > floor);
         if (dr == 0.0) continue;
+        changed = true;
         const double mass =
             ParticleStore::sphere_mass(p.material_density[p.material[i]], grown);
         const double inertia = ParticleStore::sphere_inertia(mass, grown);
@@ -65,9 +77,9 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
         largest = std::max(largest, dr);
     }
     ledger.W_growth += 0.5 * kinetic + 0.5 * strain;
-    since_build_ += largest;
-    growing_ = below;
-    grew_ = largest > 0.0;
+    since_build_ += largest;  // shrinking only widens the gaps
+    growing_ = room;
+    grew_ = changed;
 }
 
 void RadiusGrowth::book_strain_work(const ParticleStore& p, std::span<const double> growth_force,

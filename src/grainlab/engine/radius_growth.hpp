@@ -15,9 +15,10 @@
 //   - the kinetic energy change 1/2 dm |v|^2 + 1/2 dI |w|^2 at the half-step velocities the
 //     drift uses, exact (the half kicks before and after use the old and the new mass).
 //
-// Time step: growing only. A sphere's Rayleigh time grows as r and sqrt(m/k) as r^(3/2), so
-// a step chosen at the reduced size stays stable as the particles grow; shrinking (a
-// target below the present radius) would need a smaller step and is refused.
+// Time step: a sphere's Rayleigh time grows as r and sqrt(m/k) as r^(3/2), so a step the
+// particles ran with at r_start stays stable at any radius between r_start and the target;
+// below r_start it might not, so no target lies below the present radius and no shrinking
+// goes below r_start.
 #include <span>
 #include <vector>
 
@@ -34,13 +35,18 @@ public:
     void start(const ParticleStore& particles, std::span<const double> target_by_id,
                double rate);
     void stop();
+    // Changes the relative rate (1/s, any sign, finite) from the next step on: a servo's
+    // output. A negative rate shrinks the particles back towards their radius at start().
+    void set_rate(double rate);
 
     double rate() const { return rate_; }
-    // Some particle is below its target: the next step grows it.
+    // The next step may change a radius: some particle is below its target (rate > 0) or
+    // above its starting radius (rate < 0).
     bool growing() const { return growing_; }
     // The force evaluation must fill the growth force (dE_sn/dr): a step grows or just grew.
     bool needs_growth_force() const { return growing_ || grew_; }
     double target_radius(ParticleId id) const { return target_by_id_[id]; }
+    double start_radius(ParticleId id) const { return start_by_id_[id]; }
 
     // One step's growth, in the drift: updates radii, masses and inertias, books the kinetic
     // energy change and the first half of the strain work (with `growth_force`, the S_i of
@@ -63,6 +69,7 @@ public:
         io(grew_);
         io(since_build_);
         io(target_by_id_);
+        io(start_by_id_);
         io(increment_by_id_);
     }
 
@@ -73,6 +80,7 @@ private:
     double since_build_ = 0.0;    // sum of the steps' largest increments since the last build
     // By particle id, so that they survive the spatial re-sort of the particles.
     std::vector<double> target_by_id_;
+    std::vector<double> start_by_id_;      // radii at start(): the floor of shrinking
     std::vector<double> increment_by_id_;  // dr of the last grow()
 };
 

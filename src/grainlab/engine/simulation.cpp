@@ -202,7 +202,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     }
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     const bool deforming = cell_loading_.deforms();
-    const bool stress = observe || deforming;
+    const bool stress = observe || deforming || stress_every_step_;
     tally_has_stress_ = stress;
     std::vector<double>* growth_force = nullptr;
     if (growth_.needs_growth_force()) {
@@ -232,6 +232,8 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{true, true, false}>();
             else if (deforming)
                 sweep.template operator()<SweepOptions{false, true, true}>();
+            else if (stress)
+                sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
             engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0,
@@ -454,6 +456,14 @@ void Simulation::set_cell_loading(const boundary::CellLoading& loading) {
         finish_observation();
     }
     previous_stress_sum_ = tally_.stress_sum;
+}
+
+std::optional<Simulation::GrowthResponse> Simulation::growth_response() const {
+    const auto volume = geometry().volume();
+    if (!tally_has_stress_ || !volume) return std::nullopt;
+    const auto& s = tally_.stress_sum;
+    return GrowthResponse{(s[0] + s[4] + s[8]) / (3.0 * *volume),
+                          tally_.growth_stiffness_sum / (3.0 * *volume)};
 }
 
 void Simulation::finish_observation() {

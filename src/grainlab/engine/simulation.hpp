@@ -167,9 +167,24 @@ public:
     // insertion at half size).
     void set_growth_factor(double factor, double rate);
     void stop_growth() { growth_.stop(); }
+    // The relative growth rate (1/s, any sign) from the next step on, for a servo on the
+    // growth: radii shrink at a negative rate, never below their size at set_growth.
+    void set_growth_rate(double rate) { growth_.set_rate(rate); }
     // Some particle is still below its target radius.
     bool growing() const { return growth_.growing(); }
     const RadiusGrowth& growth() const { return growth_; }
+
+    // Sums the Love-Weber stress in every step, not only in observed ones (a servo that
+    // reads the stress each step: lab/growth_stage.hpp).
+    void track_stress(bool on) { stress_every_step_ = on; }
+    // The mean stress of the last step's contacts (Love-Weber, compression positive, Pa) and
+    // its change per unit relative growth of every radius at fixed centres (Pa), when that
+    // step summed the stress and the boundaries define a volume.
+    struct GrowthResponse {
+        double mean_stress = 0.0;
+        double stiffness = 0.0;
+    };
+    std::optional<GrowthResponse> growth_response() const;
 
     // Removes the particles with these ids, with their pair and wall contacts and history
     // (engine/particle_removal.hpp). The kinetic energy of the removed particles and the
@@ -232,6 +247,7 @@ private:
     boundary::VelocityGradient velocity_gradient_;
     std::array<double, 9> previous_stress_sum_{};
     bool tally_has_stress_ = false;
+    bool stress_every_step_ = false;
     boundary::StrainMeasures strain_;
     energy::WorkSplit work_split_;
     RadiusGrowth growth_;

@@ -114,6 +114,7 @@ void transfer(Io& io, ContactTally& t) {
     io(t.worst_is_wall);
     io(t.stress_sum);
     io(t.axis_stiffness_sum);
+    io(t.growth_stiffness_sum);
     io(t.contacts);
     io(t.sliding);
     io(t.normal_force_sum);
@@ -253,6 +254,7 @@ void Simulation::transfer_state(Io& io) {
     io(velocity_gradient_);
     io(previous_stress_sum_);
     io(tally_has_stress_);
+    io(stress_every_step_);
     io(strain_);
     io(work_split_);
     growth_.transfer_state(io);

@@ -144,6 +144,7 @@ struct WallContactEvaluation {
             const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
+            tally.growth_stiffness_sum += r.normal_stiffness * ri * arm;
         }
         if (record) {
             const std::uint32_t number = wall_number_offset + w;

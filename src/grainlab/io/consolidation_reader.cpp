@@ -2,6 +2,8 @@
 
 #include <optional>
 
+#include "grainlab/io/equilibrium_reader.hpp"
+
 namespace grainlab::io {
 
 namespace dim = dimension;
@@ -13,14 +15,7 @@ Consolidation read_consolidation(TableReader t, const Scenario& scenario, const 
     Consolidation c;
     c.pressure = t.quantity("pressure", dim::pressure, Bounds::positive());
     c.friction = t.optional_quantity("friction", dim::none, Bounds::non_negative());
-    auto& k = c.criteria;
-    k.stress_tolerance =
-        t.quantity_or("stress_tolerance", dim::none, k.stress_tolerance, Bounds::positive());
-    k.isotropy_tolerance =
-        t.quantity_or("isotropy_tolerance", dim::none, k.isotropy_tolerance, Bounds::positive());
-    k.unbalanced_force_ratio = t.quantity_or("unbalanced_force_ratio", dim::none,
-                                             k.unbalanced_force_ratio, Bounds::positive());
-    k.kinetic_ratio = t.quantity_or("kinetic_ratio", dim::none, k.kinetic_ratio, Bounds::positive());
+    read_equilibrium_criteria(t, c.criteria);
     c.target_void_ratio = t.optional_quantity("target_void_ratio", dim::none, Bounds::positive());
     c.void_ratio_tolerance = t.quantity_or("void_ratio_tolerance", dim::none,
                                            c.void_ratio_tolerance, Bounds::positive());

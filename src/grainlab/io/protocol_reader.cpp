@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "grainlab/io/did_you_mean.hpp"
+#include "grainlab/io/equilibrium_reader.hpp"
 
 namespace grainlab::io {
 namespace {
@@ -69,13 +70,7 @@ ProtocolLoading read_loading(TableReader t, Protocol p) {
     if (p == Protocol::shear_probe || p == Protocol::isotropic_probe)
         l.probe_amplitude = t.quantity_or("amplitude", dim::none, l.probe_amplitude,
                                           Bounds::open(0.0, 0.1));
-    auto& c = l.criteria;
-    c.stress_tolerance = t.quantity_or("stress_tolerance", dim::none, c.stress_tolerance, Bounds::positive());
-    c.isotropy_tolerance =
-        t.quantity_or("isotropy_tolerance", dim::none, c.isotropy_tolerance, Bounds::positive());
-    c.unbalanced_force_ratio = t.quantity_or("unbalanced_force_ratio", dim::none,
-                                             c.unbalanced_force_ratio, Bounds::positive());
-    c.kinetic_ratio = t.quantity_or("kinetic_ratio", dim::none, c.kinetic_ratio, Bounds::positive());
+    read_equilibrium_criteria(t, l.criteria);
     t.finish();  // keys another protocol would use
     return l;
 }

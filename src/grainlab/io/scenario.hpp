@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -131,11 +132,27 @@ struct StopCriteria {
     analysis::SteadyStateCriteria steady_criteria;
 };
 
-// [stages.grow]: radii grow at a relative rate until `factor` times their size at the
-// stage start (papers 000 and 001: insertion at reduced size, then expansion).
+// [stages.grow]: radii grow at a relative rate (papers 000 and 001: insertion at reduced
+// size, then expansion), by a fixed `factor` of their size at the stage start, or, with a
+// target, until the sample reaches a mean stress (a servo on the growth rate, paper 001's
+// "radius expansion necessary to achieve the required mean stress") or a porosity, and is in
+// static equilibrium there (lab/growth_stage.hpp).
 struct Growth {
-    double factor = 1.0;  // >= 1
-    double rate = 0.0;    // 1/s
+    enum class Target { factor, pressure, porosity };
+    Target target = Target::factor;
+    double factor = 1.0;    // >= 1, Target::factor
+    double pressure = 0.0;  // Pa, Target::pressure
+    double porosity = 0.0;  // Target::porosity (a void_ratio e is read as e / (1 + e))
+    double rate = 0.0;      // 1/s: the rate, or with a target the largest |rate| of the servo
+    // Target::pressure: the share of the stress error the servo's gain removes per step.
+    double relaxation = 0.2;
+    double porosity_tolerance = 0.005;
+    // With a target: the particles' friction while they grow (paper 001's 0.05), the test
+    // friction restored at the end of the stage.
+    std::optional<double> friction;
+    // With a target: the equilibrium the stage ends in. The stress tolerance applies to a
+    // pressure target; the isotropy is checked only when given.
+    EquilibriumCriteria criteria{.isotropy_tolerance = std::numeric_limits<double>::infinity()};
 };
 
 // [stages.remove]: a fraction of the particles removed at the stage start (paper 003's

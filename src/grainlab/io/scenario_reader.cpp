@@ -13,6 +13,7 @@
 #include "grainlab/io/consolidation_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/grading_reader.hpp"
+#include "grainlab/io/growth_reader.hpp"
 #include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/scenario_overrides.hpp"
@@ -362,11 +363,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                                    "(it loads the cell to its pressure on every axis)",
                            "an axis control");
     }
-    if (auto g = t.optional_table("grow")) {
-        g->accept_only({"factor", "rate"});
-        s.grow = Growth{g->quantity("factor", dim::none, Bounds::closed_open(1.0, 10.0)),
-                        g->quantity("rate", dim::rate, Bounds::positive())};
-    }
+    if (auto g = t.optional_table("grow")) s.grow = read_growth(*g);
     if (auto r = t.optional_table("remove")) {
         r->accept_only({"fraction", "smallest"});
         s.remove = Removal{r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0)),
@@ -377,6 +374,11 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     s.damping = damping ? read_damping(*damping) : scenario.simulation.damping;
     s.gravity = t.optional_vector("gravity", dim::acceleration).value_or(scenario.simulation.gravity);
     read_protocol(t, s);
+    // A growth to a target ends the stage in its own equilibrium.
+    if (s.grow && s.grow->target != Growth::Target::factor && (s.consolidate || s.loading))
+        t.fail("grow", "a fixed growth factor in a stage that consolidates or runs a protocol (a "
+                       "pressure or porosity target is a stage of its own)",
+               s.consolidate ? "[stages.consolidate] too" : "a protocol too");
     return s;
 }
 

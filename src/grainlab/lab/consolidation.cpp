@@ -5,24 +5,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
+#include "grainlab/lab/preparation_friction.hpp"
 
 namespace grainlab::lab {
 namespace {
 
 using json = nlohmann::ordered_json;
-
-// The materials with the particles' friction set to `friction` (walls keep theirs).
-std::vector<contact::Material> with_particle_friction(const engine::Simulation& sim,
-                                                      double friction) {
-    std::vector<contact::Material> m = sim.materials();
-    std::set<std::uint16_t> used(sim.particles().material.begin(), sim.particles().material.end());
-    for (std::uint16_t k : used) m[k].friction = friction;
-    return m;
-}
 
 struct Trial {
     std::vector<SeriesRow> rows;

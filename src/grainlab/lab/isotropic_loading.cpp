@@ -34,15 +34,19 @@ void load_isotropically(engine::Simulation& sim, const std::optional<boundary::C
     sim.validate_walls();
 }
 
+IsotropyMeasure isotropy_measure(const engine::Simulation& sim) {
+    return fully_periodic_without_walls(sim) ? IsotropyMeasure::full_tensor
+           : sim.cylinders().empty()         ? IsotropyMeasure::normal_stresses
+                                             : IsotropyMeasure::axisymmetric;
+}
+
 EquilibriumRun equilibrate(engine::Simulation& sim, const io::Stage& stage,
                            const io::EquilibriumCriteria& criteria, double pressure,
                            long long max_steps, const std::string& label,
                            std::vector<SeriesRow>& rows, std::ostream& progress) {
     EquilibriumRun run;
     bool reached = false;
-    const IsotropyMeasure measure = fully_periodic_without_walls(sim) ? IsotropyMeasure::full_tensor
-                                    : sim.cylinders().empty()       ? IsotropyMeasure::normal_stresses
-                                                                    : IsotropyMeasure::axisymmetric;
+    const IsotropyMeasure measure = isotropy_measure(sim);
     run.steps = advance(
         sim, label, max_steps, stage.output_interval,
         [&](const engine::Simulation& s) {

@@ -24,6 +24,10 @@ bool fully_periodic_without_walls(const engine::Simulation& sim);
 void load_isotropically(engine::Simulation& sim, const std::optional<boundary::CellLoading>& cell_rates,
                         double pressure);
 
+// What the sample's boundaries can hold isotropic (lab/equilibrium.hpp): the full tensor in
+// a periodic cell, the mean radial and axial stresses in a cylinder, else the normal stresses.
+IsotropyMeasure isotropy_measure(const engine::Simulation& sim);
+
 struct EquilibriumRun {
     long long steps = 0;
     EquilibriumState state;

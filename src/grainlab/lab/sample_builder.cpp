@@ -8,6 +8,7 @@
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/particle_csv.hpp"
+#include "grainlab/lab/growth_stage.hpp"
 #include "grainlab/prep/overlap_check.hpp"
 #include "grainlab/prep/random_gas.hpp"
 #include "grainlab/prep/grading_statistics.hpp"
@@ -222,6 +223,11 @@ PreparedRun prepare_run(const io::Scenario& s) {
                 s.file.string(), state->path_as_written, saved, *s.simulation.time_step));
         run.time_step.value = saved;
         run.time_step.mode = "from the saved state";
+    }
+    try {
+        check_growth_targets(s, *run.simulation);  // refused before anything runs
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: {}", s.file.string(), e.what()));
     }
     return run;
 }

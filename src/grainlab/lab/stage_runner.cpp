@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "grainlab/lab/consolidation.hpp"
+#include "grainlab/lab/growth_stage.hpp"
 #include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/progress_line.hpp"
 #include "grainlab/lab/protocol_stage.hpp"
@@ -65,7 +66,9 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
         fmt::print(progress, "stage '{}': removed {} particles ({})\n", stage.name, ids.size(),
                    stage.remove->smallest ? "the smallest" : "at random");
     }
-    if (stage.grow) sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
+    // A growth to a target is the stage's own run (lab/growth_stage.hpp).
+    if (stage.grow && stage.grow->target == io::Growth::Target::factor)
+        sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
     // A consolidation or a protocol sets the cell's axes itself (with these rates).
     if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
     return removed;
@@ -113,6 +116,8 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
                                stage.protocol == io::Protocol::isotropic_probe;
         r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
                               : run_axial_test(sim, stage, steps, write, progress, resume);
+    } else if (stage.grow && stage.grow->target != io::Growth::Target::factor) {
+        r.results["growth"] = grow_to_target(sim, stage, steps, write, progress);
     } else {
         // The observation of the last observed step (or of the set-up) describes this state.
         write(SeriesRow::of(sim));
