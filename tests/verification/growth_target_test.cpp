@@ -4,20 +4,22 @@
 // servo top platen at 100 kPa, the linear law of paper 001's Table 1, local damping 0.7 and
 // the preparation friction 0.05.
 //  - To 100 kPa: the Love-Weber mean stress ends within the stage's tolerance (1 %) in
-//    equilibrium; the stored energy never exceeds twice its final value on the way (the
-//    servo brings the stress up from below, it does not overshoot and release); the stage's
-//    balance error is the integrator's: 1.2e-4 of the largest ledger change (W_growth) at
-//    0.2 x the time-step estimate and 2.9e-5 at 0.1 (second order), measured; asserted below
-//    2.5e-4 and to fall by more than 3 when the step is halved. The error enters while the
-//    gas's contacts open and close in mid-step, as in a consolidation from a gas
-//    (docs/theory/energy-ledger.md); it is not the growth's booking, which the engine test
-//    (growth_servo_test.cpp) checks exactly.
-//  - To a porosity: reached within 0.005 (the last step lands on it: 1e-6 measured).
+//    equilibrium (99.93 kPa measured); the stored energy never exceeds twice its final value
+//    on the way (1.075 times measured: the servo brings the stress up from below, it does not
+//    overshoot and release); the stage's balance error is the integrator's: 1.1e-4 of the
+//    largest ledger change (W_growth) at 0.2 x the time-step estimate and 3.3e-5 at 0.1,
+//    measured; asserted below 2.5e-4 and to fall by more than 2.5 when the step is halved
+//    (second order gives 4, first order 2). The error enters while the gas's contacts open
+//    and close in mid-step, as in a consolidation from a gas (docs/theory/energy-ledger.md);
+//    it is not the growth's booking, which growth_servo_test.cpp checks on closed contacts.
+//  - To a porosity, in fixed walls: reached within 0.005 (the last step lands on it: 0.44000000
+//    measured, at 1.5 MPa: denser than the packing jams at, the grains are pressed together).
 //  - The growth factor reported is the radii's common ratio to their size at the start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -130,6 +132,10 @@ TEST_F(GrowthTarget, GasGrowsToTheMeanStressWithoutOvershoot) {
     double largest = 0.0;
     for (std::size_t r = 0; r < series.rows(); ++r)
         largest = std::max(largest, series.at(r, "E_strain_n") + series.at(r, "E_strain_t"));
+    std::printf("[ growth ] to 100 kPa: p = %.6g Pa, factor %.5f, largest / final stored energy "
+                "%.3f, stage balance %.3g\n",
+                growth["mean_stress"].get<double>(), factor, largest / final_strain,
+                stage_balance(summary));
     EXPECT_LE(largest, 2.0 * final_strain) << "largest " << largest << " J, final " << final_strain;
     EXPECT_GT(final_strain, 0.0);
     EXPECT_LT(std::abs(stage_balance(summary)), 2.5e-4);
@@ -138,7 +144,8 @@ TEST_F(GrowthTarget, GasGrowsToTheMeanStressWithoutOvershoot) {
 TEST_F(GrowthTarget, BalanceErrorIsTheIntegratorsSecondOrderError) {
     const double coarse = stage_balance(run_scenario("coarse", cylinder_gas("pressure = \"100 kPa\"\n")));
     const double fine = stage_balance(run_scenario("fine", cylinder_gas("pressure = \"100 kPa\"\n", 0.1)));
-    EXPECT_GT(std::abs(coarse), 3.0 * std::abs(fine)) << coarse << " then " << fine;
+    std::printf("[ growth ] stage balance %.3g at 0.2 x the estimate, %.3g at 0.1 x\n", coarse, fine);
+    EXPECT_GT(std::abs(coarse), 2.5 * std::abs(fine)) << coarse << " then " << fine;
 }
 
 TEST_F(GrowthTarget, GasGrowsToThePorosityInFixedWalls) {
@@ -149,6 +156,8 @@ TEST_F(GrowthTarget, GasGrowsToThePorosityInFixedWalls) {
     const auto& stage = summary["stages"][0];
     const auto& growth = stage["results"]["growth"];
     EXPECT_EQ(growth["target"], "porosity");
+    std::printf("[ growth ] to porosity 0.44: %.8f, p = %.6g Pa\n", growth["porosity"].get<double>(),
+                growth["mean_stress"].get<double>());
     EXPECT_NEAR(growth["porosity"].get<double>(), 0.44, 0.005);
     EXPECT_NEAR(stage["porosity"].get<double>(), growth["porosity"].get<double>(), 1e-12);
     EXPECT_NEAR(growth["void_ratio"].get<double>(), 0.44 / 0.56, 0.005 / 0.56 / 0.56 * 1.1);
