@@ -2,9 +2,9 @@
 // paper002_periodic_mu_prep.toml, oedometer_k0.toml (and paper000_cube_mesh_walls.toml,
 // disabled below) run through the binary as written, made small with --set (fewer particles in a
 // box shrunk to keep the gas's density, the test stopped after a fraction of its strain). Every
-// stage reports its results; each laboratory test stage closes its energy balance within 1e-5 of
-// its boundary work (docs/theory/energy-ledger.md; consolidations from a gas are dynamic
-// and are not held to it).
+// stage reports its results and met its own stop criterion, not its step limit ("converged");
+// each laboratory test stage closes its energy balance within 1e-5 of its boundary work
+// (docs/theory/energy-ledger.md; consolidations from a gas are dynamic and are not held to it).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,6 +46,10 @@ class ExamplesRun : public grainlab::testing::ScratchDirTest {
             EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / (name + ".csv"))) << name;
             EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / ("sample-" + name + ".state")));
             ASSERT_TRUE(stage.contains("results")) << name;
+            // Every stage met its own end (its stop criterion, its equilibrium, its growth
+            // target), not its step limit.
+            EXPECT_EQ(stage.at("results").value("converged", false), true)
+                << name << ": " << stage.at("results").value("convergence", "");
         }
         for (const std::string& name : example.tests) {
             const json* stage = nullptr;

@@ -466,6 +466,13 @@ std::optional<Simulation::GrowthResponse> Simulation::growth_response() const {
                           tally_.growth_stiffness_sum / (3.0 * *volume)};
 }
 
+void Simulation::set_cell_axis_strain_rate(int axis, double rate) {
+    boundary::AxisLoading& a = cell_loading_.axes.at(axis);
+    if (a.mode != boundary::AxisControl::strain_rate)
+        throw InputError(fmt::format("axis {} of the cell is not strain-rate controlled", "xyz"[axis]));
+    a.strain_rate = rate;
+}
+
 void Simulation::finish_observation() {
     Observation o;
     const std::size_t n = particles_.size();

@@ -145,6 +145,9 @@ public:
     // the shear components xy, xz, yz) from the next step.
     void set_cell_loading(const boundary::CellLoading& loading);
     const boundary::CellLoading& cell_loading() const { return cell_loading_; }
+    // Changes the strain rate of a strain-rate-controlled axis of the cell's loading from the
+    // next step (an automatic loading rate); the rest of the loading stays as it is.
+    void set_cell_axis_strain_rate(int axis, double rate);
     const boundary::VelocityGradient& velocity_gradient() const { return velocity_gradient_; }
     const boundary::StrainMeasures& strain() const { return strain_; }
     const energy::WorkSplit& work_split() const { return work_split_; }

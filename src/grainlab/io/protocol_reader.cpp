@@ -6,6 +6,7 @@
 #include <string_view>
 #include <utility>
 
+#include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/equilibrium_reader.hpp"
 
@@ -41,7 +42,8 @@ bool axial(Protocol p) {
 }
 
 ProtocolLoading read_loading(TableReader t, Protocol p) {
-    t.accept_only({"confining", "axial_strain_rate", "extension", "max_platen_speed", "pressures",
+    t.accept_only({"confining", "axial_strain_rate", "inertia_number", "max_strain_rate",
+                   "extension", "max_platen_speed", "pressures",
                    "amplitude", "stress_tolerance", "isotropy_tolerance", "unbalanced_force_ratio",
                    "kinetic_ratio"});
     ProtocolLoading l;
@@ -52,7 +54,22 @@ ProtocolLoading read_loading(TableReader t, Protocol p) {
                             "volume, the lateral strain, or the mean stress)",
                describe_node(*t.node("confining")));
     if (axial(p)) {
-        l.axial_strain_rate = t.quantity("axial_strain_rate", dim::rate, Bounds::positive());
+        const toml::node* rate = t.node("axial_strain_rate");
+        if (rate && rate->value<std::string>() == "auto") {
+            // Half the quasi-static limit: the rate follows p' from row to row, so the
+            // inertia number of a row can exceed its target by a few per cent.
+            l.target_inertia_number = t.quantity_or("inertia_number", dim::none,
+                                                    0.5 * analysis::quasi_static_inertia_number,
+                                                    Bounds::open_closed(0.0, 0.1));
+            l.max_strain_rate = t.optional_quantity("max_strain_rate", dim::rate, Bounds::positive());
+        } else {
+            l.axial_strain_rate = t.quantity("axial_strain_rate", dim::rate, Bounds::positive());
+            for (const char* key : {"inertia_number", "max_strain_rate"})
+                if (t.has(key))
+                    t.fail(key, "no such key with a given axial_strain_rate (it goes with "
+                                "axial_strain_rate = \"auto\")",
+                           describe_node(*t.node(key)));
+        }
         l.extension = t.boolean_or("extension", false);
         l.max_platen_speed = t.optional_quantity("max_platen_speed", dim::speed, Bounds::positive());
     }

@@ -116,6 +116,11 @@ enum class Protocol {
 struct ProtocolLoading {
     double confining = 0.0;          // Pa, lateral stress held in a drained test
     double axial_strain_rate = 0.0;  // 1/s (> 0), natural strain rate along z
+    // axial_strain_rate = "auto": the rate follows the mean stress so that the inertia number
+    // I = rate d50 sqrt(rho / p') is this target (lab/axial_test_control.hpp), at most
+    // max_strain_rate where given.
+    std::optional<double> target_inertia_number;
+    std::optional<double> max_strain_rate;
     bool extension = false;          // triaxial extension: stretched along z instead
     std::optional<double> max_platen_speed;  // m/s cap on the platen (paper 000: 1 mm/s)
     std::vector<double> pressures;   // isotropic: mean stresses reached in turn, Pa

@@ -4,11 +4,10 @@
 
 #include <algorithm>
 #include <iterator>
-#include <numbers>
 
 #include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
-#include "grainlab/prep/grading_statistics.hpp"
+#include "grainlab/prep/grain_scale.hpp"
 
 namespace grainlab::io {
 
@@ -20,21 +19,9 @@ SeriesLayout SeriesLayout::of(const engine::Simulation& sim, Protocol protocol) 
     layout.work_split = box && box->periodic[0] && box->periodic[1] && box->periodic[2];
     layout.earth_pressure = layout.stress && protocol == Protocol::oedometer;
     for (const engine::WallReading& w : sim.wall_readings()) layout.walls.push_back(w.name);
-    const ParticleStore& p = sim.particles();
-    if (p.size() == 0) return layout;
-    std::vector<double> diameters(p.size());
-    double mass = 0.0, mass_density = 0.0;
-    // Summed in id order: the storage order changes at every neighbour build, and a stage
-    // resumed mid-way must find the same density to the last bit.
-    for (const std::size_t i : p.id_order()) {
-        diameters[i] = 2.0 * p.radius[i];
-        const double r = p.radius[i];
-        const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
-        mass += p.mass(i);
-        mass_density += p.mass(i) * (p.mass(i) / volume);
-    }
-    layout.d50 = prep::grading_statistics(diameters).sizes.d50;
-    layout.particle_density = mass > 0.0 ? mass_density / mass : 0.0;
+    const prep::GrainScale scale = prep::grain_scale(sim.particles());
+    layout.d50 = scale.d50;
+    layout.particle_density = scale.density;
     return layout;
 }
 

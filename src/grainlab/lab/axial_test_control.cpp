@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
@@ -16,10 +17,16 @@ bool holds_volume(io::Protocol p) {
 
 }  // namespace
 
-AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup) {
+AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup,
+                                   double start_time)
+    : start_time_(start_time) {
     const bool apply = setup == Setup::apply;
     const io::ProtocolLoading& l = *stage.loading;
-    rate_ = l.extension ? -l.axial_strain_rate : l.axial_strain_rate;
+    sense_ = l.extension ? -1.0 : 1.0;
+    rate_ = sense_ * l.axial_strain_rate;
+    target_inertia_number_ = l.target_inertia_number;
+    max_rate_ = l.max_strain_rate;
+    if (target_inertia_number_) grains_ = prep::grain_scale(sim.particles());
     max_platen_speed_ = l.max_platen_speed;
     lateral_follows_volume_ = holds_volume(stage.protocol);
     const bool drained = stage.protocol == io::Protocol::drained_triaxial;
@@ -30,7 +37,10 @@ AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& sta
         boundary::CellLoading loading = stage.cell.value_or(boundary::CellLoading{});
         // The lateral servo must outrun the axial drive (the sample bulges at up to half the
         // axial rate, and more as it dilates) unless the stage sets its own cap.
-        if (!stage.cell) loading.max_strain_rate = std::max(loading.max_strain_rate, 10.0 * l.axial_strain_rate);
+        // An automatic rate grows as sqrt(p'): twice its value at the start bounds it for p'
+        // up to four times the confining stress.
+        const double fastest = target_inertia_number_ ? 2.0 * automatic_rate(sim) : l.axial_strain_rate;
+        if (!stage.cell) loading.max_strain_rate = std::max(loading.max_strain_rate, 10.0 * fastest);
         loading.axes[2] = {boundary::AxisControl::strain_rate, rate_, 0.0};
         for (int a = 0; a < 2; ++a) {
             if (drained)
@@ -116,11 +126,36 @@ void AxialTestControl::set_compression_speed(engine::Simulation& sim, const Wall
     }
 }
 
+double AxialTestControl::automatic_rate(const engine::Simulation& sim) const {
+    const auto& o = sim.observation();
+    const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    if (!(p > 0.0) || !(grains_.d50 > 0.0) || !(grains_.density > 0.0)) return 0.0;
+    const double rate = *target_inertia_number_ * std::sqrt(p / grains_.density) / grains_.d50;
+    return max_rate_ ? std::min(rate, *max_rate_) : rate;
+}
+
+double AxialTestControl::axial_rate(const engine::Simulation& sim) const {
+    if (!target_inertia_number_) return rate_;
+    const double rate = automatic_rate(sim);
+    if (rate == 0.0) return 0.0;
+    // Linear in time over the ramp: half the rate's strain, 2 auto_ramp_strain / rate long.
+    const double ramp_time = 2.0 * auto_ramp_strain / rate;
+    const double elapsed = sim.time() + sim.settings().time_step - start_time_;
+    return sense_ * rate * std::min(1.0, elapsed / ramp_time);
+}
+
 void AxialTestControl::before_step(engine::Simulation& sim) const {
-    if (cell_) return;
+    const double rate = axial_rate(sim);
+    if (cell_) {
+        if (!target_inertia_number_) return;  // set once
+        sim.set_cell_axis_strain_rate(2, rate);
+        if (lateral_follows_volume_)
+            for (int a = 0; a < 2; ++a) sim.set_cell_axis_strain_rate(a, -0.5 * rate);
+        return;
+    }
     const engine::SampleGeometry g = sim.geometry();
     const double height = g.extent[2].value_or(0.0);
-    double platen = rate_ * height;  // a constant natural strain rate: dH/dt = -rate H
+    double platen = rate * height;  // a natural strain rate: dH/dt = -rate H
     if (max_platen_speed_) platen = std::clamp(platen, -*max_platen_speed_, *max_platen_speed_);
     set_compression_speed(sim, *platen_, platen);
     if (!lateral_follows_volume_) return;

@@ -5,17 +5,27 @@
 //   undrained          the lateral boundaries follow so that the volume stays constant,
 //   oedometer          the lateral boundaries stay put (no lateral strain),
 //   shear probe        as undrained (a constant-volume, purely deviatoric probe),
-// while the axial strain is driven at a constant natural rate (compression, or extension).
-// A periodic cell is given the matching per-axis loading once; walls get their velocities
-// before every step from the sample's present extents, the platen capped at
-// max_platen_speed.
+// while the axial strain is driven at a natural rate (compression, or extension): the
+// stage's axial_strain_rate, or with axial_strain_rate = "auto" the rate whose inertia number
+// is the target I (GDR MiDi 2004, analysis/inertia_number.hpp),
+//   rate = I sqrt(p' / rho) / d50,
+// with p' the mean stress of the last observed step (so it follows p' as the test goes on),
+// d50 and rho the grading's (prep/grain_scale.hpp), capped at max_strain_rate, and ramped up
+// linearly in time over the first auto_ramp_strain of axial strain (a step change of the
+// platen speed would send a stress wave through the sample). A periodic cell's axes are
+// set once and their rates updated before every step; walls get their velocities before
+// every step from the sample's present extents, the platen capped at max_platen_speed.
 #include <optional>
 #include <vector>
 
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/prep/grain_scale.hpp"
 
 namespace grainlab::lab {
+
+// The axial strain over which an automatic rate ramps up from zero.
+inline constexpr double auto_ramp_strain = 1e-4;
 
 class AxialTestControl {
   public:
@@ -25,11 +35,16 @@ class AxialTestControl {
     enum class Setup { apply, attach };
 
     // Throws InputError when the boundaries cannot run the test (no platen normal to z, no
-    // lateral servo walls).
-    AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup = Setup::apply);
+    // lateral servo walls). `start_time`: when the test started (an automatic rate's ramp
+    // counts from it).
+    AxialTestControl(engine::Simulation& sim, const io::Stage& stage, Setup setup = Setup::apply,
+                     double start_time = 0.0);
 
-    // Wall velocities for the coming step (nothing to do for a periodic cell).
+    // Wall velocities (or the cell's axis rates) for the coming step.
     void before_step(engine::Simulation& sim) const;
+
+    // The natural axial strain rate for the coming step, compression positive.
+    double axial_rate(const engine::Simulation& sim) const;
 
   private:
     enum class Kind { plane, cylinder, mesh };
@@ -40,10 +55,16 @@ class AxialTestControl {
     };
 
     void set_compression_speed(engine::Simulation& sim, const WallRef& w, double speed) const;
+    // The automatic rate at the present mean stress, before the ramp (>= 0).
+    double automatic_rate(const engine::Simulation& sim) const;
 
     bool cell_ = false;
     bool lateral_follows_volume_ = false;  // undrained and shear probe
     double rate_ = 0.0;                    // natural axial strain rate, compression positive
+    double sense_ = 1.0;                   // +1 compression, -1 extension
+    std::optional<double> target_inertia_number_, max_rate_;
+    prep::GrainScale grains_;
+    double start_time_ = 0.0;
     std::optional<double> max_platen_speed_;
     std::optional<WallRef> platen_;
     std::vector<WallRef> lateral_;

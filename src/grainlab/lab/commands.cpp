@@ -12,6 +12,7 @@
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/lab/interruption.hpp"
+#include "grainlab/lab/result_validity.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
 #include "grainlab/lab/stage_progress.hpp"
@@ -224,6 +225,10 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             if (micromechanics)
                 merge_results(result.results, micromechanics->finish(sim, series.written(),
                                                                      result.results, measured));
+            const ResultValidity validity = result_validity(stage, result.results, series.written());
+            add_validity(result.results, validity);
+            for (const std::string& line : validity.warnings(stage.name))
+                fmt::print(log, "warning: {}\n", line);
             measured.learn(stage.name, result.results);
             // A consolidation from a gas is dynamic by design; the check is for the tests.
             if (stage.protocol != io::Protocol::consolidation)

@@ -13,6 +13,7 @@
 #include "grainlab/lab/equilibrium.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
 #include "grainlab/lab/preparation_friction.hpp"
+#include "grainlab/lab/stage_runner.hpp"
 #include "grainlab/prep/random_close_packing.hpp"
 
 namespace grainlab::lab {
@@ -73,7 +74,20 @@ double applied_factor(const engine::Simulation& sim) {
 void check_growth_target(const engine::Simulation& sim, const io::Stage& stage,
                          const std::string& where, bool from_this_state) {
     const io::Growth& g = *stage.grow;
-    if (g.target == Target::factor) return;
+    if (g.target == Target::factor) {
+        // r_k = r_0 (1 + g dt)^k: the steps to the factor are known before the run.
+        const double dt = sim.settings().time_step;
+        const long long steps = stage_steps(stage, dt);
+        const double needed = std::ceil(std::log(g.factor) / std::log1p(g.rate * dt));
+        if (double(steps) < needed)
+            throw InputError(fmt::format(
+                "{}.grow.rate: expected a growth that reaches its factor {} within the stage's {} "
+                "steps, found {:.6g} /s, which needs {:.0f} steps at the time step {:.4g} s; "
+                "raise the stage's steps to {:.0f} or the rate to {:.4g} /s",
+                where, g.factor, steps, g.rate, needed, dt, needed,
+                std::expm1(std::log(g.factor) / double(steps)) / dt));
+        return;
+    }
     const std::string key = fmt::format("{}.grow.{}", where,
                                         g.target == Target::pressure ? "pressure" : "porosity");
     if (!sim.geometry().volume())
@@ -100,11 +114,12 @@ void check_growth_target(const engine::Simulation& sim, const io::Stage& stage,
 }
 
 void check_growth_targets(const io::Scenario& scenario, const engine::Simulation& sim) {
+    bool removed = false;  // a removal changes the grading: later targets are checked later
     for (std::size_t k = 0; k < scenario.stages.size(); ++k) {
         const io::Stage& stage = scenario.stages[k];
-        // A removal changes the grading: later stages are checked when they start.
-        if (stage.remove) return;
-        if (stage.grow) check_growth_target(sim, stage, fmt::format("stages[{}]", k), k == 0);
+        removed = removed || stage.remove.has_value();
+        if (stage.grow && (!removed || stage.grow->target == Target::factor))
+            check_growth_target(sim, stage, fmt::format("stages[{}]", k), k == 0);
     }
 }
 

@@ -25,14 +25,15 @@
 
 namespace grainlab::lab {
 
-// Refuses (InputError naming `where`.grow.<key>) a target the sample `sim` cannot reach by
-// growing: no volume to measure it in, a porosity below random close packing for its grading
+// Refuses (InputError naming `where`.grow.<key>) a growth the sample `sim` cannot finish: a
+// factor the stage's steps do not reach at its rate (ln f / ln(1 + g dt) steps); a target
+// without a volume to measure it in, a porosity below random close packing for the grading
 // (prep/random_close_packing.hpp), and, `from_this_state`, a porosity at or above the present
-// one. A factor is not checked.
+// one.
 void check_growth_target(const engine::Simulation& sim, const io::Stage& stage,
                          const std::string& where, bool from_this_state);
-// Before the run: every growth target against the sample as built (the present porosity for
-// the first stage only; stages after a removal when they start).
+// Before the run: every growth against the sample as built (the present porosity for the
+// first stage only; the grading of stages after a removal when they start).
 void check_growth_targets(const io::Scenario& scenario, const engine::Simulation& sim);
 
 // Grows `sim` as stage.grow (with a pressure or porosity target) says, in at most

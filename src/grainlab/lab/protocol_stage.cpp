@@ -62,7 +62,8 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
     if (!sim.observation().has_stress)
         throw InputError("an axial test needs boundaries that define the sample's volume");
     const AxialTestControl control(
-        sim, stage, resume ? AxialTestControl::Setup::attach : AxialTestControl::Setup::apply);
+        sim, stage, resume ? AxialTestControl::Setup::attach : AxialTestControl::Setup::apply,
+        resume ? resume->rows.front().time : sim.time());
     const engine::Observation start = resume ? resume->rows.front().observation : sim.observation();
     ShearSeries series;
     if (stage.loading->extension) series.sense = -1.0;
@@ -87,6 +88,10 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
                    {"stopped_by", reason ? reason : "steps"},
                    {"axial_strain", series.sense * series.axial_strain.back()},
                    {"volumetric_strain", series.volumetric_strain.back()}};
+    if (stage.loading->target_inertia_number) {
+        report["inertia_number_target"] = *stage.loading->target_inertia_number;
+        report["axial_strain_rate_final"] = std::abs(control.axial_rate(sim));
+    }
     if (stage.protocol == io::Protocol::undrained_triaxial) {
         // Total stress path of a drained compression from the same start: sigma3 held, so
         // p_total = p0 + q/3; the effective path is the sample's.

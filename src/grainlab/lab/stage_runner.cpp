@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "grainlab/lab/consolidation.hpp"
@@ -74,6 +75,15 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     return removed;
 }
 
+// How far the radii are from their targets, the largest 1 - r / r_target.
+double growth_shortfall(const engine::Simulation& sim) {
+    const ParticleStore& p = sim.particles();
+    double shortfall = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        shortfall = std::max(shortfall, 1.0 - p.radius[i] / sim.growth().target_radius(p.id[i]));
+    return shortfall;
+}
+
 }  // namespace
 
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
@@ -133,6 +143,7 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     if (snapshots) snapshots->take(sim);
     if (stage.remove) r.results["removed_particles"] = removed;
     if (stage.grow) r.results["growth_complete"] = !sim.growing();
+    if (stage.grow && sim.growing()) r.results["growth_shortfall"] = growth_shortfall(sim);
     r.steps = sim.step_count() - r.first_step;
     r.last_step = sim.step_count();
     r.end_time = sim.time();
