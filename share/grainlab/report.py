@@ -550,7 +550,8 @@ def excluded_html(result):
 STYLE = ("body{font-family:sans-serif;max-width:60em;margin:auto;padding:1em}"
          "img{max-width:100%}table{border-collapse:collapse;margin:.5em 0}"
          "th,td{border:1px solid #ccc;padding:2px 8px;text-align:left}"
-         ".note{color:#8a4b00}.partial{background:#fff3cd;padding:.5em;border:1px solid #e0b000}")
+         ".note{color:#8a4b00}.partial{background:#fff3cd;padding:.5em;border:1px solid #e0b000}"
+         ".invalid{color:#a00000;font-size:90%}")
 
 
 def page_html(runs, sections, header_notes):

@@ -34,6 +34,15 @@ LABELS = {
     "friction_prep": ("preparation friction μ_prep", "", 1), "friction": ("friction", "", 1),
     "W_boundary_stage": ("boundary work in the stage", "J", 1),
     "growth_complete": ("every radius reached its target", "", 1),
+    "growth_shortfall": ("radii short of their targets, at most", "%", 100),
+    "converged": ("met its own end (not its step limit)", "", 1),
+    "convergence": ("why not", "", 1),
+    "validity": ("what each result is worth", "", 1),
+    "inertia_number_target": ("target inertia number I", "", 1),
+    "axial_strain_rate_final": ("axial strain rate at the end", "1/s", 1),
+    "mean_stress": ("mean stress reached", "kPa", 1e-3),
+    "target_pressure": ("target mean stress", "kPa", 1e-3),
+    "factor": ("growth factor applied", "", 1),
     "removed_particles": ("particles removed", "", 1),
     "stress_error": ("|p/p0 − 1|", "", 1), "anisotropy": ("anisotropy", "", 1),
     "unbalanced_force_ratio": ("unbalanced force ratio", "", 1),
@@ -77,14 +86,23 @@ def cell_html(value, factor=1):
     return number(value, factor)
 
 
-def table_html(rows):
-    """Rows of (key, value): each key with its label and unit, each value in that unit."""
+def table_html(rows, notes=None):
+    """Rows of (key, value): each key with its label and unit, each value in that unit; a
+    key in `notes` gets its note (a result that is not valid) beside its value."""
     cells = []
     for key, value in rows:
         label, unit, factor = label_of(str(key))
         head = html.escape(label) + (f" ({html.escape(unit)})" if unit else "")
-        cells.append(f"<tr><th>{head}</th><td>{cell_html(value, factor)}</td></tr>")
+        note = (notes or {}).get(key)
+        marked = f" <span class=invalid>{html.escape(note)}</span>" if note else ""
+        cells.append(f"<tr><th>{head}</th><td>{cell_html(value, factor)}{marked}</td></tr>")
     return f"<table>{''.join(cells)}</table>"
+
+
+def not_valid(results):
+    """The results whose validity says they are not what their names say: key -> verdict."""
+    validity = results.get("validity", {})
+    return {k: v for k, v in validity.items() if isinstance(v, str) and v != "valid"}
 
 
 def records_html(records):
@@ -112,5 +130,10 @@ def stage_table(run, stage):
                "(it did not finish).</p>"
     rows = [(k, entry[k]) for k in SUMMARY_KEYS if k in entry]
     results = entry.get("results", {})
-    return (f"<h4>{html.escape(run.label)}</h4>" + table_html(rows) +
-            ("<h5>Results</h5>" + table_html(results.items()) if results else ""))
+    warning = ""
+    if results.get("converged") is False:
+        warning = (f"<p class=partial>Not converged: {html.escape(results.get('convergence', ''))}"
+                   "</p>")
+    shown = [(k, v) for k, v in results.items() if k != "validity"]
+    return (f"<h4>{html.escape(run.label)}</h4>" + warning + table_html(rows) +
+            ("<h5>Results</h5>" + table_html(shown, not_valid(results)) if results else ""))

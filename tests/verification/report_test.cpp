@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -175,6 +176,22 @@ TEST_F(Report, RunEndsWithAReportOfEveryStage) {
     // The report ran through (the run itself may warn, e.g. of a fast gas compaction).
     EXPECT_EQ(slurp(dir_ / "log").find("the report failed"), std::string::npos)
         << slurp(dir_ / "log");
+    // A result that is not what its name says is marked beside its value, as in summary.json.
+    const json summary = json::parse(slurp(dir_ / "dense/summary.json"));
+    const json& validity = summary.at("stages").at(1).at("results").at("validity");
+    const std::string verdict = validity.at("phi_peak_deg");
+    std::printf("[ report ] phi_peak_deg: %s\n", verdict.c_str());
+    if (verdict != "valid") {
+        std::string escaped = verdict;  // as html.escape writes it
+        for (std::size_t at = escaped.find('\''); at != std::string::npos; at = escaped.find('\'', at))
+            escaped.replace(at, 1, "&#x27;");
+        EXPECT_NE(html.find("<span class=invalid>" + escaped + "</span>"), std::string::npos)
+            << verdict;
+        EXPECT_NE(slurp(dir_ / "log").find("warning: stage 'shear': phi_peak_deg is not valid"),
+                  std::string::npos);
+    } else {
+        EXPECT_EQ(html.find("class=invalid>"), std::string::npos);
+    }
 }
 
 TEST_F(Report, AnInterruptedRunIsReportedAsPartial) {
