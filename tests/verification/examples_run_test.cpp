@@ -1,6 +1,5 @@
-// The examples run to completion: examples/paper001_cylinder_linear.toml,
-// paper002_periodic_mu_prep.toml, oedometer_k0.toml (and paper000_cube_mesh_walls.toml,
-// disabled below) run through the binary as written, made small with --set (fewer particles in a
+// Every example runs to completion (examples/*.toml: the paper examples, the demo, the
+// oedometer, the periodic and walled ones) through the binary as written, made small with --set (fewer particles in a
 // box shrunk to keep the gas's density, the test stopped after a fraction of its strain). Every
 // stage reports its results and met its own stop criterion, not its step limit ("converged");
 // each laboratory test stage closes its energy balance within 1e-5 of its boundary work
@@ -40,7 +39,7 @@ class ExamplesRun : public grainlab::testing::ScratchDirTest {
         ASSERT_EQ(grainlab::testing::run_grainlab(dir_, args, "log"), 0) << slurp(dir_ / "log");
         const json summary = json::parse(slurp(dir_ / "out/summary.json"));
         EXPECT_EQ(summary.at("status"), "complete");
-        EXPECT_EQ(summary.at("overrides").size(), example.settings.size());
+        EXPECT_EQ(summary.value("overrides", json::array()).size(), example.settings.size());
         for (const json& stage : summary.at("stages")) {
             const std::string name = stage.at("name");
             EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / (name + ".csv"))) << name;
@@ -114,5 +113,41 @@ TEST_F(ExamplesRun, Paper000CubeMeshWalls) {
                                 box_face("9.5 mm", axes[k], k % 2 ? "high" : "low"));
     run_to_completion(cube);
 }
+
+// The demo: 250 of its 2000 spheres in a cell of 18 mm / 2 = 9 mm, to 1 % axial strain.
+TEST_F(ExamplesRun, Demo) {
+    run_to_completion({"demo.toml",
+                       {"sample.gas.count=250", "box.max=[\"9 mm\", \"9 mm\", \"9 mm\"]",
+                        "stages[1].stop.axial_strain=0.01"},
+                       {"shear"}});
+}
+
+// 250 of the 500 spheres in a cell of 14 mm / 2^(1/3) = 11.1 mm, as written otherwise.
+TEST_F(ExamplesRun, PeriodicTriaxial) {
+    run_to_completion({"periodic_triaxial.toml",
+                       {"sample.gas.count=250", "box.max=[\"11.1 mm\", \"11.1 mm\", \"11.1 mm\"]"},
+                       {}});
+}
+
+// 250 of the 1000 spheres in a cell of 13 mm / 4^(1/3) = 8.2 mm, sheared for a tenth of the
+// time (gamma_xy = 0.06).
+TEST_F(ExamplesRun, PeriodicSimpleShear) {
+    run_to_completion({"periodic_simple_shear.toml",
+                       {"sample.gas.count=250", "box.max=[\"8.2 mm\", \"8.2 mm\", \"8.2 mm\"]",
+                        "stages[1].time=\"0.03 s\""},
+                       {}});
+}
+
+// 250 of the 1000 spheres dropped from a region of a quarter of the height.
+TEST_F(ExamplesRun, SettleAndPush) {
+    run_to_completion({"settle_and_push.toml",
+                       {"sample.gas.count=250", "sample.gas.region_max=[\"30 mm\", \"30 mm\", \"5 mm\"]"},
+                       {}});
+}
+
+// As written: 400 spheres, 300 spheres and two spheres.
+TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
+TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
+TEST_F(ExamplesRun, HeadOnImpact) { run_to_completion({"head_on_impact.toml", {}, {}}); }
 
 }  // namespace
