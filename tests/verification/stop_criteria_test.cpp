@@ -1,5 +1,6 @@
 // Issue 5: the stop criteria and triaxial extension through the binary, on 300 spheres in
-// the periodic cell at 100 kPa. Extension: the axial stress falls below the confining one
+// the periodic cell at 100 kPa. A step limit that comes first leaves the stage not converged
+// and its peak results not valid, said in summary.json and on the console. Extension: the axial stress falls below the confining one
 // (q < 0, eps_a < 0) and the summary reads the test in the sense it is driven. Peak drop: a
 // dense sample stops once q has fallen by the given fraction below its peak. Steady state:
 // a looser sample stops once the stress ratio and the volume are flat over the window,
@@ -97,6 +98,27 @@ TEST_F(StopCriteria, ExtensionLowersTheAxialStress) {
     EXPECT_FALSE(results.contains("E50_Pa"));
     EXPECT_FALSE(results.contains("psi_dilatancy_deg"));
     EXPECT_LT(std::abs(rows.stage_energy_error_rel()), 1e-5);
+}
+
+TEST_F(StopCriteria, AStepLimitBeforeTheStopCriterionIsReportedAsNotConverged) {
+    // 3,000 steps at 4 /s reach about 0.5 % of the 15 % asked for: q is still rising.
+    std::string scenario = cell_sample + consolidate(0.1) + drained("", "axial_strain = 0.15\n");
+    scenario.replace(scenario.find("steps = 400000"), 14, "steps = 3000");
+    run("short", scenario);
+    EXPECT_EQ(results.at("stopped_by"), "steps");
+    EXPECT_EQ(results.at("converged"), false);
+    const std::string why = results.at("convergence");
+    EXPECT_NE(why.find("stopped by its step limit (3000 steps)"), std::string::npos) << why;
+    EXPECT_NE(why.find("before its stop criterion (axial_strain = 0.15)"), std::string::npos) << why;
+    for (const char* key : {"phi_peak_deg", "E50_Pa", "q_peak_Pa"})
+        EXPECT_EQ(results.at("validity").at(key).get<std::string>().rfind("not valid: no peak", 0), 0u)
+            << key;
+    const std::string log = slurp(dir_ / "short.log");
+    EXPECT_NE(log.find("warning: stage 'shear' did not converge: stopped by its step limit"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("warning: stage 'shear': phi_peak_deg is not valid: no peak"),
+              std::string::npos);
 }
 
 TEST_F(StopCriteria, PeakDropStopsADenseSampleAfterItsPeak) {
