@@ -62,6 +62,29 @@ inline std::string servo_wall_cube(const std::string& side = "12 mm",
     return walls;
 }
 
+// Platens "bottom" (z = 0) and "top" (z = `height`) and a cylinder "cell" of `radius` about
+// the z axis, all of material "wall"; `top_servo` and `cell_servo` (e.g. "{ stress = \"100
+// kPa\", max_speed = \"0.2 m/s\" }") give the top platen and the cylinder a servo when not
+// empty.
+inline std::string platens_in_cylinder(const std::string& height, const std::string& radius,
+                                       const std::string& top_servo,
+                                       const std::string& cell_servo) {
+    auto servo = [](const std::string& s) { return s.empty() ? std::string() : "servo = " + s + "\n"; };
+    return "\n[[walls]]\nname = \"bottom\"\npoint = [0, 0, 0]\nnormal = [0, 0, 1]\nmaterial = "
+           "\"wall\"\n\n[[walls]]\nname = \"top\"\npoint = [0, 0, \"" +
+           height + "\"]\nnormal = [0, 0, -1]\nmaterial = \"wall\"\n" + servo(top_servo) +
+           "\n[[cylinders]]\nname = \"cell\"\naxis_point = [0, 0, 0]\nradius = \"" + radius +
+           "\"\nmaterial = \"wall\"\n" + servo(cell_servo);
+}
+
+// A stage "shear": drained triaxial at 100 kPa, at most 400,000 steps, a row every 250;
+// `rate` is the [stages.loading] line(s) of the axial rate, `stop` the [stages.stop] lines.
+inline std::string drained_shear_stage(const std::string& rate, const std::string& stop) {
+    return "\n[[stages]]\nname = \"shear\"\nprotocol = \"drained_triaxial\"\nsteps = 400000\n"
+           "output_interval = 250\n[stages.loading]\nconfining = \"100 kPa\"\n" +
+           rate + "[stages.stop]\n" + stop;
+}
+
 // One steel sphere (the sample "ball.csv" the test writes) above a floor wall "floor" at z = 0,
 // linear law (kn = ks = 1e6 N/m per body), gravity -9.81 m/s2 along z, a step of 2 us, local
 // damping `local_damping` (none at 0); the stages follow.

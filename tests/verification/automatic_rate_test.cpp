@@ -24,19 +24,10 @@ namespace {
 
 using grainlab::testing::SeriesCsv;
 
-std::string automatic_drained(double inertia, const std::string& extra = "") {
-    return R"(
-[[stages]]
-name = "shear"
-protocol = "drained_triaxial"
-steps = 400000
-output_interval = 250
-[stages.loading]
-confining = "100 kPa"
-axial_strain_rate = "auto"
-inertia_number = )" + std::to_string(inertia) + "\n" + extra + R"([stages.stop]
-axial_strain = 0.02
-)";
+std::string automatic_drained(double inertia) {
+    return grainlab::testing::drained_shear_stage(
+        "axial_strain_rate = \"auto\"\ninertia_number = " + std::to_string(inertia) + "\n",
+        "axial_strain = 0.02\n");
 }
 
 class AutomaticRate : public grainlab::testing::ScenarioRunTest {

@@ -30,7 +30,10 @@
 namespace grainlab {
 namespace {
 
-std::string cylinder_gas(const std::string& growth, double safety = 0.2) {
+const std::string platen_servo = "{ stress = \"100 kPa\", max_speed = \"0.05 m/s\" }";
+
+std::string cylinder_gas(const std::string& growth, double safety = 0.2,
+                         const std::string& top_servo = platen_servo) {
     return R"([simulation]
 law = "linear"
 seed = 3
@@ -53,25 +56,7 @@ normal_stiffness = "3e5 N/m"
 shear_stiffness = "3e5 N/m"
 friction = 0.0
 
-[[walls]]
-name = "bottom"
-point = [0, 0, 0]
-normal = [0, 0, 1]
-material = "wall"
-
-[[walls]]
-name = "top"
-point = [0, 0, "12 mm"]
-normal = [0, 0, -1]
-material = "wall"
-servo = { stress = "100 kPa", max_speed = "0.05 m/s" }
-
-[[cylinders]]
-name = "cell"
-axis_point = [0, 0, 0]
-radius = "6 mm"
-material = "wall"
-
+)" + testing::platens_in_cylinder("12 mm", "6 mm", top_servo, "") + R"(
 [sample.gas]
 count = 220
 grading = { diameter_min = "1.8 mm", diameter_max = "2.0 mm" }
@@ -149,10 +134,7 @@ TEST_F(GrowthTarget, BalanceErrorIsTheIntegratorsSecondOrderError) {
 }
 
 TEST_F(GrowthTarget, GasGrowsToThePorosityInFixedWalls) {
-    std::string scenario = cylinder_gas("porosity = 0.44\n");
-    const std::string servo = "servo = { stress = \"100 kPa\", max_speed = \"0.05 m/s\" }\n";
-    scenario.erase(scenario.find(servo), servo.size());
-    const auto summary = run_scenario("porosity", scenario);
+    const auto summary = run_scenario("porosity", cylinder_gas("porosity = 0.44\n", 0.2, ""));
     const auto& stage = summary["stages"][0];
     const auto& growth = stage["results"]["growth"];
     EXPECT_EQ(growth["target"], "porosity");

@@ -69,27 +69,10 @@ axial_strain = 0.02
 }
 
 TEST_F(ProtocolResults, CylinderWithARadialServoRunsADrainedTest) {
-    const json s = run("cylinder", grainlab::testing::soft_sand_scenario_head() + R"(
-[[walls]]
-name = "bottom"
-point = [0, 0, 0]
-normal = [0, 0, 1]
-material = "wall"
-
-[[walls]]
-name = "top"
-point = [0, 0, "16 mm"]
-normal = [0, 0, -1]
-material = "wall"
-servo = { stress = "100 kPa", max_speed = "0.2 m/s" }
-
-[[cylinders]]
-name = "cell"
-axis_point = [0, 0, 0]
-radius = "8 mm"
-material = "wall"
-servo = { stress = "100 kPa", max_speed = "0.2 m/s" }
-
+    const std::string servo = "{ stress = \"100 kPa\", max_speed = \"0.2 m/s\" }";
+    const json s = run("cylinder", grainlab::testing::soft_sand_scenario_head() +
+                                       grainlab::testing::platens_in_cylinder("16 mm", "8 mm", servo, servo) +
+                                       R"(
 [sample.gas]
 count = 500
 grading = { d50 = "1.2 mm", cu = 1.5 }

@@ -31,17 +31,7 @@ std::string consolidate(double mu_prep) { return grainlab::testing::consolidatio
 // A drained test at 100 kPa and 4 /s (inertia number about 8e-4); `loading` and `stop` are
 // the extra lines of [stages.loading] and [stages.stop].
 std::string drained(const std::string& loading, const std::string& stop) {
-    return R"(
-[[stages]]
-name = "shear"
-protocol = "drained_triaxial"
-steps = 400000
-output_interval = 250
-[stages.loading]
-confining = "100 kPa"
-axial_strain_rate = "4 /s"
-)" + loading +
-           "[stages.stop]\n" + stop;
+    return grainlab::testing::drained_shear_stage("axial_strain_rate = \"4 /s\"\n" + loading, stop);
 }
 
 // The deviator the stop criteria and the stage's results read: q = szz - (sxx + syy) / 2,
