@@ -45,7 +45,18 @@ int main(int argc, char** argv) {
     std::optional<int> run_threads;
     run->add_option("--threads", run_threads,
                     "threads (default: OMP_NUM_THREADS, else 1); results do not depend on it")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                // CLI's PositiveNumber names its range as 1 to the largest double.
+                try {
+                    std::size_t used = 0;
+                    const int n = std::stoi(text, &used);
+                    if (used == text.size() && n >= 1) return {};
+                } catch (const std::exception&) {
+                }
+                return "expected a whole number of threads >= 1, found '" + text + "'";
+            },
+            "N >= 1"));
     CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
     check->add_option("scenario", check_scenario, "scenario file (TOML)")->required();
     check->add_option("--set", set_texts, "KEY=VALUE: override a value of the scenario file");

@@ -33,6 +33,8 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
     std::string line;
     if (!std::getline(in, line))
         throw InputError(fmt::format("{}: expected a header row 'x,y,z,r,...', found an empty file", path));
+    // A UTF-8 byte-order mark, as spreadsheet programs write it, is not part of the header.
+    if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::vector<std::string> header = split(line);
     std::map<std::string, std::size_t> column;
     static const char* known[] = {"x", "y", "z", "r", "vx", "vy", "vz", "wx", "wy", "wz", "material"};
@@ -43,7 +45,9 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
             throw InputError(fmt::format(
                 "{}:1: unknown column '{}'; expected x,y,z,r and optionally vx,vy,vz,wx,wy,wz,material",
                 path, header[c]));
-        column[header[c]] = c;
+        if (!column.emplace(header[c], c).second)
+            throw InputError(fmt::format("{}:1: column {} repeats '{}' (column {}); each column once",
+                                         path, c + 1, header[c], column[header[c]] + 1));
     }
     for (const char* required : {"x", "y", "z", "r"})
         if (!column.count(required))

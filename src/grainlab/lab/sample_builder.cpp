@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "grainlab/core/errors.hpp"
@@ -9,6 +10,7 @@
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/particle_csv.hpp"
 #include "grainlab/lab/growth_stage.hpp"
+#include "grainlab/lab/stage_runner.hpp"
 #include "grainlab/prep/overlap_check.hpp"
 #include "grainlab/prep/random_gas.hpp"
 #include "grainlab/prep/grading_statistics.hpp"
@@ -148,6 +150,13 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
     c.estimate = estimate.stable;
     c.basis = estimate.basis;
     c.safety = s.simulation.time_step_safety;
+    // A subnormal stiffness or density gives an infinite or degenerate estimate: refused
+    // here, not found as a blow-up (exit 3) once the run has started.
+    if (!std::isnormal(c.estimate) || !std::isnormal(c.safety * c.estimate))
+        throw InputError(fmt::format(
+            "{}: materials: expected stiffnesses, moduli and densities that give a finite time "
+            "step, found a stability estimate of {:.6g} s ({}); check the materials' values",
+            s.file.string(), c.estimate, c.basis));
     if (!s.simulation.time_step) {
         c.value = c.safety * c.estimate;
         c.mode = "auto";
@@ -155,6 +164,10 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
     }
     c.value = *s.simulation.time_step;
     c.mode = "explicit";
+    if (!std::isnormal(c.value))
+        throw InputError(fmt::format("{}: simulation.time_step: expected a normal positive step, "
+                                     "found {:.6g} s",
+                                     s.file.string(), c.value));
     if (c.value > c.estimate) {
         if (!s.simulation.force_time_step)
             throw InputError(fmt::format(
@@ -224,8 +237,16 @@ PreparedRun prepare_run(const io::Scenario& s) {
         run.time_step.value = saved;
         run.time_step.mode = "from the saved state";
     }
+    // Each stage's step count must be countable, refused before anything runs.
+    for (std::size_t k = 0; k < s.stages.size(); ++k) {
+        try {
+            stage_steps(s.stages[k], run.time_step.value);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: stages[{}].{}", s.file.string(), k, e.what()));
+        }
+    }
     try {
-        check_growth_targets(s, *run.simulation);  // refused before anything runs
+        check_growth_targets(s, *run.simulation);
     } catch (const InputError& e) {
         throw InputError(fmt::format("{}: {}", s.file.string(), e.what()));
     }

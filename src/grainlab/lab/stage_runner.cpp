@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grainlab/core/errors.hpp"
 #include "grainlab/lab/consolidation.hpp"
 #include "grainlab/lab/growth_stage.hpp"
 #include "grainlab/lab/interruption.hpp"
@@ -20,6 +21,14 @@ long long stage_steps(const io::Stage& stage, double time_step) {
     if (stage.steps) return *stage.steps;
     // Round up, forgiving the round-off of a time that is a whole number of steps.
     const double n = std::ceil(*stage.duration / time_step * (1.0 - 1e-12));
+    // Above 2^53 a double no longer counts steps one by one (and a long long overflows a
+    // little later): the stage would not run the time asked.
+    constexpr double countable = 9007199254740992.0;  // 2^53
+    if (!(n <= countable))
+        throw InputError(fmt::format(
+            "time: expected a time of at most 2^53 steps ({:.6g} s at the time step {:.6g} s), "
+            "found {:.6g} s, {:.3g} steps",
+            countable * time_step, time_step, *stage.duration, n));
     return std::max(1LL, static_cast<long long>(n));
 }
 

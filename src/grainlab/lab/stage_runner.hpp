@@ -41,6 +41,7 @@ struct StageResult {
 using io::SeriesRow;
 
 // The number of steps of a stage: `steps`, or its simulated time rounded up to whole steps.
+// Throws InputError ("time: expected ...") for a time of more than 2^53 steps.
 long long stage_steps(const io::Stage& stage, double time_step);
 
 // Advances at most `max_steps` steps, observing every `interval` steps and the last one;
