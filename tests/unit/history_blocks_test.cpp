@@ -82,8 +82,9 @@ Outcome run(std::uint32_t block_pairs, int threads, std::uint32_t restore_into =
             const std::string bytes = saved.str();
             std::istringstream for_particles(bytes), for_state(bytes);
             auto restored = std::make_unique<Simulation>(
-                Simulation::particles_of_state(for_particles, "saved"), std::vector{material},
-                contact::LawKind::hertz_mindlin, settings_with(restore_into), sample.box);
+                Simulation::particles_of_state(for_particles, "saved", std::vector{material}),
+                std::vector{material}, contact::LawKind::hertz_mindlin, settings_with(restore_into),
+                sample.box);
             restored->restore_state(for_state, "saved");
             std::stringstream again;
             restored->save_state(again);

@@ -217,8 +217,9 @@ TEST_P(Growth, StateSavedMidGrowthRestoresBitForBit) {
     const std::string bytes = saved.str();
 
     std::istringstream for_particles(bytes), for_state(bytes);
-    engine::Simulation restored(engine::Simulation::particles_of_state(for_particles, "saved"),
-                                {testing::grain({})}, GetParam(), s, sample.box);
+    engine::Simulation restored(
+        engine::Simulation::particles_of_state(for_particles, "saved", {testing::grain({})}),
+        {testing::grain({})}, GetParam(), s, sample.box);
     restored.restore_state(for_state, "saved");
     std::stringstream again;
     restored.save_state(again);

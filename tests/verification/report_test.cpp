@@ -1,7 +1,8 @@
 // `grainlab report` end to end: the figures of a tiny periodic-cell consolidation and shear
 // (each a valid, non-blank PNG embedded in report.html), the report `run` makes at its end,
-// an interrupted run, two runs overlaid, the critical-state line fitted to synthetic steady
-// end points (M, Gamma, lambda exact), and bad folders (exit 2 naming the path).
+// an interrupted run, a failed rerun that leaves no stale report, two runs overlaid, the
+// critical-state line fitted to synthetic steady end points (M, Gamma, lambda exact), and bad
+// folders (exit 2 naming the path).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -192,6 +193,17 @@ TEST_F(Report, RunEndsWithAReportOfEveryStage) {
     } else {
         EXPECT_EQ(html.find("class=invalid>"), std::string::npos);
     }
+}
+
+TEST_F(Report, AFailedRerunLeavesNoReportOfTheRunBefore) {
+    run_tiny("again", "500 kPa", "");
+    ASSERT_TRUE(fs::exists(dir_ / "again/report.html"));
+    ASSERT_TRUE(fs::exists(dir_ / "again/report/manifest.json"));
+    write("broken.toml", "[simulation]\nlaw = \"no such law\"\n");
+    EXPECT_EQ(grainlab("run broken.toml -o again"), 2);
+    EXPECT_EQ(json::parse(slurp(dir_ / "again/summary.json")).at("status"), "failed");
+    EXPECT_FALSE(fs::exists(dir_ / "again/report.html"));
+    EXPECT_FALSE(fs::exists(dir_ / "again/report"));
 }
 
 TEST_F(Report, AnInterruptedRunIsReportedAsPartial) {

@@ -2,7 +2,8 @@
 // (consolidate, then shear) and the same run split in two (consolidate; then a scenario that
 // starts from sample-consolidate.state and shears) write byte-identical shear time series,
 // final particles and final states, for the periodic cell and for a cube of servo walls.
-// A state that does not fit the scenario, or is cut short, is refused with status 2.
+// A state that does not fit the scenario, or is cut short, is refused with status 2; its
+// materials are matched to the scenario's by name.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -165,6 +166,26 @@ TEST_F(SampleState, StateThatDoesNotFitTheScenarioIsRefused) {
     write("first/sample-consolidate.state", state.substr(0, state.size() / 2));
     EXPECT_EQ(run("cut", head + cell + from_state + cell_shear), 2);
     EXPECT_NE(log("cut").find("it ends early"), std::string::npos) << log("cut");
+}
+
+// A state's materials are the scenario's by name, not by position: the scenario continuing
+// it may list them in another order (the continuation is the same, byte for byte), and one
+// that lacks a material of the state is refused naming it.
+TEST_F(SampleState, MaterialsAreMatchedByName) {
+    ASSERT_EQ(run("first", head + cell + gas + consolidate), 0) << log("first");
+    ASSERT_EQ(run("second", head + cell + from_state + cell_shear), 0) << log("second");
+    const std::size_t sand = head.find("[[materials]]"), wall = head.find("[[materials]]", sand + 1);
+    const std::string reordered =
+        head.substr(0, sand) + head.substr(wall) + "\n" + head.substr(sand, wall - sand);
+    ASSERT_LT(reordered.find("name = \"wall\""), reordered.find("name = \"sand\""));
+    ASSERT_EQ(run("reordered", reordered + cell + from_state + cell_shear), 0) << log("reordered");
+    EXPECT_TRUE(slurp(dir_ / "second/shear.csv") == slurp(dir_ / "reordered/shear.csv"));
+    std::string renamed = head;
+    renamed.replace(renamed.find("name = \"sand\""), 13, "name = \"quartz\"");
+    EXPECT_EQ(run("renamed", renamed + cell + from_state + cell_shear), 2);
+    EXPECT_NE(log("renamed").find("its material 'sand' is not among the scenario's [quartz, wall]"),
+              std::string::npos)
+        << log("renamed");
 }
 
 }  // namespace

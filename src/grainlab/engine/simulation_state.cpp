@@ -3,6 +3,9 @@
 // and the walls by name) then every field, in the order transfer_state() lists them.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/state_archive.hpp"
@@ -14,8 +17,8 @@ namespace {
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
 // as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
-// stored masses, byte contact numbers.
-constexpr char format_tag[] = "grainlab-state-6";
+// stored masses, byte contact numbers; 7: the materials by name.
+constexpr char format_tag[] = "grainlab-state-7";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -38,10 +41,22 @@ void transfer_particles(Io& io, ParticleStore& p) {
     io(p.torque);
 }
 
+template <class Io>
+void transfer_names(Io& io, std::vector<std::string>& names) {
+    std::uint64_t count = names.size();
+    io(count);
+    if constexpr (Io::reading) {
+        if (count > (1u << 16)) io.fail("a list of implausible length");
+        names.resize(count);
+    }
+    for (auto& name : names) io(name);
+}
+
 // The header: the format, the layout, and what the restoring simulation must match.
 template <class Io>
 void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
-                     std::vector<std::string>& wall_names) {
+                     std::vector<std::string>& wall_names,
+                     std::vector<std::string>& material_names) {
     std::string tag = format_tag, layout = layout_signature();
     io(tag);
     if (tag != format_tag) {
@@ -54,10 +69,44 @@ void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
                 fmt::format("it was written by '{}', this is '{}'", layout, layout_signature()));
     io(particles);
     io(law);
-    std::uint64_t walls = wall_names.size();
-    io(walls);
-    if constexpr (Io::reading) wall_names.resize(walls);
-    for (auto& name : wall_names) io(name);
+    transfer_names(io, wall_names);
+    transfer_names(io, material_names);
+}
+
+// The state's material numbers in the scenario's, matched by name (a state of "quartz"
+// stays quartz whatever order the scenario lists its materials in); each particle keeps the
+// density it was saved with, so that the continuation is the saved motion.
+void match_materials(const StateReader& io, ParticleStore& p, const std::vector<std::string>& saved,
+                     const std::vector<std::string>& scenario) {
+    std::vector<std::uint16_t> to(saved.size());
+    for (std::size_t k = 0; k < saved.size(); ++k) {
+        const auto found = std::find(scenario.begin(), scenario.end(), saved[k]);
+        if (found == scenario.end())
+            io.fail(fmt::format("its material '{}' is not among the scenario's [{}]", saved[k],
+                                fmt::join(scenario, ", ")));
+        to[k] = static_cast<std::uint16_t>(found - scenario.begin());
+    }
+    for (std::uint16_t m : p.material)
+        if (m >= saved.size())
+            io.fail(fmt::format("a particle has material {}, the state names {}", m, saved.size()));
+    bool same = true;
+    for (std::size_t k = 0; k < to.size(); ++k) same = same && to[k] == k;
+    if (same) return;  // the scenario lists them as the state did
+    // As ParticleStore::add_sphere keeps them: by material number, NaN where none is used.
+    std::vector<double> density;
+    for (std::size_t k = 0; k < saved.size() && k < p.material_density.size(); ++k) {
+        if (to[k] >= density.size())
+            density.resize(to[k] + 1, std::numeric_limits<double>::quiet_NaN());
+        density[to[k]] = p.material_density[k];
+    }
+    for (std::uint16_t& m : p.material) m = to[m];
+    p.material_density = std::move(density);
+}
+
+std::vector<std::string> names_of(const std::vector<contact::Material>& materials) {
+    std::vector<std::string> names;
+    for (const auto& m : materials) names.push_back(m.name);
+    return names;
 }
 
 // Records with padding between their members are written member by member, so that a file
@@ -188,7 +237,8 @@ void Simulation::transfer_state(Io& io) {
     for (const auto& w : cylinders_.walls) names.push_back("cylinder " + w.name);
     for (const auto& w : meshes_.walls) names.push_back("mesh " + w.name);
     const std::vector<std::string> own_names = names;
-    transfer_header(io, particles, law, names);
+    std::vector<std::string> materials = names_of(materials_);
+    transfer_header(io, particles, law, names, materials);
     if constexpr (Io::reading) {
         if (law != static_cast<std::uint32_t>(law_))
             io.fail("it was saved with another contact law");
@@ -197,8 +247,10 @@ void Simulation::transfer_state(Io& io) {
                                 fmt::join(own_names, ", ")));
     }
     transfer_particles(io, particles_);
-    if constexpr (Io::reading)
+    if constexpr (Io::reading) {
         if (particles_.size() != particles) io.fail("its particle arrays disagree with its header");
+        match_materials(io, particles_, materials, names_of(materials_));
+    }
     io(settings_.time_step);
     // The body forces the saved forces were evaluated with (a stage may set its own).
     io(settings_.damping.local_coefficient);
@@ -273,20 +325,18 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     StateReader reader(in, source);
     transfer_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
-    for (std::uint16_t m : particles_.material)
-        if (m >= materials_.size())
-            reader.fail(fmt::format("a particle has material {}, the scenario has {} materials", m,
-                                    materials_.size()));
 }
 
-ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source) {
+ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source,
+                                             const std::vector<contact::Material>& materials) {
     StateReader reader(in, source);
     std::uint64_t particles = 0;
     std::uint32_t law = 0;
-    std::vector<std::string> names;
-    transfer_header(reader, particles, law, names);
+    std::vector<std::string> walls, saved;
+    transfer_header(reader, particles, law, walls, saved);
     ParticleStore p;
     transfer_particles(reader, p);
+    match_materials(reader, p, saved, names_of(materials));
     return p;
 }
 

@@ -135,8 +135,10 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             throw InputError(fmt::format("{}: cannot create the output folder: {}", outdir.string(),
                                          ec ? ec.message() : "not a folder"));
         outdir_ready = true;
-        // A summary from an earlier run must never pass for this one's.
+        // A summary, or a report, from an earlier run must never pass for this one's.
         std::filesystem::remove(outdir / "summary.json");
+        std::filesystem::remove(outdir / "report.html");
+        std::filesystem::remove_all(outdir / "report");
 
         const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         if (resume && nlohmann::json(scenario.echo) != resume->scenario_echo)

@@ -139,7 +139,7 @@ ParticleStore build_particles(const io::Scenario& s) {
     if (const auto* csv = std::get_if<io::CsvSample>(&s.sample)) return particles_from_csv(s, *csv);
     if (const auto* state = std::get_if<io::StateSample>(&s.sample)) {
         std::ifstream in(state->path, std::ios::binary);
-        return engine::Simulation::particles_of_state(in, state->path.string());
+        return engine::Simulation::particles_of_state(in, state->path.string(), s.materials);
     }
     return particles_from_gas(s, std::get<io::GasSample>(s.sample));
 }
