@@ -85,7 +85,7 @@ TEST(ReferencePositions, StateRoundTripDecodesIdentically) {
     engine::StateWriter writer(buffer);
     saved.transfer_state(writer);
     ReferencePositions restored;
-    engine::StateReader reader(buffer, "buffer");
+    engine::StateReader reader(buffer, "buffer", buffer.str().size());
     restored.transfer_state(reader);
     ASSERT_EQ(restored.size(), saved.size());
     EXPECT_EQ(restored.error(), saved.error());

@@ -165,7 +165,40 @@ TEST_F(SampleState, StateThatDoesNotFitTheScenarioIsRefused) {
     const std::string state = slurp(dir_ / "first/sample-consolidate.state");
     write("first/sample-consolidate.state", state.substr(0, state.size() / 2));
     EXPECT_EQ(run("cut", head + cell + from_state + cell_shear), 2);
-    EXPECT_NE(log("cut").find("it ends early"), std::string::npos) << log("cut");
+    EXPECT_NE(log("cut").find("sample-consolidate.state: damaged state: it does not end with its "
+                              "checksum (truncated"),
+              std::string::npos)
+        << log("cut");
+}
+
+// A saved state damaged anywhere (a flipped byte, eight bytes overwritten, a truncation) is
+// refused with exit 2 before any of it is read: no crash, no allocation from a damaged count,
+// no state accepted as another (the CRC-32C of core/checked_record.hpp).
+TEST_F(SampleState, ADamagedStateIsRefusedWhereverItIsDamaged) {
+    ASSERT_EQ(run("first", head + cell + gas + consolidate), 0) << log("first");
+    const std::string state = slurp(dir_ / "first/sample-consolidate.state");
+    ASSERT_GT(state.size(), 1000u);
+    write("check.toml", head + cell + from_state + cell_shear);
+    auto expect_refused = [&](const std::string& bytes, const std::string& what) {
+        write("first/sample-consolidate.state", bytes);
+        EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "check check.toml", "check.log"), 2) << what;
+        EXPECT_NE(log("check").find("sample-consolidate.state: damaged state: "), std::string::npos)
+            << what << ": " << log("check");
+    };
+    std::uint64_t seed = 12345;
+    for (int k = 0; k < 40; ++k) {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        const std::size_t at = (seed >> 20) % state.size();
+        std::string flipped = state;
+        flipped[at] = static_cast<char>(flipped[at] ^ (1 << (k % 8)));
+        expect_refused(flipped, "flip at " + std::to_string(at));
+        std::string overwritten = state;
+        const std::size_t from = std::min(at, state.size() - 8);
+        for (std::size_t b = from; b < from + 8; ++b) overwritten[b] = static_cast<char>(0xFF);
+        if (overwritten != state) expect_refused(overwritten, "overwrite at " + std::to_string(from));
+    }
+    for (std::size_t length : {std::size_t{0}, std::size_t{7}, state.size() / 3, state.size() - 1})
+        expect_refused(state.substr(0, length), "cut to " + std::to_string(length));
 }
 
 // A state's materials are the scenario's by name, not by position: the scenario continuing

@@ -1,11 +1,14 @@
 // Saving and restoring a Simulation's dynamic state (see Simulation::save_state). The file
 // is a header (format, build, the sizes of the stored records, the particle count, the law
-// and the walls by name) then every field, in the order transfer_state() lists them.
+// and the walls and materials by name) then every field, in the order transfer_state() lists
+// them, as a checked record (core/checked_record.hpp: length and CRC-32C in a trailer).
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <limits>
+#include <sstream>
 
+#include "grainlab/core/checked_record.hpp"
 #include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/state_archive.hpp"
@@ -316,20 +319,28 @@ void Simulation::transfer_state(Io& io) {
 }
 
 void Simulation::save_state(std::ostream& out) const {
-    StateWriter writer(out);
+    std::ostringstream content;
+    StateWriter writer(content);
     // The writer only reads the fields; transfer_state is shared with the reader.
     const_cast<Simulation*>(this)->transfer_state(writer);
+    write_checked_record(out, content.str());
 }
 
 void Simulation::restore_state(std::istream& in, const std::string& source) {
-    StateReader reader(in, source);
+    std::string content = read_checked_record(in, source, "state");
+    StringViewStreambuf buffer(content);
+    std::istream stream(&buffer);
+    StateReader reader(stream, source, content.size());
     transfer_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
 }
 
 ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source,
                                              const std::vector<contact::Material>& materials) {
-    StateReader reader(in, source);
+    std::string content = read_checked_record(in, source, "state");
+    StringViewStreambuf buffer(content);
+    std::istream stream(&buffer);
+    StateReader reader(stream, source, content.size());
     std::uint64_t particles = 0;
     std::uint32_t law = 0;
     std::vector<std::string> walls, saved;

@@ -3,7 +3,9 @@
 // value or array is written as its native bytes, so a state read back is bit for bit the
 // one written (same build and platform; the header names both). One visitor lists the
 // fields for both directions (Simulation::transfer_state), so writing and reading cannot
-// drift apart.
+// drift apart. On file the archive is a checked record (core/checked_record.hpp): the reader
+// gets content whose checksum matched, and still checks every count against the bytes left
+// before it allocates.
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -44,8 +46,9 @@ class StateWriter {
 class StateReader {
   public:
     static constexpr bool reading = true;
-    // `source` names the file in messages.
-    StateReader(std::istream& in, std::string source) : in_(in), source_(std::move(source)) {}
+    // `source` names the file in messages; `length`: the bytes `in` holds.
+    StateReader(std::istream& in, std::string source, std::size_t length)
+        : in_(in), source_(std::move(source)), remaining_(length) {}
 
     template <class T>
         requires std::is_trivially_copyable_v<T>
@@ -57,14 +60,16 @@ class StateReader {
     void operator()(std::vector<T>& values) {
         std::uint64_t n = 0;
         (*this)(n);
-        if (n > (std::uint64_t{1} << 40) / sizeof(T)) fail("an array of implausible size");
+        if (n > remaining_ / sizeof(T))
+            fail("an array of " + std::to_string(n) + " elements with " +
+                 std::to_string(remaining_) + " bytes left");
         values.resize(n);
         read(reinterpret_cast<char*>(values.data()), n * sizeof(T));
     }
     void operator()(std::string& text) {
         std::uint64_t n = 0;
         (*this)(n);
-        if (n > (1u << 20)) fail("a string of implausible size");
+        if (n > (1u << 20) || n > remaining_) fail("a string of implausible size");
         text.resize(n);
         read(text.data(), n);
     }
@@ -76,12 +81,15 @@ class StateReader {
 
   private:
     void read(char* data, std::size_t n) {
+        if (n > remaining_) fail("it ends early (truncated?)");
         in_.read(data, static_cast<std::streamsize>(n));
         if (static_cast<std::size_t>(in_.gcount()) != n) fail("it ends early (truncated?)");
+        remaining_ -= n;
     }
 
     std::istream& in_;
     std::string source_;
+    std::size_t remaining_;
 };
 
 }  // namespace grainlab::engine

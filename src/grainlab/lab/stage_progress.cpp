@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <istream>
 #include <ostream>
+#include <sstream>
 
+#include "grainlab/core/checked_record.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
@@ -14,7 +16,7 @@
 namespace grainlab::lab {
 namespace {
 
-constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '4'};
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '5'};  // 5: a checked record
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
 // this size stops the build until it is (the Observation is checked where its fields are
@@ -94,7 +96,8 @@ bool resumable_mid_stage(const io::Stage& stage, const engine::Simulation& sim) 
            stage.vtk_interval == 0;
 }
 
-void write_stage_progress(std::ostream& out, const StageProgress& progress) {
+void write_stage_progress(std::ostream& file, const StageProgress& progress) {
+    std::ostringstream out;
     Writer w{out};
     out.write(magic, sizeof magic);
     w(progress.steps_done);
@@ -104,9 +107,13 @@ void write_stage_progress(std::ostream& out, const StageProgress& progress) {
     const bool has_peak = progress.peak.has_value();
     w(has_peak);
     if (has_peak) visit_peak(w, *progress.peak);
+    write_checked_record(file, out.str());
 }
 
-StageProgress read_stage_progress(std::istream& in, const std::string& file) {
+StageProgress read_stage_progress(std::istream& record, const std::string& file) {
+    std::string content = read_checked_record(record, file, "progress record");
+    StringViewStreambuf buffer(content);
+    std::istream in(&buffer);
     char head[sizeof magic] = {};
     in.read(head, sizeof head);
     if (!in || !std::equal(head, head + sizeof head, magic))
@@ -116,6 +123,9 @@ StageProgress read_stage_progress(std::istream& in, const std::string& file) {
     unsigned long long rows = 0;
     r(progress.steps_done);
     r(rows);
+    if (!in || rows > content.size() / sizeof(io::SeriesRow::step))
+        throw InputError(fmt::format("{}: progress record of {} rows in {} bytes", file, rows,
+                                     content.size()));
     progress.rows.resize(rows);
     for (io::SeriesRow& row : progress.rows) visit_row(r, row);
     bool has_peak = false;
