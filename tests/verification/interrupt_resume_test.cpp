@@ -2,10 +2,12 @@
 // summary ("status": "interrupted", exit status 130) and no time series that looks
 // complete; `grainlab run --resume OUTDIR` then gives the same files as an uninterrupted
 // run, whether the signal came in the first stage (a consolidation, run again from its
-// start) or in the drained test (which goes on from the step it stopped at).
+// start) or in the drained test (which goes on from the step it stopped at). A resume that
+// is refused (the scenario edited since) changes nothing on disk.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -95,6 +97,32 @@ TEST_F(InterruptResume, ResumedRunEqualsAnUninterruptedOne) {
     // A finished run cannot be resumed.
     EXPECT_EQ(shell("\"" GRAINLAB_BINARY "\" run --resume whole 2>again.log"), 2);
     EXPECT_NE(slurp(dir_ / "again.log").find("expected \"interrupted\""), std::string::npos);
+}
+
+// A refused --resume changes nothing on disk: with the scenario edited after the
+// interruption the resume is exit 2 and every file of the interrupted run is as it was, so
+// that once the scenario is restored the resume goes on and gives the uninterrupted files.
+TEST_F(InterruptResume, ARefusedResumeLeavesTheRunResumable) {
+    write("s.toml", scenario);
+    ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report s.toml -o whole 2>whole.log"), 0);
+    ASSERT_EQ(run_and_interrupt("cut", "stage 'shear'"), 130) << slurp(dir_ / "cut.log");
+    std::map<std::string, std::string> before;
+    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "cut"))
+        if (entry.is_regular_file()) before[entry.path().string()] = slurp(entry.path());
+    std::string edited = scenario;
+    edited.replace(edited.find("axial_strain = 0.04"), 19, "axial_strain = 0.05");
+    write("s.toml", edited);
+    EXPECT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report --resume cut 2>refused.log"), 2);
+    EXPECT_NE(slurp(dir_ / "refused.log").find("the scenario has changed"), std::string::npos)
+        << slurp(dir_ / "refused.log");
+    std::map<std::string, std::string> after;
+    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "cut"))
+        if (entry.is_regular_file()) after[entry.path().string()] = slurp(entry.path());
+    EXPECT_TRUE(before == after) << "the refused resume changed the run's files";
+    write("s.toml", scenario);
+    ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report --resume cut 2>resumed.log"), 0)
+        << slurp(dir_ / "resumed.log");
+    expect_same_as_uninterrupted("cut");
 }
 
 }  // namespace

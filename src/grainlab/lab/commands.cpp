@@ -128,7 +128,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
     std::string current_stage;
     long long interrupted_stage_steps = 0;  // > 0 once an axial test saved its progress
     bool outdir_ready = false;
-    auto body = [&]() -> int {
+    auto take_folder = [&] {
         std::error_code ec;
         std::filesystem::create_directories(outdir, ec);
         if (ec || !std::filesystem::is_directory(outdir))
@@ -139,23 +139,33 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
         std::filesystem::remove(outdir / "summary.json");
         std::filesystem::remove(outdir / "report.html");
         std::filesystem::remove_all(outdir / "report");
-
+    };
+    auto body = [&]() -> int {
+        // A fresh run takes its folder first (a failed one leaves a failed summary); a resumed
+        // run is checked in full first (its scenario unchanged, its checkpoint readable), so
+        // that a refusal leaves the interrupted run as it was and can still be resumed.
+        if (!resume) take_folder();
         const io::Scenario scenario = io::read_scenario(scenario_file, overrides);
         if (resume && nlohmann::json(scenario.echo) != resume->scenario_echo)
             throw InputError(fmt::format(
                 "{}: the scenario has changed since the interrupted run in {}; run it afresh "
                 "(without --resume)",
                 scenario_file.string(), outdir.string()));
+        std::optional<PreparedRun> resumed;
+        if (resume) {
+            resumed = prepare_run(scenario);
+            std::ifstream in(resume->checkpoint, std::ios::binary);
+            resumed->simulation->restore_state(in, resume->checkpoint.string());
+            take_folder();
+        }
         summary.set_scenario(scenario);
         const std::size_t first_stage = resume ? resume->first_stage : 0;
         for (std::size_t k = first_stage; k < scenario.stages.size(); ++k)
             remove_stage_outputs(outdir, scenario.stages[k].name);
-        PreparedRun run = prepare_run(scenario);
+        PreparedRun run = resumed ? std::move(*resumed) : prepare_run(scenario);
         engine::Simulation& sim = *run.simulation;
         MeasuredConstants measured;  // G and kappa of the probes, for later work equations
         if (resume) {
-            std::ifstream in(resume->checkpoint, std::ios::binary);
-            sim.restore_state(in, resume->checkpoint.string());
             summary.add_completed_stages(resume->completed_stages);
             for (const auto& done : resume->completed_stages)
                 measured.learn(done.value("name", ""), done.value("results", nlohmann::ordered_json{}));
