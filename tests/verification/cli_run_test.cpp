@@ -226,9 +226,11 @@ TEST_F(CliRun, SameScenarioAndSeedGiveIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "a")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{
-                         "checkpoint-start.state", "first.csv", "sample-first.csv", "sample-first.state", "sample-second.csv",
-                         "sample-second.state", "second.csv", "summary.json"}));
+    // The empty .grainlab-lock is the folder's lock (io/folder_lock.hpp).
+    EXPECT_EQ(names, (std::vector<std::string>{".grainlab-lock", "checkpoint-start.state",
+                                               "first.csv", "sample-first.csv", "sample-first.state",
+                                               "sample-second.csv", "sample-second.state",
+                                               "second.csv", "summary.json"}));
     for (const auto& name : names) {
         SCOPED_TRACE(name);
         ASSERT_TRUE(fs::exists(dir_ / "b" / name));

@@ -71,12 +71,12 @@ TEST_F(CliThreads, OneAndTwoThreadsWriteIdenticalFiles) {
     std::vector<std::string> names;
     for (const auto& e : fs::directory_iterator(dir_ / "one")) names.push_back(e.path().filename());
     std::sort(names.begin(), names.end());
-    // Time series, particle files, saved states and the summary; the report is left out
-    // (its figures carry the plotting library's metadata).
+    // Time series, particle files, saved states, the summary and the folder's (empty) lock
+    // file; the report is left out (its figures carry the plotting library's metadata).
     const std::vector<std::string> expected{
-        "checkpoint-start.state", "gas.csv",           "sample-gas.csv",
-        "sample-gas.state",       "sample-squeeze.csv", "sample-squeeze.state",
-        "squeeze.csv",            "summary.json"};
+        ".grainlab-lock",     "checkpoint-start.state", "gas.csv",
+        "sample-gas.csv",     "sample-gas.state",       "sample-squeeze.csv",
+        "sample-squeeze.state", "squeeze.csv",          "summary.json"};
     ASSERT_EQ(names, expected);
     for (const auto& name : names) {
         SCOPED_TRACE(name);

@@ -3,7 +3,8 @@
 // complete; `grainlab run --resume OUTDIR` then gives the same files as an uninterrupted
 // run, whether the signal came in the first stage (a consolidation, run again from its
 // start) or in the drained test (which goes on from the step it stopped at). A resume that
-// is refused (the scenario edited since) changes nothing on disk.
+// is refused (the scenario edited since) changes nothing on disk, and a second run into a
+// folder a run is writing to is refused.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -123,6 +124,26 @@ TEST_F(InterruptResume, ARefusedResumeLeavesTheRunResumable) {
     ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report --resume cut 2>resumed.log"), 0)
         << slurp(dir_ / "resumed.log");
     expect_same_as_uninterrupted("cut");
+}
+
+// Two runs into one folder: the second is refused with exit 2 naming the first one's pid,
+// and writes nothing there (the first run's summary is its own, "interrupted" once it is
+// stopped, not the second one's failure).
+TEST_F(InterruptResume, ASecondRunIntoTheSameFolderIsRefused) {
+    write("s.toml", scenario);
+    const int status = shell(
+        "(\"" GRAINLAB_BINARY "\" run --no-report s.toml -o busy 2>busy.log & pid=$!; "
+        "while ! grep -qF \"[mu_prep\" busy.log 2>/dev/null; do sleep 0.02; done; "
+        "\"" GRAINLAB_BINARY "\" run --no-report s.toml -o busy 2>second.log; second=$?; "
+        "echo $pid > first.pid; kill -INT $pid; wait $pid; exit $second)");
+    EXPECT_EQ(status, 2) << slurp(dir_ / "second.log");
+    std::string pid = slurp(dir_ / "first.pid");
+    pid.erase(pid.find_last_not_of("\n") + 1);
+    EXPECT_NE(slurp(dir_ / "second.log").find("busy: another grainlab run (pid " + pid +
+                                              ") is writing here"),
+              std::string::npos)
+        << slurp(dir_ / "second.log");
+    EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "busy/summary.json")).at("status"), "interrupted");
 }
 
 }  // namespace

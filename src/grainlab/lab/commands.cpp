@@ -9,6 +9,7 @@
 #include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
+#include "grainlab/io/folder_lock.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/lab/interruption.hpp"
@@ -128,12 +129,14 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
     std::string current_stage;
     long long interrupted_stage_steps = 0;  // > 0 once an axial test saved its progress
     bool outdir_ready = false;
+    std::optional<io::FolderLock> lock;  // held until the run ends
     auto take_folder = [&] {
         std::error_code ec;
         std::filesystem::create_directories(outdir, ec);
         if (ec || !std::filesystem::is_directory(outdir))
             throw InputError(fmt::format("{}: cannot create the output folder: {}", outdir.string(),
                                          ec ? ec.message() : "not a folder"));
+        lock.emplace(outdir);  // before anything is written: the folder may be another run's
         outdir_ready = true;
         // A summary, or a report, from an earlier run must never pass for this one's.
         std::filesystem::remove(outdir / "summary.json");
