@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # Shared set-up for the quick-start scripts: installs the Debian packages grainlab needs
 # (only those missing), then configures and builds in Release. Source it, do not run it.
+# procps: the tests signal a process group with its /bin/kill.
 set -euo pipefail
 
 GRAINLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
 GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
                    nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-                   libomp-dev python3 python3-numpy python3-matplotlib)
+                   libomp-dev python3 python3-numpy python3-matplotlib procps)
 
 # The VTK reader of the verification tests needs Python's `vtk` module. Debian ships it in
 # python3-vtk9 and, for ParaView users, in python3-paraview; the two conflict, so the one that

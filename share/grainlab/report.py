@@ -19,12 +19,16 @@ import csv
 import html
 import json
 import math
+import os
+import signal
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 
 EXIT_BAD_INPUT = 2
 EXIT_NO_MATPLOTLIB = 4
+EXIT_INTERRUPTED = 130  # SIGINT, as grainlab run
+EXIT_TERMINATED = 143  # SIGTERM
 
 
 def missing_module(error):
@@ -461,9 +465,22 @@ class Figure:
     curves: int
 
 
+def partial_of(path):
+    return path.with_name(path.name + ".partial")
+
+
+def write_atomically(path, text):
+    """Writes `text` as PATH.partial and renames it: a file under its final name is whole."""
+    partial = partial_of(path)
+    partial.write_text(text)
+    os.replace(partial, path)
+
+
 def save(fig, path, stage, caption):
-    """Writes the PNG and measures how many distinct colours its canvas holds."""
-    fig.savefig(path, dpi=DPI, metadata={"Software": None})
+    """Writes the PNG (as PATH.partial, then renamed) and measures how many distinct colours
+    its canvas holds."""
+    fig.savefig(partial_of(path), dpi=DPI, format="png", metadata={"Software": None})
+    os.replace(partial_of(path), path)
     # savefig drew the canvas at the figure's own dpi: its buffer is the image just written.
     pixels = np.ascontiguousarray(fig.canvas.buffer_rgba()).reshape(-1, 4)
     colours = len(np.unique(pixels.view(np.uint32)))
@@ -593,12 +610,17 @@ def write_report(runs, outdir):
                           "", "Critical-state line (paper 002 Fig 2)")
             figures.append(figure)
         sections.append(critical_state_html(result, figure))
-        (outdir / "critical_state.json").write_text(json.dumps(result, indent=2) + "\n")
+        write_atomically(outdir / "critical_state.json", json.dumps(result, indent=2) + "\n")
     manifest["figures"] = [{"file": f.file, "stage": f.stage, "colours": f.colours,
                             "curves": f.curves, "bytes": len(f.png)} for f in figures]
-    (figure_dir / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
-    (outdir / "report.html").write_text(page_html(runs, sections, header_notes))
+    write_atomically(figure_dir / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+    # Last: a report.html under its name means every figure it embeds was written.
+    write_atomically(outdir / "report.html", page_html(runs, sections, header_notes))
     return figures
+
+
+def raise_terminated(number, frame):
+    raise KeyboardInterrupt(EXIT_TERMINATED)
 
 
 def main(argv):
@@ -616,8 +638,17 @@ def main(argv):
         print(f"grainlab report: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
     outdir = args.output or args.folders[0]
-    import_pyplot()
-    figures = write_report(runs, outdir)
+    # Ctrl-C or SIGTERM: what was not finished is removed, and the report says so.
+    signal.signal(signal.SIGTERM, raise_terminated)
+    try:
+        import_pyplot()
+        figures = write_report(runs, outdir)
+    except KeyboardInterrupt as e:
+        for leftover in list(outdir.glob("*.partial")) + list((outdir / "report").glob("*.partial")):
+            leftover.unlink(missing_ok=True)
+        print(f"grainlab report: interrupted; {outdir / 'report.html'} was not written "
+              "(run grainlab report again)", file=sys.stderr)
+        return e.args[0] if e.args else EXIT_INTERRUPTED
     partial = "" if all(run.complete for run in runs) else " (partial run)"
     print(f"report: {outdir / 'report.html'}, {len(figures)} figures{partial}", file=sys.stderr)
     return 0

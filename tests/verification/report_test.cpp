@@ -206,6 +206,31 @@ TEST_F(Report, AFailedRerunLeavesNoReportOfTheRunBefore) {
     EXPECT_FALSE(fs::exists(dir_ / "again/report"));
 }
 
+// Ctrl-C while the report draws (the signal to the whole process group, as a terminal sends
+// it): exit 130 with a message, no traceback, no report.html, no file left half written
+// under its name (each figure is written as .partial and renamed), no .partial left.
+TEST_F(Report, ACtrlCDuringTheReportLeavesNoHalfWrittenFile) {
+    run_tiny("drawn", "500 kPa");
+    const int status = std::system(
+        ("cd \"" + dir_.string() + "\" && (setsid \"" GRAINLAB_BINARY "\" report drawn 2>cut.log & "
+         "pid=$!; while ! ls drawn/report/*.png >/dev/null 2>&1 && kill -0 $pid 2>/dev/null; do "
+         "sleep 0.005; done; /bin/kill -INT -- -$pid; wait $pid; exit $?)")
+            .c_str());
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (code == 0) GTEST_SKIP() << "the report finished before the signal";
+    EXPECT_EQ(code, 130) << slurp(dir_ / "cut.log");
+    const std::string log = slurp(dir_ / "cut.log");
+    EXPECT_NE(log.find("grainlab report: interrupted"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Traceback"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir_ / "drawn/report.html"));
+    for (const auto& entry : fs::recursive_directory_iterator(dir_ / "drawn")) {
+        EXPECT_NE(entry.path().extension(), ".partial") << entry.path();
+        if (entry.path().extension() == ".png") {
+            EXPECT_EQ(slurp(entry.path()).substr(0, 8), "\x89PNG\r\n\x1a\n") << entry.path();
+        }
+    }
+}
+
 TEST_F(Report, AnInterruptedRunIsReportedAsPartial) {
     run_tiny("cut", "500 kPa");
     // As a run killed during 'shear' leaves it: the summary not complete, shear.csv.partial

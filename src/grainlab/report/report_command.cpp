@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,16 +48,36 @@ fs::path find_script() {
 }
 
 // Runs the program with these arguments (no shell: paths need no quoting); its exit status,
-// or -1 when it could not be started or did not exit normally.
+// or -1 when it could not be started or did not exit normally. While it runs, Ctrl-C and
+// SIGTERM are the child's to handle (it removes what it had not finished and exits 130 or
+// 143): this process ignores them and returns that status, the child starting with their
+// default actions.
 int spawn_and_wait(const std::vector<std::string>& arguments) {
     std::vector<char*> argv;
     for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    sigaddset(&defaults, SIGINT);
+    sigaddset(&defaults, SIGTERM);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    struct sigaction ignore {}, old_int {}, old_term {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGINT, &ignore, &old_int);
+    sigaction(SIGTERM, &ignore, &old_term);
     pid_t pid = 0;
-    if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    const int spawned = posix_spawn(&pid, argv[0], nullptr, &attributes, argv.data(), environ);
+    posix_spawnattr_destroy(&attributes);
     int raw = 0;
-    while (waitpid(pid, &raw, 0) < 0)
-        if (errno != EINTR) return -1;
+    bool waited = spawned == 0;
+    while (waited && waitpid(pid, &raw, 0) < 0)
+        if (errno != EINTR) waited = false;
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+    if (!waited) return -1;
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
