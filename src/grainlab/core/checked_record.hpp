@@ -29,7 +29,24 @@ std::string read_checked_record(std::istream& in, const std::string& source, con
 // An input stream over a string the caller keeps alive (no copy of a large record).
 class StringViewStreambuf : public std::streambuf {
   public:
-    explicit StringViewStreambuf(std::string& text) { setg(text.data(), text.data(), text.data() + text.size()); }
+    explicit StringViewStreambuf(std::string& text) {
+        setg(text.data(), text.data(), text.data() + text.size());
+    }
+};
+
+// A checked record's content (read_checked_record) and a stream over it, for the readers of
+// saved states and progress records.
+class CheckedRecordInput {
+  public:
+    CheckedRecordInput(std::istream& in, const std::string& source, const std::string& what)
+        : content_(read_checked_record(in, source, what)), buffer_(content_), stream_(&buffer_) {}
+    std::istream& stream() { return stream_; }
+    std::size_t size() const { return content_.size(); }
+
+  private:
+    std::string content_;
+    StringViewStreambuf buffer_;
+    std::istream stream_;
 };
 
 }  // namespace grainlab

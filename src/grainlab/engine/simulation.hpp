@@ -203,9 +203,10 @@ public:
     // restored simulation continues bit for bit as this one would.
     void save_state(std::ostream& out) const;
     // Restores a state into a simulation built from the same boundaries (names and kinds)
-    // and law; the materials stay this simulation's (the state's matched to them by name), the damping and gravity are the state's
-    // (those of the stage it was saved in: set_damping and set_gravity change them). Throws
-    // InputError naming `source` when the state does not fit.
+    // and law; the materials stay this simulation's (the state's matched to them by name),
+    // the damping and gravity are the state's (those of the stage it was saved in:
+    // set_damping and set_gravity change them). Throws InputError naming `source` when the
+    // state does not fit.
     void restore_state(std::istream& in, const std::string& source);
     // The particles of a saved state (to build the simulation it is restored into), their
     // materials numbered as in `materials` by name (InputError for a name it lacks).

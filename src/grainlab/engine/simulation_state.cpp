@@ -327,20 +327,16 @@ void Simulation::save_state(std::ostream& out) const {
 }
 
 void Simulation::restore_state(std::istream& in, const std::string& source) {
-    std::string content = read_checked_record(in, source, "state");
-    StringViewStreambuf buffer(content);
-    std::istream stream(&buffer);
-    StateReader reader(stream, source, content.size());
+    CheckedRecordInput content(in, source, "state");
+    StateReader reader(content.stream(), source, content.size());
     transfer_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
 }
 
 ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source,
                                              const std::vector<contact::Material>& materials) {
-    std::string content = read_checked_record(in, source, "state");
-    StringViewStreambuf buffer(content);
-    std::istream stream(&buffer);
-    StateReader reader(stream, source, content.size());
+    CheckedRecordInput content(in, source, "state");
+    StateReader reader(content.stream(), source, content.size());
     std::uint64_t particles = 0;
     std::uint32_t law = 0;
     std::vector<std::string> walls, saved;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
 
@@ -128,7 +129,7 @@ void AxialTestControl::set_compression_speed(engine::Simulation& sim, const Wall
 
 double AxialTestControl::automatic_rate(const engine::Simulation& sim) const {
     const auto& o = sim.observation();
-    const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    const double p = analysis::mean_stress(o.stress);
     if (!(p > 0.0) || !(grains_.d50 > 0.0) || !(grains_.density > 0.0)) return 0.0;
     const double rate = *target_inertia_number_ * std::sqrt(p / grains_.density) / grains_.d50;
     return max_rate_ ? std::min(rate, *max_rate_) : rate;

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/boundary/servo_rule.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/equilibrium.hpp"
@@ -47,7 +48,7 @@ EquilibriumState state_at_target(const engine::Simulation& sim, const io::Growth
                                  IsotropyMeasure measure) {
     const engine::Observation& o = sim.observation();
     if (g.target == Target::pressure) return equilibrium_state(o, sim.ledger(), g.pressure, measure);
-    const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    const double p = analysis::mean_stress(o.stress);
     EquilibriumState s = equilibrium_state(o, sim.ledger(), p > 0.0 ? p : 1.0, measure);
     s.stress_error = 0.0;
     return s;
@@ -160,7 +161,7 @@ json grow_to_target(engine::Simulation& sim, const io::Stage& stage, long long m
     sim.stop_growth();
     sim.track_stress(false);
     const engine::Observation& o = sim.observation();
-    const double mean_stress = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    const double mean_stress = analysis::mean_stress(o.stress);
     const double porosity = porosity_of(sim);
     if (!reached)
         throw NumericalError(fmt::format(

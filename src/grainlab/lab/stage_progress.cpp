@@ -111,9 +111,8 @@ void write_stage_progress(std::ostream& file, const StageProgress& progress) {
 }
 
 StageProgress read_stage_progress(std::istream& record, const std::string& file) {
-    std::string content = read_checked_record(record, file, "progress record");
-    StringViewStreambuf buffer(content);
-    std::istream in(&buffer);
+    CheckedRecordInput content(record, file, "progress record");
+    std::istream& in = content.stream();
     char head[sizeof magic] = {};
     in.read(head, sizeof head);
     if (!in || !std::equal(head, head + sizeof head, magic))
