@@ -4,12 +4,17 @@
 // run, whether the signal came in the first stage (a consolidation, run again from its
 // start) or in the drained test (which goes on from the step it stopped at). A resume that
 // is refused (the scenario edited since) changes nothing on disk, and a second run into a
-// folder a run is writing to is refused.
+// folder a run is writing to is refused. Issue 22 #12: a run killed with SIGKILL at any
+// moment resumes from its newest checkpoint to the files of an uninterrupted run.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <chrono>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <random>
+#include <set>
 #include <string>
 
 #include "support/scenario_text.hpp"
@@ -53,6 +58,14 @@ class InterruptResume : public grainlab::testing::ScratchDirTest {
                      "$pid; exit $?)");
     }
 
+    // The names of the regular files under `out` (the logs are beside it).
+    std::set<std::string> files_of(const std::string& out) {
+        std::set<std::string> names;
+        for (const auto& entry : fs::recursive_directory_iterator(dir_ / out))
+            if (entry.is_regular_file()) names.insert(fs::relative(entry.path(), dir_ / out));
+        return names;
+    }
+
     void expect_same_as_uninterrupted(const std::string& out) {
         for (const char* file : {"consolidate.csv", "shear.csv", "sample-shear.csv",
                                  "sample-shear.state", "shear_work.csv", "roses/shear_end.csv",
@@ -76,7 +89,7 @@ TEST_F(InterruptResume, ResumedRunEqualsAnUninterruptedOne) {
         EXPECT_EQ(summary.at("exit_status"), 130);
         const bool mid_test = out == "late";
         EXPECT_EQ(summary.contains("resume_stage_steps"), mid_test);
-        EXPECT_EQ(fs::exists(dir_ / out / "checkpoint-interrupted.progress"), mid_test);
+        EXPECT_EQ(fs::exists(dir_ / out / "checkpoint-a.progress"), mid_test);
         EXPECT_FALSE(fs::exists(dir_ / out / "shear.csv"));  // only shear.csv.partial
         EXPECT_NE(slurp(dir_ / (out + ".log")).find("grainlab run --resume " + out),
                   std::string::npos);
@@ -144,6 +157,51 @@ TEST_F(InterruptResume, ASecondRunIntoTheSameFolderIsRefused) {
               std::string::npos)
         << slurp(dir_ / "second.log");
     EXPECT_EQ(nlohmann::json::parse(slurp(dir_ / "busy/summary.json")).at("status"), "interrupted");
+}
+
+// Issue 22 #12, the fault-injection test: SIGKILL at ten moments spread over a two-stage run
+// (the consolidation, which restarts from its start, and the drained test, which goes on
+// from its newest checkpoint, saved every 400 steps), then --resume: every time the same
+// files, byte for byte, as the uninterrupted run, and no file more or less.
+TEST_F(InterruptResume, AKilledRunResumesToTheFilesOfAnUninterruptedOne) {
+    write("s.toml", scenario + "\n[output]\ncheckpoint_interval = 400\n");
+    const auto started = std::chrono::steady_clock::now();
+    ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report s.toml -o whole 2>whole.log"), 0);
+    const double whole_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::mt19937 random(22);
+    std::uniform_real_distribution<double> moment(0.05, 0.9);
+    int mid_test = 0;
+    for (int trial = 0; trial < 10; ++trial) {
+        const std::string out = "killed" + std::to_string(trial);
+        const double delay = moment(random) * whole_seconds;
+        // The kill comes once the first stage is under way (a summary to resume exists).
+        const int status = shell(
+            "(\"" GRAINLAB_BINARY "\" run --no-report s.toml -o " + out + " 2>" + out +
+            ".log & pid=$!; while kill -0 $pid 2>/dev/null && ! grep -qF \"stage 'consolidate'\" " +
+            out + ".log 2>/dev/null; do sleep 0.01; done; sleep " + std::to_string(delay) +
+            "; kill -KILL $pid; wait $pid; exit $?)");
+        std::cout << out << ": killed " << delay << " s into the first stage: ";
+        if (status == 0) {
+            std::cout << "it had finished\n";
+            continue;  // nothing to resume
+        }
+        ASSERT_EQ(status, 128 + 9) << slurp(dir_ / (out + ".log"));
+        ASSERT_EQ(nlohmann::json::parse(slurp(dir_ / out / "summary.json")).at("status"),
+                  "running");
+        ASSERT_EQ(shell("\"" GRAINLAB_BINARY "\" run --no-report --resume " + out + " 2>" + out +
+                        "-resume.log"),
+                  0)
+            << slurp(dir_ / (out + "-resume.log"));
+        const std::string log = slurp(dir_ / (out + "-resume.log"));
+        EXPECT_NE(log.find("ended without a word"), std::string::npos) << log;
+        const bool from_checkpoint = log.find("of its steps") != std::string::npos;
+        std::cout << (from_checkpoint ? "resumed mid-test\n" : "resumed from a stage start\n");
+        mid_test += from_checkpoint;
+        expect_same_as_uninterrupted(out);
+        EXPECT_EQ(files_of(out), files_of("whole")) << out;
+    }
+    EXPECT_GE(mid_test, 3) << "too few kills went on mid-test from a checkpoint";
 }
 
 }  // namespace

@@ -211,6 +211,14 @@ struct Stage {
     Vec3 gravity;
 };
 
+// [output] checkpoint_interval: how often a stage that can go on mid-stage saves its
+// checkpoint (lab/stage_checkpoints.hpp), in steps of the stage (an integer) or in seconds of
+// wall-clock time (a time); 0 steps: only when a signal stops the run.
+struct CheckpointInterval {
+    long long steps = 0;          // > 0: every that many steps
+    double wall_seconds = 300.0;  // with steps == 0: every that much wall-clock time
+};
+
 struct Scenario {
     std::filesystem::path file;
     SimulationSection simulation;
@@ -222,6 +230,7 @@ struct Scenario {
     std::vector<boundary::MeshWall> meshes;
     std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
+    CheckpointInterval checkpoint;
     nlohmann::json echo;  // the TOML document as JSON (overrides applied), for summary.json
     std::vector<ScenarioOverride> overrides;  // --set KEY=VALUE, in the order given
 };

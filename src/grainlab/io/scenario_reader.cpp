@@ -396,6 +396,25 @@ toml::table parse_toml(const std::filesystem::path& file) {
     }
 }
 
+// An integer is a number of steps (0: none but the one a signal asks for), a time is
+// wall-clock seconds.
+CheckpointInterval read_checkpoint_interval(TableReader& out) {
+    CheckpointInterval c;
+    const toml::node* n = out.node("checkpoint_interval");
+    if (n && n->is_integer()) {
+        c.steps = *out.optional_integer("checkpoint_interval", 0);
+        if (c.steps == 0) c.wall_seconds = 0.0;
+    } else if (n && n->is_string()) {
+        c.wall_seconds = *out.optional_quantity("checkpoint_interval", dim::time,
+                                                Bounds::positive());
+    } else if (n) {
+        out.fail("checkpoint_interval",
+                 "a number of steps (an integer) or a wall-clock time with its unit (\"300 s\")",
+                 describe_node(*n));
+    }
+    return c;
+}
+
 }  // namespace
 
 Scenario read_scenario(const std::filesystem::path& file,
@@ -450,9 +469,10 @@ Scenario read_scenario(const std::filesystem::path& file,
     std::optional<TableReader> out = root.optional_table("output");
     std::optional<long long> vtk_interval;
     if (out) {
-        out->accept_only({"interval", "vtk_interval"});
+        out->accept_only({"interval", "vtk_interval", "checkpoint_interval"});
         interval = out->optional_integer("interval", 1).value_or(interval);
         vtk_interval = out->optional_integer("vtk_interval", 1);
+        s.checkpoint = read_checkpoint_interval(*out);
     }
     std::set<std::string> stage_names;
     for (auto& t : root.array_of_tables("stages"))

@@ -16,6 +16,7 @@
 #include "grainlab/lab/result_validity.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
+#include "grainlab/lab/stage_checkpoints.hpp"
 #include "grainlab/lab/stage_progress.hpp"
 #include "grainlab/lab/stage_results.hpp"
 #include "grainlab/lab/stage_runner.hpp"
@@ -83,13 +84,9 @@ void write_stage_sample(const std::filesystem::path& outdir, const std::string& 
     state.commit();
 }
 
-// The state and progress of an axial test stopped by a signal, from which it goes on.
-const char* const interrupted_state = "checkpoint-interrupted.state";
-const char* const interrupted_progress = "checkpoint-interrupted.progress";
-
-// Where an interrupted run goes on: the first stage not completed, the summary entries of
-// those that were, the state the stage starts from (or, for an axial test, the state at the
-// step it stopped at, with its progress).
+// Where an interrupted or killed run goes on: the first stage not completed, the summary
+// entries of those that were, the state the stage starts from (or, for an axial test, its
+// newest checkpoint, lab/stage_checkpoints.hpp, with its progress).
 struct ResumePoint {
     std::size_t first_stage = 0;
     nlohmann::ordered_json completed_stages;
@@ -99,17 +96,6 @@ struct ResumePoint {
     std::string scenario_as_written;  // as the interrupted run's summary names it
     std::vector<io::ScenarioOverride> overrides;
 };
-
-// The engine state at the step an axial test stopped at, and the test's progress.
-void save_interrupted_test(const std::filesystem::path& outdir, const engine::Simulation& sim,
-                           const StageProgress& progress) {
-    io::AtomicFile state(outdir / interrupted_state);
-    sim.save_state(state.stream());
-    state.commit();
-    io::AtomicFile record(outdir / interrupted_progress);
-    write_stage_progress(record.stream(), progress);
-    record.commit();
-}
 
 // Removes the files a stage writes, so that an earlier run's never pass for this one's.
 void remove_stage_outputs(const std::filesystem::path& outdir, const std::string& stage) {
@@ -126,6 +112,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                  std::ostream& log, const std::vector<io::ScenarioOverride>& overrides,
                  const std::optional<ResumePoint>& resume) {
     RunSummary summary(resume ? resume->scenario_as_written : scenario_file.string());
+    const std::string scenario_path = std::filesystem::absolute(scenario_file).string();
+    StageCheckpoints checkpoints(outdir);
     std::string current_stage;
     long long interrupted_stage_steps = 0;  // > 0 once an axial test saved its progress
     bool outdir_ready = false;
@@ -177,9 +165,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             sim.save_state(checkpoint.stream());
             checkpoint.commit();
         }
-        // Read (or of an earlier run): the next interruption writes its own.
-        std::filesystem::remove(outdir / interrupted_state);
-        std::filesystem::remove(outdir / interrupted_progress);
+        // An earlier run's (a resumed stage keeps the one it goes on from until it is done).
+        if (!resume) checkpoints.remove_all();
         summary.set_run(run.time_step, sim, run.sample);
         fmt::print(
             log, "grainlab {}: {} ({} particles, {} law, {} stage{}){}\n", GRAINLAB_VERSION,
@@ -205,6 +192,19 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             if (ShearMicromechanics::applies(stage.protocol)) micromechanics.emplace(outdir, stage);
             const StageProgress* progress =
                 resume && resume->progress && k == first_stage ? &*resume->progress : nullptr;
+            io::write_file_atomically(outdir / "summary.json",
+                                      summary.running(stage.name, scenario_path));
+            auto save_checkpoint = [&](long long stage_steps) {
+                checkpoints.save(sim, {stage.name, 0, stage_steps, series.written(),
+                                       micromechanics ? micromechanics->peak() : std::nullopt});
+            };
+            CheckpointSchedule schedule(scenario.checkpoint);
+            std::function<void(long long)> periodic_checkpoint;
+            const bool resumable = resumable_mid_stage(stage, sim);
+            if (resumable)
+                periodic_checkpoint = [&](long long stage_steps) {
+                    if (schedule.due(stage_steps)) save_checkpoint(stage_steps);
+                };
             // The dissipation roses need each contact's friction from the stage's start; a
             // test resumed mid-stage has it in its saved state, and its peak so far.
             if (!progress) sim.track_pair_friction(micromechanics.has_value());
@@ -215,15 +215,13 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr,
-                                     micromechanics ? &*micromechanics : nullptr, progress);
+                                     micromechanics ? &*micromechanics : nullptr, progress,
+                                     periodic_checkpoint);
                 } catch (const Interrupted& e) {
                     fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
                                stage.name, sim.step_count(), sim.time());
-                    if (resumable_mid_stage(stage, sim) && series.rows() > 0) {
-                        save_interrupted_test(
-                            outdir, sim,
-                            {e.stage_steps(), series.written(),
-                             micromechanics ? micromechanics->peak() : std::nullopt});
+                    if (resumable && series.rows() > 0) {
+                        save_checkpoint(e.stage_steps());
                         interrupted_stage_steps = e.stage_steps();
                     }
                     throw;
@@ -250,6 +248,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
+            checkpoints.remove_all();  // the stage's end state is its sample-<stage>.state
             fmt::print(log,
                        "stage '{}' done: {} steps, Z = {:.4g}, stage energy_error_rel = {:+.3e} "
                        "(cumulative since the first stage {:+.3e})\n",
@@ -268,8 +267,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             const bool interrupted = status > 128;
             io::write_file_atomically(
                 outdir / "summary.json",
-                interrupted ? summary.interrupted(message, status, current_stage,
-                                                  std::filesystem::absolute(scenario_file).string(),
+                interrupted ? summary.interrupted(message, status, current_stage, scenario_path,
                                                   interrupted_stage_steps)
                             : summary.failed(message, status, current_stage));
             if (interrupted)
@@ -304,32 +302,44 @@ int resume_command(const std::filesystem::path& outdir, std::ostream& log) {
             } catch (const std::exception& e) {
                 throw InputError(fmt::format("{}: not a summary: {}", file.string(), e.what()));
             }
-            if (summary.value("status", "") != "interrupted")
+            const std::string run_status = summary.value("status", "");
+            if (run_status != "interrupted" && run_status != "running")
                 throw InputError(fmt::format(
-                    "{}: status: expected \"interrupted\" (a run stopped by Ctrl-C or SIGTERM), "
-                    "found \"{}\"",
-                    file.string(), summary.value("status", "")));
-            scenario_file = summary.at("scenario_path").get<std::string>();
-            point.scenario_as_written = summary.at("scenario_file").get<std::string>();
-            point.completed_stages = summary.at("stages");
+                    "{}: status: expected \"interrupted\" (a run stopped by Ctrl-C or SIGTERM) "
+                    "or \"running\" (a run killed), found \"{}\"",
+                    file.string(), run_status));
+            // A field the interrupted run wrote, read with the summary named when it is not.
+            auto field = [&](const char* key, nlohmann::json::value_t type) {
+                if (!summary.contains(key) || summary.at(key).type() != type)
+                    throw InputError(fmt::format("{}: {}: missing or of the wrong type; not the "
+                                                 "summary of a grainlab run to resume",
+                                                 file.string(), key));
+                return summary.at(key);
+            };
+            using value_t = nlohmann::json::value_t;
+            if (run_status == "running") {
+                // Killed, or still running: then the folder is held and the resume refused.
+                io::FolderLock unheld(outdir);
+                fmt::print(log, "grainlab: {} ended without a word (killed?); going on from its "
+                                "newest checkpoint\n", outdir.string());
+            }
+            scenario_file = field("scenario_path", value_t::string).get<std::string>();
+            point.scenario_as_written = field("scenario_file", value_t::string).get<std::string>();
+            point.completed_stages = field("stages", value_t::array);
             point.first_stage = point.completed_stages.size();
             point.checkpoint =
                 point.first_stage == 0
                     ? outdir / "checkpoint-start.state"
-                    : outdir / ("sample-" + point.completed_stages.back().at("name").get<std::string>() +
+                    : outdir / ("sample-" + point.completed_stages.back().value("name", "") +
                                 ".state");
-            point.scenario_echo = nlohmann::json::parse(summary.at("scenario").dump());
+            point.scenario_echo = nlohmann::json::parse(field("scenario", value_t::object).dump());
             for (const auto& text : summary.value("overrides", nlohmann::ordered_json::array()))
                 point.overrides.push_back(io::parse_override(text.get<std::string>()));
-            if (summary.contains("resume_stage_steps")) {
-                // An axial test goes on from the step it stopped at.
-                point.checkpoint = outdir / interrupted_state;
-                const std::filesystem::path record = outdir / interrupted_progress;
-                std::ifstream progress(record, std::ios::binary);
-                if (!progress)
-                    throw InputError(fmt::format(
-                        "{}: the progress of the interrupted stage is missing", record.string()));
-                point.progress = read_stage_progress(progress, record.string());
+            // An axial test goes on from its newest checkpoint, the others from their start.
+            if (auto newest = StageCheckpoints(outdir).newest(
+                    field("resume_stage", value_t::string).get<std::string>())) {
+                point.checkpoint = newest->state;
+                point.progress = std::move(newest->progress);
             }
             if (!std::filesystem::is_regular_file(point.checkpoint))
                 throw InputError(fmt::format("{}: the checkpoint to resume from is missing",

@@ -18,8 +18,9 @@ int run_command(const std::filesystem::path& scenario, const std::filesystem::pa
                 std::ostream& log, const std::vector<io::ScenarioOverride>& overrides = {});
 
 // Continues the run in OUTDIR that a signal interrupted ("status": "interrupted" in its
-// summary.json): the completed stages are kept; an axial test in the periodic cell goes on
-// from the step it stopped at (checkpoint-interrupted.state and .progress), any other stage
+// summary.json) or that was killed ("running", and no process holds the folder): the
+// completed stages are kept; an axial test in the periodic cell goes on from its newest
+// checkpoint (lab/stage_checkpoints.hpp), any other stage
 // is run again from the checkpoint at its start (the previous stage's sample-<stage>.state,
 // or checkpoint-start.state); then the rest, with the interrupted run's overrides. The
 // results are those of an uninterrupted run, bit for bit.

@@ -58,7 +58,8 @@ const char* stop_reason(const io::StopCriteria& stop, const ShearSeries& s) {
 }  // namespace
 
 json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long max_steps,
-                    const RowWriter& write, std::ostream& progress, const StageProgress* resume) {
+                    const RowWriter& write, std::ostream& progress, const StageProgress* resume,
+                    const std::function<void(long long)>& after_step) {
     if (!sim.observation().has_stress)
         throw InputError("an axial test needs boundaries that define the sample's volume");
     const AxialTestControl control(
@@ -83,7 +84,7 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
             return reason != nullptr;
         },
         progress, [&](engine::Simulation& s) { control.before_step(s); },
-        resume ? resume->steps_done : 0);
+        resume ? resume->steps_done : 0, after_step);
     json report = {{"protocol_steps", steps},
                    {"stopped_by", reason ? reason : "steps"},
                    {"axial_strain", series.sense * series.axial_strain.back()},

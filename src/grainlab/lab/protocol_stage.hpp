@@ -20,11 +20,13 @@ using RowWriter = std::function<void(const SeriesRow&)>;
 // "stopped_by"). Undrained tests also report the excess pore pressure a drained total
 // stress path implies, u = p0 + q/3 - p'.
 // With `resume`, goes on from an interrupted test's progress (its rows already written, the
-// state restored to its last step).
+// state restored to its last step). `after_step(k)` after its steps (lab/stage_runner.hpp,
+// advance).
 nlohmann::ordered_json run_axial_test(engine::Simulation& sim, const io::Stage& stage,
                                       long long max_steps, const RowWriter& write,
                                       std::ostream& progress,
-                                      const StageProgress* resume = nullptr);
+                                      const StageProgress* resume = nullptr,
+                                      const std::function<void(long long)>& after_step = {});
 
 // Each pressure in turn (the isotropic probe: p (1 + amplitude), then back to p), to
 // equilibrium, each taking at most `max_steps`.

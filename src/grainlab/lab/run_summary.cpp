@@ -153,6 +153,15 @@ std::string RunSummary::interrupted(std::string_view message, int exit_status,
     return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
+std::string RunSummary::running(std::string_view stage, const std::string& scenario_path) const {
+    json out = head_;
+    out["stages"] = stages_;
+    out["scenario"] = echo_;
+    out["resume_stage"] = std::string(stage);
+    out["scenario_path"] = scenario_path;
+    return out.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
 void RunSummary::add_completed_stages(const nlohmann::ordered_json& stages) {
     for (const auto& s : stages) stages_.push_back(s);
 }

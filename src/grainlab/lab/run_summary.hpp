@@ -30,6 +30,11 @@ class RunSummary {
     // its start) and the scenario's absolute path (for grainlab run --resume).
     std::string interrupted(std::string_view message, int exit_status, std::string_view stage,
                             const std::string& scenario_path, long long resume_stage_steps) const;
+    // While the run goes on, from the start of each stage: "status": "running", the stages
+    // done, the stage running (resume_stage) and the scenario's absolute path. A run killed
+    // (kill -9, a crash of the machine) leaves it, and `grainlab run --resume` continues from
+    // it once no process holds the folder (io/folder_lock.hpp).
+    std::string running(std::string_view stage, const std::string& scenario_path) const;
     // The entries of stages an interrupted run completed (when it is resumed).
     void add_completed_stages(const nlohmann::ordered_json& stages);
 

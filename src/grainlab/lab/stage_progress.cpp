@@ -16,7 +16,8 @@
 namespace grainlab::lab {
 namespace {
 
-constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '5'};  // 5: a checked record
+// 5: a checked record; 6: the stage's name and the CRC of its state
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '6'};
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
 // this size stops the build until it is (the Observation is checked where its fields are
@@ -100,6 +101,10 @@ void write_stage_progress(std::ostream& file, const StageProgress& progress) {
     std::ostringstream out;
     Writer w{out};
     out.write(magic, sizeof magic);
+    const auto name_length = static_cast<std::uint64_t>(progress.stage.size());
+    w(name_length);
+    out.write(progress.stage.data(), static_cast<std::streamsize>(progress.stage.size()));
+    w(progress.state_crc);
     w(progress.steps_done);
     const auto rows = static_cast<unsigned long long>(progress.rows.size());
     w(rows);
@@ -116,10 +121,18 @@ StageProgress read_stage_progress(std::istream& record, const std::string& file)
     char head[sizeof magic] = {};
     in.read(head, sizeof head);
     if (!in || !std::equal(head, head + sizeof head, magic))
-        throw InputError(fmt::format("{}: not the progress record of an interrupted stage", file));
+        throw InputError(fmt::format("{}: not the progress record of a stage checkpoint", file));
     Reader r{in};
     StageProgress progress;
     unsigned long long rows = 0;
+    std::uint64_t name_length = 0;
+    r(name_length);
+    if (!in || name_length > content.size())
+        throw InputError(fmt::format("{}: progress record naming a stage of {} bytes in {} bytes",
+                                     file, name_length, content.size()));
+    progress.stage.resize(name_length);
+    in.read(progress.stage.data(), static_cast<std::streamsize>(name_length));
+    r(progress.state_crc);
     r(progress.steps_done);
     r(rows);
     if (!in || rows > content.size() / sizeof(io::SeriesRow::step))

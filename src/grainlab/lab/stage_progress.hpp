@@ -4,6 +4,7 @@
 // the rows it had written, whole (the stage's results and stop criteria read them). With the
 // engine state saved at the same step (engine/simulation_state.cpp) the resumed test gives
 // the numbers of an uninterrupted one, bit for bit.
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -16,6 +17,8 @@
 namespace grainlab::lab {
 
 struct StageProgress {
+    std::string stage;                // the stage's name
+    std::uint32_t state_crc = 0;      // CRC-32C of the saved state it goes with (the whole file)
     long long steps_done = 0;         // steps of the stage taken (the state is after the last)
     std::vector<io::SeriesRow> rows;  // written so far, the first at the stage's start
     std::optional<ShearPeak> peak;    // of a shearing stage's micromechanics, once observed

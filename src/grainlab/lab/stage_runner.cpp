@@ -37,7 +37,7 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
                   const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
                   const std::function<void(engine::Simulation&)>& before_step,
-                  long long steps_done) {
+                  long long steps_done, const std::function<void(long long)>& after_step) {
     ProgressLine line(progress, label, max_steps);
     for (long long k = steps_done + 1; k <= max_steps; ++k) {
         const bool row = k % interval == 0 || k == max_steps;
@@ -46,6 +46,7 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
         const bool stop = row && observed(sim);
         line.update(k, sim, stop || k == max_steps);
         if (stop) return k;
+        if (after_step) after_step(k);
         stop_if_interrupted(k);  // at the end of a whole step, its row written
     }
     return max_steps;
@@ -97,7 +98,8 @@ double growth_shortfall(const engine::Simulation& sim) {
 
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
                       io::StageSeriesCsv& series, std::ostream& progress, VtkSnapshots* snapshots,
-                      ShearMicromechanics* micromechanics, const StageProgress* resume) {
+                      ShearMicromechanics* micromechanics, const StageProgress* resume,
+                      const std::function<void(long long)>& after_step) {
     StageResult r;
     r.name = stage.name;
     // A resumed test's state already holds what the stage set up; its rows are written again.
@@ -134,7 +136,8 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         const bool isotropic = stage.protocol == io::Protocol::isotropic ||
                                stage.protocol == io::Protocol::isotropic_probe;
         r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
-                              : run_axial_test(sim, stage, steps, write, progress, resume);
+                              : run_axial_test(sim, stage, steps, write, progress, resume,
+                                               after_step);
     } else if (stage.grow && stage.grow->target != io::Growth::Target::factor) {
         r.results["growth"] = grow_to_target(sim, stage, steps, write, progress);
     } else {

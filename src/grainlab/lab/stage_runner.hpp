@@ -48,14 +48,16 @@ long long stage_steps(const io::Stage& stage, double time_step);
 // `observed(sim)` is called after each observed step and returns true to stop there;
 // `before_step(sim)`, when given, before every step (boundary controls). Prints a progress
 // line every tenth of `max_steps`. Returns the steps taken. Starts after `steps_done` (a
-// resumed stage); a signal stops it at the end of a step, after that step's row
+// resumed stage); `after_step(k)`, when given, after every step k that does not end the loop
+// (a periodic checkpoint); a signal stops it at the end of a step, after that step's row
 // (Interrupted carries the steps taken).
 long long advance(engine::Simulation& sim, const std::string& label, long long max_steps,
                   long long interval,
                   const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
                   const std::function<void(engine::Simulation&)>& before_step = {},
-                  long long steps_done = 0);
+                  long long steps_done = 0,
+                  const std::function<void(long long)>& after_step = {});
 
 // Throws NumericalError (from the engine) when the simulation blows up; the partial time
 // series is left as <stage>.csv.partial. With `snapshots`, VTK snapshots are taken at the
@@ -64,10 +66,12 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
 // it observes every row of the present state (a shear stage's running peak).
 // With `resume` (an axial test, lab/stage_progress.hpp) the stage goes on from where it was
 // interrupted: its rows are written again and the test continues after its last step.
+// `after_step` is called after the steps of an axial test (advance), for its checkpoints.
 StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long steps,
                       io::StageSeriesCsv& series, std::ostream& progress,
                       VtkSnapshots* snapshots = nullptr,
                       ShearMicromechanics* micromechanics = nullptr,
-                      const StageProgress* resume = nullptr);
+                      const StageProgress* resume = nullptr,
+                      const std::function<void(long long)>& after_step = {});
 
 }  // namespace grainlab::lab
