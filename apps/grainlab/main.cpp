@@ -1,10 +1,11 @@
 // The grainlab command line: parses arguments and hands over to grainlab::lab.
 //   grainlab run SCENARIO.toml -o OUTDIR [--threads N]
 //                                          run all stages (exit 0, 2 bad input, 3 numerical,
-//                                          128 + signal when interrupted), then the report of
+//                                          74 output failed, 128 + signal when interrupted;
+//                                          README, "Exit statuses and files"), then the report of
 //                                          OUTDIR unless --no-report; --set KEY=VALUE (run,
 //                                          check) overrides a value of the scenario file
-//   grainlab run --resume OUTDIR           continue a run interrupted by Ctrl-C or SIGTERM
+//   grainlab run --resume OUTDIR           continue a run interrupted (Ctrl-C, SIGTERM) or killed
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
 //   grainlab --version

@@ -127,9 +127,84 @@ TEST(CommandLine, VersionUsageAndMissingFiles) {
 
     const Outcome absent = grainlab("run absent.toml -o out", scratch.path(), scratch.path());
     EXPECT_EQ(absent.status, 2);
-    EXPECT_NE(absent.err.find("absent.toml: cannot open the scenario file"), std::string::npos)
+    EXPECT_NE(absent.err.find("absent.toml: cannot read the scenario file: no file at absent.toml"),
+              std::string::npos)
         << absent.err;
     EXPECT_EQ(grainlab("check absent.toml", scratch.path(), scratch.path()).status, 2);
+}
+
+// Issue 22 #13: paths that are not files (a folder, a loop of symbolic links) are input
+// errors naming the key and why, not a library's words; so are a folder given as the
+// scenario and a summary.json that is not a grainlab run's given to --resume.
+TEST(CommandLine, PathsThatAreNotFiles) {
+    Scratch scratch("paths");
+    const fs::path dir = scratch.path();
+    fs::create_symlink("loop_b", dir / "loop_a");
+    fs::create_symlink("loop_a", dir / "loop_b");
+    fs::create_directories(dir / "folder.stl");
+    const std::string head = slurp(fs::path(corpus_dir) / "missing_stages.toml");
+    const std::string stage = "\n[[stages]]\nname = \"run\"\nsteps = 10\n";
+    struct Case {
+        std::string name, sample, extra, expected;
+    };
+    for (const Case& c : std::vector<Case>{
+             {"csv_loop", "csv = \"loop_a\"", "",
+              "sample.csv: expected an existing particle file (relative to the scenario), found "
+              "\"loop_a\" ("},
+             {"state_loop", "state = \"loop_a\"", "",
+              "sample.state: expected an existing state file (relative to the scenario), found "
+              "\"loop_a\" ("},
+             {"csv_folder", "csv = \".\"", "", "is a folder, not a file)"},
+             {"stl_folder", "csv = \"p.csv\"", "\n[[meshes]]\nname = \"m\"\nstl = \"folder.stl\"\n",
+              "meshes[0].stl: expected an existing STL file (relative to the scenario), found "
+              "\"folder.stl\" ("},
+         }) {
+        std::string text = head;
+        const auto at = text.find("[sample.gas]");
+        ASSERT_NE(at, std::string::npos);
+        text = text.substr(0, at) + "[sample]\n" + c.sample + "\n" + c.extra + stage;
+        std::ofstream(dir / (c.name + ".toml")) << text;
+        std::ofstream(dir / "p.csv") << "x,y,z,r\n0.005,0.005,0.005,0.001\n";
+        for (const char* command : {"check ", "run --no-report -o out_"}) {
+            const std::string args = std::string(command) +
+                                     (command[0] == 'c' ? c.name + ".toml" : c.name + " " + c.name + ".toml");
+            const Outcome o = grainlab(args, dir, dir);
+            EXPECT_EQ(o.status, 2) << c.name << ": " << o.err;
+            EXPECT_NE(o.err.find(c.expected), std::string::npos) << c.name << ": " << o.err;
+        }
+    }
+    const Outcome folder = grainlab("check .", dir, dir);
+    EXPECT_EQ(folder.status, 2);
+    EXPECT_NE(folder.err.find(".: cannot read the scenario file: . is a folder, not a file"),
+              std::string::npos)
+        << folder.err;
+    // A summary of something else (no scenario_path) given to --resume.
+    fs::create_directories(dir / "foreign");
+    std::ofstream(dir / "foreign/summary.json") << R"({"status": "interrupted"})";
+    const Outcome foreign = grainlab("run --resume foreign", dir, dir);
+    EXPECT_EQ(foreign.status, 2);
+    EXPECT_NE(foreign.err.find("foreign/summary.json: scenario_path: missing or of the wrong "
+                               "type; not the summary of a grainlab run to resume"),
+              std::string::npos)
+        << foreign.err;
+}
+
+// A sample too large for the machine's memory is refused before it is built, with the
+// estimate (2 kB per particle), not found as std::bad_alloc.
+TEST(CommandLine, ASampleBeyondTheMachinesMemoryIsRefused) {
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+                          static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    if (memory > 1.5e11) GTEST_SKIP() << "this machine could hold 1e8 particles";
+    Scratch scratch("memory");
+    const Outcome o = grainlab("check \"" GRAINLAB_SOURCE_DIR
+                               "/examples/oedometer_k0.toml\" --set sample.gas.count=100000000",
+                               scratch.path(), scratch.path());
+    EXPECT_EQ(o.status, 2);
+    EXPECT_NE(o.err.find("sample.gas.count: expected a sample that fits in this machine's "
+                         "memory"),
+              std::string::npos)
+        << o.err;
+    EXPECT_NE(o.err.find("found 100000000 particles, about 205 GB"), std::string::npos) << o.err;
 }
 
 // --set KEY=VALUE: a bad override is an input error naming the option and the key path; a
@@ -151,6 +226,9 @@ TEST(CommandLine, ScenarioOverrides) {
              // Validated by the scenario reader, which names the key path.
              {"sample.gas.count=-3", "sample.gas.count: expected"},
              {"sample.gas.cout=3", "sample.gas.cout"},
+             {"stages[99999999999999999999999].steps=3",
+              "expected an index such as stages[1] (at most 9 digits), found "
+              "\"stages[99999999999999999999999]\""},
          }) {
         const Outcome o =
             grainlab(example + " --set '" + c.set + "'", scratch.path(), scratch.path());

@@ -2,26 +2,44 @@
 
 #include <fmt/format.h>
 
-#include <stdexcept>
+#include <cerrno>
+#include <cstring>
+
+#include "grainlab/core/errors.hpp"
 
 namespace grainlab::io {
 
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), partial_(path_.string() + ".partial") {
+    errno = 0;
     out_.open(partial_, std::ios::binary | std::ios::trunc);
-    if (!out_) throw std::runtime_error(fmt::format("cannot write {}", partial_.string()));
+    if (!out_) fail("cannot create", errno);
+}
+
+// The stream keeps no error code: errno is that of the failed write, read at once.
+void AtomicFile::fail(const char* what, int error_number) {
+    out_.close();
+    std::error_code ignored;
+    std::filesystem::remove(partial_, ignored);
+    throw OutputError(fmt::format("{} {}: {}", what, partial_.string(),
+                                  error_number != 0 ? std::strerror(error_number)
+                                                    : "the system gave no reason"));
+}
+
+void AtomicFile::check() {
+    if (!out_) fail("writing", errno);
 }
 
 void AtomicFile::commit() {
     out_.flush();
-    const bool ok = out_.good();
+    if (!out_) fail("writing", errno);
     out_.close();
-    if (!ok) throw std::runtime_error(fmt::format("writing {} failed", partial_.string()));
+    if (!out_) fail("closing", errno);
     std::error_code ec;
     std::filesystem::rename(partial_, path_, ec);
     if (ec)
-        throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", partial_.string(),
-                                             path_.string(), ec.message()));
+        throw OutputError(fmt::format("cannot rename {} to {}: {}", partial_.string(),
+                                      path_.string(), ec.message()));
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "grainlab/boundary/velocity_gradient.hpp"
+#include "grainlab/io/input_file.hpp"
 #include "grainlab/io/stl_reader.hpp"
 
 namespace grainlab::io {
@@ -90,7 +91,11 @@ boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& sc
                t.has("stl") ? "both" : "neither");
     if (t.has("stl")) {
         const double scale = t.quantity_or("scale", dimension::none, 1.0, Bounds::positive());
-        triangles = read_stl((scenario_dir / t.string("stl")).string(), scale);
+        const std::filesystem::path stl = scenario_dir / t.string("stl");
+        if (const auto why = why_not_a_file(stl))
+            t.fail("stl", "an existing STL file (relative to the scenario)",
+                   fmt::format("\"{}\" ({})", t.string("stl"), *why));
+        triangles = read_stl(stl.string(), scale);
     } else {
         TableReader face = *t.optional_table("box_face");
         face.accept_only({"min", "max", "axis", "side"});

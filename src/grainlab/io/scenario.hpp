@@ -21,6 +21,7 @@
 #include "grainlab/contact/material.hpp"
 #include "grainlab/core/vec3.hpp"
 #include "grainlab/engine/damping.hpp"
+#include "grainlab/io/key_locations.hpp"
 #include "grainlab/io/scenario_override.hpp"
 #include "grainlab/prep/grading.hpp"
 
@@ -232,6 +233,7 @@ struct Scenario {
     std::vector<Stage> stages;
     CheckpointInterval checkpoint;
     nlohmann::json echo;  // the TOML document as JSON (overrides applied), for summary.json
+    KeyLocations locations;  // FILE:LINE of each key, for errors found after reading
     std::vector<ScenarioOverride> overrides;  // --set KEY=VALUE, in the order given
 };
 

@@ -34,7 +34,9 @@ std::vector<PathStep> split_key_path(const ScenarioOverride& o, const std::strin
             const std::string digits = part.substr(open + 1, part.size() - open - 2);
             const bool numeric = !digits.empty() && part.back() == ']' &&
                                  digits.find_first_not_of("0123456789") == std::string::npos;
-            if (!numeric) fail(o, file, "an index such as stages[1]", "\"" + part + "\"");
+            // At most 9 digits: far beyond any array of a scenario, and no overflow.
+            if (!numeric || digits.size() > 9)
+                fail(o, file, "an index such as stages[1] (at most 9 digits)", "\"" + part + "\"");
             step.index = std::stoul(digits);
             part.resize(open);
         }

@@ -13,6 +13,7 @@
 #include "grainlab/io/consolidation_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/grading_reader.hpp"
+#include "grainlab/io/input_file.hpp"
 #include "grainlab/io/growth_reader.hpp"
 #include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
@@ -252,10 +253,10 @@ std::filesystem::path sample_file(TableReader& t, std::string_view key,
                                   const std::filesystem::path& file, std::string& as_written) {
     as_written = t.string(key);
     const auto path = file.parent_path() / as_written;
-    if (!std::filesystem::is_regular_file(path))
+    if (const auto why = why_not_a_file(path))
         t.fail(key, key == "csv" ? "an existing particle file (relative to the scenario)"
                           : "an existing state file (relative to the scenario)",
-               fmt::format("\"{}\" (no file at {})", as_written, path.string()));
+               fmt::format("\"{}\" ({})", as_written, *why));
     return path;
 }
 
@@ -383,6 +384,8 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
 }
 
 toml::table parse_toml(const std::filesystem::path& file) {
+    if (const auto why = why_not_a_file(file))
+        throw InputError(fmt::format("{}: cannot read the scenario file: {}", file.string(), *why));
     std::ifstream in(file, std::ios::binary);
     if (!in) throw InputError(fmt::format("{}: cannot open the scenario file", file.string()));
     std::ostringstream text;
@@ -428,6 +431,7 @@ Scenario read_scenario(const std::filesystem::path& file,
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
+    s.locations = KeyLocations(document, file.string());
     s.overrides = overrides;
     s.simulation = read_simulation(root.table("simulation"));
     if (auto d = root.optional_table("damping")) s.simulation.damping = read_damping(*d);

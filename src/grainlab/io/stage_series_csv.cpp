@@ -107,6 +107,7 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
                        w.area, w.position, w.contacts);
     row.push_back('\n');
     file_.stream().write(row.data(), static_cast<std::streamsize>(row.size()));
+    file_.check();
     written_.push_back(r);
 }
 

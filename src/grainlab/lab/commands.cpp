@@ -13,6 +13,7 @@
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/lab/interruption.hpp"
+#include "grainlab/lab/output_estimate.hpp"
 #include "grainlab/lab/result_validity.hpp"
 #include "grainlab/lab/run_summary.hpp"
 #include "grainlab/lab/sample_builder.hpp"
@@ -54,6 +55,13 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     } catch (const NumericalError& e) {
         message = fmt::format("numerical failure: {}", e.what());
         status = exit_numerical_error;
+    } catch (const OutputError& e) {
+        message = fmt::format("output failed: {}", e.what());
+        status = exit_output_error;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // Inputs are checked by their readers: what is left is the output folder's.
+        message = fmt::format("output failed: {}", e.what());
+        status = exit_output_error;
     } catch (const std::exception& e) {
         message = e.what();
         status = 1;
@@ -106,6 +114,14 @@ void remove_stage_outputs(const std::filesystem::path& outdir, const std::string
     }
     remove_vtk_snapshots(outdir / "vtk", stage);
     ShearMicromechanics::remove_outputs(outdir, stage);
+}
+
+// Removes OUTDIR/*.partial (and those of its subfolders).
+void remove_partial_files(const std::filesystem::path& outdir) {
+    std::error_code ec;
+    for (auto it = std::filesystem::recursive_directory_iterator(outdir, ec);
+         !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+        if (it->path().extension() == ".partial") std::filesystem::remove(it->path(), ec);
 }
 
 int run_scenario(const std::filesystem::path& scenario_file, const std::filesystem::path& outdir,
@@ -178,6 +194,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                                                   : "")
                    : "");
         describe_time_step(log, run.time_step);
+        warn_if_short_of_space(outdir, estimate_output_bytes(scenario, sim), log);
         watch_for_interruption();
 
         for (std::size_t k = first_stage; k < scenario.stages.size(); ++k) {
@@ -263,6 +280,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
     };
     auto on_failure = [&](const std::string& message, int status) {
         if (!outdir_ready) return;
+        // A full disk: the unfinished files go, to make room for the summary that says so.
+        if (status == exit_output_error) remove_partial_files(outdir);
         try {
             const bool interrupted = status > 128;
             io::write_file_atomically(

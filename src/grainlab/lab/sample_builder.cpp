@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <fstream>
 
@@ -98,7 +100,7 @@ ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSamp
     try {
         placed = prep::place_spheres(q, random);
     } catch (const InputError& e) {
-        throw InputError(fmt::format("{}: sample.gas: {}", s.file.string(), e.what()));
+        throw InputError(fmt::format("{}: sample.gas: {}", s.locations.where("sample.gas"), e.what()));
     }
     ParticleStore p;
     const double density = s.materials[g.material].density;
@@ -108,7 +110,24 @@ ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSamp
     return p;
 }
 
+// A gas is refused before it is built when its run would not fit in the machine's memory:
+// about 650 bytes per particle measured for a gas, some 2 kB with the contacts and their
+// history of a dense packing (neighbour lists, the tangential springs, the outputs' rows).
+void refuse_if_beyond_memory(const io::Scenario& s, std::size_t count) {
+    constexpr double bytes_per_particle = 2048.0;
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) *
+                          static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    const double needed = bytes_per_particle * static_cast<double>(count);
+    if (memory > 0.0 && needed > memory)
+        throw InputError(fmt::format(
+            "{}: sample.gas.count: expected a sample that fits in this machine's memory "
+            "({:.3g} GB), found {} particles, about {:.3g} GB (2 kB per particle of a dense "
+            "packing)",
+            s.locations.where("sample.gas.count"), memory / 1e9, count, needed / 1e9));
+}
+
 ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) {
+    refuse_if_beyond_memory(s, g.count);
     if (g.grading) return particles_from_graded_gas(s, g);
     prep::GasRequest q;
     q.count = g.count;
@@ -124,7 +143,7 @@ ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) 
     try {
         gas = prep::place_random_gas(q);
     } catch (const InputError& e) {
-        throw InputError(fmt::format("{}: sample.gas: {}", s.file.string(), e.what()));
+        throw InputError(fmt::format("{}: sample.gas: {}", s.locations.where("sample.gas"), e.what()));
     }
     ParticleStore p;
     const double density = s.materials[g.material].density;
@@ -156,7 +175,7 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
         throw InputError(fmt::format(
             "{}: materials: expected stiffnesses, moduli and densities that give a finite time "
             "step, found a stability estimate of {:.6g} s ({}); check the materials' values",
-            s.file.string(), c.estimate, c.basis));
+            s.locations.where("materials"), c.estimate, c.basis));
     if (!s.simulation.time_step) {
         c.value = c.safety * c.estimate;
         c.mode = "auto";
@@ -167,13 +186,13 @@ TimeStepChoice choose_time_step(const io::Scenario& s, const ParticleStore& part
     if (!std::isnormal(c.value))
         throw InputError(fmt::format("{}: simulation.time_step: expected a normal positive step, "
                                      "found {:.6g} s",
-                                     s.file.string(), c.value));
+                                     s.locations.where("simulation.time_step"), c.value));
     if (c.value > c.estimate) {
         if (!s.simulation.force_time_step)
             throw InputError(fmt::format(
                 "{}: simulation.time_step: expected at most the stability estimate {:.6g} s "
                 "({}), found {:.6g} s; set force_time_step = true to run with it anyway",
-                s.file.string(), c.estimate, c.basis, c.value));
+                s.locations.where("simulation.time_step"), c.estimate, c.basis, c.value));
         c.mode = "forced";
     }
     return c;
@@ -233,7 +252,8 @@ PreparedRun prepare_run(const io::Scenario& s) {
             throw InputError(fmt::format(
                 "{}: simulation.time_step: expected the step of the saved state {} ({:.9g} s) or "
                 "\"auto\", found {:.9g} s",
-                s.file.string(), state->path_as_written, saved, *s.simulation.time_step));
+                s.locations.where("simulation.time_step"), state->path_as_written, saved,
+                *s.simulation.time_step));
         run.time_step.value = saved;
         run.time_step.mode = "from the saved state";
     }
@@ -242,7 +262,9 @@ PreparedRun prepare_run(const io::Scenario& s) {
         try {
             stage_steps(s.stages[k], run.time_step.value);
         } catch (const InputError& e) {
-            throw InputError(fmt::format("{}: stages[{}].{}", s.file.string(), k, e.what()));
+            throw InputError(
+                fmt::format("{}: stages[{}].{}", s.locations.where(fmt::format("stages[{}].time", k)), k,
+                            e.what()));
         }
     }
     try {

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "grainlab/core/errors.hpp"
 #include "grainlab/engine/contact_snapshot.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/vtk_contacts_writer.hpp"
@@ -39,7 +40,7 @@ VtkSnapshots::VtkSnapshots(std::filesystem::path folder, std::string stage, long
     std::error_code ec;
     std::filesystem::create_directories(folder_, ec);
     if (ec || !std::filesystem::is_directory(folder_))
-        throw std::runtime_error(fmt::format("{}: cannot create the VTK folder: {}",
+        throw OutputError(fmt::format("{}: cannot create the VTK folder: {}",
                                              folder_.string(), ec ? ec.message() : "not a folder"));
 }
 
