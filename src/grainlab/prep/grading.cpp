@@ -29,6 +29,8 @@ template <class... F>
 struct Overloaded : F... {
     using F::operator()...;
 };
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;  // clang 14 does not deduce aggregates' arguments
 
 void require_positive_length(double value, const char* grading, const char* name) {
     if (!(value > 0.0) || !std::isfinite(value))

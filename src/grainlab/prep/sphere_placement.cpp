@@ -17,6 +17,8 @@ template <class... F>
 struct Overloaded : F... {
     using F::operator()...;
 };
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;  // clang 14 does not deduce aggregates' arguments
 
 void require_extent(double lo, double hi, const char* region, const char* axis) {
     if (!(hi > lo) || !std::isfinite(hi - lo))
