@@ -9,6 +9,9 @@ GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
 GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
                    nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
                    libomp-dev python3 python3-numpy python3-matplotlib procps)
+# tools/fuzz.sh (the readers' fuzz targets) also needs clang and libFuzzer, which Debian ships
+# in compiler-rt (libclang-rt-dev: libclang_rt.fuzzer-x86_64.a, only recommended by clang).
+GRAINLAB_FUZZ_PACKAGES=(clang libclang-rt-dev)
 
 # The VTK reader of the verification tests needs Python's `vtk` module. Debian ships it in
 # python3-vtk9 and, for ParaView users, in python3-paraview; the two conflict, so the one that

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tools/setup.sh against stubbed apt-get, dpkg-query and Python: the VTK module that is already
 # importable (python3-paraview ships one) is used, python3-vtk9 is asked for only when none is,
-# apt-get is always told --no-remove, and a refused install stops the set-up with a message.
+# clang and libFuzzer only for tools/fuzz.sh, apt-get is always told --no-remove, and a refused
+# install stops the set-up with a message.
 set -uo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 STUBS="$(mktemp -d)"
@@ -24,9 +25,9 @@ printf '#!/bin/sh\nexit 1\n' > "$STUBS/python-without-vtk"
 chmod +x "$STUBS"/*
 
 # Runs the set-up's install step in a child shell; prints its status, the log in $APT_LOG.
-install_with() {  # python, apt-get install status
+install_with() {  # python, apt-get install status[, extra packages as tools/fuzz.sh asks]
     APT_LOG="$STUBS/apt.log" APT_INSTALL_STATUS="$2" GRAINLAB_SYSTEM_PYTHON="$STUBS/$1" \
-        PATH="$STUBS:$PATH" bash -c "source '$ROOT/tools/setup.sh'; grainlab_install_packages" \
+        PATH="$STUBS:$PATH" bash -c "source '$ROOT/tools/setup.sh'; grainlab_install_packages ${3:-}" \
         > "$STUBS/out.txt" 2>&1
 }
 
@@ -35,6 +36,12 @@ install_line="$(grep '^install ' "$STUBS/apt.log")"
 [[ "$install_line" == *"--no-remove"* ]] || fail "install without --no-remove: $install_line"
 [[ "$install_line" != *"python3-vtk9"* ]] || fail "python3-vtk9 asked for although vtk imports"
 [[ "$install_line" == *"libtomlplusplus-dev"* ]] || fail "a missing package not installed"
+[[ "$install_line" != *" clang"* ]] || fail "clang asked for without tools/fuzz.sh: $install_line"
+
+rm -f "$STUBS/apt.log"; install_with python-with-vtk 0 '"${GRAINLAB_FUZZ_PACKAGES[@]}"'
+install_line="$(grep '^install ' "$STUBS/apt.log")"
+[[ "$install_line" == *" clang "* && "$install_line" == *"libclang-rt-dev"* ]] ||
+    fail "tools/fuzz.sh's clang and libFuzzer (libclang-rt-dev) not installed: $install_line"
 
 rm -f "$STUBS/apt.log"; install_with python-without-vtk 0
 grep '^install ' "$STUBS/apt.log" | grep -q "python3-vtk9" ||
