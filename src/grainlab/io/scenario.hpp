@@ -40,12 +40,20 @@ struct SimulationSection {
     engine::DampingSettings damping;
 };
 
-// [box]: a region, periodic along the flagged axes.
+// [box]: a region, periodic along the flagged axes. A face across a non-periodic axis is not
+// a wall and holds nothing back: the box is then the region a gas is placed in, and walls
+// bound the sample (docs/theory/boundaries.md).
 struct BoxSection {
     Vec3 min, max;
     std::array<bool, 3> periodic{true, true, true};
 
     bool any_periodic() const { return periodic[0] || periodic[1] || periodic[2]; }
+    // The first non-periodic axis along which `p` lies outside the box, or -1.
+    int axis_outside(const Vec3& p) const {
+        for (int a = 0; a < 3; ++a)
+            if (!periodic[a] && (p[a] < min[a] || p[a] > max[a])) return a;
+        return -1;
+    }
     boundary::PeriodicBox periodic_box() const { return {min, max - min, periodic}; }
 };
 

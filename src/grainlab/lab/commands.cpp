@@ -71,6 +71,21 @@ int guarded(std::ostream& log, Body&& body, OnFailure&& on_failure) {
     return status;
 }
 
+// Once per stage: particles that left the box through a face that is not a wall (a closed,
+// non-periodic face of [box] holds nothing back; io/scenario.hpp).
+void warn_if_particles_left_the_box(std::ostream& log, const std::string& stage,
+                                    const io::Scenario& scenario, const engine::Simulation& sim) {
+    if (!scenario.box) return;
+    std::size_t outside = 0;
+    const ParticleStore& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) outside += scenario.box->axis_outside(p.position[i]) >= 0;
+    if (outside > 0)
+        fmt::print(log,
+                   "grainlab: warning: stage '{}': {} particle{} left [box] through its "
+                   "non-periodic faces, which are not walls (add [[walls]] to hold them)\n",
+                   stage, outside, outside == 1 ? "" : "s");
+}
+
 // Once per stage: a loading faster than quasi-static makes the results rate-dependent.
 void warn_if_not_quasi_static(std::ostream& log, const std::string& stage, double inertia_number) {
     if (inertia_number > analysis::quasi_static_inertia_number)
@@ -263,6 +278,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             // A consolidation from a gas is dynamic by design; the check is for the tests.
             if (stage.protocol != io::Protocol::consolidation)
                 warn_if_not_quasi_static(log, stage.name, series.peak_inertia_number());
+            warn_if_particles_left_the_box(log, stage.name, scenario, sim);
             write_stage_sample(outdir, stage.name, sim);
             summary.add_stage(result);
             checkpoints.remove_all();  // the stage's end state is its sample-<stage>.state

@@ -56,6 +56,15 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
         positions.push_back(r.position);
         radii.push_back(r.radius);
     }
+    // A non-periodic face of the box holds nothing back: a centre beyond it is a mistake.
+    if (s.box)
+        for (const auto& r : records)
+            if (const int a = s.box->axis_outside(r.position); a >= 0)
+                throw InputError(fmt::format(
+                    "{}:{}: the particle lies outside [box] along {} ({} = {:.6g} m, the box spans "
+                    "[{:.6g}, {:.6g}] m); a non-periodic face of the box is not a wall: enlarge "
+                    "the box, or bound the sample with [[walls]]",
+                    csv, r.line, "xyz"[a], "xyz"[a], r.position[a], s.box->min[a], s.box->max[a]));
     const std::string hint =
         fmt::format("; set allow_overlap = true in [sample] of {} to accept it", s.file.string());
     if (!sample.allow_overlap) {
