@@ -8,6 +8,9 @@
 //   grainlab run --resume OUTDIR           continue a run interrupted (Ctrl-C, SIGTERM) or killed
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
+//   grainlab campaign FILE.toml -o DIR     the variants of a designed campaign
+//                                          (--jobs N, --resume, --plan; exit 0, 4 when some
+//                                          variants failed, 2 bad campaign file)
 //   grainlab --version
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -16,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "grainlab/campaign/campaign_command.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "grainlab/lab/commands.hpp"
@@ -67,6 +71,23 @@ int main(int argc, char** argv) {
     report->add_option("folders", report_folders, "run folders (several: overlaid)")->required();
     report->add_option("-o,--output", report_outdir, "report folder (default: the one folder)");
 
+    grainlab::campaign::CampaignOptions campaign_options;
+    std::string campaign_file, campaign_outdir;
+    CLI::App* campaign = app.add_subcommand(
+        "campaign", "run the variants of a designed campaign (docs/campaigns.md)");
+    campaign->add_option("campaign", campaign_file, "campaign file (TOML)")->required();
+    campaign->add_option("-o,--output", campaign_outdir, "campaign folder");
+    campaign->add_option("--jobs", campaign_options.jobs, "runs at a time (default: cores / threads)")
+        ->check(CLI::Range(1, 1024));
+    campaign->add_flag("--resume", campaign_options.resume,
+                       "keep the complete variants, resume or rerun the others");
+    campaign->add_flag("--plan", campaign_options.plan,
+                       "print the design and check every variant, without running");
+    campaign->callback([&] {
+        if (!campaign_options.plan && campaign_outdir.empty())
+            throw CLI::RequiredError("-o DIR (or --plan)");
+    });
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -90,6 +111,11 @@ int main(int argc, char** argv) {
                      : grainlab::lab::run_command(run_scenario, outdir, std::cerr, overrides);
         if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
         return status;
+    }
+    if (*campaign) {
+        campaign_options.file = campaign_file;
+        campaign_options.outdir = campaign_outdir;
+        return grainlab::campaign::campaign_command(campaign_options, std::cout, std::cerr);
     }
     if (*report) {
         const std::vector<std::filesystem::path> folders(report_folders.begin(),

@@ -1,0 +1,314 @@
+#include "grainlab/campaign/campaign_command.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "grainlab/campaign/campaign_file.hpp"
+#include "grainlab/campaign/main_effects.hpp"
+#include "grainlab/campaign/process_pool.hpp"
+#include "grainlab/campaign/results_table.hpp"
+#include "grainlab/core/errors.hpp"
+#include "grainlab/io/atomic_file.hpp"
+#include "grainlab/io/folder_lock.hpp"
+#include "grainlab/lab/commands.hpp"
+
+#ifndef GRAINLAB_VERSION
+#define GRAINLAB_VERSION "unknown"
+#endif
+
+namespace grainlab::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+// The responses analysed when the campaign names none: the strength, stiffness and
+// dilatancy of every stage that has them, and each stage's friction and balance.
+std::vector<std::string> default_responses(const std::vector<std::string>& columns) {
+    std::vector<std::string> out;
+    for (const std::string& c : columns)
+        for (const char* tail : {".results.phi_peak_deg", ".results.E50_Pa",
+                                 ".results.psi_dilatancy_deg", ".ledger.E_friction",
+                                 ".ledger.W_boundary", ".energy_error_rel"})
+            if (c.size() > std::string_view(tail).size() && c.ends_with(tail)) out.push_back(c);
+    return out;
+}
+
+SignalToNoise signal_to_noise_kind(const std::string& name) {
+    return name == "smaller" ? SignalToNoise::smaller
+           : name == "nominal" ? SignalToNoise::nominal
+                               : SignalToNoise::larger;
+}
+
+void print_design(std::ostream& out, const CampaignFile& cf, const std::vector<Variant>& variants) {
+    fmt::print(out, "campaign {}: {} design{}, {} variants of {}\n", cf.file.string(),
+               design_name(cf.design.kind),
+               cf.design.array.empty() ? "" : " (" + cf.design.array + ")", variants.size(),
+               cf.scenario.string());
+    std::string header = fmt::format("{:>4}", "id");
+    for (const Factor& f : cf.factors) header += fmt::format("  {:>14}", f.name);
+    fmt::print(out, "{}\n", header);
+    for (const Variant& v : variants) {
+        std::string row = fmt::format("{:>4}", v.id);
+        for (const std::string& label : v.labels) row += fmt::format("  {:>14}", label);
+        fmt::print(out, "{}\n", row);
+    }
+}
+
+std::string status_of_exit(int exit_status) {
+    switch (exit_status) {
+        case 0: return "complete";
+        case exit_input_error: return "invalid";
+        case exit_numerical_error: return "numerical_failure";
+        case 130:
+        case 143: return "interrupted";
+        case 137: return "killed";
+        default: return "failed";
+    }
+}
+
+json read_json(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) return nullptr;
+    try {
+        return json::parse(in);
+    } catch (const std::exception&) {
+        return nullptr;
+    }
+}
+
+// The last "grainlab: error: ..." line of a run's log.
+std::string error_in_log(const fs::path& log) {
+    std::ifstream in(log);
+    std::string line, error;
+    while (std::getline(in, line))
+        if (line.rfind("grainlab: error: ", 0) == 0) error = line.substr(17);
+    return error;
+}
+
+std::vector<std::string> override_texts(const Variant& v) {
+    std::vector<std::string> texts;
+    for (const auto& o : v.overrides) texts.push_back(o.text());
+    return texts;
+}
+
+// A run folder's summary belongs to this variant when it ran its scenario and overrides.
+bool summary_is_of(const json& summary, const CampaignFile& cf, const Variant& v) {
+    if (!summary.is_object()) return false;
+    const auto overrides = summary.value("overrides", json::array());
+    return summary.value("scenario_file", "") == cf.scenario.string() &&
+           overrides == json(override_texts(v));
+}
+
+VariantOutcome outcome_of(const fs::path& run_dir, int exit_status) {
+    VariantOutcome o;
+    o.exit_status = exit_status;
+    o.status = status_of_exit(exit_status);
+    o.summary = read_json(run_dir / "summary.json");
+    if (exit_status == 0 && !(o.summary.is_object() && o.summary.value("status", "") == "complete"))
+        o.status = "failed";
+    if (o.status != "complete") {
+        o.error = o.summary.is_object() ? o.summary.value("error", "") : "";
+        if (o.error.empty()) o.error = error_in_log(run_dir / "run.log");
+    }
+    return o;
+}
+
+json campaign_json(const CampaignFile& cf, const std::vector<Variant>& variants,
+                   const std::vector<VariantOutcome>& outcomes) {
+    json factors = json::array();
+    for (const Factor& f : cf.factors) {
+        json levels = json::array();
+        for (const Level& l : f.levels) levels.push_back(l.label);
+        json factor = {{"name", f.name}};
+        if (!f.key.empty()) factor["key"] = f.key;
+        if (!levels.empty()) factor["levels"] = levels;
+        if (cf.design.kind == DesignKind::latin_hypercube) {
+            factor["range"] = {f.low, f.high};
+            factor["unit"] = f.unit;
+            factor["scale"] = f.log_scale ? "log" : "linear";
+        }
+        factors.push_back(factor);
+    }
+    json design = {{"kind", design_name(cf.design.kind)}};
+    if (!cf.design.array.empty()) design["array"] = cf.design.array;
+    if (cf.design.kind == DesignKind::latin_hypercube) {
+        design["samples"] = cf.design.samples;
+        design["seed"] = cf.design.seed;
+    }
+    json list = json::array();
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        json item = {{"id", variants[v].id},
+                     {"levels", variants[v].labels},
+                     {"overrides", override_texts(variants[v])},
+                     {"status", outcomes[v].status}};
+        if (outcomes[v].exit_status >= 0) item["exit_status"] = outcomes[v].exit_status;
+        if (!outcomes[v].error.empty()) item["error"] = outcomes[v].error;
+        list.push_back(item);
+    }
+    return {{"grainlab_version", GRAINLAB_VERSION},
+            {"campaign_file", cf.file.string()},
+            {"scenario", cf.scenario.string()},
+            {"design", design},
+            {"factors", factors},
+            {"threads_per_run", cf.threads},
+            {"variants", list}};
+}
+
+std::string main_effects_csv(const CampaignFile& cf, const std::vector<Variant>& variants,
+                             const ResultsTable& table) {
+    std::vector<std::string> responses =
+        cf.responses.empty() ? default_responses(table.result_columns()) : cf.responses;
+    std::string out =
+        "response,factor,level,runs,mean,signal_to_noise_db,range,sum_of_squares,"
+        "contribution_percent\n";
+    for (const std::string& r : responses) {
+        std::vector<std::optional<double>> values;
+        for (std::size_t v = 0; v < variants.size(); ++v) values.push_back(table.number(v, r));
+        const ResponseAnalysis a =
+            analyse_response(r, values, variants, cf.factors, signal_to_noise_kind(cf.signal_to_noise));
+        for (const FactorEffect& f : a.factors)
+            for (const LevelEffect& l : f.levels)
+                out += fmt::format("{},{},{},{},{},{},{},{},{}\n", r, f.factor, l.label, l.runs,
+                                   l.mean, l.signal_to_noise_db, f.range, f.sum_of_squares,
+                                   f.contribution_percent);
+        out += fmt::format("{},error,,{},{},,,{},{}\n", r, a.runs, a.mean,
+                           a.total_sum_of_squares, a.error_percent);
+    }
+    return out;
+}
+
+int plan(const CampaignFile& cf, const std::vector<Variant>& variants, std::ostream& out) {
+    std::size_t invalid = 0;
+    for (const Variant& v : variants) {
+        std::ostringstream quiet, errors;
+        const int status = lab::check_command(cf.scenario, quiet, errors, v.overrides);
+        std::string message = errors.str();
+        if (message.rfind("grainlab: error: ", 0) == 0) message = message.substr(17);
+        while (!message.empty() && message.back() == '\n') message.pop_back();
+        fmt::print(out, "  {}: {}\n", v.id, status == 0 ? "valid" : "invalid: " + message);
+        invalid += status != 0;
+    }
+    fmt::print(out, "{} of {} variants valid\n", variants.size() - invalid, variants.size());
+    return invalid == 0 ? 0 : exit_some_variants_failed;
+}
+
+int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
+                 const CampaignOptions& options, std::ostream& log) {
+    const fs::path& dir = options.outdir;
+    std::error_code ec;
+    fs::create_directories(dir / "runs", ec);
+    if (ec) throw InputError(fmt::format("{}: cannot create the campaign folder: {}", dir.string(), ec.message()));
+    io::FolderLock lock(dir);
+    for (const char* name : {"results.csv", "main_effects.csv"}) fs::remove(dir / name);
+    std::error_code link_error;
+    const std::string binary = fs::read_symlink("/proc/self/exe", link_error).string();
+    if (link_error) throw OutputError("cannot find the grainlab binary (/proc/self/exe): " + link_error.message());
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const int jobs = options.jobs.value_or(std::max(1, static_cast<int>(cores) / cf.threads));
+
+    std::vector<VariantOutcome> outcomes(variants.size());
+    std::vector<std::size_t> queue;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        const fs::path run_dir = dir / "runs" / variants[v].id;
+        const json summary = read_json(run_dir / "summary.json");
+        if (options.resume && summary_is_of(summary, cf, variants[v]) &&
+            summary.value("status", "") == "complete") {
+            outcomes[v] = outcome_of(run_dir, 0);
+            continue;
+        }
+        queue.push_back(v);
+    }
+    auto save_state = [&] {
+        io::write_file_atomically(dir / "campaign.json", campaign_json(cf, variants, outcomes).dump(2) + "\n");
+    };
+    save_state();
+    fmt::print(log, "campaign: {} variants to run ({} complete already), {} at a time\n",
+               queue.size(), variants.size() - queue.size(), jobs);
+    const auto started = std::chrono::steady_clock::now();
+    std::size_t next = 0, done = 0, failed = 0;
+    ProcessPool pool;
+    std::map<std::string, std::size_t> index_of;
+    for (std::size_t v = 0; v < variants.size(); ++v) index_of[variants[v].id] = v;
+    while (true) {
+        while (!pool.interrupted() && next < queue.size() && pool.running() < static_cast<std::size_t>(jobs)) {
+            const Variant& v = variants[queue[next++]];
+            const fs::path run_dir = dir / "runs" / v.id;
+            fs::create_directories(run_dir);
+            const json summary = read_json(run_dir / "summary.json");
+            const std::string run_status = summary.is_object() ? summary.value("status", "") : "";
+            std::vector<std::string> args{binary, "run"};
+            if (options.resume && summary_is_of(summary, cf, v) &&
+                (run_status == "interrupted" || run_status == "running")) {
+                args.insert(args.end(), {"--resume", run_dir.string()});
+            } else {
+                args.insert(args.end(), {cf.scenario.string(), "-o", run_dir.string()});
+                for (const auto& o : v.overrides) args.insert(args.end(), {"--set", o.text()});
+            }
+            args.insert(args.end(), {"--no-report", "--threads", std::to_string(cf.threads)});
+            pool.start(v.id, args, run_dir / "run.log");
+            outcomes[index_of[v.id]].status = "running";
+        }
+        const auto finished = pool.wait_any();
+        if (!finished) break;
+        const std::size_t v = index_of[finished->id];
+        outcomes[v] = outcome_of(dir / "runs" / finished->id, finished->exit_status);
+        ++done;
+        failed += outcomes[v].status != "complete";
+        save_state();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double eta = elapsed / static_cast<double>(done) *
+                           static_cast<double>(queue.size() - done) / static_cast<double>(jobs);
+        fmt::print(log, "campaign: {} {} ({}); {}/{} done, {} running, {} failed, ETA {:.0f} s\n",
+                   finished->id, outcomes[v].status,
+                   outcomes[v].error.empty() ? fmt::format("exit {}", finished->exit_status)
+                                             : outcomes[v].error,
+                   done, queue.size(), pool.running(), failed, eta);
+    }
+    for (auto& o : outcomes)
+        if (o.status == "running" || o.status == "pending") o.status = "interrupted";
+    save_state();
+    const ResultsTable table(cf.factors, variants, outcomes);
+    io::write_file_atomically(dir / "results.csv", table.csv());
+    if (cf.design.kind != DesignKind::latin_hypercube)
+        io::write_file_atomically(dir / "main_effects.csv", main_effects_csv(cf, variants, table));
+    std::size_t incomplete = 0;
+    for (const auto& o : outcomes) incomplete += o.status != "complete";
+    fmt::print(log, "campaign: {} of {} variants complete; results in {}\n",
+               variants.size() - incomplete, variants.size(), (dir / "results.csv").string());
+    if (pool.interrupted()) {
+        fmt::print(log, "campaign: interrupted; continue with: grainlab campaign {} -o {} --resume\n",
+                   cf.file.string(), dir.string());
+        return 128 + pool.interrupted();
+    }
+    return incomplete == 0 ? 0 : exit_some_variants_failed;
+}
+
+}  // namespace
+
+int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log) {
+    try {
+        CampaignFile cf = read_campaign(options.file);
+        cf.scenario = fs::absolute(cf.scenario);
+        const std::vector<Variant> variants =
+            make_variants(cf.design, cf.factors, options.file.string());
+        print_design(out, cf, variants);
+        if (options.plan) return plan(cf, variants, out);
+        return run_campaign(cf, variants, options, log);
+    } catch (const InputError& e) {
+        fmt::print(log, "grainlab: error: {}\n", e.what());
+        return exit_input_error;
+    } catch (const std::exception& e) {
+        fmt::print(log, "grainlab: error: {}\n", e.what());
+        return exit_output_error;
+    }
+}
+
+}  // namespace grainlab::campaign

@@ -1,0 +1,30 @@
+#pragma once
+// grainlab campaign CAMPAIGN.toml -o DIR [--jobs N] [--resume] [--plan]
+// Prints the design, then runs each variant as its own `grainlab run BASE -o DIR/runs/<id>
+// --set ...` (log in DIR/runs/<id>/run.log), at most N at a time (default: the cores over
+// each run's threads), with a progress line; writes DIR/campaign.json (design, factors,
+// versions, each variant's overrides and status, kept current while the runs go on),
+// DIR/results.csv (campaign/results_table.hpp) and, for a discrete design,
+// DIR/main_effects.csv (campaign/main_effects.hpp). --plan validates every variant as
+// `grainlab check` would, without running. --resume keeps the variants that completed with
+// the same overrides, resumes the interrupted or killed ones and reruns the others.
+// Exit 0 when every variant completed, 4 when some did not (results.csv says which and
+// why), 2 for an invalid campaign file or folder, 130/143 when interrupted.
+#include <filesystem>
+#include <optional>
+#include <ostream>
+
+namespace grainlab::campaign {
+
+inline constexpr int exit_some_variants_failed = 4;
+
+struct CampaignOptions {
+    std::filesystem::path file, outdir;
+    std::optional<int> jobs;
+    bool resume = false;
+    bool plan = false;
+};
+
+int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log);
+
+}  // namespace grainlab::campaign
