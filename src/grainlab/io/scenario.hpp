@@ -68,6 +68,9 @@ struct CsvSample {
 // [sample.gas]: a random non-overlapping gas.
 struct GasSample {
     std::size_t count = 0;
+    // Or, for a grading: the void ratio of the full-size spheres in the gas region, from
+    // which the count follows (lab/sample_builder.cpp, gas_count_for_void_ratio).
+    std::optional<double> void_ratio;
     double radius_min = 0.0, radius_max = 0.0;  // uniform in [min, max]
     // Or diameters drawn from a grading by mass, placed in the box region, the cylinder
     // wall (when there is one) or the periodic cell.

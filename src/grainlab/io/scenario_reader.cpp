@@ -205,12 +205,18 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 
 GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    const std::vector<contact::Material>& materials) {
-    t.accept_only({"count", "radius", "radius_min", "radius_max", "grading", "radius_factor",
-                   "region_min", "region_max", "speed", "material"});
+    t.accept_only({"count", "void_ratio", "radius", "radius_min", "radius_max", "grading",
+                   "radius_factor", "region_min", "region_max", "speed", "material"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
-    if (!count) t.fail_missing("count", "an integer >= 1");
-    g.count = static_cast<std::size_t>(*count);
+    g.void_ratio = t.optional_quantity("void_ratio", dim::none, Bounds::positive());
+    if (count && g.void_ratio) t.fail("void_ratio", "either count or void_ratio", "both");
+    if (!count && !g.void_ratio)
+        t.fail_missing("count", "an integer >= 1 (or void_ratio, with a grading)");
+    if (g.void_ratio && !t.has("grading"))
+        t.fail("void_ratio", "a grading to draw the spheres from (grading = {...})",
+               "radius or radius_min and radius_max");
+    g.count = count ? static_cast<std::size_t>(*count) : 0;
     const auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
     const bool range = t.has("radius_min") || t.has("radius_max");
     if (radius && range) t.fail("radius", "either radius or radius_min and radius_max", "both");

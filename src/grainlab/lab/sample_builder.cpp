@@ -14,6 +14,7 @@
 #include "grainlab/lab/growth_stage.hpp"
 #include "grainlab/lab/stage_runner.hpp"
 #include "grainlab/prep/overlap_check.hpp"
+#include "grainlab/prep/random_close_packing.hpp"
 #include "grainlab/prep/random_gas.hpp"
 #include "grainlab/prep/grading_statistics.hpp"
 #include "grainlab/prep/sphere_placement.hpp"
@@ -91,20 +92,59 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
     return p;
 }
 
-// Diameters drawn from the grading, then placed (largest first) in the periodic cell, the
-// cylinder wall, or the gas region between the walls; one stream (the seed) fixes both.
+// Where a graded gas is placed: the periodic cell, the cylinder wall between region_min.z and
+// region_max.z, or the region between the walls.
+prep::PlacementRegion gas_region(const io::Scenario& s, const io::GasSample& g) {
+    if (const auto box = periodic_box(s)) return prep::PeriodicRegion{*box};
+    if (!s.cylinders.empty())
+        return prep::CylinderRegion{s.cylinders.front().axis_point, s.cylinders.front().radius,
+                                    g.region_min.z, g.region_max.z};
+    return prep::BoxRegion{g.region_min, g.region_max};
+}
+
+// The grading's mean sphere volume and its random close packing, from 100,000 diameters of a
+// stream of its own (so the count depends on the grading, the void ratio and the region,
+// not on the seed).
+struct GradingReference {
+    double mean_volume = 0.0;
+    double close_packing_fraction = 0.0;
+};
+
+GradingReference grading_reference(const prep::GradingSpec& grading) {
+    prep::RandomStream reference(0);
+    const std::vector<double> radii = prep::radii_of(prep::draw_diameters(grading, 100000, reference));
+    double volume = 0.0;
+    for (double r : radii) volume += 4.0 / 3.0 * M_PI * r * r * r;
+    return {volume / static_cast<double>(radii.size()), prep::random_close_packing_fraction(radii)};
+}
+
+// Paper 000's initial void ratio as a scenario value: N = round(V / ((1 + e) <v>)) spheres of
+// the grading's mean volume <v> in the region's volume V (the summary's sample gives the
+// void ratio the drawn spheres really make). A void ratio below random close packing for the
+// grading, e_RCP = 1 / phi_RCP - 1 (prep/random_close_packing.hpp), cannot be reached by a
+// random packing and is refused.
+std::size_t gas_count_for_void_ratio(const io::Scenario& s, const io::GasSample& g) {
+    const GradingReference ref = grading_reference(*g.grading);
+    const double e = *g.void_ratio, e_min = 1.0 / ref.close_packing_fraction - 1.0;
+    if (e < e_min)
+        throw InputError(fmt::format(
+            "{}: sample.gas.void_ratio: expected a void ratio a random packing of this grading "
+            "can reach, at least {:.3f} (random close packing at a solid fraction of {:.3f} for "
+            "its size spread, Desmond & Weeks 2014; a container only loosens it), found {}",
+            s.locations.where("sample.gas.void_ratio"), e_min, ref.close_packing_fraction, e));
+    const double volume = prep::region_volume(gas_region(s, g));
+    return std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::llround(volume / ((1.0 + e) * ref.mean_volume))));
+}
+
+// Diameters drawn from the grading, then placed (largest first) in the gas region; one
+// stream (the seed) fixes both.
 ParticleStore particles_from_graded_gas(const io::Scenario& s, const io::GasSample& g) {
     prep::RandomStream random(s.simulation.seed);
     prep::PlacementRequest q;
     q.radii = prep::radii_of(prep::draw_diameters(*g.grading, g.count, random));
     q.radius_factor = g.radius_factor;
-    if (const auto box = periodic_box(s))
-        q.region = prep::PeriodicRegion{*box};
-    else if (!s.cylinders.empty())
-        q.region = prep::CylinderRegion{s.cylinders.front().axis_point, s.cylinders.front().radius,
-                                        g.region_min.z, g.region_max.z};
-    else
-        q.region = prep::BoxRegion{g.region_min, g.region_max};
+    q.region = gas_region(s, g);
     prep::Placement placed;
     try {
         placed = prep::place_spheres(q, random);
@@ -135,7 +175,9 @@ void refuse_if_beyond_memory(const io::Scenario& s, std::size_t count) {
             s.locations.where("sample.gas.count"), memory / 1e9, count, needed / 1e9));
 }
 
-ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& g) {
+ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& given) {
+    io::GasSample g = given;
+    if (g.void_ratio) g.count = gas_count_for_void_ratio(s, g);
     refuse_if_beyond_memory(s, g.count);
     if (g.grading) return particles_from_graded_gas(s, g);
     prep::GasRequest q;
@@ -222,6 +264,16 @@ nlohmann::ordered_json sample_report(const io::Scenario& s, const ParticleStore&
     report["grading"] = sizes_json(prep::grading_statistics(diameters).sizes);
     if (const auto* gas = std::get_if<io::GasSample>(&s.sample); gas && gas->grading)
         report["grading_requested"] = sizes_json(prep::requested_diameters(*gas->grading));
+    if (const auto* gas = std::get_if<io::GasSample>(&s.sample); gas && gas->void_ratio) {
+        // The void ratio the drawn spheres make at full size in the region.
+        double full_size = 0.0;
+        for (double r : particles.radius) {
+            const double R = r / gas->radius_factor;
+            full_size += 4.0 / 3.0 * M_PI * R * R * R;
+        }
+        report["void_ratio_requested"] = *gas->void_ratio;
+        report["void_ratio_of_count"] = prep::region_volume(gas_region(s, *gas)) / full_size - 1.0;
+    }
     return report;
 }
 
