@@ -102,10 +102,30 @@ TEST_F(Campaign, InfeasibleVariantsAreRecordedAndTheOthersComplete) {
 TEST_F(Campaign, PlanChecksEveryVariantWithoutRunning) {
     ASSERT_EQ(run_grainlab(dir_, "campaign c.toml --plan >plan.txt", "plan.log"), 4);
     const std::string plan = slurp(dir_ / "plan.txt");
-    EXPECT_NE(plan.find("  01: valid"), std::string::npos) << plan;
+    EXPECT_NE(plan.find("  01: valid: 30 particles"), std::string::npos) << plan;
     EXPECT_NE(plan.find("  02: invalid: "), std::string::npos) << plan;
     EXPECT_NE(plan.find("2 of 4 variants valid"), std::string::npos) << plan;
     EXPECT_FALSE(fs::exists(dir_ / "runs"));
+}
+
+// Paper 000's Table 1 as a campaign: row 1 (Cu = 1 at e_ini = 0.4, below random close
+// packing of equal spheres) is refused before it runs, the eight others are valid.
+TEST_F(Campaign, Paper000sL9PlanRefusesRowOne) {
+    ASSERT_EQ(run_grainlab(dir_,
+                           "campaign \"" GRAINLAB_SOURCE_DIR
+                           "/examples/paper000_L9.toml\" --plan >plan.txt",
+                           "plan.log"),
+              4)
+        << slurp(dir_ / "plan.log");
+    const std::string plan = slurp(dir_ / "plan.txt");
+    EXPECT_NE(plan.find("table design, 9 variants"), std::string::npos) << plan;
+    EXPECT_NE(plan.find("  01: invalid: "), std::string::npos) << plan;
+    EXPECT_NE(plan.find("sample.gas.void_ratio: expected a void ratio a random packing of this "
+                        "grading can reach, at least 0.577"),
+              std::string::npos)
+        << plan;
+    EXPECT_NE(plan.find("  08: valid: 1009 particles"), std::string::npos) << plan;
+    EXPECT_NE(plan.find("8 of 9 variants valid"), std::string::npos) << plan;
 }
 
 TEST_F(Campaign, ABadCampaignFileNamesTheKey) {

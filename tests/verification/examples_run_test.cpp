@@ -30,6 +30,14 @@ std::string box_face(const std::string& side, const char* axis, const char* end)
            "\"], axis = \"" + axis + "\", side = \"" + end + "\" }";
 }
 
+// Paper 000's six mesh walls moved onto the cube [0, side]^3.
+void add_cube_faces(SmallExample& example, const std::string& side) {
+    const char* axes[] = {"x", "x", "y", "y", "z", "z"};
+    for (int k = 0; k < 6; ++k)
+        example.settings.push_back("meshes[" + std::to_string(k) + "].box_face=" +
+                                   box_face(side, axes[k], k % 2 ? "high" : "low"));
+}
+
 class ExamplesRun : public grainlab::testing::ScratchDirTest {
   protected:
     void run_to_completion(const SmallExample& example) {
@@ -107,10 +115,19 @@ TEST_F(ExamplesRun, Paper000CubeMeshWalls) {
         {"sample.gas.count=300", "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
          "stages[1].steps=600000", "stages[2].stop.axial_strain=0.001"},
         {"shear"}};
-    const char* axes[] = {"x", "x", "y", "y", "z", "z"};
-    for (int k = 0; k < 6; ++k)
-        cube.settings.push_back("meshes[" + std::to_string(k) + "].box_face=" +
-                                box_face("9.5 mm", axes[k], k % 2 ? "high" : "low"));
+    add_cube_faces(cube, "9.5 mm");
+    run_to_completion(cube);
+}
+
+// Paper 000's L9 base scenario, row 8's grading and void ratio (Cu = 1, e_ini = 0.8: 494
+// spheres in a 9.5 mm cube), to 0.1 % axial strain.
+TEST_F(ExamplesRun, Paper000L9Base) {
+    SmallExample cube{"paper000_L9_base.toml",
+                      {"sample.gas.grading.cu=1.0", "sample.gas.void_ratio=0.8",
+                       "sample.gas.region_max=[\"9.4 mm\", \"9.4 mm\", \"9.4 mm\"]",
+                       "stages[2].stop.axial_strain=0.001"},
+                      {"shear"}};
+    add_cube_faces(cube, "9.5 mm");
     run_to_completion(cube);
 }
 

@@ -192,7 +192,12 @@ int plan(const CampaignFile& cf, const std::vector<Variant>& variants, std::ostr
         std::string message = errors.str();
         if (message.rfind("grainlab: error: ", 0) == 0) message = message.substr(17);
         while (!message.empty() && message.back() == '\n') message.pop_back();
-        fmt::print(out, "  {}: {}\n", v.id, status == 0 ? "valid" : "invalid: " + message);
+        // "FILE: valid: 1194 particles, hertz_mindlin law, 3 stages" -> what follows "valid: ".
+        const std::string described = quiet.str();
+        const auto valid = described.find("valid: ");
+        const std::string what =
+            valid == std::string::npos ? "" : described.substr(valid + 7, described.find('\n', valid) - valid - 7);
+        fmt::print(out, "  {}: {}\n", v.id, status == 0 ? "valid: " + what : "invalid: " + message);
         invalid += status != 0;
     }
     fmt::print(out, "{} of {} variants valid\n", variants.size() - invalid, variants.size());
