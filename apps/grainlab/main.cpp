@@ -83,6 +83,9 @@ int main(int argc, char** argv) {
                        "keep the complete variants, resume or rerun the others");
     campaign->add_flag("--plan", campaign_options.plan,
                        "print the design and check every variant, without running");
+    bool campaign_no_report = false;
+    campaign->add_flag("--no-report", campaign_no_report,
+                       "do not write the campaign's report.html and figures");
     campaign->callback([&] {
         if (!campaign_options.plan && campaign_outdir.empty())
             throw CLI::RequiredError("-o DIR (or --plan)");
@@ -115,7 +118,11 @@ int main(int argc, char** argv) {
     if (*campaign) {
         campaign_options.file = campaign_file;
         campaign_options.outdir = campaign_outdir;
-        return grainlab::campaign::campaign_command(campaign_options, std::cout, std::cerr);
+        const int status = grainlab::campaign::campaign_command(campaign_options, std::cout, std::cerr);
+        const bool ran = status == 0 || status == grainlab::campaign::exit_some_variants_failed;
+        if (ran && !campaign_options.plan && !campaign_no_report)
+            grainlab::report::report_after_run(campaign_outdir, std::cerr);
+        return status;
     }
     if (*report) {
         const std::vector<std::filesystem::path> folders(report_folders.begin(),

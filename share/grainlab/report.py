@@ -3,6 +3,10 @@
 
     report.py FOLDER [FOLDER ...] [-o OUTDIR]
 
+A campaign folder (grainlab campaign -o DIR, with its campaign.json) gets the campaign's
+report instead: its variants, and the main effects, S/N ratios and ANOVA shares of each
+analysed response (report_campaign.py).
+
 OUTDIR (FOLDER when there is one folder and no -o) receives report.html, the figures as
 report/<stage>-<figure>.png and report/manifest.json (per figure: its file, stage, size in bytes,
 the number of distinct colours drawn and of curves). With several folders the curves of the
@@ -48,6 +52,7 @@ from report_critical_state import REFERENCE_PRESSURE, critical_state  # noqa: E4
 from report_roses import figure_rose, rose_files  # noqa: E402
 from report_runs import BadInput, Series, read_run, run_labels  # noqa: E402
 from report_tables import stage_table, table_html  # noqa: E402
+from report_campaign import CampaignInput, is_campaign, write_campaign_report  # noqa: E402
 
 
 def import_pyplot():
@@ -623,6 +628,25 @@ def raise_terminated(number, frame):
     raise KeyboardInterrupt(EXIT_TERMINATED)
 
 
+def campaign_main(folder):
+    """The report of a campaign folder (share/grainlab/report_campaign.py)."""
+    signal.signal(signal.SIGTERM, raise_terminated)
+    try:
+        import_pyplot()
+        figures = write_campaign_report(folder, plt, save, figure_html, write_atomically, STYLE)
+    except CampaignInput as e:
+        print(f"grainlab report: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt as e:
+        for leftover in list(folder.glob("*.partial")) + list((folder / "report").glob("*.partial")):
+            leftover.unlink(missing_ok=True)
+        print(f"grainlab report: interrupted; {folder / 'report.html'} was not written",
+              file=sys.stderr)
+        return e.args[0] if e.args else EXIT_INTERRUPTED
+    print(f"report: {folder / 'report.html'}, {len(figures)} figures", file=sys.stderr)
+    return 0
+
+
 def main(argv):
     parser = argparse.ArgumentParser(prog="grainlab report", description=__doc__.split("\n")[0])
     parser.add_argument("folders", nargs="+", type=Path, help="run folders (grainlab run -o)")
@@ -632,6 +656,8 @@ def main(argv):
         print("grainlab report: error: several folders need -o DIR for the combined report",
               file=sys.stderr)
         return EXIT_BAD_INPUT
+    if len(args.folders) == 1 and is_campaign(args.folders[0]) and args.output is None:
+        return campaign_main(args.folders[0])
     try:
         runs = [read_run(f, label) for f, label in zip(args.folders, run_labels(args.folders))]
     except BadInput as e:

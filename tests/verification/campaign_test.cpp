@@ -82,15 +82,21 @@ TEST_F(Campaign, InfeasibleVariantsAreRecordedAndTheOthersComplete) {
               std::string::npos)
         << slurp(dir_ / "one/main_effects.csv");
 
+    // The report: the variants, and per response its main effects, S/N and ANOVA shares.
+    const std::string report = slurp(dir_ / "one/report.html");
+    EXPECT_NE(report.find("Main effects on fly.ledger.E_friction"), std::string::npos);
+    EXPECT_NE(report.find("2 complete, 2 invalid"), std::string::npos);
+    EXPECT_TRUE(fs::exists(dir_ / "one/report/contributions-1.png"));
+
     // The same files with two jobs.
-    ASSERT_EQ(run_grainlab(dir_, "campaign c.toml -o two --jobs 2 >/dev/null", "two.log"), 4);
+    ASSERT_EQ(run_grainlab(dir_, "campaign c.toml -o two --jobs 2 --no-report >/dev/null", "two.log"), 4);
     for (const char* file : {"results.csv", "main_effects.csv", "campaign.json"})
         EXPECT_EQ(slurp(dir_ / "one" / file), slurp(dir_ / "two" / file)) << file;
 
     // --resume keeps the complete variants (their logs untouched) and reruns the others.
     write("one/runs/01/run.log", "kept\n");
     write("one/runs/02/run.log", "replaced\n");
-    ASSERT_EQ(run_grainlab(dir_, "campaign c.toml -o one --resume >/dev/null", "resume.log"), 4);
+    ASSERT_EQ(run_grainlab(dir_, "campaign c.toml -o one --resume --no-report >/dev/null", "resume.log"), 4);
     EXPECT_EQ(slurp(dir_ / "one/runs/01/run.log"), "kept\n");
     EXPECT_NE(slurp(dir_ / "one/runs/02/run.log"), "replaced\n");
     EXPECT_NE(slurp(dir_ / "resume.log").find("2 variants to run (2 complete already)"),

@@ -1,5 +1,5 @@
 #pragma once
-// grainlab campaign CAMPAIGN.toml -o DIR [--jobs N] [--resume] [--plan]
+// grainlab campaign CAMPAIGN.toml -o DIR [--jobs N] [--resume] [--plan] [--no-report]
 // Prints the design, then runs each variant as its own `grainlab run BASE -o DIR/runs/<id>
 // --set ...` (log in DIR/runs/<id>/run.log), at most N at a time (default: the cores over
 // each run's threads), with a progress line; writes DIR/campaign.json (design, factors,
@@ -7,7 +7,8 @@
 // DIR/results.csv (campaign/results_table.hpp) and, for a discrete design,
 // DIR/main_effects.csv (campaign/main_effects.hpp). --plan validates every variant as
 // `grainlab check` would, without running. --resume keeps the variants that completed with
-// the same overrides, resumes the interrupted or killed ones and reruns the others.
+// the same overrides, resumes the interrupted or killed ones and reruns the others. The
+// command line then writes DIR/report.html (grainlab report on a campaign folder).
 // Exit 0 when every variant completed, 4 when some did not (results.csv says which and
 // why), 2 for an invalid campaign file or folder, 130/143 when interrupted.
 #include <filesystem>
