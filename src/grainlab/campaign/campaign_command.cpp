@@ -13,6 +13,7 @@
 #include "grainlab/campaign/main_effects.hpp"
 #include "grainlab/campaign/process_pool.hpp"
 #include "grainlab/campaign/results_table.hpp"
+#include "grainlab/campaign/run_folder.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/folder_lock.hpp"
@@ -73,16 +74,6 @@ std::string status_of_exit(int exit_status) {
     }
 }
 
-json read_json(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) return nullptr;
-    try {
-        return json::parse(in);
-    } catch (const std::exception&) {
-        return nullptr;
-    }
-}
-
 // The last "grainlab: error: ..." line of a run's log.
 std::string error_in_log(const fs::path& log) {
     std::ifstream in(log);
@@ -96,14 +87,6 @@ std::vector<std::string> override_texts(const Variant& v) {
     std::vector<std::string> texts;
     for (const auto& o : v.overrides) texts.push_back(o.text());
     return texts;
-}
-
-// A run folder's summary belongs to this variant when it ran its scenario and overrides.
-bool summary_is_of(const json& summary, const CampaignFile& cf, const Variant& v) {
-    if (!summary.is_object()) return false;
-    const auto overrides = summary.value("overrides", json::array());
-    return summary.value("scenario_file", "") == cf.scenario.string() &&
-           overrides == json(override_texts(v));
 }
 
 VariantOutcome outcome_of(const fs::path& run_dir, int exit_status) {
@@ -212,9 +195,7 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
     if (ec) throw InputError(fmt::format("{}: cannot create the campaign folder: {}", dir.string(), ec.message()));
     io::FolderLock lock(dir);
     for (const char* name : {"results.csv", "main_effects.csv"}) fs::remove(dir / name);
-    std::error_code link_error;
-    const std::string binary = fs::read_symlink("/proc/self/exe", link_error).string();
-    if (link_error) throw OutputError("cannot find the grainlab binary (/proc/self/exe): " + link_error.message());
+    const std::string binary = grainlab_binary();
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     const int jobs = options.jobs.value_or(std::max(1, static_cast<int>(cores) / cf.threads));
 
@@ -223,7 +204,7 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
     for (std::size_t v = 0; v < variants.size(); ++v) {
         const fs::path run_dir = dir / "runs" / variants[v].id;
         const json summary = read_json(run_dir / "summary.json");
-        if (options.resume && summary_is_of(summary, cf, variants[v]) &&
+        if (options.resume && summary_is_of(summary, cf.scenario, variants[v].overrides) &&
             summary.value("status", "") == "complete") {
             outcomes[v] = outcome_of(run_dir, 0);
             continue;
@@ -248,16 +229,12 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
             fs::create_directories(run_dir);
             const json summary = read_json(run_dir / "summary.json");
             const std::string run_status = summary.is_object() ? summary.value("status", "") : "";
-            std::vector<std::string> args{binary, "run"};
-            if (options.resume && summary_is_of(summary, cf, v) &&
-                (run_status == "interrupted" || run_status == "running")) {
-                args.insert(args.end(), {"--resume", run_dir.string()});
-            } else {
-                args.insert(args.end(), {cf.scenario.string(), "-o", run_dir.string()});
-                for (const auto& o : v.overrides) args.insert(args.end(), {"--set", o.text()});
-            }
-            args.insert(args.end(), {"--no-report", "--threads", std::to_string(cf.threads)});
-            pool.start(v.id, args, run_dir / "run.log");
+            const bool resumable = options.resume && summary_is_of(summary, cf.scenario, v.overrides) &&
+                                   (run_status == "interrupted" || run_status == "running");
+            pool.start(v.id,
+                       resumable ? resume_arguments(binary, run_dir, cf.threads)
+                                 : run_arguments(binary, cf.scenario, run_dir, v.overrides, cf.threads),
+                       run_dir / "run.log");
             outcomes[index_of[v.id]].status = "running";
         }
         const auto finished = pool.wait_any();

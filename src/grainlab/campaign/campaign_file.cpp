@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "grainlab/campaign/orthogonal_arrays.hpp"
+#include "grainlab/campaign/toml_input.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/input_file.hpp"
 #include "grainlab/io/toml_reader.hpp"
-#include "grainlab/io/units.hpp"
 
 namespace grainlab::campaign {
 namespace {
@@ -53,45 +53,18 @@ Level read_level(io::TableReader& f, const std::string& key, const toml::node& n
     return level;
 }
 
-// A range bound: a bare number, or "<number> <unit>" (read in SI).
-io::Quantity range_bound(io::TableReader& f, const toml::node& n, std::size_t k) {
-    const std::string path = fmt::format("{}[{}]", f.path_of("range"), k);
-    if (n.is_number()) return {n.value<double>().value_or(0.0), {}};
-    if (const auto* s = n.as_string()) {
-        try {
-            return io::parse_quantity(s->get());
-        } catch (const io::QuantitySyntaxError& e) {
-            f.fail("range", "a number or a quantity with its unit", fmt::format("\"{}\": {}", s->get(), e.what()));
-        }
-    }
-    f.fail("range", "two numbers or quantities [low, high]", io::describe_node(n) + " at " + path);
-}
-
 Factor read_factor(io::TableReader& f, DesignKind kind) {
     f.accept_only({"name", "key", "levels", "range", "scale"});
     Factor factor;
     factor.name = f.string("name");
     factor.key = f.optional_string("key").value_or("");
     if (kind == DesignKind::latin_hypercube) {
-        const toml::node* r = f.node("range");
-        const auto* a = r ? r->as_array() : nullptr;
-        if (!a || a->size() != 2)
-            f.fail("range", "[low, high] (a latin_hypercube factor has a range)",
-                   r ? io::describe_node(*r) : "none");
         if (factor.key.empty()) f.fail_missing("key", "the key path the range sets");
-        const io::Quantity lo = range_bound(f, *a->get(0), 0), hi = range_bound(f, *a->get(1), 1);
-        if (!(lo.dimension == hi.dimension) || !(hi.value > lo.value))
-            f.fail("range", "a low bound below the high one, in the same dimension",
-                   io::describe_node(*r));
-        factor.low = lo.value;
-        factor.high = hi.value;
-        factor.unit = io::si_unit(lo.dimension);
-        const std::string scale = f.optional_string("scale").value_or("linear");
-        if (scale != "linear" && scale != "log")
-            f.fail("scale", "\"linear\" or \"log\"", fmt::format("\"{}\"", scale));
-        factor.log_scale = scale == "log";
-        if (factor.log_scale && !(factor.low > 0.0))
-            f.fail("range", "positive bounds for a log scale", io::describe_node(*r));
+        const ValueRange range = read_range(f);
+        factor.low = range.low;
+        factor.high = range.high;
+        factor.unit = range.unit;
+        factor.log_scale = range.log_scale;
         return factor;
     }
     const toml::node* n = f.node("levels");
@@ -137,16 +110,7 @@ std::vector<std::vector<int>> table_rows(io::TableReader& c) {
 }  // namespace
 
 CampaignFile read_campaign(const std::filesystem::path& file) {
-    if (const auto why = io::why_not_a_file(file))
-        throw InputError(fmt::format("{}: cannot read the campaign file: {}", file.string(), *why));
-    toml::table document;
-    try {
-        document = toml::parse_file(file.string());
-    } catch (const toml::parse_error& e) {
-        throw InputError(fmt::format("{}:{}:{}: malformed TOML: {}", file.string(),
-                                     e.source().begin.line, e.source().begin.column,
-                                     e.description()));
-    }
+    toml::table document = read_toml_file(file, "campaign file");
     io::TableReader root(document, file.string(), "");
     root.accept_only({"campaign", "factors", "analysis"});
     CampaignFile cf;

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "grainlab/campaign/orthogonal_arrays.hpp"
+#include "grainlab/campaign/toml_input.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/prep/random_stream.hpp"
 
@@ -67,33 +68,38 @@ std::vector<std::vector<int>> taguchi_rows(Design& design, const std::vector<Fac
     return rows;
 }
 
-// Shortest text that reads back to the same double, with the unit when there is one.
-std::string sampled_value(const Factor& f, double value) {
-    return f.unit.empty() ? fmt::format("{}", value) : fmt::format("\"{} {}\"", value, f.unit);
-}
-
 std::vector<Variant> latin_hypercube(const Design& design, const std::vector<Factor>& factors) {
-    const std::size_t n = design.samples;
-    prep::RandomStream random(design.seed);
-    std::vector<Variant> variants(n);
-    for (const Factor& f : factors) {
-        std::vector<std::size_t> strata(n);
-        std::iota(strata.begin(), strata.end(), 0);
-        for (std::size_t i = n; i > 1; --i)  // Fisher-Yates, from the portable stream
-            std::swap(strata[i - 1], strata[static_cast<std::size_t>(random.uniform() * i)]);
-        for (std::size_t v = 0; v < n; ++v) {
-            const double u = (static_cast<double>(strata[v]) + random.uniform()) / n;
+    const auto points = latin_hypercube_points(design.samples, factors.size(), design.seed);
+    std::vector<Variant> variants(design.samples);
+    for (std::size_t v = 0; v < variants.size(); ++v)
+        for (std::size_t k = 0; k < factors.size(); ++k) {
+            const Factor& f = factors[k];
+            const double u = points[v][k];
             const double value = f.log_scale ? f.low * std::pow(f.high / f.low, u)
                                              : f.low + (f.high - f.low) * u;
             variants[v].levels.push_back(-1);
             variants[v].labels.push_back(fmt::format("{}", value));
-            variants[v].overrides.push_back({f.key, sampled_value(f, value)});
+            variants[v].overrides.push_back({f.key, value_text(value, f.unit)});
         }
-    }
     return variants;
 }
 
 }  // namespace
+
+std::vector<std::vector<double>> latin_hypercube_points(std::size_t n, std::size_t dimensions,
+                                                        std::uint64_t seed) {
+    prep::RandomStream random(seed);
+    std::vector<std::vector<double>> points(n, std::vector<double>(dimensions));
+    for (std::size_t k = 0; k < dimensions; ++k) {
+        std::vector<std::size_t> strata(n);
+        std::iota(strata.begin(), strata.end(), 0);
+        for (std::size_t i = n; i > 1; --i)  // Fisher-Yates, from the portable stream
+            std::swap(strata[i - 1], strata[static_cast<std::size_t>(random.uniform() * i)]);
+        for (std::size_t v = 0; v < n; ++v)
+            points[v][k] = (static_cast<double>(strata[v]) + random.uniform()) / static_cast<double>(n);
+    }
+    return points;
+}
 
 const char* design_name(DesignKind kind) {
     switch (kind) {

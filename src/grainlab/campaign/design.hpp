@@ -54,6 +54,11 @@ struct Variant {
 
 const char* design_name(DesignKind kind);
 
+// `n` points of the unit cube of `dimensions` dimensions, one in each of the n strata of
+// every coordinate, the strata paired at random from `seed` (McKay et al. 1979).
+std::vector<std::vector<double>> latin_hypercube_points(std::size_t n, std::size_t dimensions,
+                                                        std::uint64_t seed);
+
 // The variants of `design` over `factors`, in a fixed order (the same campaign gives the
 // same variants); a taguchi design without an array gets the one chosen. Throws InputError (with `where` for the file) when the design cannot hold
 // the factors (an array without enough columns of their levels, a table row of the wrong

@@ -48,6 +48,15 @@ std::string cell(const json& value) {
 
 }  // namespace
 
+std::vector<std::pair<std::string, json>> flatten_stages(const json& summary) {
+    std::vector<std::pair<std::string, json>> values;
+    if (summary.is_object() && summary.contains("stages"))
+        for (const json& stage : summary.at("stages"))
+            for (const auto& [key, item] : stage.items())
+                if (key != "name") flatten(item, stage.value("name", "?") + "." + key, values);
+    return values;
+}
+
 ResultsTable::ResultsTable(const std::vector<Factor>& factors, const std::vector<Variant>& variants,
                            const std::vector<VariantOutcome>& outcomes) {
     head_.push_back("id");
@@ -61,11 +70,7 @@ ResultsTable::ResultsTable(const std::vector<Factor>& factors, const std::vector
         cells.push_back(o.exit_status >= 0 ? std::to_string(o.exit_status) : "");
         cells.push_back(o.error);
         head_cells_.push_back(cells);
-        std::vector<std::pair<std::string, json>> values;
-        if (o.summary.is_object() && o.summary.contains("stages"))
-            for (const json& stage : o.summary.at("stages"))
-                for (const auto& [key, item] : stage.items())
-                    if (key != "name") flatten(item, stage.value("name", "?") + "." + key, values);
+        std::vector<std::pair<std::string, json>> values = flatten_stages(o.summary);
         for (const auto& [column, value] : values)
             if (std::find(columns_.begin(), columns_.end(), column) == columns_.end())
                 columns_.push_back(column);

@@ -15,6 +15,10 @@
 
 namespace grainlab::campaign {
 
+// Every scalar of a summary's stages, flattened as <stage>.<key>[.<key>...] in order.
+std::vector<std::pair<std::string, nlohmann::ordered_json>> flatten_stages(
+    const nlohmann::ordered_json& summary);
+
 // What became of one variant.
 struct VariantOutcome {
     std::string status = "pending";  // complete, invalid, numerical_failure, interrupted,
