@@ -1,6 +1,8 @@
 // Quantities with units: conversion to SI (exactly rounded), dimensions, and the errors.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/units.hpp"
 
@@ -64,6 +66,27 @@ TEST(UnitsParser, RejectsMalformedText) {
     for (const char* text : bad) {
         SCOPED_TRACE(text);
         EXPECT_THROW(parse_quantity(text), QuantitySyntaxError);
+    }
+}
+
+TEST(UnitsParser, RefusesAPowerBeyondTheDimensionsRange) {
+    auto repeated = [](const char* factor, int times) {
+        std::string text = "1";
+        for (int k = 0; k < times; ++k) text += factor;
+        return text;
+    };
+    EXPECT_EQ(parse_quantity(repeated(" m^9", 14) + " m").dimension, (Dimension{0, 127, 0}));
+    // 28 x 9 + 5 = 257 would wrap around to 1 in 8 bits: the text once read as a length.
+    for (const std::string& text :
+         {repeated(" m^9", 14) + " m^2", repeated(" m^9", 28) + " m^5", repeated(" /s^9", 15)}) {
+        SCOPED_TRACE(text);
+        try {
+            parse_quantity(text);
+            FAIL() << "no error";
+        } catch (const QuantitySyntaxError& e) {
+            EXPECT_NE(std::string(e.what()).find("to a power beyond the range"), std::string::npos)
+                << e.what();
+        }
     }
 }
 

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <utility>
 
 namespace grainlab::io {
@@ -86,10 +87,20 @@ std::string_view trim(std::string_view s) {
     return s.substr(b, e - b + 1);
 }
 
+// Exponents are kept in int8: one beyond its range would wrap around (m^9 written 28 times
+// with an m^5 would read as a length), so the sum is refused first.
 void add(Dimension& total, const Dimension& d, int power) {
-    total.mass = static_cast<std::int8_t>(total.mass + d.mass * power);
-    total.length = static_cast<std::int8_t>(total.length + d.length * power);
-    total.time = static_cast<std::int8_t>(total.time + d.time * power);
+    auto sum = [](std::int8_t sum_so_far, int exponent, int times, const char* base) {
+        const int v = sum_so_far + exponent * times;
+        if (v < std::numeric_limits<std::int8_t>::min() ||
+            v > std::numeric_limits<std::int8_t>::max())
+            throw QuantitySyntaxError(
+                fmt::format("the unit raises {} to a power beyond the range -128 to 127", base));
+        return static_cast<std::int8_t>(v);
+    };
+    total.mass = sum(total.mass, d.mass, power, "kg");
+    total.length = sum(total.length, d.length, power, "m");
+    total.time = sum(total.time, d.time, power, "s");
 }
 
 // Reads the unit part after the number: returns its decimal exponent and dimension.
