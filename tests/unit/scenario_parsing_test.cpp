@@ -242,6 +242,29 @@ TEST_F(ScenarioParsing, UnknownKeysAreReportedBeforeMissingOnes) {
         << error_of(text);
 }
 
+TEST_F(ScenarioParsing, AMeshThatFailsItsOwnChecksIsNamedByItsKey) {
+    // Found by the scenario fuzz target: the mesh's message named neither file nor key.
+    const std::string degenerate = std::string(good) + R"(
+[[meshes]]
+name = "lid"
+box_face = { min = [0, 0, 0], max = ["1e48 m", "12 mm", "12 mm"], axis = "z", side = "high" }
+)";
+    EXPECT_NE(error_of(degenerate)
+                  .find("meshes[0].box_face: expected a mesh of finite, non-degenerate facets, "
+                        "found triangle mesh: facet 0 is degenerate"),
+              std::string::npos)
+        << error_of(degenerate);
+    const std::string infinite = std::string(good) + R"(
+[[meshes]]
+name = "lid"
+box_face = { min = ["-1e308 m", 0, 0], max = ["1e308 m", "12 mm", "12 mm"], axis = "z", side = "high" }
+)";
+    EXPECT_NE(error_of(infinite).find("bad.toml:"), std::string::npos) << error_of(infinite);
+    EXPECT_NE(error_of(infinite).find("meshes[0].box_face: expected a mesh of finite"),
+              std::string::npos)
+        << error_of(infinite);
+}
+
 TEST_F(ScenarioParsing, MissingFileIsAnInputError) {
     EXPECT_THROW(read_scenario(dir_ / "absent.toml"), InputError);
 }

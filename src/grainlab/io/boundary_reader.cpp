@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "grainlab/boundary/velocity_gradient.hpp"
+#include "grainlab/core/errors.hpp"
 #include "grainlab/io/input_file.hpp"
 #include "grainlab/io/stl_reader.hpp"
 
@@ -117,8 +118,15 @@ boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& sc
     if (auto s = t.optional_table("servo")) servo = read_servo(*s);
     Vec3 axis = t.optional_vector("servo_axis", dimension::none).value_or(Vec3{});
     if (norm(axis) > 0.0) axis *= 1.0 / norm(axis);
-    return boundary::MeshWall(name, boundary::TriangleMesh(std::move(triangles)), material,
-                              velocity, servo, axis);
+    // The mesh's own checks (finite, non-degenerate facets: a box face far longer than it is
+    // wide has a zero area in double precision) say what is wrong; the key says where.
+    try {
+        return boundary::MeshWall(name, boundary::TriangleMesh(std::move(triangles)), material,
+                                  velocity, servo, axis);
+    } catch (const InputError& e) {
+        t.fail(t.has("stl") ? "stl" : "box_face", "a mesh of finite, non-degenerate facets",
+               e.what());
+    }
 }
 
 }  // namespace grainlab::io
