@@ -49,12 +49,15 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# grainlab calibrate: NLopt's derivative-free local optimisers (Debian libnlopt-cxx-dev).
+find_package(NLopt REQUIRED)
 
 file(GLOB_RECURSE GRAINLAB_SOURCES CONFIGURE_DEPENDS src/grainlab/*.cpp)
 add_library(grainlab_core STATIC ${GRAINLAB_SOURCES})
 target_include_directories(grainlab_core PUBLIC src)
 target_compile_definitions(grainlab_core PUBLIC GRAINLAB_VERSION="${PROJECT_VERSION}")
-target_link_libraries(grainlab_core PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+target_link_libraries(grainlab_core PUBLIC fmt::fmt tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+                      NLopt::nlopt)
 if(GRAINLAB_OPENMP)
   target_link_libraries(grainlab_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
@@ -72,6 +75,7 @@ install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 install(FILES share/grainlab/report_runs.py share/grainlab/report_critical_state.py
               share/grainlab/report_roses.py share/grainlab/report_tables.py
+              share/grainlab/report_campaign.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 
 enable_testing()

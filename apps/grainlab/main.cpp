@@ -11,6 +11,7 @@
 //   grainlab campaign FILE.toml -o DIR     the variants of a designed campaign
 //                                          (--jobs N, --resume, --plan; exit 0, 4 when some
 //                                          variants failed, 2 bad campaign file)
+//   grainlab calibrate FILE.toml -o DIR    fit parameters to targets (--jobs N, --resume)
 //   grainlab --version
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "grainlab/campaign/calibrate_command.hpp"
 #include "grainlab/campaign/campaign_command.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/threads.hpp"
@@ -91,6 +93,18 @@ int main(int argc, char** argv) {
             throw CLI::RequiredError("-o DIR (or --plan)");
     });
 
+    grainlab::campaign::CalibrateOptions calibrate_options;
+    std::string calibrate_file, calibrate_outdir;
+    CLI::App* calibrate = app.add_subcommand(
+        "calibrate", "fit scenario parameters to target results or curves (docs/campaigns.md)");
+    calibrate->add_option("calibration", calibrate_file, "calibration file (TOML)")->required();
+    calibrate->add_option("-o,--output", calibrate_outdir, "calibration folder")->required();
+    calibrate->add_option("--jobs", calibrate_options.jobs,
+                          "runs at a time of the initial design (default: cores / threads)")
+        ->check(CLI::Range(1, 1024));
+    calibrate->add_flag("--resume", calibrate_options.resume,
+                        "reuse the evaluations that completed, go on from there");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -123,6 +137,11 @@ int main(int argc, char** argv) {
         if (ran && !campaign_options.plan && !campaign_no_report)
             grainlab::report::report_after_run(campaign_outdir, std::cerr);
         return status;
+    }
+    if (*calibrate) {
+        calibrate_options.file = calibrate_file;
+        calibrate_options.outdir = calibrate_outdir;
+        return grainlab::campaign::calibrate_command(calibrate_options, std::cerr);
     }
     if (*report) {
         const std::vector<std::filesystem::path> folders(report_folders.begin(),

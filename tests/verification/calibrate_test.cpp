@@ -1,0 +1,100 @@
+// Issue 20, `grainlab calibrate`: the speed of a single sphere fitted to a kinetic energy
+// target, E = m v^2 / 2 at v = 1.5 m/s (m = 2670 kg/m3 x 4/3 pi (0.5 mm)^3), from a range of
+// 0.5 to 3 m/s. Four latin-hypercube points, then BOBYQA: the objective falls below the
+// initial design's best by many orders, the speed is found to 1e-6, best.toml is a runnable
+// scenario with it, --resume reruns nothing, and a bad calibration file names its key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "support/scenario_text.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+using grainlab::testing::run_grainlab;
+
+const std::string base = grainlab::testing::soft_sand_scenario_head() + R"(
+[box]
+min = [0, 0, 0]
+max = ["10 mm", "10 mm", "10 mm"]
+
+[sample.gas]
+count = 1
+radius = "0.5 mm"
+speed = "1 m/s"
+
+[[stages]]
+name = "fly"
+steps = 10
+)";
+
+// The shortest text that reads back to `value`.
+std::string shortest(double value) {
+    char text[32];
+    for (int digits = 1; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, value);
+        if (std::strtod(text, nullptr) == value) break;
+    }
+    return text;
+}
+
+std::string calibration(double target) {
+    return R"(
+[calibration]
+scenario = "base.toml"
+initial_design = 4
+max_evaluations = 20
+tolerance = 1e-9
+
+[[parameters]]
+name = "speed"
+key = "sample.gas.speed"
+range = ["0.5 m/s", "3 m/s"]
+
+[[targets]]
+result = "fly.ledger.E_kin_t"
+value = )" + shortest(target) + "\n";
+}
+
+class Calibrate : public grainlab::testing::ScratchDirTest {};
+
+TEST_F(Calibrate, FindsTheSpeedOfAKineticEnergy) {
+    const double mass = 2670.0 * 4.0 / 3.0 * M_PI * std::pow(0.5e-3, 3);
+    write("base.toml", base);
+    write("c.toml", calibration(0.5 * mass * 1.5 * 1.5));
+    ASSERT_EQ(run_grainlab(dir_, "calibrate c.toml -o out", "log"), 0) << slurp(dir_ / "log");
+    const auto result = nlohmann::json::parse(slurp(dir_ / "out/calibration.json"));
+    EXPECT_NEAR(result.at("best_parameters").at("speed").get<double>(), 1.5, 1e-6) << result.dump(2);
+    EXPECT_LT(result.at("best_objective").get<double>(),
+              1e-6 * result.at("initial_best_objective").get<double>());
+    const std::string history = slurp(dir_ / "out/history.csv");
+    EXPECT_EQ(history.substr(0, history.find('\n')), "evaluation,phase,speed,status,objective,fly.ledger.E_kin_t");
+    EXPECT_NE(history.find("\n001,initial,"), std::string::npos);
+    EXPECT_NE(history.find(",bobyqa,"), std::string::npos);
+    ASSERT_EQ(run_grainlab(dir_, "check out/best.toml >best.txt", "best.log"), 0) << slurp(dir_ / "best.log");
+    EXPECT_NE(slurp(dir_ / "out/best.toml").find("speed = '1.4999"), std::string::npos)
+        << slurp(dir_ / "out/best.toml");
+    // Resumed, the deterministic search retraces its evaluations from their folders.
+    write("out/evaluations/001/run.log", "kept\n");
+    ASSERT_EQ(run_grainlab(dir_, "calibrate c.toml -o out --resume", "resume.log"), 0);
+    EXPECT_EQ(slurp(dir_ / "out/evaluations/001/run.log"), "kept\n");
+    EXPECT_EQ(slurp(dir_ / "out/history.csv"), history);
+}
+
+TEST_F(Calibrate, ABadCalibrationFileNamesTheKey) {
+    write("base.toml", base);
+    std::string bad = calibration(1e-6);
+    bad.replace(bad.find("range = [\"0.5 m/s\", \"3 m/s\"]"), 28, "range = [\"3 m/s\", \"0.5 m/s\"]");
+    write("bad.toml", bad);
+    EXPECT_EQ(run_grainlab(dir_, "calibrate bad.toml -o out", "log"), 2);
+    EXPECT_NE(slurp(dir_ / "log").find("parameters[0].range: expected a low bound below the high "
+                                       "one, in the same dimension"),
+              std::string::npos)
+        << slurp(dir_ / "log");
+}
+
+}  // namespace
