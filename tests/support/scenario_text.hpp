@@ -28,6 +28,15 @@ inline std::string periodic_sand_gas(const std::string& side, int count) {
            "\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
 }
 
+// A 10 mm box (periodic) with a gas of `count` spheres of 0.5 mm at `speed`, and one stage
+// "fly" of `steps` steps: the smallest run the campaign and calibration tests vary.
+inline std::string small_flying_gas(int count, const std::string& speed, int steps) {
+    return soft_sand_scenario_head() +
+           "\n[box]\nmin = [0, 0, 0]\nmax = [\"10 mm\", \"10 mm\", \"10 mm\"]\n\n[sample.gas]\n"
+           "count = " + std::to_string(count) + "\nradius = \"0.5 mm\"\nspeed = \"" + speed +
+           "\"\n\n[[stages]]\nname = \"fly\"\nsteps = " + std::to_string(steps) + "\n";
+}
+
 // A stage "consolidate" that loads the sample isotropically to 100 kPa with the preparation
 // friction `mu_prep`, at most `steps` per equilibrium: by the periodic cell (its strain rate
 // capped at 40 /s) or by the scenario's servo walls.

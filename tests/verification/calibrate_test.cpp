@@ -17,20 +17,7 @@ namespace {
 
 using grainlab::testing::run_grainlab;
 
-const std::string base = grainlab::testing::soft_sand_scenario_head() + R"(
-[box]
-min = [0, 0, 0]
-max = ["10 mm", "10 mm", "10 mm"]
-
-[sample.gas]
-count = 1
-radius = "0.5 mm"
-speed = "1 m/s"
-
-[[stages]]
-name = "fly"
-steps = 10
-)";
+const std::string base = grainlab::testing::small_flying_gas(1, "1 m/s", 10);
 
 // The shortest text that reads back to `value`.
 std::string shortest(double value) {

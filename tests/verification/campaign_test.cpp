@@ -18,20 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using grainlab::testing::run_grainlab;
 
-const std::string base = grainlab::testing::soft_sand_scenario_head() + R"(
-[box]
-min = [0, 0, 0]
-max = ["10 mm", "10 mm", "10 mm"]
-
-[sample.gas]
-count = 20
-radius = "0.5 mm"
-speed = "1 m/s"
-
-[[stages]]
-name = "fly"
-steps = 3000
-)";
+const std::string base = grainlab::testing::small_flying_gas(20, "1 m/s", 3000);
 
 const std::string campaign = R"(
 [campaign]

@@ -1,3 +1,4 @@
+#include "grainlab/campaign/command_errors.hpp"
 #include "grainlab/campaign/calibrate_command.hpp"
 
 #include <fmt/format.h>
@@ -173,7 +174,7 @@ std::string best_scenario(const CalibrationFile& cf, const std::vector<io::Scena
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& options, std::ostream& log) {
-    try {
+    return exit_status_of(log, [&]() -> int {
         CalibrationFile cf = read_calibration(options.file);
         cf.scenario = fs::absolute(cf.scenario);
         std::error_code ec;
@@ -270,13 +271,7 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& log) {
                    winner.result.objective, best_point + 1, initial_best, points.size(), stop,
                    (options.outdir / "best.toml").string());
         return calibration.interrupted() ? 128 + calibration.signal() : 0;
-    } catch (const InputError& e) {
-        fmt::print(log, "grainlab: error: {}\n", e.what());
-        return exit_input_error;
-    } catch (const std::exception& e) {
-        fmt::print(log, "grainlab: error: {}\n", e.what());
-        return exit_output_error;
-    }
+    });
 }
 
 }  // namespace grainlab::campaign

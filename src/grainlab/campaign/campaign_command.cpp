@@ -1,3 +1,4 @@
+#include "grainlab/campaign/command_errors.hpp"
 #include "grainlab/campaign/campaign_command.hpp"
 
 #include <fmt/format.h>
@@ -276,7 +277,7 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
 }  // namespace
 
 int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log) {
-    try {
+    return exit_status_of(log, [&]() -> int {
         CampaignFile cf = read_campaign(options.file);
         cf.scenario = fs::absolute(cf.scenario);
         const std::vector<Variant> variants =
@@ -284,13 +285,7 @@ int campaign_command(const CampaignOptions& options, std::ostream& out, std::ost
         print_design(out, cf, variants);
         if (options.plan) return plan(cf, variants, out);
         return run_campaign(cf, variants, options, log);
-    } catch (const InputError& e) {
-        fmt::print(log, "grainlab: error: {}\n", e.what());
-        return exit_input_error;
-    } catch (const std::exception& e) {
-        fmt::print(log, "grainlab: error: {}\n", e.what());
-        return exit_output_error;
-    }
+    });
 }
 
 }  // namespace grainlab::campaign

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "grainlab/core/child_signals.hpp"
 #include "grainlab/core/errors.hpp"
 
 extern char** environ;
@@ -51,17 +52,9 @@ void ProcessPool::start(const std::string& id, const std::vector<std::string>& a
     posix_spawn_file_actions_addopen(&files, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&files, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&files, 1, 2);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attributes, &defaults);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    const DefaultSignalsInChild attributes;
     pid_t pid = 0;
-    const int error = posix_spawn(&pid, argv[0], &files, &attributes, argv.data(), environ);
-    posix_spawnattr_destroy(&attributes);
+    const int error = posix_spawn(&pid, argv[0], &files, attributes.get(), argv.data(), environ);
     posix_spawn_file_actions_destroy(&files);
     if (error != 0)
         throw OutputError(fmt::format("cannot start run {} ({}): {}", id, arguments[0],

@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <string>
 
+#include "grainlab/core/child_signals.hpp"
+
 // The script in the source tree (build-tree runs) and its place under an install prefix.
 #ifndef GRAINLAB_REPORT_SCRIPT_SOURCE
 #define GRAINLAB_REPORT_SCRIPT_SOURCE ""
@@ -56,21 +58,13 @@ int spawn_and_wait(const std::vector<std::string>& arguments) {
     std::vector<char*> argv;
     for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    posix_spawnattr_t attributes;
-    posix_spawnattr_init(&attributes);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    sigaddset(&defaults, SIGINT);
-    sigaddset(&defaults, SIGTERM);
-    posix_spawnattr_setsigdefault(&attributes, &defaults);
-    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF);
+    const DefaultSignalsInChild attributes;
     struct sigaction ignore {}, old_int {}, old_term {};
     ignore.sa_handler = SIG_IGN;
     sigaction(SIGINT, &ignore, &old_int);
     sigaction(SIGTERM, &ignore, &old_term);
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], nullptr, &attributes, argv.data(), environ);
-    posix_spawnattr_destroy(&attributes);
+    const int spawned = posix_spawn(&pid, argv[0], nullptr, attributes.get(), argv.data(), environ);
     int raw = 0;
     bool waited = spawned == 0;
     while (waited && waitpid(pid, &raw, 0) < 0)
