@@ -98,7 +98,13 @@ int main(int argc, char** argv) {
     CLI::App* calibrate = app.add_subcommand(
         "calibrate", "fit scenario parameters to target results or curves (docs/campaigns.md)");
     calibrate->add_option("calibration", calibrate_file, "calibration file (TOML)")->required();
-    calibrate->add_option("-o,--output", calibrate_outdir, "calibration folder")->required();
+    calibrate->add_option("-o,--output", calibrate_outdir, "calibration folder");
+    calibrate->add_flag("--plan", calibrate_options.plan,
+                        "check the base scenario at each initial point, without running");
+    calibrate->callback([&] {
+        if (!calibrate_options.plan && calibrate_outdir.empty())
+            throw CLI::RequiredError("-o DIR (or --plan)");
+    });
     calibrate->add_option("--jobs", calibrate_options.jobs,
                           "runs at a time of the initial design (default: cores / threads)")
         ->check(CLI::Range(1, 1024));

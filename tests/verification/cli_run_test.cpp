@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -360,11 +361,23 @@ TEST(Examples, EveryExampleScenarioIsValid) {
     for (const auto& entry : fs::directory_iterator(fs::path(GRAINLAB_SOURCE_DIR) / "examples")) {
         if (entry.path().extension() != ".toml") continue;
         SCOPED_TRACE(entry.path().string());
-        const std::string command = "\"" GRAINLAB_BINARY "\" check \"" + entry.path().string() +
-                                    "\" >/dev/null 2>&1";
+        // A campaign or calibration file is checked variant by variant (--plan); paper 000's
+        // L9 has its infeasible row 1 (exit 4, tests/verification/campaign_test.cpp).
+        std::ifstream in(entry.path());
+        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        const bool campaign = text.find("\n[campaign]") != std::string::npos;
+        const bool calibration = text.find("\n[calibration]") != std::string::npos;
+        const std::string command = "\"" GRAINLAB_BINARY "\" " +
+                                    std::string(campaign      ? "campaign --plan \""
+                                                : calibration ? "calibrate --plan \""
+                                                              : "check \"") +
+                                    entry.path().string() + "\" >/dev/null 2>&1";
         const int raw = std::system(command.c_str());
         ASSERT_TRUE(WIFEXITED(raw));
-        EXPECT_EQ(WEXITSTATUS(raw), 0);
+        if (entry.path().filename() == "paper000_L9.toml")
+            EXPECT_EQ(WEXITSTATUS(raw), 4);
+        else
+            EXPECT_EQ(WEXITSTATUS(raw), 0);
         ++checked;
     }
     EXPECT_GE(checked, 3u);

@@ -21,6 +21,7 @@
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/folder_lock.hpp"
 #include "grainlab/io/scenario_overrides.hpp"
+#include "grainlab/lab/commands.hpp"
 #include "grainlab/campaign/toml_input.hpp"
 
 namespace grainlab::campaign {
@@ -36,6 +37,19 @@ struct Point {
     Evaluation result;
     std::string status;
 };
+
+// The --set overrides of the parameters' values (a ratio times the parameter it multiplies).
+std::vector<io::ScenarioOverride> parameter_overrides(const CalibrationFile& cf,
+                                                      const std::vector<double>& values) {
+    std::vector<io::ScenarioOverride> out;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        const Parameter& p = cf.parameters[k];
+        const double written =
+            p.times >= 0 ? values[k] * values[static_cast<std::size_t>(p.times)] : values[k];
+        out.push_back({p.key, value_text(written, p.unit)});
+    }
+    return out;
+}
 
 class Calibration {
   public:
@@ -99,13 +113,7 @@ class Calibration {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     }
     std::vector<io::ScenarioOverride> overrides(const std::vector<double>& values) const {
-        std::vector<io::ScenarioOverride> out;
-        for (std::size_t k = 0; k < values.size(); ++k) {
-            const Parameter& p = cf_.parameters[k];
-            const double written = p.times >= 0 ? values[k] * values[static_cast<std::size_t>(p.times)] : values[k];
-            out.push_back({p.key, value_text(written, p.unit)});
-        }
-        return out;
+        return parameter_overrides(cf_, values);
     }
     const CalibrationFile& file() const { return cf_; }
 
@@ -171,12 +179,32 @@ std::string best_scenario(const CalibrationFile& cf, const std::vector<io::Scena
     return out.str();
 }
 
+// The base scenario checked at each point of the initial design.
+int plan(const CalibrationFile& cf, std::ostream& log) {
+    const auto points = latin_hypercube_points(cf.initial_design, cf.parameters.size(), cf.seed);
+    std::size_t invalid = 0;
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        std::vector<double> values;
+        for (std::size_t i = 0; i < cf.parameters.size(); ++i)
+            values.push_back(cf.parameters[i].value_at(points[k][i]));
+        std::ostringstream quiet, errors;
+        const int status =
+            lab::check_command(cf.scenario, quiet, errors, parameter_overrides(cf, values));
+        fmt::print(log, "  initial point {}: {}{}", k + 1, status == 0 ? "valid\n" : "invalid: ",
+                   status == 0 ? "" : errors.str());
+        invalid += status != 0;
+    }
+    fmt::print(log, "{} of {} initial points valid\n", points.size() - invalid, points.size());
+    return invalid == 0 ? 0 : exit_some_variants_failed;
+}
+
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& options, std::ostream& log) {
     return exit_status_of(log, [&]() -> int {
         CalibrationFile cf = read_calibration(options.file);
         cf.scenario = fs::absolute(cf.scenario);
+        if (options.plan) return plan(cf, log);
         std::error_code ec;
         fs::create_directories(options.outdir / "evaluations", ec);
         if (ec)
