@@ -28,6 +28,7 @@
 #include "grainlab/report/report_command.hpp"
 
 int main(int argc, char** argv) {
+    grainlab::engine::run_with_grainlab_wait_policy(argv);
     CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
     app.set_version_flag("--version", std::string("grainlab ") + GRAINLAB_VERSION);
     app.require_subcommand(1);

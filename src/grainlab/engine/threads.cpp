@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <string_view>
 
+#include <unistd.h>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -30,6 +32,14 @@ int set_thread_count(int threads) {
     (void)threads;
     return 1;
 #endif
+}
+
+void run_with_grainlab_wait_policy(char** argv) {
+    if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT") ||
+        std::getenv("KMP_BLOCKTIME"))
+        return;  // the user's choice, or this is the program executed again
+    if (setenv("GOMP_SPINCOUNT", "10000", 0) != 0 || setenv("KMP_BLOCKTIME", "0", 0) != 0) return;
+    execv("/proc/self/exe", argv);  // returns only when it failed: go on as we are
 }
 
 bool built_with_openmp() {

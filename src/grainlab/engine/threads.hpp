@@ -13,6 +13,17 @@ int set_thread_count(int threads);
 
 bool built_with_openmp();
 
+// How the engine's threads wait between loops. GNU OpenMP spins some 300,000 turns before it
+// sleeps; on a machine whose cores are busy with other work a spinning thread takes the core
+// the thread it waits for needs, and a run with two threads can take many times as long
+// (docs/performance.md, "Threads on a busy machine"). grainlab therefore runs with a spin of
+// 10,000 turns, then a sleep (GOMP_SPINCOUNT; KMP_BLOCKTIME = 0 for LLVM's runtime), unless
+// the user chose a policy (OMP_WAIT_POLICY, GOMP_SPINCOUNT or KMP_BLOCKTIME). The runtime
+// reads its environment when it is loaded, before main, so the program sets the variables
+// and executes itself again (/proc/self/exe) once, first thing in main; where that fails it
+// goes on with the runtime's default.
+void run_with_grainlab_wait_policy(char** argv);
+
 // The threads a parallel region would start now (1 without OpenMP).
 int max_threads();
 // Inside a parallel region: this thread's number and the team's size (0 and 1 outside).
