@@ -12,6 +12,7 @@ endif()
 option(GRAINLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRAINLAB_WERROR "Treat warnings as errors" ON)
 option(GRAINLAB_BUILD_BENCH "Build the benchmarks" ON)
+option(GRAINLAB_FUZZ "Build the libFuzzer targets in fuzz/ (clang; tools/fuzz.sh)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(GRAINLAB_WERROR)
@@ -22,6 +23,19 @@ if(GRAINLAB_SANITIZE)
   # GCC 12's flow analysis under the sanitizers reports moves of std::variant members as
   # "maybe uninitialized" (false positives); the Release build keeps the warning as an error.
   add_compile_options(-Wno-error=maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRAINLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRAINLAB_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan; only the fuzz
+  # targets link libFuzzer itself (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  # The sanitizers' checks keep clang from vectorising the loops marked for it
+  # (engine/contact_batch.hpp); that costs speed here, and is no fault of the code.
+  add_compile_options(-Wno-pass-failed)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # No -ffast-math: the energy ledger relies on IEEE round-off behaviour. -fno-math-errno only
@@ -119,4 +133,8 @@ if(GRAINLAB_BUILD_BENCH)
       gtest_discover_tests(grainlab_bench_tests PROPERTIES LABELS bench DISCOVERY_TIMEOUT 60)
     endif()
   endif()
+endif()
+
+if(GRAINLAB_FUZZ)
+  add_subdirectory(fuzz)
 endif()
