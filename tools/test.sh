@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite: the Release build with every test (unit and verification), then the
 # unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer (the long
-# verification runs would take too long there). Exits non-zero on any failure.
+# verification runs would take too long there), then a short run of the readers' fuzz
+# targets (tools/fuzz.sh). Exits non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 grainlab_install_packages
@@ -15,3 +16,6 @@ cmake -S "$GRAINLAB_ROOT" -B "$SAN_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDeb
 cmake --build "$SAN_BUILD" -j "$(nproc)" --target grainlab grainlab_unit_tests
 (cd "$SAN_BUILD" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
      ctest --output-on-failure -j "$(nproc)" --timeout 900 -L unit)
+
+echo "== fuzz targets of the readers (libFuzzer, ASan + UBSan) =="
+"$GRAINLAB_ROOT/tools/fuzz.sh"
