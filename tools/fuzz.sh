@@ -34,14 +34,16 @@ FUZZ_BUILD="${GRAINLAB_FUZZ_BUILD:-$GRAINLAB_ROOT/build-fuzz}"
 cmake -S "$GRAINLAB_ROOT" -B "$FUZZ_BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
       -DGRAINLAB_FUZZ=ON -DGRAINLAB_BUILD_BENCH=OFF -DGRAINLAB_OPENMP=OFF >/dev/null
-# grainlab itself writes fresh seeds for the state target (below).
-build_targets=(--target grainlab)
+build_targets=()
 for t in "${targets[@]}"; do build_targets+=(--target "${t}_fuzzer"); done
+# grainlab itself writes fresh seeds for the state target (below).
+if printf '%s\n' "${targets[@]}" | grep -qx state; then build_targets+=(--target grainlab); fi
 cmake --build "$FUZZ_BUILD" -j "$(nproc)" "${build_targets[@]}"
 
 scratch="$(mktemp -d "${TMPDIR:-/tmp}/grainlab-fuzz.XXXXXX")"
 trap 'rm -rf "$scratch"' EXIT
-findings="$FUZZ_BUILD/findings"
+findings="$FUZZ_BUILD/findings"  # of this run only
+rm -rf "$findings"
 mkdir -p "$findings"
 
 # The committed state seeds stop reaching the parser when the format or the version changes
