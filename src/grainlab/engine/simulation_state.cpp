@@ -282,7 +282,12 @@ void Simulation::transfer_state(Io& io) {
     io(pairs_.history_slot);
     std::uint64_t pools = pairs_.history_pools.size();
     io(pools);
-    if constexpr (Io::reading) pairs_.history_pools.assign(pools, {});
+    if constexpr (Io::reading) {
+        // A pool is at least its slot count and its free-list head.
+        io.check_count(pools, sizeof(std::uint64_t) + sizeof(neighbor::HistoryPool::Slot),
+                       "a list of history pools");
+        pairs_.history_pools.assign(pools, {});
+    }
     for (neighbor::HistoryPool& pool : pairs_.history_pools) pool.transfer_state(io);
     io(pairs_.tracking_friction);
     io(pairs_.friction_total);

@@ -6,6 +6,7 @@
 // drift apart. On file the archive is a checked record (core/checked_record.hpp): the reader
 // gets content whose checksum matched, and still checks every count against the bytes left
 // before it allocates.
+#include <array>
 #include <cstdint>
 #include <istream>
 #include <ostream>
@@ -55,6 +56,18 @@ class StateReader {
     void operator()(T& value) {
         read(reinterpret_cast<char*>(&value), sizeof(T));
     }
+    // A bool may only hold 0 or 1 (loading any other byte is undefined behaviour): flags are
+    // read as bytes and checked.
+    void operator()(bool& value) {
+        unsigned char byte = 0;
+        read(reinterpret_cast<char*>(&byte), 1);
+        if (byte > 1) fail("a flag of value " + std::to_string(byte) + " (expected 0 or 1)");
+        value = byte == 1;
+    }
+    template <std::size_t N>
+    void operator()(std::array<bool, N>& flags) {
+        for (bool& flag : flags) (*this)(flag);
+    }
     template <class T>
         requires std::is_trivially_copyable_v<T>
     void operator()(std::vector<T>& values) {
@@ -78,6 +91,13 @@ class StateReader {
         throw InputError(source_ + ": not a state file this build can read: " + what);
     }
     const std::string& source() const { return source_; }
+    // Fails unless `count` records of at least `bytes_each` bytes fit in what is left: a
+    // count read from the file must be checked before it sizes anything.
+    void check_count(std::uint64_t count, std::size_t bytes_each, const std::string& what) const {
+        if (count > remaining_ / bytes_each)
+            fail(what + " of " + std::to_string(count) + " with " + std::to_string(remaining_) +
+                 " bytes left");
+    }
 
   private:
     void read(char* data, std::size_t n) {
