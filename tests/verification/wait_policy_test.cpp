@@ -1,6 +1,6 @@
 // Issue 22 #16: grainlab chooses how its threads wait (engine/threads.hpp): the process that
-// runs has GOMP_SPINCOUNT = 10000 and KMP_BLOCKTIME = 0 in its environment whatever the
-// user's shell holds, and keeps the user's own policy where one is set.
+// runs has OMP_WAIT_POLICY = passive in its environment whatever the user's shell holds,
+// and keeps the user's own policy where one is set.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -38,16 +38,15 @@ class WaitPolicy : public grainlab::testing::ScratchDirTest {
     }
 };
 
-TEST_F(WaitPolicy, GrainlabSetsABoundedSpin) {
+TEST_F(WaitPolicy, GrainlabSetsAPassiveWait) {
     const std::string env = environment_of_run("-u GOMP_SPINCOUNT -u KMP_BLOCKTIME -u OMP_WAIT_POLICY");
-    EXPECT_NE(env.find("\nGOMP_SPINCOUNT=10000\n"), std::string::npos) << env;
-    EXPECT_NE(env.find("\nKMP_BLOCKTIME=0\n"), std::string::npos) << env;
+    EXPECT_NE(env.find("\nOMP_WAIT_POLICY=passive\n"), std::string::npos) << env;
 }
 
 TEST_F(WaitPolicy, TheUsersPolicyIsKept) {
     const std::string env = environment_of_run("-u GOMP_SPINCOUNT -u KMP_BLOCKTIME OMP_WAIT_POLICY=active");
     EXPECT_NE(env.find("\nOMP_WAIT_POLICY=active\n"), std::string::npos) << env;
-    EXPECT_EQ(env.find("GOMP_SPINCOUNT"), std::string::npos) << env;
+    EXPECT_EQ(env.find("OMP_WAIT_POLICY=passive"), std::string::npos) << env;
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ void run_with_grainlab_wait_policy(char** argv) {
     if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT") ||
         std::getenv("KMP_BLOCKTIME"))
         return;  // the user's choice, or this is the program executed again
-    if (setenv("GOMP_SPINCOUNT", "10000", 0) != 0 || setenv("KMP_BLOCKTIME", "0", 0) != 0) return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 0) != 0) return;
     execv("/proc/self/exe", argv);  // returns only when it failed: go on as we are
 }
 

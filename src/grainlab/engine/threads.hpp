@@ -16,8 +16,9 @@ bool built_with_openmp();
 // How the engine's threads wait between loops. GNU OpenMP spins some 300,000 turns before it
 // sleeps; on a machine whose cores are busy with other work a spinning thread takes the core
 // the thread it waits for needs, and a run with two threads can take many times as long
-// (docs/performance.md, "Threads on a busy machine"). grainlab therefore runs with a spin of
-// 10,000 turns, then a sleep (GOMP_SPINCOUNT; KMP_BLOCKTIME = 0 for LLVM's runtime), unless
+// (docs/performance.md, "Threads on a busy machine": 3.5 times longer than with one thread
+// under a competing load). grainlab therefore runs with OMP_WAIT_POLICY = passive, waiting
+// threads sleep at once (4 % slower on an idle machine, no collapse on a busy one), unless
 // the user chose a policy (OMP_WAIT_POLICY, GOMP_SPINCOUNT or KMP_BLOCKTIME). The runtime
 // reads its environment when it is loaded, before main, so the program sets the variables
 // and executes itself again (/proc/self/exe) once, first thing in main; where that fails it
