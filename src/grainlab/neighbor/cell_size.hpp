@@ -20,4 +20,13 @@ inline double grid_radius(const std::vector<double>& radius) {
     return *bulk;
 }
 
+// A count or index of grid cells from a real value, clamped to [lo, hi] before the
+// conversion: a coordinate far outside the grid (1e40 m, read from a file) or not a number
+// must not reach the conversion to int, whose result would be undefined.
+inline int clamped_cells(double value, int lo, int hi) {
+    if (!(value > lo)) return lo;  // NaN too
+    if (!(value < hi)) return hi;
+    return static_cast<int>(value);
+}
+
 }  // namespace grainlab::neighbor

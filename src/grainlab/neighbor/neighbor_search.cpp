@@ -169,7 +169,7 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
         const bool periodic = box && box->periodic[a];
         lower_[a] = periodic ? box->origin[a] : lo[a];
         extent[a] = periodic ? (tilted ? width[a] : box->length[a]) : hi[a] - lo[a];
-        cells_[a] = std::max(1, static_cast<int>(std::floor(extent[a] / cell_target_)));
+        cells_[a] = clamped_cells(std::floor(extent[a] / cell_target_), 1, 1 << 30);
     }
     // A sparse gas in a large box must not allocate a huge grid: coarsen the longest axis.
     const std::size_t cell_limit = 4 * n + 64;
@@ -189,8 +189,7 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
         int c[3];
         const Vec3 u = grid_point(particles.position[i]);
         for (int a = 0; a < 3; ++a) {
-            c[a] = static_cast<int>(std::floor((u[a] - lower_[a]) / cell_size_[a]));
-            c[a] = std::clamp(c[a], 0, cells_[a] - 1);
+            c[a] = clamped_cells(std::floor((u[a] - lower_[a]) / cell_size_[a]), 0, cells_[a] - 1);
         }
         cell_of[i] = static_cast<std::uint32_t>((c[2] * cells_[1] + c[1]) * cells_[0] + c[0]);
     }
@@ -245,7 +244,7 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
     for (std::size_t i = 0; i < n; ++i) {
         const double reach = 2.0 * particles.radius[i] + skin_;
         if (reach <= cell_target_) continue;
-        search_class[i] = std::max(1, static_cast<int>(std::ceil(reach / smallest_cell)));
+        search_class[i] = clamped_cells(std::ceil(reach / smallest_cell), 1, 1 << 30);
         max_search_class_ = std::max(max_search_class_, search_class[i]);
     }
     const bool uniform = max_search_class_ == 1;
