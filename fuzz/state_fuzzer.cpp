@@ -6,7 +6,7 @@
 // trailer. The states are restored into fresh copies of two simulations built from
 // fuzz/state/*.toml as the program builds them: a periodic cell, and plane, cylinder and
 // mesh walls (a state is only read into a simulation with the same law, walls and
-// materials).
+// materials). A state that is restored is then stepped twice, the second step observed.
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -33,6 +33,13 @@ void restore(const Simulation& prototype, const std::string& bytes) {
         Simulation simulation = prototype;
         std::istringstream in(bytes);
         simulation.restore_state(in, source);
+        // A restored state must step (engine/simulation_state.cpp checks what the step
+        // indexes with); one that is consistent but physically absurd may blow up, which the
+        // step diagnoses as a NumericalError.
+        try {
+            for (int k = 0; k < 2; ++k) simulation.step(k == 1);
+        } catch (const NumericalError&) {
+        }
     });
     fuzz::expect_input_error_at_most("particles_of_state", {source}, [&] {
         std::istringstream in(bytes);

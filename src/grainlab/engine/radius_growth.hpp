@@ -19,6 +19,7 @@
 // particles ran with at r_start stays stable at any radius between r_start and the target;
 // below r_start it might not, so no target lies below the present radius and no shrinking
 // goes below r_start.
+#include <algorithm>
 #include <span>
 #include <vector>
 
@@ -61,6 +62,16 @@ public:
     // The largest radius increase since the last neighbour-list build (skin criterion).
     double growth_since_build() const { return since_build_; }
     void mark_built() { since_build_ = 0.0; }
+
+    // Whether the per-id arrays hold every id of `particles` (they are empty before the
+    // first growth): a check of a restored state.
+    bool covers(const ParticleStore& particles) const {
+        const std::size_t n = target_by_id_.size();
+        if (start_by_id_.size() != n || increment_by_id_.size() != n) return false;
+        if (n == 0) return !growing_;
+        return std::all_of(particles.id.begin(), particles.id.end(),
+                           [n](ParticleId id) { return id < n; });
+    }
 
     template <class Io>
     void transfer_state(Io& io) {

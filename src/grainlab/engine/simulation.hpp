@@ -39,6 +39,8 @@
 
 namespace grainlab::engine {
 
+class StateReader;  // state_archive.hpp
+
 struct SimulationSettings {
     double time_step = 0.0;  // s; must be set
     double skin = 0.0;       // m; 0 picks 0.1 x the mean diameter
@@ -216,6 +218,8 @@ public:
 private:
     template <class Io>
     void transfer_state(Io& io);
+    // Refuses a restored state that could not be stepped (simulation_state.cpp).
+    void check_restored_state(const StateReader& io) const;
     // `forces_started`: the first half kick of this step has already set every particle's
     // force, torque and dashpot sums to their starting values (AfterKick::drift_and_restart_forces).
     void compute_forces(double kinematic_step, bool observe, bool forces_started = false);

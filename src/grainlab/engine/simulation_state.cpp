@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "grainlab/engine/observation_fields.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/state_archive.hpp"
+#include "grainlab/neighbor/contact_list_checks.hpp"
 
 namespace grainlab::engine {
 namespace {
@@ -223,6 +225,27 @@ void transfer_walls(Io& io, WallSet<Wall>& set) {
     io(set.idle_reach);
 }
 
+// What a restored wall set must hold for the step to index it: per-wall sums of one length
+// (none before the first evaluation), candidates of existing particles, walls and features.
+template <class Wall, class FeaturesOf>
+std::optional<std::string> wall_set_inconsistency(const WallSet<Wall>& set,
+                                                  std::size_t particles, FeaturesOf&& features_of) {
+    const std::size_t n = set.size();
+    const auto fits = [n](std::size_t size) { return size == 0 || size == n; };
+    if (!fits(set.force.size()) || !fits(set.dashpot.size()) || !fits(set.stiffness.size()) ||
+        !fits(set.contact_count.size()) || !fits(set.contact_area.size()) ||
+        !fits(set.displacement.size()) || !fits(set.reference.size()) ||
+        !fits(set.idle_travel.size()) || set.idle_reach.size() != set.idle_travel.size() ||
+        set.previous_force.size() != set.force.size() ||
+        set.previous_dashpot.size() != set.dashpot.size())
+        return fmt::format("per-wall sums that do not match its {} walls", n);
+    return neighbor::wall_list_inconsistency(set.contacts, particles, n, features_of);
+}
+
+bool finite(const Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
 template <class Io>
 void transfer_forces(Io& io, ForceTorque& f) {
     io(f.force);
@@ -335,7 +358,42 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     CheckedRecordInput content(in, source, "state");
     StateReader reader(content.stream(), source, content.size());
     transfer_state(reader);
+    check_restored_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
+}
+
+// A checksum proves the file is the one written, not that a grainlab wrote it: the values
+// the step indexes with, divides by or sizes its grid from are checked here, so that a
+// forged state is refused (InputError) instead of read out of bounds. A state that passes may
+// still be nonsense physically; the step's own checks diagnose that (NumericalError).
+void Simulation::check_restored_state(const StateReader& io) const {
+    const ParticleStore& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!(p.radius[i] > 0.0 && std::isfinite(p.radius[i])) || !finite(p.position[i]))
+            io.fail(fmt::format("particle {} has radius {} m at ({}, {}, {}) m", p.id[i],
+                                p.radius[i], p.position[i].x, p.position[i].y, p.position[i].z));
+    std::vector<ParticleId> ids = p.id;
+    std::sort(ids.begin(), ids.end());
+    if (std::adjacent_find(ids.begin(), ids.end()) != ids.end() ||
+        (!ids.empty() && ids.back() >= neighbor::max_listed_particles))
+        io.fail("its particle ids repeat or exceed the largest sample");
+    if (!growth_.covers(p)) io.fail("its radius growth does not cover its particles");
+    if (!(settings_.time_step > 0.0 && std::isfinite(settings_.time_step)))
+        io.fail(fmt::format("its time step is {} s", settings_.time_step));
+    if (!(settings_.skin >= 0.0 && std::isfinite(settings_.skin)))
+        io.fail(fmt::format("its neighbour skin is {} m", settings_.skin));
+    if (box_ && (!finite(box_->origin) || !finite(box_->tilt) || !(box_->length.x > 0.0) ||
+                 !(box_->length.y > 0.0) || !(box_->length.z > 0.0) || !finite(box_->length)))
+        io.fail("its periodic box has a side that is not a positive length");
+    const auto one_feature = [](std::size_t) { return std::size_t{1}; };
+    std::optional<std::string> wrong = neighbor::pair_list_inconsistency(pairs_, p.size(), box_.has_value());
+    if (!wrong) wrong = wall_set_inconsistency(planes_, p.size(), one_feature);
+    if (!wrong) wrong = wall_set_inconsistency(cylinders_, p.size(), one_feature);
+    if (!wrong)
+        wrong = wall_set_inconsistency(meshes_, p.size(), [this](std::size_t w) {
+            return meshes_.walls[w].mesh().size();
+        });
+    if (wrong) io.fail(fmt::format("its contact lists are inconsistent: {}", *wrong));
 }
 
 ParticleStore Simulation::particles_of_state(std::istream& in, const std::string& source,

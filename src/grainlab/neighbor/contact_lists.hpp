@@ -116,6 +116,10 @@ struct PairContacts {
     void for_each_pair_pool(Visit&& visit) {
         walk(*this, visit);
     }
+    template <class Visit>
+    void for_each_pair_pool(Visit&& visit) const {
+        walk(*this, visit);
+    }
     // Visits every pair in list order as visit(i, k, history), i the first body, with the
     // pair's history (zero without a slot): the loop of readers outside the force sweep,
     // which, like the sweep, walks chunk by chunk with the block's pool at hand.

@@ -62,6 +62,7 @@ class HistoryPool {
     contact::ContactHistory& operator[](Slot slot) { return slots_[slot]; }
     const contact::ContactHistory& operator[](Slot slot) const { return slots_[slot]; }
 
+    std::size_t size() const { return slots_.size(); }  // taken and free slots
     std::size_t bytes() const { return slots_.capacity() * sizeof(contact::ContactHistory); }
 
     // The slots and the free list, exactly (engine/state_archive.hpp); a restored pool gets
@@ -72,6 +73,8 @@ class HistoryPool {
         io(free_head_);
         if constexpr (Io::reading) {
             if (slots_.size() > max_slots) io.fail("a history pool beyond 16-bit slots");
+            if (!free_list_is_sound())
+                io.fail("a history pool whose free list leaves the pool or loops");
             slots_.reserve(room_for(slots_.size()));
         }
     }
@@ -82,6 +85,20 @@ class HistoryPool {
     // no pool needs more than max_slots.
     static std::size_t room_for(std::size_t contacts) {
         return std::min(contacts + contacts / 32 + 8, max_slots);
+    }
+
+    // Each free slot links to the next inside the pool (or to no_slot), as a whole number a
+    // Slot holds, and the list ends within as many links as the pool has slots.
+    bool free_list_is_sound() const {
+        Slot slot = free_head_;
+        for (std::size_t links = 0; slot != no_slot; ++links) {
+            if (slot >= slots_.size() || links >= slots_.size()) return false;
+            const double next = slots_[slot].tangential_strain_energy;
+            if (!(next >= 0.0 && next <= no_slot) || next != static_cast<double>(static_cast<Slot>(next)))
+                return false;
+            slot = next_free(slot);
+        }
+        return true;
     }
 
     Slot next_free(Slot slot) const {
