@@ -8,7 +8,8 @@
 //   grainlab run --resume OUTDIR           continue a run interrupted (Ctrl-C, SIGTERM) or killed
 //   grainlab report FOLDER... [-o DIR]     figures and report.html (exit 0, 2 bad folder)
 //   grainlab check SCENARIO.toml           validate only (exit 0 or 2)
-//   grainlab campaign FILE.toml -o DIR     the variants of a designed campaign
+//   grainlab campaign FILE.toml -o DIR     the variants of a designed campaign (--set as
+//                                          for run, in every variant)
 //                                          (--jobs N, --resume, --plan; exit 0, 4 when some
 //                                          variants failed, 2 bad campaign file)
 //   grainlab calibrate FILE.toml -o DIR    fit parameters to targets (--jobs N, --resume)
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
                        "keep the complete variants, resume or rerun the others");
     campaign->add_flag("--plan", campaign_options.plan,
                        "print the design and check every variant, without running");
+    campaign->add_option("--set", set_texts,
+                         "KEY=VALUE: set a value of the base scenario in every variant");
     bool campaign_no_report = false;
     campaign->add_flag("--no-report", campaign_no_report,
                        "do not write the campaign's report.html and figures");
@@ -139,6 +142,7 @@ int main(int argc, char** argv) {
     if (*campaign) {
         campaign_options.file = campaign_file;
         campaign_options.outdir = campaign_outdir;
+        campaign_options.fixed = overrides;
         const int status = grainlab::campaign::campaign_command(campaign_options, std::cout, std::cerr);
         const bool ran = status == 0 || status == grainlab::campaign::exit_some_variants_failed;
         if (ran && !campaign_options.plan && !campaign_no_report)

@@ -3,6 +3,7 @@
 // is recorded with its exit status and error and the others complete (exit 4 says that some
 // did not); results.csv and main_effects.csv are byte-identical with one job and with two;
 // --resume reruns only what did not complete; --plan checks every variant without running;
+// --set applies to every variant;
 // a bad campaign file is exit 2 naming the key.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -99,6 +100,38 @@ TEST_F(Campaign, PlanChecksEveryVariantWithoutRunning) {
     EXPECT_NE(plan.find("  02: invalid: "), std::string::npos) << plan;
     EXPECT_NE(plan.find("2 of 4 variants valid"), std::string::npos) << plan;
     EXPECT_FALSE(fs::exists(dir_ / "runs"));
+}
+
+// --set gives every variant the same value before its factors' own (the base scenario's 20
+// spheres become 40 in both variants), and a key a factor varies is refused: the design
+// would no longer be the one written.
+TEST_F(Campaign, SetAppliesToEveryVariantAndMayNotOverrideAFactor) {
+    write("two.toml", R"(
+[campaign]
+scenario = "base.toml"
+design = "full_factorial"
+
+[[factors]]
+name = "friction"
+key = "materials[0].friction"
+levels = [0.1, 0.5]
+)");
+    ASSERT_EQ(run_grainlab(dir_, "campaign two.toml --plan --set sample.gas.count=40 >plan.txt",
+                           "plan.log"),
+              0)
+        << slurp(dir_ / "plan.log");
+    const std::string plan = slurp(dir_ / "plan.txt");
+    EXPECT_NE(plan.find("every variant: --set sample.gas.count=40"), std::string::npos) << plan;
+    EXPECT_NE(plan.find("  01: valid: 40 particles"), std::string::npos) << plan;
+    EXPECT_NE(plan.find("  02: valid: 40 particles"), std::string::npos) << plan;
+    ASSERT_EQ(run_grainlab(dir_, "campaign two.toml --plan --set materials[0].friction=0.3 "
+                                 ">/dev/null",
+                           "varied.log"),
+              2);
+    EXPECT_NE(slurp(dir_ / "varied.log")
+                  .find("--set materials[0].friction=0.3: the key is varied by factor 'friction'"),
+              std::string::npos)
+        << slurp(dir_ / "varied.log");
 }
 
 // Paper 000's Table 1 as a campaign: row 1 (Cu = 1 at e_ini = 0.4, below random close

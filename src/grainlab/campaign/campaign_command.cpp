@@ -274,15 +274,34 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
     return incomplete == 0 ? 0 : exit_some_variants_failed;
 }
 
+// The command line's --set values first in every variant, so that its factors' values are
+// the ones the campaign varies; a key that a factor also sets would make the design a lie.
+void add_fixed_overrides(std::vector<Variant>& variants, const std::vector<Factor>& factors,
+                         const std::vector<io::ScenarioOverride>& fixed) {
+    for (const io::ScenarioOverride& f : fixed)
+        for (const Factor& factor : factors) {
+            bool varied = factor.key == f.key_path;
+            for (const Level& l : factor.levels)
+                for (const io::ScenarioOverride& s : l.sets) varied = varied || s.key_path == f.key_path;
+            if (varied)
+                throw InputError(fmt::format("--set {}: the key is varied by factor '{}'; set it "
+                                             "in the base scenario or drop the factor",
+                                             f.text(), factor.name));
+        }
+    for (Variant& v : variants) v.overrides.insert(v.overrides.begin(), fixed.begin(), fixed.end());
+}
+
 }  // namespace
 
 int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log) {
     return exit_status_of(log, [&]() -> int {
         CampaignFile cf = read_campaign(options.file);
         cf.scenario = fs::absolute(cf.scenario);
-        const std::vector<Variant> variants =
-            make_variants(cf.design, cf.factors, options.file.string());
+        std::vector<Variant> variants = make_variants(cf.design, cf.factors, options.file.string());
+        add_fixed_overrides(variants, cf.factors, options.fixed);
         print_design(out, cf, variants);
+        for (const io::ScenarioOverride& f : options.fixed)
+            fmt::print(out, "every variant: --set {}\n", f.text());
         if (options.plan) return plan(cf, variants, out);
         return run_campaign(cf, variants, options, log);
     });

@@ -1,5 +1,6 @@
 #pragma once
 // grainlab campaign CAMPAIGN.toml -o DIR [--jobs N] [--resume] [--plan] [--no-report]
+//                                        [--set KEY=VALUE ...]
 // Prints the design, then runs each variant as its own `grainlab run BASE -o DIR/runs/<id>
 // --set ...` (log in DIR/runs/<id>/run.log), at most N at a time (default: the cores over
 // each run's threads), with a progress line; writes DIR/campaign.json (design, factors,
@@ -7,13 +8,18 @@
 // DIR/results.csv (campaign/results_table.hpp) and, for a discrete design,
 // DIR/main_effects.csv (campaign/main_effects.hpp). --plan validates every variant as
 // `grainlab check` would, without running. --resume keeps the variants that completed with
-// the same overrides, resumes the interrupted or killed ones and reruns the others. The
+// the same overrides, resumes the interrupted or killed ones and reruns the others. --set
+// gives every variant the same value (a smaller sample for a trial of the whole design),
+// before its factors' overrides; a key a factor varies is refused (exit 2). The
 // command line then writes DIR/report.html (grainlab report on a campaign folder).
 // Exit 0 when every variant completed, 4 when some did not (results.csv says which and
 // why), 2 for an invalid campaign file or folder, 130/143 when interrupted.
 #include <filesystem>
 #include <optional>
 #include <ostream>
+#include <vector>
+
+#include "grainlab/io/scenario_override.hpp"
 
 namespace grainlab::campaign {
 
@@ -24,6 +30,7 @@ struct CampaignOptions {
     std::optional<int> jobs;
     bool resume = false;
     bool plan = false;
+    std::vector<io::ScenarioOverride> fixed;  // --set: the same in every variant
 };
 
 int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log);
