@@ -189,6 +189,39 @@ steps = 1
     EXPECT_EQ(s.stages[0].output_interval, 100);
 }
 
+// Servo caps may be "auto" (lab/automatic_speeds.hpp): read as a flag, the speed left to the
+// stage; anything else must be a speed or a rate.
+TEST_F(ScenarioParsing, ServoCapsMayBeAuto) {
+    std::string text = good;
+    text.replace(text.find("velocity = [0, 0, \"-1 mm/s\"]"), 28,
+                 "servo = { stress = \"100 kPa\", max_speed = \"auto\" }");
+    text += R"(
+[[stages]]
+name = "cell"
+steps = 10
+[stages.cell]
+x = { stress = "100 kPa" }
+max_strain_rate = "auto"
+[[stages]]
+name = "squeeze"
+steps = 10
+wall_servo = { lid = { stress = "200 kPa", max_speed = "2 mm/s" } }
+)";
+    const Scenario s = read_scenario(write("auto.toml", text));
+    EXPECT_TRUE(s.walls[1].servo.automatic_speed);
+    EXPECT_FALSE(s.walls[0].servo.automatic_speed);
+    ASSERT_TRUE(s.stages[2].cell.has_value());
+    EXPECT_TRUE(s.stages[2].cell->automatic_max_strain_rate);
+    EXPECT_FALSE(s.stages[3].wall_servos.at(0).second.automatic_speed);
+    EXPECT_DOUBLE_EQ(s.stages[3].wall_servos.at(0).second.max_speed, 2e-3);
+
+    std::string bad = text;
+    bad.replace(bad.find("max_speed = \"auto\""), 18, "max_speed = \"fast\"");
+    const std::string e = error_of(bad);
+    EXPECT_NE(e.find("walls[1].servo.max_speed"), std::string::npos) << e;
+    EXPECT_NE(e.find("\"fast\""), std::string::npos) << e;
+}
+
 TEST_F(ScenarioParsing, ReadsACsvSampleRelativeToTheScenario) {
     write("p.csv", "x,y,z,r\n0,0,0,1e-3\n");
     std::string text = good;

@@ -4,7 +4,8 @@
 // servoed to zero; without that servo this sample kept sxy = 3.4% of p, q/p = 6.2%);
 // a lower preparation friction gives a denser sample; a target void ratio inside the
 // reachable range is hit within its tolerance, and one outside it (denser than random close
-// packing for equal spheres) stops with status 2 and the range found.
+// packing for equal spheres) stops with status 2 and the range found; servo caps given as
+// "auto" are those of the inertia number at p0.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,6 +112,39 @@ grading = { d50 = "1.2 mm", cu = 1.5 }
                                     grainlab::testing::consolidation_stage(
                                         0.1, 200000, grainlab::testing::Loader::servo_walls));
     expect_isotropic_at(o, "walls", 1e5);
+}
+
+// Servo caps given as "auto" (lab/automatic_speeds.hpp): the cell's rate and the walls'
+// speeds are set from the consolidation's inertia number at p0, with the sample's d50 and
+// density, reported in the results, and the sample still reaches p0 isotropically.
+TEST_F(Consolidation, AutomaticCapsFollowTheInertiaNumberAndReachP0) {
+    std::string cell = consolidation("friction = 0.1\ninertia_number = 2e-2\n");
+    cell.replace(cell.find("\"40 /s\""), 7, "\"auto\"");
+    const auto c = run("cell_auto", materials + periodic_sample(500, 14, narrow_grading) + cell);
+    expect_isotropic_at(c, "cell_auto", 1e5);
+    const double d50 = c.summary.at("sample").at("grading").at("d50").get<double>();
+    const double rate = 2e-2 * std::sqrt(1e5 / 2670.0) / d50;  // about 102 /s
+    const json& speeds = stage(c).at("results").at("automatic_speeds");
+    EXPECT_NEAR(speeds.at("cell").get<double>(), rate, 1e-9 * rate) << speeds;
+
+    const std::string walls =
+        grainlab::testing::servo_wall_cube("14 mm", R"({ stress = "100 kPa", max_speed = "auto" })") +
+        "\n[sample.gas]\ncount = 500\ngrading = { d50 = \"1.2 mm\", cu = 1.5 }\n";
+    const auto w = run("walls_auto", materials + walls +
+                                         grainlab::testing::consolidation_stage(
+                                             0.1, 200000, grainlab::testing::Loader::servo_walls));
+    expect_isotropic_at(w, "walls_auto", 1e5);
+    const json& caps = stage(w).at("results").at("automatic_speeds");
+    ASSERT_EQ(caps.size(), 3u) << caps;
+    const double d50_walls = w.summary.at("sample").at("grading").at("d50").get<double>();
+    for (const char* wall : {"maxx", "maxy", "maxz"}) {
+        // The gas fills the cube: the sample's extent is the cube's side, less the gaps at
+        // the walls (under a grain's diameter each).
+        const double speed = caps.at(wall).get<double>();
+        const double per_length = 1e-2 * std::sqrt(1e5 / 2670.0) / d50_walls;  // 1/s
+        EXPECT_LT(speed, per_length * 14e-3) << wall;
+        EXPECT_GT(speed, per_length * (14e-3 - 4 * d50_walls)) << wall;
+    }
 }
 
 TEST_F(Consolidation, LowerPreparationFrictionGivesADenserSample) {

@@ -33,6 +33,9 @@ struct CellLoading {
     // the contact network (1/V) sum k n_a^2 l_a^2; capped at max_strain_rate.
     double servo_relaxation = 0.2;
     double max_strain_rate = 1.0;  // 1/s
+    // max_strain_rate = "auto": set from an inertia number by the stage that loads the cell
+    // (lab/automatic_speeds.hpp).
+    bool automatic_max_strain_rate = false;
 
     bool deforms() const {
         for (const auto& a : axes)

@@ -76,6 +76,9 @@ struct WallServo {
     double target_stress = 0.0;  // Pa, compression positive
     double relaxation = 0.2;     // 0 < relaxation <= 1
     double max_speed = 1e-3;     // m/s (paper 000 caps the loading wall at 1 mm/s)
+    // max_speed = "auto": the stage sets max_speed from an inertia number before it runs
+    // (lab/automatic_speeds.hpp); a resolved speed is saved with the state, the flag need not.
+    bool automatic_speed = false;
     bool whole_wall_area = false;
     // For a flat axis-aligned mesh (a box face): the face of the sample box the wall closes,
     // as for plane walls, rather than its facets' area (a coarse face overhangs the sample).

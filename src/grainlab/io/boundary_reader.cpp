@@ -11,13 +11,26 @@ namespace grainlab::io {
 
 namespace dim = dimension;
 
+namespace {
+
+// A speed or rate cap given as "auto" (lab/automatic_speeds.hpp); any other value is read as
+// a quantity, whose error then says what was expected.
+bool is_auto(TableReader& t, const char* key) {
+    const toml::node* n = t.node(key);
+    return n && n->value<std::string>() == "auto";
+}
+
+}  // namespace
+
 boundary::WallServo read_servo(TableReader t) {
     t.accept_only({"stress", "relaxation", "max_speed", "area", "active"});
     boundary::WallServo s;
     s.active = t.boolean_or("active", true);
     s.target_stress = t.quantity("stress", dim::pressure, Bounds::positive());
     s.relaxation = t.quantity_or("relaxation", dim::none, s.relaxation, Bounds::open_closed(0, 1));
-    s.max_speed = t.quantity_or("max_speed", dim::speed, s.max_speed, Bounds::positive());
+    s.automatic_speed = is_auto(t, "max_speed");
+    if (!s.automatic_speed)
+        s.max_speed = t.quantity_or("max_speed", dim::speed, s.max_speed, Bounds::positive());
     const std::string area = t.optional_string("area").value_or("contact");
     if (area != "contact" && area != "wall" && area != "sample")
         t.fail("area",
@@ -67,8 +80,10 @@ boundary::CellLoading read_cell_loading(TableReader t) {
     }
     c.servo_relaxation =
         t.quantity_or("relaxation", dim::none, c.servo_relaxation, Bounds::open_closed(0, 1));
-    c.max_strain_rate =
-        t.quantity_or("max_strain_rate", dim::rate, c.max_strain_rate, Bounds::positive());
+    c.automatic_max_strain_rate = is_auto(t, "max_strain_rate");
+    if (!c.automatic_max_strain_rate)
+        c.max_strain_rate =
+            t.quantity_or("max_strain_rate", dim::rate, c.max_strain_rate, Bounds::positive());
     return c;
 }
 

@@ -11,7 +11,7 @@ namespace dim = dimension;
 Consolidation read_consolidation(TableReader t, const Scenario& scenario, const Stage& stage) {
     t.accept_only({"pressure", "friction", "stress_tolerance", "isotropy_tolerance",
                    "unbalanced_force_ratio", "kinetic_ratio", "target_void_ratio",
-                   "void_ratio_tolerance", "friction_range", "max_trials"});
+                   "void_ratio_tolerance", "friction_range", "max_trials", "inertia_number"});
     Consolidation c;
     c.pressure = t.quantity("pressure", dim::pressure, Bounds::positive());
     c.friction = t.optional_quantity("friction", dim::none, Bounds::non_negative());
@@ -38,6 +38,8 @@ Consolidation read_consolidation(TableReader t, const Scenario& scenario, const 
     if (c.target_void_ratio && c.friction)
         t.fail("friction", "either friction (a given mu_prep) or target_void_ratio (mu_prep "
                            "searched for), not both", "both");
+    c.inertia_number = t.quantity_or("inertia_number", dim::none, c.inertia_number,
+                                     Bounds::open_closed(0.0, 0.1));
     c.max_trials = static_cast<int>(t.optional_integer("max_trials", 3, 50).value_or(c.max_trials));
     // The sample must be loadable: a periodic box on every axis (the cell is servo-controlled)
     // or servo walls (their targets become p0).

@@ -101,6 +101,8 @@ struct Consolidation {
     double void_ratio_tolerance = 0.005;
     std::array<double, 2> friction_range{0.0, 1.0};  // where mu_prep is searched
     int max_trials = 10;
+    // The inertia number of the servo speeds given as "auto" (lab/automatic_speeds.hpp).
+    double inertia_number = 1e-2;
 };
 
 // [sample] state = "...": the saved state of an earlier run's stage (sample-<stage>.state),

@@ -386,6 +386,16 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         t.fail("grow", "a fixed growth factor in a stage that consolidates or runs a protocol (a "
                        "pressure or porosity target is a stage of its own)",
                s.consolidate ? "[stages.consolidate] too" : "a protocol too");
+    // An automatic cap follows a stress target (lab/automatic_speeds.hpp): a stage that only
+    // drives the cell has none to follow.
+    if (s.cell && s.cell->automatic_max_strain_rate && s.protocol == Protocol::generic) {
+        bool stress = false;
+        for (const auto& axis : s.cell->axes) stress = stress || axis.mode == boundary::AxisControl::stress;
+        if (!stress)
+            t.fail("cell", "an axis under stress control with max_strain_rate = \"auto\" (the "
+                           "cap follows the target stress), or a given max_strain_rate",
+                   "no stress target");
+    }
     return s;
 }
 

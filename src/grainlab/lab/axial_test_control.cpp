@@ -41,7 +41,8 @@ AxialTestControl::AxialTestControl(engine::Simulation& sim, const io::Stage& sta
         // An automatic rate grows as sqrt(p'): twice its value at the start bounds it for p'
         // up to four times the confining stress.
         const double fastest = target_inertia_number_ ? 2.0 * automatic_rate(sim) : l.axial_strain_rate;
-        if (!stage.cell) loading.max_strain_rate = std::max(loading.max_strain_rate, 10.0 * fastest);
+        if (!stage.cell || loading.automatic_max_strain_rate)  // "auto": this rule too
+            loading.max_strain_rate = std::max(boundary::CellLoading{}.max_strain_rate, 10.0 * fastest);
         loading.axes[2] = {boundary::AxisControl::strain_rate, rate_, 0.0};
         for (int a = 0; a < 2; ++a) {
             if (drained)

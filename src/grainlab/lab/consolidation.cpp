@@ -28,7 +28,8 @@ Trial consolidate_once(engine::Simulation& sim, const io::Stage& stage, long lon
     const io::Consolidation& c = *stage.consolidate;
     Trial t;
     t.rows.push_back(SeriesRow::of(sim));
-    load_isotropically(sim, stage.cell, c.pressure);
+    const nlohmann::ordered_json speeds =
+        load_isotropically(sim, stage.cell, c.pressure, c.inertia_number);
     const std::vector<contact::Material> test_materials = sim.materials();
     json phases = json::array();
     if (mu_prep) {
@@ -50,6 +51,7 @@ Trial consolidate_once(engine::Simulation& sim, const io::Stage& stage, long lon
                 {"porosity", o.void_ratio / (1.0 + o.void_ratio)},
                 {"Z", o.coordination},
                 {"Zm", o.mechanical_coordination}};
+    if (!speeds.empty()) t.report["automatic_speeds"] = speeds;
     return t;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "grainlab/core/errors.hpp"
+#include "grainlab/lab/automatic_speeds.hpp"
 
 namespace grainlab::lab {
 
@@ -12,8 +13,9 @@ bool fully_periodic_without_walls(const engine::Simulation& sim) {
            sim.cylinders().empty() && sim.meshes().empty();
 }
 
-void load_isotropically(engine::Simulation& sim, const std::optional<boundary::CellLoading>& cell_rates,
-                        double pressure) {
+nlohmann::ordered_json load_isotropically(engine::Simulation& sim,
+                                          const std::optional<boundary::CellLoading>& cell_rates,
+                                          double pressure, double inertia_number) {
     if (fully_periodic_without_walls(sim)) {
         boundary::CellLoading loading = cell_rates.value_or(boundary::CellLoading{});
         for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
@@ -21,8 +23,11 @@ void load_isotropically(engine::Simulation& sim, const std::optional<boundary::C
         loading.shear_servo = {true, true, true};
         loading.target_shear_stress = {};
         loading.shear_rate = {};
+        set_automatic_strain_rate(sim, loading, pressure, inertia_number);
         sim.set_cell_loading(loading);
-        return;
+        nlohmann::ordered_json set = nlohmann::ordered_json::object();
+        if (loading.automatic_max_strain_rate) set["cell"] = loading.max_strain_rate;
+        return set;
     }
     auto target = [&](auto& walls) {
         for (auto& w : walls)
@@ -32,6 +37,7 @@ void load_isotropically(engine::Simulation& sim, const std::optional<boundary::C
     target(sim.cylinders());
     target(sim.meshes());
     sim.validate_walls();
+    return set_automatic_servo_speeds(sim, inertia_number);
 }
 
 IsotropyMeasure isotropy_measure(const engine::Simulation& sim) {

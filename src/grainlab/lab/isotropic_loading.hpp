@@ -20,9 +20,12 @@ namespace grainlab::lab {
 bool fully_periodic_without_walls(const engine::Simulation& sim);
 
 // Sets every active servo's target to `pressure`, or the cell's three axes to stress control
-// at `pressure` (with the relaxation and rate cap of `cell_rates` when given).
-void load_isotropically(engine::Simulation& sim, const std::optional<boundary::CellLoading>& cell_rates,
-                        double pressure);
+// at `pressure` (with the relaxation and rate cap of `cell_rates` when given). Speed caps
+// given as "auto" are set for `inertia_number` (lab/automatic_speeds.hpp); returns those it
+// set, {wall name or "cell": m/s or 1/s}.
+nlohmann::ordered_json load_isotropically(engine::Simulation& sim,
+                                          const std::optional<boundary::CellLoading>& cell_rates,
+                                          double pressure, double inertia_number);
 
 // What the sample's boundaries can hold isotropic (lab/equilibrium.hpp): the full tensor in
 // a periodic cell, the mean radial and axial stresses in a cylinder, else the normal stresses.

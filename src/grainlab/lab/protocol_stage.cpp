@@ -10,6 +10,7 @@
 #include "grainlab/analysis/steady_state.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/core/errors.hpp"
+#include "grainlab/lab/automatic_speeds.hpp"
 #include "grainlab/lab/axial_test_control.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
 
@@ -117,7 +118,7 @@ json run_isotropic_test(engine::Simulation& sim, const io::Stage& stage, long lo
     write(SeriesRow::of(sim));
     json path = json::array();
     for (double pressure : pressures) {
-        load_isotropically(sim, stage.cell, pressure);
+        load_isotropically(sim, stage.cell, pressure, default_consolidation_inertia_number);
         std::vector<SeriesRow> rows;
         const EquilibriumRun r =
             equilibrate(sim, stage, stage.loading->criteria, pressure, max_steps,

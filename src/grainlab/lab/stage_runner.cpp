@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "grainlab/core/errors.hpp"
+#include "grainlab/lab/automatic_speeds.hpp"
 #include "grainlab/lab/consolidation.hpp"
 #include "grainlab/lab/growth_stage.hpp"
 #include "grainlab/lab/interruption.hpp"
@@ -64,6 +65,7 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
     sim.validate_walls();  // a servo switched on here must have an area to load
+    set_automatic_servo_speeds(sim, default_consolidation_inertia_number);
     sim.set_damping(stage.damping);
     sim.set_gravity(stage.gravity);
     std::size_t removed = 0;
@@ -81,7 +83,15 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     if (stage.grow && stage.grow->target == io::Growth::Target::factor)
         sim.set_growth_factor(stage.grow->factor, stage.grow->rate);
     // A consolidation or a protocol sets the cell's axes itself (with these rates).
-    if (stage.cell && stage.protocol == io::Protocol::generic) sim.set_cell_loading(*stage.cell);
+    if (stage.cell && stage.protocol == io::Protocol::generic) {
+        boundary::CellLoading loading = *stage.cell;
+        // "auto" follows the largest stress target (the reader refuses a stage without one).
+        double pressure = 0.0;
+        for (const auto& a : loading.axes)
+            if (a.mode == boundary::AxisControl::stress) pressure = std::max(pressure, a.target_stress);
+        set_automatic_strain_rate(sim, loading, pressure, default_consolidation_inertia_number);
+        sim.set_cell_loading(loading);
+    }
     return removed;
 }
 
