@@ -106,16 +106,8 @@ TEST_F(Campaign, PlanChecksEveryVariantWithoutRunning) {
 // spheres become 40 in both variants), and a key a factor varies is refused: the design
 // would no longer be the one written.
 TEST_F(Campaign, SetAppliesToEveryVariantAndMayNotOverrideAFactor) {
-    write("two.toml", R"(
-[campaign]
-scenario = "base.toml"
-design = "full_factorial"
-
-[[factors]]
-name = "friction"
-key = "materials[0].friction"
-levels = [0.1, 0.5]
-)");
+    // The campaign above without its count factor: friction alone.
+    write("two.toml", campaign.substr(0, campaign.find("\n[[factors]]\nname = \"count\"")));
     ASSERT_EQ(run_grainlab(dir_, "campaign two.toml --plan --set sample.gas.count=40 >plan.txt",
                            "plan.log"),
               0)
