@@ -59,7 +59,8 @@ void ParticleStore::permute(std::span<const std::size_t> order) { select(order);
 
 double ParticleStore::solid_volume() const {
     double v = 0.0;
-    for (double r : radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    for (double r : radius)
+        v += discs ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
     return v;
 }
 

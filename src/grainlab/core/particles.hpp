@@ -28,15 +28,26 @@ struct ParticleStore {
 
     std::size_t size() const { return id.size(); }
 
-    // Every particle is a solid sphere of its material's density, so its mass and moment of
-    // inertia are derived from its radius rather than stored (16 bytes per particle); the
-    // same expressions everywhere, so every reader sees the same values.
-    static double sphere_mass(double density, double r) {
-        return density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    // 2D ([simulation] dimension = 2): every particle is a disc of unit thickness (1 m) in
+    // the x-y plane, so masses are per metre of thickness (density in kg/m^3 over 1 m: the
+    // density per unit area in kg/m^2), forces per metre (N/m) and stresses per unit length
+    // of boundary (N/m, numerically Pa over the unit thickness).
+    bool discs = false;
+
+    // Every particle is a solid sphere (a disc in 2D) of its material's density, so its mass
+    // and moment of inertia are derived from its radius rather than stored (16 bytes per
+    // particle); the same expressions everywhere, so every reader sees the same values.
+    static double body_mass(double density, double r, bool discs) {
+        return discs ? density * std::numbers::pi * r * r
+                     : density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
     }
-    static double sphere_inertia(double m, double r) { return 0.4 * m * r * r; }
-    double mass(std::size_t i) const { return sphere_mass(material_density[material[i]], radius[i]); }
-    double inertia(std::size_t i) const { return sphere_inertia(mass(i), radius[i]); }
+    static double body_inertia(double m, double r, bool discs) {
+        return (discs ? 0.5 : 0.4) * m * r * r;  // about the disc's axis; the sphere's
+    }
+    double mass(std::size_t i) const {
+        return body_mass(material_density[material[i]], radius[i], discs);
+    }
+    double inertia(std::size_t i) const { return body_inertia(mass(i), radius[i], discs); }
 
     // Appends a solid sphere of the given density; returns its storage index. Every sphere of
     // one material has that material's density: a different one is an std::invalid_argument.
@@ -52,6 +63,7 @@ struct ParticleStore {
     // Storage indices in ascending id order (the order of output files).
     std::vector<std::size_t> id_order() const;
 
+    // Sum of the particles' volumes (m^3); in 2D their areas times the unit thickness.
     double solid_volume() const;
 };
 

@@ -50,6 +50,7 @@ struct ContactBatch {
     // new batch).
     const typename Law::PairParams* params = nullptr;
     double density_i = 0.0, density_j = 0.0;  // of the two materials (the masses follow)
+    bool discs = false;                         // 2D (core/particles.hpp)
 
     // Gathered per pair.
     alignas(64) Columns3 branch;        // x_j + shift - x_i
@@ -102,8 +103,8 @@ struct ContactBatch {
                                   cross(lane(spin_i, l) * arm_i + lane(spin_j, l) * arm_j, n);
             Vec3 v_rel = v_points;
             if constexpr (Affine) v_rel -= lane(affine_velocity, l);
-            const double mi = ParticleStore::sphere_mass(density_i, ri);
-            const double mj = ParticleStore::sphere_mass(density_j, rj);
+            const double mi = ParticleStore::body_mass(density_i, ri, discs);
+            const double mj = ParticleStore::body_mass(density_j, rj, discs);
             const double rs = ri * rj / reach;
             const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
             contact::ContactHistory h{lane(spring, l), spring_energy[l]};

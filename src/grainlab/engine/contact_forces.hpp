@@ -158,6 +158,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 batch.params = params;
                 batch.density_i = p.material_density[material_i];
                 batch.density_j = p.material_density[p.material[j]];
+                batch.discs = p.discs;
             }
             if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
             contact::ContactHistory& history = pool[slot];

@@ -36,7 +36,7 @@ struct KineticSums {
 
 void add_kinetic_energy(const ParticleStore& p, std::size_t i, double mass, KineticSums& s) {
     s.translational += mass * norm2(p.velocity[i]);
-    s.rotational += ParticleStore::sphere_inertia(mass, p.radius[i]) * norm2(p.angular_velocity[i]);
+    s.rotational += ParticleStore::body_inertia(mass, p.radius[i], p.discs) * norm2(p.angular_velocity[i]);
 }
 
 void book_kinetic_energy(const KineticSums& sums, energy::EnergyLedger& ledger) {
@@ -67,7 +67,7 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
         KickWork& w = s.work;
         const double m = p.mass(i);
         const double step_per_mass = h / m;
-        const double step_per_inertia = h / ParticleStore::sphere_inertia(m, p.radius[i]);
+        const double step_per_inertia = h / ParticleStore::body_inertia(m, p.radius[i], p.discs);
         const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
         const Vec3 v_mid = p.velocity[i] + dv * 0.5, w_mid = p.angular_velocity[i] + dw * 0.5;
         w.gravity += m * dot(gravity, v_mid);

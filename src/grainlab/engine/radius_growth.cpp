@@ -68,8 +68,8 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
         if (dr == 0.0) continue;
         changed = true;
         const double mass =
-            ParticleStore::sphere_mass(p.material_density[p.material[i]], grown);
-        const double inertia = ParticleStore::sphere_inertia(mass, grown);
+            ParticleStore::body_mass(p.material_density[p.material[i]], grown, p.discs);
+        const double inertia = ParticleStore::body_inertia(mass, grown, p.discs);
         kinetic += (mass - p.mass(i)) * norm2(p.velocity[i]) +
                    (inertia - p.inertia(i)) * norm2(p.angular_velocity[i]);
         strain += growth_force[i] * dr;

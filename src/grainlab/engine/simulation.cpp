@@ -27,6 +27,28 @@ double mean_diameter(const ParticleStore& p) {
     if (p.size() == 0) return 0.0;
     return 2.0 * std::accumulate(p.radius.begin(), p.radius.end(), 0.0) / p.size();
 }
+// 2D: everything in the x-y plane, where contact forces between discs and with walls whose
+// normals lie in it keep the motion; anything out of it would be a 3D motion of discs.
+void require_planar(const ParticleStore& p, const Vec3& gravity,
+                    const std::vector<boundary::PlaneWall>& walls) {
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.position[i].z != 0.0 || p.velocity[i].z != 0.0 || p.angular_velocity[i].x != 0.0 ||
+            p.angular_velocity[i].y != 0.0)
+            throw InputError(fmt::format(
+                "particle {}: a 2D sample lies in the x-y plane: z = 0, no velocity along z and "
+                "spin about z only; found z = {} m, v_z = {} m/s, spin ({}, {}) rad/s about x, y",
+                p.id[i], p.position[i].z, p.velocity[i].z, p.angular_velocity[i].x,
+                p.angular_velocity[i].y));
+    if (gravity.z != 0.0)
+        throw InputError(fmt::format("gravity of a 2D sample lies in the x-y plane, found "
+                                     "{} m/s2 along z", gravity.z));
+    for (const auto& w : walls)
+        if (w.normal.z != 0.0 || w.velocity.z != 0.0)
+            throw InputError(fmt::format("wall '{}': a wall of a 2D sample is a line in the x-y "
+                                         "plane: its normal and velocity without z",
+                                         w.name));
+}
+
 }  // namespace
 
 Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> materials,
@@ -44,6 +66,10 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
       search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_),
               settings.history_block_pairs) {
     settings_.skin = search_.skin();
+    if (settings_.dimension != 2 && settings_.dimension != 3)
+        throw InputError(fmt::format("dimension must be 2 or 3, found {}", settings_.dimension));
+    particles_.discs = settings_.dimension == 2;
+    if (particles_.discs) require_planar(particles_, settings_.gravity, walls);
     if (!(settings_.time_step > 0.0))
         throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));
     if (box_) {
@@ -92,6 +118,9 @@ void Simulation::redamp_present_forces() {
 
 void Simulation::set_gravity(const Vec3& gravity) {
     if (gravity == settings_.gravity) return;
+    if (particles_.discs && gravity.z != 0.0)
+        throw InputError(fmt::format("gravity of a 2D sample lies in the x-y plane, found "
+                                     "{} m/s2 along z", gravity.z));
     remove_body_damping(particles_, dissipative_);
     const Vec3 change = gravity - settings_.gravity;
     for (std::size_t i = 0; i < particles_.size(); ++i)

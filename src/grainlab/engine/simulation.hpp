@@ -53,6 +53,9 @@ struct SimulationSettings {
     // results; the default, the most a 16-bit slot indexes, the fewest pools. Tests lower it
     // to run many blocks on a small sample.
     std::uint32_t history_block_pairs = neighbor::PairChunks::max_block_pairs;
+    // 3, or 2: discs of unit thickness moving in the x-y plane (core/particles.hpp), which
+    // the engine keeps there exactly (forces, torques and motion stay in the plane).
+    int dimension = 3;
 };
 
 // Micro and macro quantities of an observed step.
@@ -107,9 +110,13 @@ public:
     const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
     // Mesh walls; contact_area holds each mesh's area in contact in the last step.
     const WallSet<boundary::MeshWall>& mesh_walls() const { return meshes_; }
+    // In 2D the sample is a unit thickness (1 m) along z: its volume is its area times 1 m.
     SampleGeometry geometry() const {
-        return sample_geometry(box_, planes_.walls, cylinders_.walls, meshes_.walls);
+        SampleGeometry g = sample_geometry(box_, planes_.walls, cylinders_.walls, meshes_.walls);
+        if (particles_.discs) g.extent[2] = 1.0;
+        return g;
     }
+    int dimension() const { return particles_.discs ? 2 : 3; }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
     // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,

@@ -22,8 +22,8 @@ namespace {
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
 // as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
-// stored masses, byte contact numbers; 7: the materials by name.
-constexpr char format_tag[] = "grainlab-state-7";
+// stored masses, byte contact numbers; 7: the materials by name; 8: the dimension.
+constexpr char format_tag[] = "grainlab-state-8";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -60,7 +60,7 @@ void transfer_names(Io& io, std::vector<std::string>& names) {
 // The header: the format, the layout, and what the restoring simulation must match.
 template <class Io>
 void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
-                     std::vector<std::string>& wall_names,
+                     std::uint32_t& dimension, std::vector<std::string>& wall_names,
                      std::vector<std::string>& material_names) {
     std::string tag = format_tag, layout = layout_signature();
     io(tag);
@@ -74,6 +74,7 @@ void transfer_header(Io& io, std::uint64_t& particles, std::uint32_t& law,
                 fmt::format("it was written by '{}', this is '{}'", layout, layout_signature()));
     io(particles);
     io(law);
+    io(dimension);
     transfer_names(io, wall_names);
     transfer_names(io, material_names);
 }
@@ -264,10 +265,14 @@ void Simulation::transfer_state(Io& io) {
     for (const auto& w : meshes_.walls) names.push_back("mesh " + w.name);
     const std::vector<std::string> own_names = names;
     std::vector<std::string> materials = names_of(materials_);
-    transfer_header(io, particles, law, names, materials);
+    auto dimension = static_cast<std::uint32_t>(this->dimension());
+    transfer_header(io, particles, law, dimension, names, materials);
     if constexpr (Io::reading) {
         if (law != static_cast<std::uint32_t>(law_))
             io.fail("it was saved with another contact law");
+        if (dimension != static_cast<std::uint32_t>(this->dimension()))
+            io.fail(fmt::format("it is of a {}D sample, the scenario's is {}D", dimension,
+                                this->dimension()));
         if (names != own_names)
             io.fail(fmt::format("its walls are [{}], the scenario's [{}]", fmt::join(names, ", "),
                                 fmt::join(own_names, ", ")));
@@ -401,9 +406,9 @@ ParticleStore Simulation::particles_of_state(std::istream& in, const std::string
     CheckedRecordInput content(in, source, "state");
     StateReader reader(content.stream(), source, content.size());
     std::uint64_t particles = 0;
-    std::uint32_t law = 0;
+    std::uint32_t law = 0, dimension = 3;
     std::vector<std::string> walls, saved;
-    transfer_header(reader, particles, law, walls, saved);
+    transfer_header(reader, particles, law, dimension, walls, saved);
     ParticleStore p;
     transfer_particles(reader, p);
     match_materials(reader, p, saved, names_of(materials));

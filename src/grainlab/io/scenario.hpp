@@ -38,6 +38,10 @@ struct SimulationSection {
     std::uint64_t seed = 1;
     double failure_overlap_ratio = 0.5;
     engine::DampingSettings damping;
+    // 3, or 2: discs of unit thickness in the x-y plane (core/particles.hpp); a 2D run has
+    // the linear law, CSV samples with z = 0, gravity and walls in the plane, and generic
+    // stages (the 2D protocols, gas and outputs are issue 21's next steps).
+    int dimension = 3;
 };
 
 // [box]: a region, periodic along the flagged axes. A face across a non-periodic axis is not

@@ -60,7 +60,7 @@ contact::MaterialIndex material_index(TableReader& t, std::string_view key,
 
 SimulationSection read_simulation(TableReader t) {
     t.accept_only({"law", "time_step", "time_step_safety", "force_time_step", "skin", "gravity",
-                   "seed", "failure_overlap_ratio", "tangential"});
+                   "seed", "failure_overlap_ratio", "tangential", "dimension"});
     SimulationSection s;
     const std::string law = t.string("law");
     if (law == "hertz_mindlin")
@@ -96,6 +96,16 @@ SimulationSection read_simulation(TableReader t) {
     s.seed = static_cast<std::uint64_t>(t.optional_integer("seed", 0).value_or(1));
     s.failure_overlap_ratio =
         t.quantity_or("failure_overlap_ratio", dim::none, 0.5, Bounds::open_closed(0, 1));
+    s.dimension = static_cast<int>(t.optional_integer("dimension", 2, 3).value_or(3));
+    if (s.dimension == 2) {
+        if (s.law != contact::LawKind::linear)
+            t.fail("law", "\"linear\" in 2D (the Hertz law is that of spheres; discs in the "
+                          "plane have the linear law)",
+                   fmt::format("\"{}\"", law));
+        if (s.gravity.z != 0.0)
+            t.fail("gravity", "a gravity in the x-y plane in 2D (its z component 0)",
+                   fmt::format("{} m/s2 along z", s.gravity.z));
+    }
     return s;
 }
 
@@ -360,6 +370,13 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                            "a box not periodic along both");
         }
     }
+    // 2D has the generic stages so far; its consolidation and protocols are to come.
+    for (const char* key : {"consolidate", "protocol"})
+        if (scenario.simulation.dimension == 2 && t.has(key))
+            t.fail(key,
+                   "a stage of wall motions, servos, gravity, damping, growth or removal in 2D "
+                   "(the 2D consolidation and laboratory protocols are not there yet)",
+                   describe_node(*t.node(key)));
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
         s.protocol = Protocol::consolidation;
@@ -386,6 +403,11 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         t.fail("grow", "a fixed growth factor in a stage that consolidates or runs a protocol (a "
                        "pressure or porosity target is a stage of its own)",
                s.consolidate ? "[stages.consolidate] too" : "a protocol too");
+    if (scenario.simulation.dimension == 2) {
+        if (s.gravity.z != 0.0)
+            t.fail("gravity", "a gravity in the x-y plane in 2D (its z component 0)",
+                   fmt::format("{} m/s2 along z", s.gravity.z));
+    }
     // An automatic cap follows a stress target (lab/automatic_speeds.hpp): a stage that only
     // drives the cell has none to follow.
     if (s.cell && s.cell->automatic_max_strain_rate && s.protocol == Protocol::generic) {
@@ -484,6 +506,11 @@ Scenario read_scenario(const std::filesystem::path& file,
     }
 
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
+    if (s.simulation.dimension == 2 && std::holds_alternative<GasSample>(s.sample))
+        throw InputError(fmt::format(
+            "{}: sample.gas: expected a CSV sample in 2D ([sample] csv, every z = 0; the 2D gas "
+            "is not there yet), found a gas",
+            s.locations.where("sample.gas")));
 
     long long interval = default_output_interval;
     std::optional<TableReader> out = root.optional_table("output");

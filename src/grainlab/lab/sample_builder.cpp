@@ -57,6 +57,12 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
         positions.push_back(r.position);
         radii.push_back(r.radius);
     }
+    if (s.simulation.dimension == 2)
+        for (const auto& r : records)
+            if (r.position.z != 0.0)
+                throw InputError(fmt::format(
+                    "{}:{}: a 2D sample lies in the x-y plane: expected z = 0, found z = {:.6g} m",
+                    csv, r.line, r.position.z));
     // A non-periodic face of the box holds nothing back: a centre beyond it is a mistake.
     if (s.box)
         for (const auto& r : records)
@@ -279,6 +285,7 @@ nlohmann::ordered_json sample_report(const io::Scenario& s, const ParticleStore&
 
 PreparedRun prepare_run(const io::Scenario& s) {
     ParticleStore particles = build_particles(s);
+    particles.discs = s.simulation.dimension == 2;  // the masses the time step is chosen for
     PreparedRun run;
     run.sample = sample_report(s, particles);
     run.time_step = choose_time_step(s, particles);
@@ -289,6 +296,7 @@ PreparedRun prepare_run(const io::Scenario& s) {
     settings.damping = s.simulation.damping;
     settings.failure_overlap_ratio = s.simulation.failure_overlap_ratio;
     settings.tangential_form = s.simulation.tangential;
+    settings.dimension = s.simulation.dimension;
     try {
         run.simulation = std::make_unique<engine::Simulation>(std::move(particles), s.materials,
                                                               s.simulation.law, settings,

@@ -15,7 +15,7 @@ GrainScale grain_scale(const ParticleStore& p) {
     for (const std::size_t i : p.id_order()) {
         diameters[i] = 2.0 * p.radius[i];
         const double r = p.radius[i];
-        const double volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+        const double volume = ParticleStore::body_mass(1.0, r, p.discs);  // of unit density
         mass += p.mass(i);
         mass_density += p.mass(i) * (p.mass(i) / volume);
     }

@@ -1,0 +1,187 @@
+// Issue 21, the 2D mode's first steps through the binary: 2,400 discs of unit thickness
+// ([simulation] dimension = 2) settle under gravity between a floor and two side walls, then a
+// lid comes down on them. The files are byte-identical with 1 and 2 threads; every disc stays
+// in the plane (z = 0 in the particle files); the sample's solid volume is its area over the
+// unit thickness; the balance error of the settling falls as the square of the step, as in
+// 3D; and 3D-only input is refused naming the key.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+constexpr double mm = 1e-3;
+
+const std::string scenario = R"(
+[simulation]
+dimension = 2
+law = "linear"
+gravity = [0, "-9.81 m/s2", 0]
+seed = 3
+[damping]
+local = 0.3
+[[materials]]
+name = "grain"
+density = "1000 kg/m3"      # over the unit thickness: 1000 kg/m2, paper 003's grains
+normal_stiffness = "1e5 N/m"
+shear_stiffness = "1e5 N/m"
+friction = 0.5
+[[materials]]
+name = "wall"
+density = "1000 kg/m3"
+normal_stiffness = "1e5 N/m"
+shear_stiffness = "1e5 N/m"
+friction = 0.0
+[[walls]]
+name = "floor"
+point = [0, 0, 0]
+normal = [0, 1, 0]
+material = "wall"
+[[walls]]
+name = "left"
+point = [0, 0, 0]
+normal = [1, 0, 0]
+material = "wall"
+[[walls]]
+name = "right"
+point = ["80 mm", 0, 0]
+normal = [-1, 0, 0]
+material = "wall"
+[[walls]]
+name = "lid"
+point = [0, "54 mm", 0]      # above the discs; 11.5 mm above them once settled
+normal = [0, -1, 0]
+material = "wall"
+[sample]
+csv = "discs.csv"
+[[stages]]
+name = "settle"
+steps = 4000
+output_interval = 500
+[[stages]]
+name = "press"
+steps = 6000
+output_interval = 500
+wall_velocity = { lid = [0, "-0.11 m/s", 0] }
+)";
+
+// 60 x 40 discs of radius 0.4 to 0.6 mm on a 1.3 mm grid above the floor, at rest.
+std::string disc_csv(double& area) {
+    std::mt19937_64 random(9);
+    std::uniform_real_distribution<double> radius(0.4 * mm, 0.6 * mm);
+    std::ostringstream csv;
+    csv << "x,y,z,r\n";
+    area = 0.0;
+    for (int row = 0; row < 40; ++row)
+        for (int column = 0; column < 60; ++column) {
+            const double r = radius(random);
+            area += std::numbers::pi * r * r;
+            csv << std::setprecision(17) << (1.0 + 1.3 * column) * mm << ',' << (1.0 + 1.3 * row) * mm << ",0," << r
+                << '\n';
+        }
+    return csv.str();
+}
+
+class TwoDimensions : public grainlab::testing::ScratchDirTest {
+  protected:
+    int run(const std::string& file, const std::string& out, int threads) {
+        const std::string command = "cd \"" + dir_.string() + "\" && \"" GRAINLAB_BINARY
+                                    "\" run " + file + " --no-report -o " + out + " --threads " +
+                                    std::to_string(threads) + " 2>" + out + ".log";
+        const int raw = std::system(command.c_str());
+        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    }
+};
+
+TEST_F(TwoDimensions, DiscsSettleAndArePressedInThePlaneAlikeOnAnyThreadCount) {
+    double area = 0.0;
+    write("discs.csv", disc_csv(area));
+    write("discs.toml", scenario);
+    ASSERT_EQ(run("discs.toml", "one", 1), 0) << slurp(dir_ / "one.log");
+    ASSERT_EQ(run("discs.toml", "two", 2), 0) << slurp(dir_ / "two.log");
+    for (const auto& e : fs::directory_iterator(dir_ / "one")) {
+        const std::string name = e.path().filename();
+        SCOPED_TRACE(name);
+        EXPECT_TRUE(slurp(dir_ / "one" / name) == slurp(dir_ / "two" / name));
+    }
+    const json summary = json::parse(slurp(dir_ / "one" / "summary.json"));
+    EXPECT_NEAR(summary.at("sample").at("solid_volume").get<double>(), area * 1.0, 1e-12 * area);
+    // The discs fall onto each other, a collision-dominated settling whose balance error is
+    // the integrator's second-order truncation (3e-3 of the gravity work at the default step,
+    // as a violent release in 3D: docs/theory/energy-ledger.md): halving the step quarters it,
+    // which nothing booked to first order only would do.
+    const auto settle_error = [](const json& s) {
+        return s.at("stages").at(0).at("results").at("energy").at("energy_error_rel").get<double>();
+    };
+    ASSERT_EQ(run("discs.toml --set simulation.time_step_safety=0.1 --set stages[0].steps=8000 "
+                  "--set stages[1].steps=10",
+                  "half", 1),
+              0)
+        << slurp(dir_ / "half.log");
+    const json half = json::parse(slurp(dir_ / "half" / "summary.json"));
+    EXPECT_NEAR(settle_error(summary) / settle_error(half), 4.0, 1.0);
+    // In the plane: every z, v_z and spin about x and y of the saved particles is 0
+    // (columns x,y,z,r,vx,vy,vz,wx,wy,wz,material).
+    std::istringstream particles(slurp(dir_ / "one" / "sample-press.csv"));
+    std::string line;
+    std::getline(particles, line);
+    ASSERT_EQ(line.rfind("x,y,z,r,vx,vy,vz,wx,wy,wz,", 0), 0u) << line;
+    std::size_t count = 0;
+    for (; std::getline(particles, line); ++count) {
+        std::vector<std::string> cell;
+        std::istringstream row(line);
+        for (std::string c; std::getline(row, c, ',');) cell.push_back(c);
+        ASSERT_EQ(cell.size(), 11u);
+        for (int k : {2, 6, 7, 8}) ASSERT_EQ(cell[k], "0") << line;
+    }
+    EXPECT_EQ(count, 2400u);
+    // The lid came down onto the settled discs: the press did work on them.
+    EXPECT_GT(summary.at("stages").at(1).at("results").at("energy").at("ledger").at("W_boundary").get<double>(), 0.0);
+}
+
+TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
+    double area = 0.0;
+    write("discs.csv", disc_csv(area));
+    struct Case {
+        std::string from, to, expected;
+    };
+    const std::vector<Case> cases{
+        {"law = \"linear\"", "law = \"hertz_mindlin\"",
+         "simulation.law: expected \"linear\" in 2D"},
+        {"gravity = [0, \"-9.81 m/s2\", 0]", "gravity = [0, 0, \"-9.81 m/s2\"]",
+         "simulation.gravity: expected a gravity in the x-y plane in 2D"},
+        {"csv = \"discs.csv\"", "csv = \"tilted.csv\"", "tilted.csv:2: a 2D sample lies in the x-y plane: expected z = 0"},
+        {"normal = [1, 0, 0]", "normal = [1, 0, 1]", "wall 'left': a wall of a 2D sample is a line in the x-y plane"},
+        {"wall_velocity = { lid = [0, \"-0.11 m/s\", 0] }", "[stages.consolidate]\npressure = \"10 kPa\"",
+         "stages[1].consolidate: expected a stage of wall motions"},
+    };
+    write("tilted.csv", "x,y,z,r\n0.001,0.001,0.0005,0.0005\n");
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        SCOPED_TRACE(cases[k].expected);
+        std::string text = scenario;
+        const auto at = text.find(cases[k].from);
+        ASSERT_NE(at, std::string::npos);
+        text.replace(at, cases[k].from.size(), cases[k].to);
+        const std::string name = "bad" + std::to_string(k);
+        write(name + ".toml", text);
+        EXPECT_EQ(run(name + ".toml", name, 1), 2);
+        EXPECT_NE(slurp(dir_ / (name + ".log")).find(cases[k].expected), std::string::npos)
+            << slurp(dir_ / (name + ".log"));
+    }
+}
+
+}  // namespace
