@@ -127,9 +127,7 @@ CalibrationFile read_calibration(const std::filesystem::path& file) {
     io::TableReader c = root.table("calibration");
     c.accept_only({"scenario", "algorithm", "initial_design", "seed", "max_evaluations",
                    "time_budget", "tolerance", "threads"});
-    cf.scenario = file.parent_path() / c.string("scenario");
-    if (const auto why = io::why_not_a_file(cf.scenario))
-        c.fail("scenario", "an existing scenario file (relative to the calibration file)", *why);
+    cf.scenario = read_scenario_path(c, file, "calibration");
     cf.algorithm = c.optional_string("algorithm").value_or("bobyqa");
     if (cf.algorithm != "bobyqa" && cf.algorithm != "cobyla" && cf.algorithm != "neldermead")
         c.fail("algorithm", "\"bobyqa\", \"cobyla\" or \"neldermead\"",

@@ -117,9 +117,7 @@ CampaignFile read_campaign(const std::filesystem::path& file) {
     cf.file = file;
     io::TableReader c = root.table("campaign");
     c.accept_only({"scenario", "design", "array", "rows", "samples", "seed", "threads"});
-    cf.scenario = file.parent_path() / c.string("scenario");
-    if (const auto why = io::why_not_a_file(cf.scenario))
-        c.fail("scenario", "an existing scenario file (relative to the campaign file)", *why);
+    cf.scenario = read_scenario_path(c, file, "campaign");
     cf.design.kind = design_kind(c);
     cf.threads = static_cast<int>(c.optional_integer("threads", 1, 1024).value_or(1));
     if (cf.design.kind == DesignKind::taguchi) {

@@ -60,4 +60,12 @@ std::string value_text(double value, const std::string& unit) {
     return unit.empty() ? fmt::format("{}", value) : fmt::format("\"{} {}\"", value, unit);
 }
 
+std::filesystem::path read_scenario_path(io::TableReader& t, const std::filesystem::path& file,
+                                         const std::string& what) {
+    const std::filesystem::path scenario = file.parent_path() / t.string("scenario");
+    if (const auto why = io::why_not_a_file(scenario))
+        t.fail("scenario", "an existing scenario file (relative to the " + what + " file)", *why);
+    return scenario;
+}
+
 }  // namespace grainlab::campaign

@@ -14,6 +14,11 @@ namespace grainlab::campaign {
 // Throws InputError naming the file (not a file, malformed TOML with its line and column).
 toml::table read_toml_file(const std::filesystem::path& file, const std::string& what);
 
+// The table's "scenario": the base scenario, relative to `file` (the campaign or calibration
+// file, `what` names it); InputError unless it is an existing file.
+std::filesystem::path read_scenario_path(io::TableReader& t, const std::filesystem::path& file,
+                                         const std::string& what);
+
 struct ValueRange {
     double low = 0.0, high = 0.0;  // SI
     std::string unit;              // SI unit, empty for bare numbers
