@@ -28,6 +28,37 @@
 #include "grainlab/lab/commands.hpp"
 #include "grainlab/report/report_command.hpp"
 
+namespace {
+
+// What `campaign` and `calibrate` share: FILE, -o DIR (required unless --plan), --jobs N,
+// --resume and --plan.
+struct RunnerTargets {
+    std::string& file;
+    std::string& outdir;
+    std::optional<int>& jobs;
+    bool& resume;
+    bool& plan;
+};
+struct RunnerHelp {
+    const char *file_name, *file, *outdir, *jobs, *resume, *plan;
+};
+
+CLI::App* add_runner_command(CLI::App& app, const char* name, const char* description,
+                             RunnerTargets to, RunnerHelp help) {
+    CLI::App* command = app.add_subcommand(name, description);
+    command->add_option(help.file_name, to.file, help.file)->required();
+    command->add_option("-o,--output", to.outdir, help.outdir);
+    command->add_option("--jobs", to.jobs, help.jobs)->check(CLI::Range(1, 1024));
+    command->add_flag("--resume", to.resume, help.resume);
+    command->add_flag("--plan", to.plan, help.plan);
+    command->callback([&outdir = to.outdir, &plan = to.plan] {
+        if (!plan && outdir.empty()) throw CLI::RequiredError("-o DIR (or --plan)");
+    });
+    return command;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     grainlab::engine::run_with_grainlab_wait_policy(argv);
     CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
@@ -77,43 +108,30 @@ int main(int argc, char** argv) {
 
     grainlab::campaign::CampaignOptions campaign_options;
     std::string campaign_file, campaign_outdir;
-    CLI::App* campaign = app.add_subcommand(
-        "campaign", "run the variants of a designed campaign (docs/campaigns.md)");
-    campaign->add_option("campaign", campaign_file, "campaign file (TOML)")->required();
-    campaign->add_option("-o,--output", campaign_outdir, "campaign folder");
-    campaign->add_option("--jobs", campaign_options.jobs, "runs at a time (default: cores / threads)")
-        ->check(CLI::Range(1, 1024));
-    campaign->add_flag("--resume", campaign_options.resume,
-                       "keep the complete variants, resume or rerun the others");
-    campaign->add_flag("--plan", campaign_options.plan,
-                       "print the design and check every variant, without running");
+    CLI::App* campaign = add_runner_command(
+        app, "campaign", "run the variants of a designed campaign (docs/campaigns.md)",
+        {campaign_file, campaign_outdir, campaign_options.jobs, campaign_options.resume,
+         campaign_options.plan},
+        {"campaign", "campaign file (TOML)", "campaign folder", "runs at a time (default: cores / threads)",
+         "keep the complete variants, resume or rerun the others",
+         "print the design and check every variant, without running"});
     campaign->add_option("--set", set_texts,
                          "KEY=VALUE: set a value of the base scenario in every variant");
     bool campaign_no_report = false;
     campaign->add_flag("--no-report", campaign_no_report,
                        "do not write the campaign's report.html and figures");
-    campaign->callback([&] {
-        if (!campaign_options.plan && campaign_outdir.empty())
-            throw CLI::RequiredError("-o DIR (or --plan)");
-    });
 
     grainlab::campaign::CalibrateOptions calibrate_options;
     std::string calibrate_file, calibrate_outdir;
-    CLI::App* calibrate = app.add_subcommand(
-        "calibrate", "fit scenario parameters to target results or curves (docs/campaigns.md)");
-    calibrate->add_option("calibration", calibrate_file, "calibration file (TOML)")->required();
-    calibrate->add_option("-o,--output", calibrate_outdir, "calibration folder");
-    calibrate->add_flag("--plan", calibrate_options.plan,
-                        "check the base scenario at each initial point, without running");
-    calibrate->callback([&] {
-        if (!calibrate_options.plan && calibrate_outdir.empty())
-            throw CLI::RequiredError("-o DIR (or --plan)");
-    });
-    calibrate->add_option("--jobs", calibrate_options.jobs,
-                          "runs at a time of the initial design (default: cores / threads)")
-        ->check(CLI::Range(1, 1024));
-    calibrate->add_flag("--resume", calibrate_options.resume,
-                        "reuse the evaluations that completed, go on from there");
+    CLI::App* calibrate = add_runner_command(
+        app, "calibrate",
+        "fit scenario parameters to target results or curves (docs/campaigns.md)",
+        {calibrate_file, calibrate_outdir, calibrate_options.jobs, calibrate_options.resume,
+         calibrate_options.plan},
+        {"calibration", "calibration file (TOML)", "calibration folder",
+         "runs at a time of the initial design (default: cores / threads)",
+         "reuse the evaluations that completed, go on from there",
+         "check the base scenario at each initial point, without running"});
 
     try {
         app.parse(argc, argv);
