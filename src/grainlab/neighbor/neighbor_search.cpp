@@ -319,8 +319,13 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
 void NeighborSearch::build_chunks(PairContacts& pairs) const {
     pairs.chunks.first_body.clear();
     if (pairs.size() == 0) return;
-    const std::size_t layers = static_cast<std::size_t>(cells_[2]);
-    const std::size_t cells_per_layer = static_cast<std::size_t>(cells_[0]) * cells_[1];
+    // Layers across z (cells are numbered x fastest, z slowest), or across y when the grid is
+    // one layer thick in z (a 2D sample, or a flat one), whose rows of cells are then the
+    // contiguous runs.
+    const bool flat = cells_[2] == 1;
+    const std::size_t layers = static_cast<std::size_t>(flat ? cells_[1] : cells_[2]);
+    const std::size_t cells_per_layer =
+        static_cast<std::size_t>(cells_[0]) * (flat ? 1 : static_cast<std::size_t>(cells_[1]));
     // Slabs as thin as the widest search allows. Fewer than 12 (a small sample, where two
     // threads gain little): one chunk, run serially, every sum in list order. Otherwise one
     // chunk per slab when some 3 <= colours <= 8 divides their number into an
