@@ -89,7 +89,7 @@ install(TARGETS grainlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS share/grainlab/report.py DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 install(FILES share/grainlab/report_runs.py share/grainlab/report_critical_state.py
               share/grainlab/report_roses.py share/grainlab/report_tables.py
-              share/grainlab/report_campaign.py
+              share/grainlab/report_campaign.py share/grainlab/report_calibration.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/grainlab)
 
 enable_testing()

@@ -12,7 +12,8 @@
 //                                          for run, in every variant)
 //                                          (--jobs N, --resume, --plan; exit 0, 4 when some
 //                                          variants failed, 2 bad campaign file)
-//   grainlab calibrate FILE.toml -o DIR    fit parameters to targets (--jobs N, --resume)
+//   grainlab calibrate FILE.toml -o DIR    fit parameters to targets (--jobs N, --resume;
+//                                          report.html unless --no-report)
 //   grainlab --version
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -132,6 +133,9 @@ int main(int argc, char** argv) {
          "runs at a time of the initial design (default: cores / threads)",
          "reuse the evaluations that completed, go on from there",
          "check the base scenario at each initial point, without running"});
+    bool calibrate_no_report = false;
+    calibrate->add_flag("--no-report", calibrate_no_report,
+                        "do not write the calibration's report.html and figures");
 
     try {
         app.parse(argc, argv);
@@ -170,7 +174,10 @@ int main(int argc, char** argv) {
     if (*calibrate) {
         calibrate_options.file = calibrate_file;
         calibrate_options.outdir = calibrate_outdir;
-        return grainlab::campaign::calibrate_command(calibrate_options, std::cerr);
+        const int status = grainlab::campaign::calibrate_command(calibrate_options, std::cerr);
+        if (status == 0 && !calibrate_options.plan && !calibrate_no_report)
+            grainlab::report::report_after_run(calibrate_outdir, std::cerr);
+        return status;
     }
     if (*report) {
         const std::vector<std::filesystem::path> folders(report_folders.begin(),

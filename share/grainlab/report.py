@@ -5,7 +5,9 @@
 
 A campaign folder (grainlab campaign -o DIR, with its campaign.json) gets the campaign's
 report instead: its variants, and the main effects, S/N ratios and ANOVA shares of each
-analysed response (report_campaign.py).
+analysed response (report_campaign.py); a calibration folder (grainlab calibrate -o DIR, with
+its calibration.json) the fitted parameters, the search and the targets reached
+(report_calibration.py).
 
 OUTDIR (FOLDER when there is one folder and no -o) receives report.html, the figures as
 report/<stage>-<figure>.png and report/manifest.json (per figure: its file, stage, size in bytes,
@@ -53,6 +55,7 @@ from report_roses import figure_rose, rose_files  # noqa: E402
 from report_runs import BadInput, Series, read_run, run_labels  # noqa: E402
 from report_tables import stage_table, table_html  # noqa: E402
 from report_campaign import CampaignInput, is_campaign, write_campaign_report  # noqa: E402
+from report_calibration import is_calibration, write_calibration_report  # noqa: E402
 
 
 def import_pyplot():
@@ -628,12 +631,13 @@ def raise_terminated(number, frame):
     raise KeyboardInterrupt(EXIT_TERMINATED)
 
 
-def campaign_main(folder):
-    """The report of a campaign folder (share/grainlab/report_campaign.py)."""
+def folder_main(folder, write_folder_report):
+    """The report of a campaign or calibration folder (report_campaign.py,
+    report_calibration.py)."""
     signal.signal(signal.SIGTERM, raise_terminated)
     try:
         import_pyplot()
-        figures = write_campaign_report(folder, plt, save, figure_html, write_atomically, STYLE)
+        figures = write_folder_report(folder, plt, save, figure_html, write_atomically, STYLE)
     except CampaignInput as e:
         print(f"grainlab report: error: {e}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -657,7 +661,9 @@ def main(argv):
               file=sys.stderr)
         return EXIT_BAD_INPUT
     if len(args.folders) == 1 and is_campaign(args.folders[0]) and args.output is None:
-        return campaign_main(args.folders[0])
+        return folder_main(args.folders[0], write_campaign_report)
+    if len(args.folders) == 1 and is_calibration(args.folders[0]) and args.output is None:
+        return folder_main(args.folders[0], write_calibration_report)
     try:
         runs = [read_run(f, label) for f, label in zip(args.folders, run_labels(args.folders))]
     except BadInput as e:

@@ -276,6 +276,29 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& log) {
         const auto best_overrides = calibration.overrides(winner.values);
         json overrides = json::array();
         for (const auto& o : best_overrides) overrides.push_back(o.text());
+        // What was fitted to what, for the report (share/grainlab/report_calibration.py):
+        // the parameters' ranges and the targets, a curve's laboratory points included.
+        json parameter_specs = json::array();
+        for (const Parameter& p : cf.parameters)
+            parameter_specs.push_back({{"name", p.name},
+                                       {"key", p.key},
+                                       {"low", p.low},
+                                       {"high", p.high},
+                                       {"unit", p.unit},
+                                       {"scale", p.log_scale ? "log" : "linear"}});
+        json target_specs = json::array();
+        for (const Target& t : cf.targets) {
+            json spec = {{"name", t.name}, {"weight", t.weight}};
+            if (t.is_curve()) {
+                json points = json::array();
+                for (std::size_t k = 0; k < t.curve_x.size(); ++k)
+                    points.push_back({t.curve_x[k], t.curve_y[k]});
+                spec.update({{"stage", t.stage}, {"x", t.x}, {"y", t.y}, {"points", points}});
+            } else {
+                spec.update({{"result", t.result}, {"value", t.value}});
+            }
+            target_specs.push_back(spec);
+        }
         json summary = {{"calibration_file", cf.file.string()},
                         {"scenario", cf.scenario.string()},
                         {"algorithm", cf.algorithm},
@@ -285,7 +308,9 @@ int calibrate_command(const CalibrateOptions& options, std::ostream& log) {
                         {"best_evaluation", fmt::format("{:03}", best_point + 1)},
                         {"best_parameters", parameters},
                         {"best_overrides", overrides},
-                        {"stopped_because", stop}};
+                        {"stopped_because", stop},
+                        {"parameters", parameter_specs},
+                        {"targets", target_specs}};
         io::write_file_atomically(options.outdir / "calibration.json", summary.dump(2) + "\n");
         if (!winner.result.complete) {
             fmt::print(log, "calibrate: no evaluation completed ({}); see {}\n", stop,
