@@ -10,7 +10,7 @@ import html
 import json
 import math
 
-from report_campaign import CampaignInput, number
+from report_campaign import CampaignInput, fresh_figure_dir, number, write_pages
 
 
 def is_calibration(folder):
@@ -146,10 +146,7 @@ def best_html(calibration, history):
 def write_calibration_report(folder, plt, save, figure_html, write_atomically, style):
     """Writes folder/report.html and folder/report/*.png; returns the figures."""
     calibration, history = read_calibration(folder)
-    figure_dir = folder / "report"
-    figure_dir.mkdir(parents=True, exist_ok=True)
-    for old in figure_dir.glob("*.png"):
-        old.unlink()
+    figure_dir = fresh_figure_dir(folder)
     figures = [save(figure_search(plt, history), figure_dir / "objective.png", "",
                     "The objective of each evaluation, and the best so far"),
                save(figure_parameters(plt, history, calibration["parameters"],
@@ -182,9 +179,5 @@ def write_calibration_report(folder, plt, save, figure_html, write_atomically, s
             f"{html.escape(calibration['stopped_because'])}.</p>"
             + best_html(calibration, history) + "".join(figure_html(f) for f in figures)
             + "</body></html>\n")
-    manifest = {"partial": False,
-                "figures": [{"file": f.file, "stage": f.stage, "colours": f.colours,
-                             "curves": f.curves, "bytes": len(f.png)} for f in figures]}
-    write_atomically(figure_dir / "manifest.json", json.dumps(manifest, indent=2) + "\n")
-    write_atomically(folder / "report.html", page)
+    write_pages(folder, figures, page, False, write_atomically)
     return figures

@@ -96,13 +96,28 @@ def variants_html(campaign):
     return "<table>" + "".join(f"<tr>{c}</tr>" for c in cells) + "</table>"
 
 
-def write_campaign_report(folder, plt, save, figure_html, write_atomically, style):
-    """Writes folder/report.html and folder/report/*.png; returns the figures."""
-    campaign, effects = read_campaign(folder)
+def fresh_figure_dir(folder):
+    """folder/report, emptied of an earlier report's figures."""
     figure_dir = folder / "report"
     figure_dir.mkdir(parents=True, exist_ok=True)
     for old in figure_dir.glob("*.png"):
         old.unlink()
+    return figure_dir
+
+
+def write_pages(folder, figures, page, partial, write_atomically):
+    """The manifest of the figures, then report.html (last: under its name means complete)."""
+    manifest = {"partial": partial,
+                "figures": [{"file": f.file, "stage": f.stage, "colours": f.colours,
+                             "curves": f.curves, "bytes": len(f.png)} for f in figures]}
+    write_atomically(folder / "report" / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+    write_atomically(folder / "report.html", page)
+
+
+def write_campaign_report(folder, plt, save, figure_html, write_atomically, style):
+    """Writes folder/report.html and folder/report/*.png; returns the figures."""
+    campaign, effects = read_campaign(folder)
+    figure_dir = fresh_figure_dir(folder)
     figures, sections = [], []
     for k, (response, rows) in enumerate(effects.items()):
         if not any(r["factor"] != "error" and r["runs"] != "0" for r in rows):
@@ -138,9 +153,5 @@ def write_campaign_report(folder, plt, save, figure_html, write_atomically, styl
             f"over {html.escape(campaign['scenario'])}, grainlab "
             f"{html.escape(campaign['grainlab_version'])}: {html.escape(summary)}.</p>"
             + variants_html(campaign) + "".join(sections) + "</body></html>\n")
-    manifest = {"partial": set(counts) != {"complete"},
-                "figures": [{"file": f.file, "stage": f.stage, "colours": f.colours,
-                             "curves": f.curves, "bytes": len(f.png)} for f in figures]}
-    write_atomically(figure_dir / "manifest.json", json.dumps(manifest, indent=2) + "\n")
-    write_atomically(folder / "report.html", page)
+    write_pages(folder, figures, page, set(counts) != {"complete"}, write_atomically)
     return figures

@@ -88,24 +88,17 @@ TEST_F(Calibrate, ACurveTargetIsDrawnAgainstTheFittedRuns) {
     const double mass = 2670.0 * 4.0 / 3.0 * M_PI * std::pow(0.5e-3, 3);
     const double energy = 0.5 * mass * 1.5 * 1.5;
     write("lab.csv", "time,E_kin_t\n0," + shortest(energy) + "\n5e-6," + shortest(energy) + "\n");
-    write("c.toml", R"(
-[calibration]
-scenario = "base.toml"
-initial_design = 3
-max_evaluations = 8
-
-[[parameters]]
-name = "speed"
-key = "sample.gas.speed"
-range = ["0.5 m/s", "3 m/s"]
-
-[[targets]]
+    // The calibration above with its result target replaced by the curve.
+    std::string curve = calibration(energy);
+    curve = curve.substr(0, curve.find("[[targets]]")) + R"([[targets]]
 curve = "lab.csv"
 stage = "fly"
 x = "time"
 y = "E_kin_t"
 range = [0, 1e-5]
-)");
+)";
+    curve.replace(curve.find("max_evaluations = 20"), 20, "max_evaluations = 8");
+    write("c.toml", curve);
     ASSERT_EQ(run_grainlab(dir_, "calibrate c.toml -o out", "log"), 0) << slurp(dir_ / "log");
     const auto calibration = nlohmann::json::parse(slurp(dir_ / "out/calibration.json"));
     ASSERT_EQ(calibration.at("targets").at(0).at("points").size(), 2u);
@@ -114,8 +107,8 @@ range = [0, 1e-5]
     EXPECT_EQ(target.at("file"), "target-1.png");
     EXPECT_EQ(target.at("stage"), "fly");
     // The laboratory points and the best run, and the initial design's best when the search
-    // improved on it (evaluations 001 to 003 are the initial design).
-    const bool improved = calibration.at("best_evaluation").get<std::string>() > "003";
+    // improved on it (evaluations 001 to 004 are the initial design).
+    const bool improved = calibration.at("best_evaluation").get<std::string>() > "004";
     EXPECT_EQ(target.at("curves"), improved ? 3 : 2) << manifest.dump(2);
 }
 
