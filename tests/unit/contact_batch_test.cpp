@@ -87,7 +87,7 @@ void expect_lanes_match_pairs(const std::vector<contact::Material>& materials, s
         batch.radius_j[l] = rj;
     }
     batch.count = count;
-    batch.template evaluate<Affine, true>(time_step);
+    batch.template evaluate<Affine, true, false>(time_step);
 
     int sliding = 0, sticking = 0;
     for (std::size_t l = 0; l < count; ++l) {

@@ -80,7 +80,9 @@ struct ContactBatch {
     // Runs the law over every lane. With `Affine` the relative velocity the law sees is less
     // the affine velocity (the kicks' contact-point velocity, with which the dashpots' power
     // is booked, keeps it); with `Dashpots` the dashpot force, moments and power are kept.
-    template <bool Affine, bool Dashpots>
+    // `Discs` (2D, core/particles.hpp) is a template argument, not the member `discs` read in
+    // the loop: a run-time choice of the mass formula there keeps the loop scalar.
+    template <bool Affine, bool Dashpots, bool Discs>
     void evaluate(double time_step) {
         const typename Law::PairParams law = *params;
         // The lanes are independent (no lane reads what another writes): vectorise without
@@ -103,8 +105,8 @@ struct ContactBatch {
                                   cross(lane(spin_i, l) * arm_i + lane(spin_j, l) * arm_j, n);
             Vec3 v_rel = v_points;
             if constexpr (Affine) v_rel -= lane(affine_velocity, l);
-            const double mi = ParticleStore::body_mass(density_i, ri, discs);
-            const double mj = ParticleStore::body_mass(density_j, rj, discs);
+            const double mi = ParticleStore::body_mass(density_i, ri, Discs);
+            const double mj = ParticleStore::body_mass(density_j, rj, Discs);
             const double rs = ri * rj / reach;
             const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
             contact::ContactHistory h{lane(spring, l), spring_energy[l]};

@@ -91,6 +91,15 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
     }
 }
 
+// The law over a batch, with or without its dashpot parts, for spheres or discs.
+template <bool Affine, bool Discs, class Batch>
+void evaluate_batch(Batch& batch, bool dashpots, double time_step) {
+    if (dashpots)
+        batch.template evaluate<Affine, true, Discs>(time_step);
+    else
+        batch.template evaluate<Affine, false, Discs>(time_step);
+}
+
 // The pairs of chunk `chunk` in list order (row by row of its bodies, block by block of its
 // history pools), booked into `tally`. Touching pairs are gathered into batches and the law
 // runs over a batch at once (contact_batch.hpp); a batch is booked before anything else
@@ -111,10 +120,10 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
     const auto book_batch = [&] {
         if (batch.count == 0) return;
-        if (dashpots)
-            batch.template evaluate<Options.affine, true>(time_step);
+        if (batch.discs)
+            evaluate_batch<Options.affine, true>(batch, dashpots != nullptr, time_step);
         else
-            batch.template evaluate<Options.affine, false>(time_step);
+            evaluate_batch<Options.affine, false>(batch, dashpots != nullptr, time_step);
         book_contact_batch<Options>(batch, p, tally, friction_total, dashpots, contact_count,
                                     growth_force);
         batch.count = 0;
