@@ -48,5 +48,22 @@ TEST(StressInvariants, DeviatorIsInvariantUnderRotation) {
     EXPECT_NEAR(mean_stress(rotated), 5e5 / 3.0, 1e-9);
 }
 
+// 2D (docs/theory/two-dimensions.md): principal stresses s1 = 300 kPa and s2 = 100 kPa in the
+// plane, rotated by 30 degrees about z: p = 200 kPa, q = s1 - s2 = 200 kPa, eta = 1 and
+// sin(phi) = eta / 2 = (s1 - s2)/(s1 + s2); the zero szz of a layer is not part of them.
+TEST(StressInvariants, InThePlaneTheyAreThoseOfMohrsCircle) {
+    const double c = std::cos(std::numbers::pi / 6), s = std::sin(std::numbers::pi / 6);
+    const double sxx = 3e5 * c * c + 1e5 * s * s, syy = 3e5 * s * s + 1e5 * c * c;
+    const double sxy = (3e5 - 1e5) * c * s;
+    const StressTensor plane{sxx, sxy, 0, sxy, syy, 0, 0, 0, 0};
+    EXPECT_NEAR(mean_stress(plane, true), 2e5, 1e-9);
+    EXPECT_NEAR(deviator_stress(plane, true), 2e5, 1e-9);
+    EXPECT_NEAR(stress_ratio(plane, true), 1.0, 1e-15);
+    EXPECT_NEAR(stress_ratio(plane, true) / 2, (3e5 - 1e5) / (3e5 + 1e5), 1e-15);
+    // Not planar: the 3D invariants of the same tensor, szz = 0 included.
+    EXPECT_DOUBLE_EQ(mean_stress(plane, false), mean_stress(plane));
+    EXPECT_DOUBLE_EQ(deviator_stress(plane, false), deviator_stress(plane));
+}
+
 }  // namespace
 }  // namespace grainlab::analysis

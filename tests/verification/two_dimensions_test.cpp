@@ -2,8 +2,8 @@
 // ([simulation] dimension = 2) settle under gravity between a floor and two side walls, then a
 // lid comes down on them. The files are byte-identical with 1 and 2 threads; every disc stays
 // in the plane (z = 0 in the particle files); the sample's solid volume is its area over the
-// unit thickness; the balance error of the settling falls as the square of the step, as in
-// 3D; and 3D-only input is refused naming the key.
+// unit thickness; the series' p and q are the plane's; the balance error of the settling falls
+// as the square of the step, as in 3D; and 3D-only input is refused naming the key.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/scratch_dir.hpp"
+#include "support/series_csv.hpp"
 
 namespace {
 
@@ -149,6 +150,14 @@ TEST_F(TwoDimensions, DiscsSettleAndArePressedInThePlaneAlikeOnAnyThreadCount) {
         for (int k : {2, 6, 7, 8}) ASSERT_EQ(cell[k], "0") << line;
     }
     EXPECT_EQ(count, 2400u);
+    // The series' p and q are the plane's: (sxx + syy)/2 and s1 - s2 (two-dimensions.md).
+    const grainlab::testing::SeriesCsv press(dir_ / "one" / "press.csv");
+    const double sxx = press.back("sxx"), syy = press.back("syy"), sxy = press.back("sxy");
+    ASSERT_GT(sxx + syy, 0.0);
+    EXPECT_NEAR(press.back("p"), 0.5 * (sxx + syy), 1e-12 * (sxx + syy));
+    EXPECT_NEAR(press.back("q"), std::hypot(sxx - syy, 2 * sxy), 1e-9 * (sxx + syy));
+    EXPECT_EQ(press.back("szz"), 0.0);
+    EXPECT_NEAR(summary.at("stages").at(1).at("p").get<double>(), press.back("p"), 1e-9 * press.back("p"));
     // The lid came down onto the settled discs: the press did work on them.
     EXPECT_GT(summary.at("stages").at(1).at("results").at("energy").at("ledger").at("W_boundary").get<double>(), 0.0);
 }

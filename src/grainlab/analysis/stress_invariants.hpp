@@ -32,4 +32,20 @@ inline double stress_ratio(const StressTensor& s) {
     return p > 0.0 ? deviator_stress(s) / p : 0.0;
 }
 
+// In 2D (docs/theory/two-dimensions.md) the invariants of the in-plane tensor: p' = (sx + sy)/2
+// and q = s1 - s2 = sqrt((sx - sy)^2 + 4 txy^2), the stresses of Mohr's circle (paper 003), so
+// that sin(phi) = (s1 - s2) / (s1 + s2) = eta / 2. `planar` picks them over eqs 10-11.
+inline double mean_stress(const StressTensor& s, bool planar) {
+    return planar ? 0.5 * (s[0] + s[4]) : mean_stress(s);
+}
+inline double deviator_stress(const StressTensor& s, bool planar) {
+    if (!planar) return deviator_stress(s);
+    const double d = s[0] - s[4], t = shear(s, 0, 1);
+    return std::sqrt(d * d + 4.0 * t * t);
+}
+inline double stress_ratio(const StressTensor& s, bool planar) {
+    const double p = mean_stress(s, planar);
+    return p > 0.0 ? deviator_stress(s, planar) / p : 0.0;
+}
+
 }  // namespace grainlab::analysis

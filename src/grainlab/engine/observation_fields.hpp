@@ -1,8 +1,8 @@
 #pragma once
 // Every field of an Observation, member by member, for the files that keep one: saved states
 // (engine/simulation_state.cpp) and the rows of an interrupted test (lab/stage_progress.cpp).
-// The struct has padding after has_stress, so it is never written whole; a new field must be
-// listed here, which the size check below recalls.
+// The struct has padding after its flags, so it is never written whole; a new field must be
+// listed here, which the size check below recalls (a flag can take padding and escape it).
 #include "grainlab/engine/simulation.hpp"
 
 namespace grainlab::engine {
@@ -19,6 +19,7 @@ void visit_observation_fields(Io& io, O& o) {
     io(o.unbalanced_force_ratio);
     io(o.kinetic_energy_mechanical);
     io(o.has_stress);
+    io(o.planar);
     io(o.volume);
     io(o.stress);
     io(o.void_ratio);

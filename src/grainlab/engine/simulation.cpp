@@ -538,6 +538,7 @@ void Simulation::finish_observation() {
         for (int a = 0; a < 3; ++a)  // natural strain from the boundaries' extent
             if (g.extent[a] && initial_geometry_.extent[a])
                 o.strain.normal[a] = std::log(*initial_geometry_.extent[a] / *g.extent[a]);
+    o.planar = particles_.discs;
     if (const auto volume = g.volume()) {
         o.has_stress = true;
         o.volume = *volume;

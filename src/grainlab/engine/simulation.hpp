@@ -73,6 +73,7 @@ struct Observation {
     // do not keep a sample from equilibrium.
     double kinetic_energy_mechanical = 0.0;  // J
     bool has_stress = false;            // the boundaries define a volume
+    bool planar = false;                // 2D: the stress invariants are the plane's
     double volume = 0.0;                // m3
     std::array<double, 9> stress{};     // Love-Weber, compression positive, Pa
     double void_ratio = 0.0;

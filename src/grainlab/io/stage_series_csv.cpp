@@ -74,8 +74,9 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
                        e.volumetric(), e.deviatoric());
         using analysis::shear;
         fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{}", s[0], s[4], s[8], shear(s, 0, 1),
-                       shear(s, 0, 2), shear(s, 1, 2), analysis::mean_stress(s),
-                       analysis::deviator_stress(s), analysis::stress_ratio(s), o.void_ratio);
+                       shear(s, 0, 2), shear(s, 1, 2), analysis::mean_stress(s, o.planar),
+                       analysis::deviator_stress(s, o.planar), analysis::stress_ratio(s, o.planar),
+                       o.void_ratio);
     }
     fmt::format_to(out, ",{},{},{}", o.coordination, o.mechanical_coordination, o.sliding_fraction);
     for (double v : r.ledger.values()) fmt::format_to(out, ",{}", v);

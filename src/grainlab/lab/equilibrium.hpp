@@ -45,18 +45,19 @@ inline EquilibriumState equilibrium_state(const engine::Observation& o,
                                           IsotropyMeasure measure) {
     EquilibriumState s;
     if (!o.has_stress) return s;
-    const double p = (o.stress[0] + o.stress[4] + o.stress[8]) / 3.0;
+    const double p = analysis::mean_stress(o.stress, o.planar);
     s.stress_error = std::abs(p / target - 1.0);
     s.anisotropy = std::numeric_limits<double>::infinity();
     if (p > 0.0 && measure == IsotropyMeasure::full_tensor)
-        s.anisotropy = analysis::deviator_stress(o.stress) / p;
+        s.anisotropy = analysis::deviator_stress(o.stress, o.planar) / p;
     if (p > 0.0 && measure != IsotropyMeasure::full_tensor) {
         const bool axisymmetric = measure == IsotropyMeasure::axisymmetric;
         const double radial = 0.5 * (o.stress[0] + o.stress[4]);
         const double normal[3] = {axisymmetric ? radial : o.stress[0],
                                   axisymmetric ? radial : o.stress[4], o.stress[8]};
         s.anisotropy = 0.0;
-        for (double sigma : normal) s.anisotropy = std::max(s.anisotropy, std::abs(sigma / p - 1.0));
+        for (int a = 0; a < (o.planar ? 2 : 3); ++a)  // 2D: the plane's two
+            s.anisotropy = std::max(s.anisotropy, std::abs(normal[a] / p - 1.0));
     }
     s.unbalanced_force_ratio = o.unbalanced_force_ratio;
     const double strain = ledger.E_strain_n + ledger.E_strain_t;

@@ -48,7 +48,7 @@ EquilibriumState state_at_target(const engine::Simulation& sim, const io::Growth
                                  IsotropyMeasure measure) {
     const engine::Observation& o = sim.observation();
     if (g.target == Target::pressure) return equilibrium_state(o, sim.ledger(), g.pressure, measure);
-    const double p = analysis::mean_stress(o.stress);
+    const double p = analysis::mean_stress(o.stress, o.planar);
     EquilibriumState s = equilibrium_state(o, sim.ledger(), p > 0.0 ? p : 1.0, measure);
     s.stress_error = 0.0;
     return s;
@@ -161,7 +161,7 @@ json grow_to_target(engine::Simulation& sim, const io::Stage& stage, long long m
     sim.stop_growth();
     sim.track_stress(false);
     const engine::Observation& o = sim.observation();
-    const double mean_stress = analysis::mean_stress(o.stress);
+    const double mean_stress = analysis::mean_stress(o.stress, o.planar);
     const double porosity = porosity_of(sim);
     if (!reached)
         throw NumericalError(fmt::format(

@@ -91,9 +91,9 @@ void RunSummary::add_stage(const StageResult& r) {
                   {"Zm", o.mechanical_coordination},
                   {"sliding_fraction", o.sliding_fraction}};
     if (o.has_stress) {
-        stage["p"] = analysis::mean_stress(o.stress);
-        stage["q"] = analysis::deviator_stress(o.stress);
-        stage["eta"] = analysis::stress_ratio(o.stress);
+        stage["p"] = analysis::mean_stress(o.stress, o.planar);
+        stage["q"] = analysis::deviator_stress(o.stress, o.planar);
+        stage["eta"] = analysis::stress_ratio(o.stress, o.planar);
         stage["void_ratio"] = o.void_ratio;
         stage["porosity"] = o.void_ratio / (1.0 + o.void_ratio);
     }

@@ -16,8 +16,9 @@
 namespace grainlab::lab {
 namespace {
 
-// 5: a checked record; 6: the stage's name and the CRC of its state
-constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '6'};
+// 5: a checked record; 6: the stage's name and the CRC of its state; 7: the 2D flag of
+// an observation
+constexpr char magic[8] = {'g', 'l', 'p', 'r', 'o', 'g', '0', '7'};
 
 // A new field of a row must be listed in visit_row below, or a resumed test would lose it:
 // this size stops the build until it is (the Observation is checked where its fields are
