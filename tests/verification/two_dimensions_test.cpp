@@ -3,10 +3,12 @@
 // lid comes down on them. The files are byte-identical with 1 and 2 threads; every disc stays
 // in the plane (z = 0 in the particle files); the sample's solid volume is its area over the
 // unit thickness; the series' p and q are the plane's; the balance error of the settling falls
-// as the square of the step, as in 3D; and 3D-only input is refused naming the key.
+// as the square of the step, as in 3D; 3D-only input is refused naming the key; and a random
+// gas of discs lies in the plane without overlaps.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -191,6 +193,55 @@ TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
         EXPECT_NE(slurp(dir_ / (name + ".log")).find(cases[k].expected), std::string::npos)
             << slurp(dir_ / (name + ".log"));
     }
+}
+
+// A random gas of discs in the plane: at z = 0 with velocities in the plane of the given
+// speed, no two overlapping, the solid volume their areas over the unit thickness; a graded
+// gas is refused in 2D so far, naming the key.
+TEST_F(TwoDimensions, ARandomGasOfDiscsLiesInThePlane) {
+    const auto replace = [](std::string& in, const std::string& from, const std::string& to) {
+        in.replace(in.find(from), from.size(), to);
+    };
+    std::string text = scenario;
+    replace(text, "[sample]\ncsv = \"discs.csv\"",
+                 "[sample.gas]\ncount = 500\nradius_min = \"0.4 mm\"\nradius_max = \"0.6 mm\"\n"
+                 "speed = \"0.1 m/s\"\nregion_min = [0, 0, \"-1 mm\"]\nregion_max = [\"80 mm\", \"50 mm\", \"1 mm\"]");  // z ignored
+    replace(text, "steps = 4000", "steps = 1");
+    write("gas.toml", text);
+    ASSERT_EQ(run("gas.toml --set stages[1].steps=1", "gas", 1), 0) << slurp(dir_ / "gas.log");
+    std::istringstream particles(slurp(dir_ / "gas" / "sample-settle.csv"));
+    std::string line;
+    std::getline(particles, line);
+    std::vector<std::array<double, 3>> discs;  // x, y, r
+    double area = 0.0;
+    while (std::getline(particles, line)) {
+        std::vector<double> v;
+        std::istringstream row(line);
+        for (std::string c; std::getline(row, c, ',') && v.size() < 10;) v.push_back(std::stod(c));
+        ASSERT_EQ(v[2], 0.0);  // z
+        ASSERT_EQ(v[6], 0.0);  // v_z
+        EXPECT_NEAR(std::hypot(v[4], v[5]), 0.1, 1e-3) << line;  // one step of gravity later
+        discs.push_back({v[0], v[1], v[3]});
+        area += std::numbers::pi * v[3] * v[3];
+    }
+    ASSERT_EQ(discs.size(), 500u);
+    for (std::size_t i = 0; i < discs.size(); ++i)
+        for (std::size_t j = i + 1; j < discs.size(); ++j)
+            ASSERT_GE(std::hypot(discs[i][0] - discs[j][0], discs[i][1] - discs[j][1]),
+                      discs[i][2] + discs[j][2] - 1e-9 * mm)
+                << i << " " << j;
+    const json summary = json::parse(slurp(dir_ / "gas" / "summary.json"));
+    EXPECT_NEAR(summary.at("sample").at("solid_volume").get<double>(), area, 1e-9 * area);
+
+    std::string graded = text;
+    replace(graded, "radius_min = \"0.4 mm\"\nradius_max = \"0.6 mm\"",
+            "grading = { d50 = \"1 mm\", cu = 1.5 }");
+    write("graded.toml", graded);
+    EXPECT_EQ(run("graded.toml", "graded", 1), 2);
+    EXPECT_NE(slurp(dir_ / "graded.log").find("sample.gas.grading: expected a 2D gas of count and "
+                                              "radius_min, radius_max"),
+              std::string::npos)
+        << slurp(dir_ / "graded.log");
 }
 
 }  // namespace

@@ -506,11 +506,16 @@ Scenario read_scenario(const std::filesystem::path& file,
     }
 
     s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
-    if (s.simulation.dimension == 2 && std::holds_alternative<GasSample>(s.sample))
-        throw InputError(fmt::format(
-            "{}: sample.gas: expected a CSV sample in 2D ([sample] csv, every z = 0; the 2D gas "
-            "is not there yet), found a gas",
-            s.locations.where("sample.gas")));
+    // 2D: a gas of radii in [radius_min, radius_max] in the plane; gradings and void ratios
+    // are counted by volume and random close packing in 3D, not yet for discs.
+    if (const auto* gas = std::get_if<GasSample>(&s.sample); gas && s.simulation.dimension == 2) {
+        const char* key = gas->grading ? "grading" : gas->void_ratio ? "void_ratio" : nullptr;
+        if (key)
+            throw InputError(fmt::format(
+                "{}: sample.gas.{}: expected a 2D gas of count and radius_min, radius_max (a "
+                "grading and a void ratio are counted in 3D so far), found {}",
+                s.locations.where(fmt::format("sample.gas.{}", key)), key, key));
+    }
 
     long long interval = default_output_interval;
     std::optional<TableReader> out = root.optional_table("output");

@@ -196,6 +196,7 @@ ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& giv
     q.seed = s.simulation.seed;
     q.box = periodic_box(s);
     q.walls = s.walls;
+    q.planar = s.simulation.dimension == 2;
     std::vector<prep::GasParticle> gas;
     try {
         gas = prep::place_random_gas(q);

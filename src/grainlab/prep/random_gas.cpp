@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/prep/random_sequential_addition.hpp"
@@ -33,7 +35,8 @@ std::vector<GasParticle> place_random_gas(const GasRequest& q) {
     domain.hi = hi;
     domain.wrap = wrap;
     domain.walls = q.walls;
-    domain.volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+    domain.planar = q.planar;
+    domain.volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (q.planar ? 1.0 : hi[2] - lo[2]);
     require_room_for(domain, 2.0 * q.radius_max);
 
     RandomStream random(q.seed);
@@ -47,7 +50,14 @@ std::vector<GasParticle> place_random_gas(const GasRequest& q) {
     std::vector<GasParticle> gas;
     gas.reserve(q.count);
     for (std::size_t i = 0; i < q.count; ++i) gas.push_back({centres[i], radii[i], {}});
-    for (auto& p : gas) p.velocity = random.direction() * q.speed;
+    for (auto& p : gas) {
+        if (!q.planar) {
+            p.velocity = random.direction() * q.speed;
+            continue;
+        }
+        const double angle = 2.0 * std::numbers::pi * random.uniform();  // in the plane
+        p.velocity = Vec3{std::cos(angle), std::sin(angle), 0.0} * q.speed;
+    }
     return gas;
 }
 

@@ -23,6 +23,7 @@ struct GasRequest {
     std::optional<boundary::PeriodicBox> box;  // along periodic axes the region must lie in it
     std::vector<boundary::PlaneWall> walls;    // spheres stay clear of these planes
     std::size_t attempts_per_sphere = 10000;   // failed tries in a row before giving up
+    bool planar = false;  // 2D: discs at z = 0 moving in the plane (region z ignored)
 };
 
 struct GasParticle {

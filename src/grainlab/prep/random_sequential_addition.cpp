@@ -10,7 +10,10 @@
 namespace grainlab::prep {
 namespace {
 
-double sphere_volume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
+// The body's volume, or its area in 2D (the domain's volume is then its area too).
+double body_volume(double r, bool planar) {
+    return planar ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
 
 bool inside_bounds(const AdditionDomain& domain, const Vec3& x, double r) {
     for (const auto& w : domain.walls)
@@ -26,7 +29,7 @@ bool inside_bounds(const AdditionDomain& domain, const Vec3& x, double r) {
 }  // namespace
 
 void require_room_for(const AdditionDomain& domain, double diameter) {
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < (domain.planar ? 2 : 3); ++a)
         if (!domain.wrap[a] && domain.hi[a] - domain.lo[a] < diameter)
             throw InputError(fmt::format(
                 "the region is {} m wide along {}, narrower than the largest diameter {} m",
@@ -37,7 +40,8 @@ std::vector<Vec3> add_spheres_at_random(const AdditionDomain& domain, std::span<
                                         std::size_t attempts_per_sphere, RandomStream& random) {
     if (radii.empty()) return {};
     require_room_for(domain, 2.0 * radii.front());
-    const Vec3 lo = domain.lo, hi = domain.hi;
+    Vec3 lo = domain.lo, hi = domain.hi;
+    if (domain.planar) lo.z = hi.z = 0.0;
 
     // Cells sized to the median sphere; the few large spheres are listed in many cells.
     const double typical_radius = radii[radii.size() / 2];
@@ -50,7 +54,7 @@ std::vector<Vec3> add_spheres_at_random(const AdditionDomain& domain, std::span<
         bool placed = false;
         for (std::size_t attempt = 0; attempt < attempts_per_sphere && !placed; ++attempt) {
             Vec3 x;
-            for (int a = 0; a < 3; ++a)
+            for (int a = 0; a < (domain.planar ? 2 : 3); ++a)
                 x[a] = domain.wrap[a] ? random.uniform(lo[a], hi[a])
                                       : random.uniform(lo[a] + r, hi[a] - r);
             if (!inside_bounds(domain, x, r)) continue;
@@ -63,18 +67,18 @@ std::vector<Vec3> add_spheres_at_random(const AdditionDomain& domain, std::span<
             if (overlaps) continue;
             grid.insert(static_cast<std::uint32_t>(i), x, r);
             centres.push_back(x);
-            placed_volume += sphere_volume(r);
+            placed_volume += body_volume(r, domain.planar);
             placed = true;
         }
         if (!placed) {
             double requested_volume = 0.0;
-            for (double rj : radii) requested_volume += sphere_volume(rj);
+            for (double rj : radii) requested_volume += body_volume(rj, domain.planar);
             throw InputError(fmt::format(
                 "only {} of {} spheres fit: {} random positions in a row overlapped, at a solid "
                 "fraction of {:.3f} of the region (the full request needs {:.3f}; random "
-                "placement rarely exceeds about 0.3): enlarge the region or lower count or radius",
+                "placement rarely exceeds about {}): enlarge the region or lower count or radius",
                 centres.size(), radii.size(), attempts_per_sphere, placed_volume / domain.volume,
-                requested_volume / domain.volume));
+                requested_volume / domain.volume, domain.planar ? "0.5" : "0.3"));
         }
     }
     return centres;

@@ -28,12 +28,15 @@ struct AdditionDomain {
     std::vector<boundary::PlaneWall> walls;  // a centre keeps r on the walls' positive side
     std::optional<CircularBound> circle;     // and r inside this circle
     double volume = 0.0;                     // m^3, for the solid fraction in messages
+    // 2D: discs in the plane z = 0 (lo.z and hi.z are ignored, two uniforms per attempt,
+    // `volume` is the region's area and the solid fraction an area fraction).
+    bool planar = false;
 };
 
 // Throws InputError when a non-wrapping axis of the domain is narrower than `diameter`.
 void require_room_for(const AdditionDomain& domain, double diameter);
 
-// Centres for `radii` (sorted largest first), drawing three uniforms per attempt from
+// Centres for `radii` (sorted largest first), drawing three uniforms (two if planar) per attempt from
 // `random`. Throws InputError when there is no room for the largest sphere (require_room_for)
 // or when `attempts_per_sphere` tries in a row fail: the message says how many spheres fitted
 // and the solid fraction reached.
