@@ -162,6 +162,9 @@ TEST_F(ExamplesRun, SettleAndPush) {
                        {}});
 }
 
+// As written: 800 discs in the plane (the 2D mode).
+TEST_F(ExamplesRun, Discs2d) { run_to_completion({"discs_2d.toml", {}, {}}); }
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
