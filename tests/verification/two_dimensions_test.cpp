@@ -177,8 +177,8 @@ TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
          "simulation.gravity: expected a gravity in the x-y plane in 2D"},
         {"csv = \"discs.csv\"", "csv = \"tilted.csv\"", "tilted.csv:2: a 2D sample lies in the x-y plane: expected z = 0"},
         {"normal = [1, 0, 0]", "normal = [1, 0, 1]", "wall 'left': a wall of a 2D sample is a line in the x-y plane"},
-        {"wall_velocity = { lid = [0, \"-0.11 m/s\", 0] }", "[stages.consolidate]\npressure = \"10 kPa\"",
-         "stages[1].consolidate: expected a stage of wall motions"},
+        {"wall_velocity = { lid = [0, \"-0.11 m/s\", 0] }", "protocol = \"drained_triaxial\"",
+         "stages[1].protocol: expected a stage of wall motions"},
     };
     write("tilted.csv", "x,y,z,r\n0.001,0.001,0.0005,0.0005\n");
     for (std::size_t k = 0; k < cases.size(); ++k) {
@@ -242,6 +242,49 @@ TEST_F(TwoDimensions, ARandomGasOfDiscsLiesInThePlane) {
                                               "radius_min, radius_max"),
               std::string::npos)
         << slurp(dir_ / "graded.log");
+}
+
+// A consolidation by servo walls in 2D: a gas of 400 discs loaded by the right wall and the
+// lid to 1 kPa (1 kN/m over the unit thickness; overlaps of about 2 % of a radius with these
+// discs' 1e5 N/m) reaches the plane's p' within 1 % with
+// sxx and syy within 2 % of each other, as in 3D (tests/verification/consolidation_test.cpp);
+// its void ratio is that of areas. A consolidation of a periodic cell is refused in 2D.
+TEST_F(TwoDimensions, ServoWallsConsolidateTheDiscsInThePlane) {
+    const auto replace = [](std::string& in, const std::string& from, const std::string& to) {
+        in.replace(in.find(from), from.size(), to);
+    };
+    std::string text = scenario;
+    replace(text, "[sample]\ncsv = \"discs.csv\"",
+            "[sample.gas]\ncount = 400\nradius_min = \"1.5 mm\"\nradius_max = \"2 mm\"\n"
+            "region_min = [0, 0, \"-1 mm\"]\nregion_max = [\"80 mm\", \"120 mm\", \"1 mm\"]");
+    replace(text, "gravity = [0, \"-9.81 m/s2\", 0]\n", "");
+    replace(text, "point = [0, \"54 mm\", 0]", "point = [0, \"120 mm\", 0]");
+    replace(text, "point = [\"80 mm\", 0, 0]\nnormal = [-1, 0, 0]\nmaterial = \"wall\"",
+            "point = [\"80 mm\", 0, 0]\nnormal = [-1, 0, 0]\nmaterial = \"wall\"\n"
+            "servo = { stress = \"1 kPa\", max_speed = \"auto\" }");
+    replace(text, "normal = [0, -1, 0]\nmaterial = \"wall\"",
+            "normal = [0, -1, 0]\nmaterial = \"wall\"\nservo = { stress = \"1 kPa\", max_speed = \"auto\" }");
+    text = text.substr(0, text.find("[[stages]]")) +
+           "[[stages]]\nname = \"consolidate\"\nsteps = 300000\noutput_interval = 1000\n"
+           "[stages.consolidate]\npressure = \"1 kPa\"\nfriction = 0.1\n";
+    write("consolidate.toml", text);
+    ASSERT_EQ(run("consolidate.toml", "consolidate", 1), 0) << slurp(dir_ / "consolidate.log");
+    const grainlab::testing::SeriesCsv csv(dir_ / "consolidate" / "consolidate.csv");
+    const double p = csv.back("p");
+    EXPECT_NEAR(p / 1e3, 1.0, 0.01);
+    EXPECT_NEAR(p, 0.5 * (csv.back("sxx") + csv.back("syy")), 1e-9 * p);
+    for (const char* axis : {"sxx", "syy"}) EXPECT_NEAR(csv.back(axis) / p, 1.0, 0.02) << axis;
+    // The void ratio of areas: the box between the walls over the discs' area.
+    const json summary = json::parse(slurp(dir_ / "consolidate" / "summary.json"));
+    const double width = csv.back("wall_right_position") * -1.0;  // n . point, n = -x
+    const double height = csv.back("wall_lid_position") * -1.0;
+    const double solids = summary.at("sample").at("solid_volume").get<double>();
+    EXPECT_NEAR(csv.back("void_ratio"), width * height / solids - 1.0, 1e-9);
+
+    std::string periodic = text;
+    replace(periodic, "[[walls]]", "[box]\nmin = [0, 0, \"-5 mm\"]\nmax = [\"80 mm\", \"80 mm\", \"5 mm\"]\n\n[[walls]]");
+    write("periodic.toml", periodic);
+    EXPECT_EQ(run("periodic.toml", "periodic", 1), 2);
 }
 
 }  // namespace

@@ -74,10 +74,11 @@ std::vector<Vec3> add_spheres_at_random(const AdditionDomain& domain, std::span<
             double requested_volume = 0.0;
             for (double rj : radii) requested_volume += body_volume(rj, domain.planar);
             throw InputError(fmt::format(
-                "only {} of {} spheres fit: {} random positions in a row overlapped, at a solid "
+                "only {} of {} {} fit: {} random positions in a row overlapped, at a solid "
                 "fraction of {:.3f} of the region (the full request needs {:.3f}; random "
                 "placement rarely exceeds about {}): enlarge the region or lower count or radius",
-                centres.size(), radii.size(), attempts_per_sphere, placed_volume / domain.volume,
+                centres.size(), radii.size(), domain.planar ? "discs" : "spheres",
+                attempts_per_sphere, placed_volume / domain.volume,
                 requested_volume / domain.volume, domain.planar ? "0.5" : "0.3"));
         }
     }
