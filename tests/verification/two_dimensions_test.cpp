@@ -99,6 +99,11 @@ std::string disc_csv(double& area) {
     return csv.str();
 }
 
+// `from` in `in` replaced by `to` (the scenario above made into another).
+void replace(std::string& in, const std::string& from, const std::string& to) {
+    in.replace(in.find(from), from.size(), to);
+}
+
 class TwoDimensions : public grainlab::testing::ScratchDirTest {
   protected:
     int run(const std::string& file, const std::string& out, int threads) {
@@ -199,9 +204,6 @@ TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
 // speed, no two overlapping, the solid volume their areas over the unit thickness; a graded
 // gas is refused in 2D so far, naming the key.
 TEST_F(TwoDimensions, ARandomGasOfDiscsLiesInThePlane) {
-    const auto replace = [](std::string& in, const std::string& from, const std::string& to) {
-        in.replace(in.find(from), from.size(), to);
-    };
     std::string text = scenario;
     replace(text, "[sample]\ncsv = \"discs.csv\"",
                  "[sample.gas]\ncount = 500\nradius_min = \"0.4 mm\"\nradius_max = \"0.6 mm\"\n"
@@ -250,9 +252,6 @@ TEST_F(TwoDimensions, ARandomGasOfDiscsLiesInThePlane) {
 // sxx and syy within 2 % of each other, as in 3D (tests/verification/consolidation_test.cpp);
 // its void ratio is that of areas. A consolidation of a periodic cell is refused in 2D.
 TEST_F(TwoDimensions, ServoWallsConsolidateTheDiscsInThePlane) {
-    const auto replace = [](std::string& in, const std::string& from, const std::string& to) {
-        in.replace(in.find(from), from.size(), to);
-    };
     std::string text = scenario;
     replace(text, "[sample]\ncsv = \"discs.csv\"",
             "[sample.gas]\ncount = 400\nradius_min = \"1.5 mm\"\nradius_max = \"2 mm\"\n"
