@@ -218,8 +218,10 @@ wall_servo = { lid = { stress = "200 kPa", max_speed = "2 mm/s" } }
     std::string bad = text;
     bad.replace(bad.find("max_speed = \"auto\""), 18, "max_speed = \"fast\"");
     const std::string e = error_of(bad);
-    EXPECT_NE(e.find("walls[1].servo.max_speed"), std::string::npos) << e;
-    EXPECT_NE(e.find("\"fast\""), std::string::npos) << e;
+    EXPECT_NE(e.find("walls[1].servo.max_speed: expected \"auto\" or a speed (m/s) > 0, found "
+                     "\"fast\""),
+              std::string::npos)
+        << e;
 }
 
 TEST_F(ScenarioParsing, ReadsACsvSampleRelativeToTheScenario) {

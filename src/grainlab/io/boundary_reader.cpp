@@ -13,11 +13,17 @@ namespace dim = dimension;
 
 namespace {
 
-// A speed or rate cap given as "auto" (lab/automatic_speeds.hpp); any other value is read as
-// a quantity, whose error then says what was expected.
-bool is_auto(TableReader& t, const char* key) {
+// A speed or rate cap given as "auto" (lab/automatic_speeds.hpp). Other text without a digit
+// is neither "auto" nor a quantity, and the error offers both (`what`: "a speed (m/s) > 0");
+// anything else is read as a quantity, whose reader names what is wrong with it.
+bool is_auto(TableReader& t, const char* key, const char* what) {
     const toml::node* n = t.node(key);
-    return n && n->value<std::string>() == "auto";
+    if (!n) return false;
+    const auto text = n->value<std::string>();
+    if (text == "auto") return true;
+    if (text && text->find_first_of("0123456789") == std::string::npos)
+        t.fail(key, fmt::format("\"auto\" or {}", what), describe_node(*n));
+    return false;
 }
 
 }  // namespace
@@ -28,7 +34,7 @@ boundary::WallServo read_servo(TableReader t) {
     s.active = t.boolean_or("active", true);
     s.target_stress = t.quantity("stress", dim::pressure, Bounds::positive());
     s.relaxation = t.quantity_or("relaxation", dim::none, s.relaxation, Bounds::open_closed(0, 1));
-    s.automatic_speed = is_auto(t, "max_speed");
+    s.automatic_speed = is_auto(t, "max_speed", "a speed (m/s) > 0");
     if (!s.automatic_speed)
         s.max_speed = t.quantity_or("max_speed", dim::speed, s.max_speed, Bounds::positive());
     const std::string area = t.optional_string("area").value_or("contact");
@@ -80,7 +86,7 @@ boundary::CellLoading read_cell_loading(TableReader t) {
     }
     c.servo_relaxation =
         t.quantity_or("relaxation", dim::none, c.servo_relaxation, Bounds::open_closed(0, 1));
-    c.automatic_max_strain_rate = is_auto(t, "max_strain_rate");
+    c.automatic_max_strain_rate = is_auto(t, "max_strain_rate", "a strain rate (1/s) > 0");
     if (!c.automatic_max_strain_rate)
         c.max_strain_rate =
             t.quantity_or("max_strain_rate", dim::rate, c.max_strain_rate, Bounds::positive());
