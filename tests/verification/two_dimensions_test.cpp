@@ -250,7 +250,7 @@ TEST_F(TwoDimensions, ARandomGasOfDiscsLiesInThePlane) {
 // lid to 1 kPa (1 kN/m over the unit thickness; overlaps of about 2 % of a radius with these
 // discs' 1e5 N/m) reaches the plane's p' within 1 % with
 // sxx and syy within 2 % of each other, as in 3D (tests/verification/consolidation_test.cpp);
-// its void ratio is that of areas. A consolidation of a periodic cell is refused in 2D.
+// its void ratio is that of areas.
 TEST_F(TwoDimensions, ServoWallsConsolidateTheDiscsInThePlane) {
     std::string text = scenario;
     replace(text, "[sample]\ncsv = \"discs.csv\"",
@@ -279,11 +279,53 @@ TEST_F(TwoDimensions, ServoWallsConsolidateTheDiscsInThePlane) {
     const double height = csv.back("wall_lid_position") * -1.0;
     const double solids = summary.at("sample").at("solid_volume").get<double>();
     EXPECT_NEAR(csv.back("void_ratio"), width * height / solids - 1.0, 1e-9);
+}
 
-    std::string periodic = text;
-    replace(periodic, "[[walls]]", "[box]\nmin = [0, 0, \"-5 mm\"]\nmax = [\"80 mm\", \"80 mm\", \"5 mm\"]\n\n[[walls]]");
-    write("periodic.toml", periodic);
-    EXPECT_EQ(run("periodic.toml", "periodic", 1), 2);
+// The periodic cell of the plane (periodic along x and y; z, the unit thickness, is held):
+// 400 discs consolidated to 1 kPa reach the plane's p' within 1 % and are isotropic in the
+// full in-plane tensor (q / p' below 2 %, the shear stress servoed to zero too), with the
+// stresses averaged over the cell's area times the unit thickness, whatever the box's z.
+TEST_F(TwoDimensions, ThePeriodicCellConsolidatesTheDiscsInThePlane) {
+    const std::string text = R"(
+[simulation]
+dimension = 2
+law = "linear"
+seed = 3
+[damping]
+local = 0.3
+[[materials]]
+name = "grain"
+density = "1000 kg/m3"
+normal_stiffness = "1e5 N/m"
+shear_stiffness = "1e5 N/m"
+friction = 0.5
+[box]
+min = [0, 0, "-5 mm"]
+max = ["100 mm", "100 mm", "5 mm"]
+periodic = [true, true, false]
+[sample.gas]
+count = 400
+radius_min = "1.5 mm"
+radius_max = "2 mm"
+[[stages]]
+name = "consolidate"
+steps = 300000
+output_interval = 1000
+[stages.cell]
+max_strain_rate = "auto"
+[stages.consolidate]
+pressure = "1 kPa"
+friction = 0.1
+)";
+    write("cell.toml", text);
+    ASSERT_EQ(run("cell.toml", "cell", 1), 0) << slurp(dir_ / "cell.log");
+    const grainlab::testing::SeriesCsv csv(dir_ / "cell" / "consolidate.csv");
+    const double p = csv.back("p");
+    EXPECT_NEAR(p / 1e3, 1.0, 0.01);
+    EXPECT_LT(csv.back("q") / p, 0.02);
+    EXPECT_EQ(csv.back("eps_z"), 0.0);  // the thickness held
+    const json summary = json::parse(slurp(dir_ / "cell" / "summary.json"));
+    EXPECT_GT(summary.at("stages").at(0).at("results").at("automatic_speeds").at("cell").get<double>(), 0.0);
 }
 
 }  // namespace

@@ -286,7 +286,7 @@ void Simulation::step(bool observe) {
     const bool deforming = cell_loading_.deforms();
     if (deforming)
         velocity_gradient_ = cell_velocity_gradient(cell_loading_, tally_.stress_sum,
-                                                    tally_.axis_stiffness_sum, box_->volume(), dt);
+                                                    tally_.axis_stiffness_sum, cell_volume(), dt);
     // A step that keeps every radius starts the next force sums in the first kick's pass.
     const bool start_forces_in_kick = !growth_.growing();
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
@@ -491,6 +491,9 @@ std::optional<Simulation::GrowthResponse> Simulation::growth_response() const {
     const auto volume = geometry().volume();
     if (!tally_has_stress_ || !volume) return std::nullopt;
     const auto& s = tally_.stress_sum;
+    if (particles_.discs)  // the plane's mean stress (analysis/stress_invariants.hpp)
+        return GrowthResponse{(s[0] + s[4]) / (2.0 * *volume),
+                              tally_.growth_stiffness_sum / (2.0 * *volume)};
     return GrowthResponse{(s[0] + s[4] + s[8]) / (3.0 * *volume),
                           tally_.growth_stiffness_sum / (3.0 * *volume)};
 }

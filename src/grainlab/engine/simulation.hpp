@@ -118,6 +118,11 @@ public:
         return g;
     }
     int dimension() const { return particles_.discs ? 2 : 3; }
+    // The periodic cell's volume, the stresses its servo holds are averaged over: in 2D its
+    // area times the unit thickness, whatever the box's extent along z.
+    double cell_volume() const {
+        return particles_.discs ? box_->volume() / box_->length.z : box_->volume();
+    }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
     // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,

@@ -43,8 +43,9 @@ Consolidation read_consolidation(TableReader t, const Scenario& scenario, const 
     c.max_trials = static_cast<int>(t.optional_integer("max_trials", 3, 50).value_or(c.max_trials));
     // The sample must be loadable: a periodic box on every axis (the cell is servo-controlled)
     // or servo walls (their targets become p0).
+    // (In 2D a box periodic along x and y: z is the unit thickness.)
     const bool periodic = scenario.box && scenario.box->periodic[0] && scenario.box->periodic[1] &&
-                          scenario.box->periodic[2];
+                          (scenario.box->periodic[2] || scenario.simulation.dimension == 2);
     bool servo = false;
     for (const auto& w : scenario.walls) servo = servo || w.servo.active;
     for (const auto& w : scenario.cylinders) servo = servo || w.servo.active;

@@ -370,18 +370,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                            "a box not periodic along both");
         }
     }
-    // 2D has the generic stages and a consolidation by servo walls so far; its laboratory
-    // protocols are to come, and a periodic cell's servo would load z as well.
+    // 2D has the generic stages and consolidation so far; its laboratory protocols are to come.
     if (scenario.simulation.dimension == 2 && t.has("protocol"))
         t.fail("protocol",
                "a stage of wall motions, servos, gravity, damping, growth, removal or "
                "consolidation in 2D (the 2D laboratory protocols are not there yet)",
                describe_node(*t.node("protocol")));
-    if (scenario.simulation.dimension == 2 && t.has("consolidate") && scenario.box &&
-        scenario.box->periodic[0] && scenario.box->periodic[1] && scenario.box->periodic[2])
-        t.fail("consolidate",
-               "a 2D consolidation by servo walls (a periodic cell would be loaded along z too)",
-               "a periodic box");
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
         s.protocol = Protocol::consolidation;

@@ -9,7 +9,9 @@ namespace grainlab::lab {
 
 bool fully_periodic_without_walls(const engine::Simulation& sim) {
     const auto& box = sim.box();
-    return box && box->periodic[0] && box->periodic[1] && box->periodic[2] && sim.walls().empty() &&
+    // In 2D the cell is the plane's: periodic along x and y (z is the unit thickness).
+    return box && box->periodic[0] && box->periodic[1] &&
+           (box->periodic[2] || sim.dimension() == 2) && sim.walls().empty() &&
            sim.cylinders().empty() && sim.meshes().empty();
 }
 
@@ -21,6 +23,10 @@ nlohmann::ordered_json load_isotropically(engine::Simulation& sim,
         for (auto& axis : loading.axes) axis = {boundary::AxisControl::stress, 0.0, pressure};
         // Isotropic in the full tensor: the cell's shear stresses are servoed to zero too.
         loading.shear_servo = {true, true, true};
+        if (sim.dimension() == 2) {  // the plane's stresses only: z stays the unit thickness
+            loading.axes[2] = {boundary::AxisControl::fixed, 0.0, 0.0};
+            loading.shear_servo = {true, false, false};
+        }
         loading.target_shear_stress = {};
         loading.shear_rate = {};
         set_automatic_strain_rate(sim, loading, pressure, inertia_number);
