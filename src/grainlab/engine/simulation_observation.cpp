@@ -15,11 +15,11 @@ std::optional<Simulation::GrowthResponse> Simulation::growth_response() const {
     const auto volume = geometry().volume();
     if (!tally_has_stress_ || !volume) return std::nullopt;
     const auto& s = tally_.stress_sum;
-    if (particles_.discs)  // the plane's mean stress (analysis/stress_invariants.hpp)
-        return GrowthResponse{(s[0] + s[4]) / (2.0 * *volume),
-                              tally_.growth_stiffness_sum / (2.0 * *volume)};
-    return GrowthResponse{(s[0] + s[4] + s[8]) / (3.0 * *volume),
-                          tally_.growth_stiffness_sum / (3.0 * *volume)};
+    // The mean of the normal stresses of the axes there are (analysis/stress_invariants.hpp):
+    // in 2D the plane's two, szz being exactly 0 there.
+    const double axes = particles_.discs ? 2.0 : 3.0;
+    return GrowthResponse{(s[0] + s[4] + s[8]) / (axes * *volume),
+                          tally_.growth_stiffness_sum / (axes * *volume)};
 }
 
 void Simulation::finish_observation() {
