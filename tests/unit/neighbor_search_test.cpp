@@ -416,6 +416,21 @@ TEST(NeighborSearch, SparseClustersInLargeDomainMatchBruteForce) {
     EXPECT_GT(s.pairs, 100u);
 }
 
+// Particles 1e300 m apart on every axis (finite, so a restored state passes its checks) ask
+// for 2^30 cells per axis: the count must not wrap to zero and index past the grid.
+TEST(NeighborSearch, FarApartParticlesOnEveryAxisGetABoundedGrid) {
+    Cloud c;
+    c.skin = 1e-4;
+    c.particles.add_sphere({-1e300, -1e300, -1e300}, 1e-3, 2650.0, 0);
+    c.particles.add_sphere({1e300, 1e300, 1e300}, 1e-3, 2650.0, 0);
+    c.particles.add_sphere({0, 0, 0}, 1e-3, 2650.0, 0);
+    c.particles.add_sphere({1.5e-3, 0, 0}, 1e-3, 2650.0, 0);
+    Lists lists(c.skin);
+    lists.rebuild(c);
+    EXPECT_EQ(lists.pairs.size(), 1u);
+    EXPECT_LT(lists.search.bytes(), std::size_t(1) << 20);
+}
+
 TEST(NeighborSearch, TinyStoresMatchBruteForce) {
     {
         Cloud empty;

@@ -164,17 +164,20 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
             lo[a] = std::min(lo[a], x[a]);
             hi[a] = std::max(hi[a], x[a]);
         }
+    // A sparse gas in a large box must not allocate a huge grid: each axis is capped at the
+    // limit and the longest axis coarsened until the product is below it. The product is
+    // compared in floating point: three axes of 2^30 cells would wrap a 64-bit count to 0.
+    const std::size_t cell_limit = 4 * n + 64;
+    const int axis_limit = int(std::min<std::size_t>(cell_limit, std::size_t(1) << 30));
     double extent[3];
     for (int a = 0; a < 3; ++a) {
         const bool periodic = box && box->periodic[a];
         lower_[a] = periodic ? box->origin[a] : lo[a];
         extent[a] = periodic ? (tilted ? width[a] : box->length[a]) : hi[a] - lo[a];
-        cells_[a] = clamped_cells(std::floor(extent[a] / cell_target_), 1, 1 << 30);
+        cells_[a] = clamped_cells(std::floor(extent[a] / cell_target_), 1, axis_limit);
     }
-    // A sparse gas in a large box must not allocate a huge grid: coarsen the longest axis.
-    const std::size_t cell_limit = 4 * n + 64;
     auto total = [&] { return std::size_t(cells_[0]) * cells_[1] * cells_[2]; };
-    while (total() > cell_limit) {
+    while (double(cells_[0]) * cells_[1] * cells_[2] > double(cell_limit)) {
         int a = int(std::max_element(cells_, cells_ + 3) - cells_);
         cells_[a] = std::max(1, cells_[a] / 2);
     }
