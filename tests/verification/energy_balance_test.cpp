@@ -15,6 +15,7 @@
 #include <cmath>
 #include <memory>
 
+#include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "support/law_param.hpp"
 #include "grainlab/engine/time_step.hpp"
@@ -127,6 +128,78 @@ TEST_P(EnergyBalance, ViolentRelaxationErrorIsSecondOrderInTheStep) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance, testing::both_laws, testing::LawName());
+
+// A jammed frictional packing (216 spheres, settled briefly under local damping 0.7) left to
+// move without damping: its contacts roll and turn while the stored energy flows into motion
+// and friction. The spring's displacement in its two frames (contact/start_frame.hpp) keeps
+// the error of second order: measured 2.0e-10 J, 3.9e-11 J, 1.1e-11 J at 0.2, 0.1, 0.05 of
+// the step estimate, where the new frame alone gave 1.85e-7, 8.9e-8 and 4.7e-8 J (first
+// order). The test asks for a ratio above 3 between 0.2 and 0.1 (first order gives 2) and an
+// error below 1e-8 of the largest ledger term.
+double rolling_relaxation_error(double step_fraction) {
+    testing::LatticeSpec spec;
+    spec.cells_per_side = 6;
+    spec.spacing_ratio = 1.86;
+    spec.jitter_ratio = 0.05;
+    const auto sample = testing::lattice_sample(spec);
+    const std::vector<Material> materials{sand(0.3)};
+    engine::SimulationSettings s;
+    s.time_step = step_fraction *
+                  engine::estimate_time_step(LawKind::hertz_mindlin, materials, sample.particles)
+                      .stable;
+    s.damping.local_coefficient = 0.7;
+    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
+    const int settle = static_cast<int>(800 / step_fraction), steps = settle * 3 / 4;
+    for (int k = 0; k < settle; ++k) sim.step();
+    sim.set_damping({});
+    sim.reset_ledger();
+    for (int k = 0; k < steps; ++k) sim.step();
+    EXPECT_GT(sim.ledger().E_friction, 0.0);
+    EXPECT_GT(sim.ledger().kinetic(), 1e-4);  // it really moved: 4.7e-3 J of 8.4e1 J stored
+    return std::abs(sim.ledger().error()) / sim.ledger().largest_term();
+}
+
+TEST(EnergyBalanceRolling, FrictionalRelaxationErrorIsSecondOrderInTheStep) {
+    const double coarse = rolling_relaxation_error(0.2), fine = rolling_relaxation_error(0.1);
+    EXPECT_GT(coarse / fine, 3.0) << coarse << " vs " << fine;
+    EXPECT_LT(coarse, 1e-8);
+}
+
+// An FCC lattice (108 spheres, 1 % overlaps) compressed along z by the cell, affinely (by
+// symmetry no sphere leaves its lattice site), with friction high enough that every spring
+// sticks: the only error left is round-off. Referring the step's affine displacement to the
+// branch at the step's end without the factor M^-1 (velocity_gradient.hpp) left 2.4e-8 of the
+// boundary work, first order in the step; measured now below 1e-9.
+TEST(EnergyBalanceRolling, AffineCompressionOfAStickingLatticeClosesToRoundOff) {
+    const double r = 1e-3, a = 2.0 * std::sqrt(2.0) * r * (1.0 - 1e-2);
+    const int cells = 3;
+    ParticleStore p;
+    const double basis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j)
+            for (int k = 0; k < cells; ++k)
+                for (const auto& b : basis)
+                    p.add_sphere({(i + b[0]) * a, (j + b[1]) * a, (k + b[2]) * a}, r, 2650.0, 0);
+    const double side = cells * a;
+    const boundary::PeriodicBox box{{-0.25 * a, -0.25 * a, -0.25 * a}, {side, side, side},
+                                    {true, true, true}};
+    const std::vector<Material> materials{testing::grain({.shear_modulus = 1e9, .friction = 0.3})};
+    engine::SimulationSettings s;
+    s.time_step =
+        0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials, p).stable;
+    engine::Simulation sim(p, materials, LawKind::hertz_mindlin, s, box);
+    const int steps = 20000;
+    boundary::CellLoading load;
+    load.axes[2].mode = boundary::AxisControl::strain_rate;
+    load.axes[2].strain_rate = 1e-3 / (steps * s.time_step);  // 0.1 % over the run
+    load.max_strain_rate = 1e9;
+    sim.set_cell_loading(load);
+    for (int k = 0; k < steps; ++k) sim.step();
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.E_strain_t, 1e-5);  // the springs took 4.7e-5 J
+    EXPECT_EQ(l.E_friction, 0.0);   // and none slid
+    EXPECT_LT(std::abs(l.error()), 1e-9 * l.W_boundary) << l.error() << " J of " << l.W_boundary;
+}
 
 // Both tangential forms of the Hertz-Mindlin law on a settled, prestressed frictional packing
 // sheared by the periodic cell (simple shear to 1 %, then back by half, so contacts load,

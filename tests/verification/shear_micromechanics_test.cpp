@@ -111,8 +111,11 @@ TEST_F(ShearMicromechanics, FabricRosesLayersAndWorkEquations) {
         EXPECT_GE(at(series, "rose_cv", r), 0.0);
         EXPECT_GE(at(series, "rose_cv_dissipation", r), 0.0);
     }
-    // Shearing along z makes the contacts anisotropic: the x-z and y-z bins grow unalike.
-    EXPECT_GT(at(series, "rose_cv", rows - 1), at(series, "rose_cv", 0));
+    // Shearing along z makes the contacts anisotropic: the fabric deviator grows (measured in
+    // six runs whose step differed by 1e-7 relative: from 0.021-0.035 to 0.039-0.054). The
+    // rose's c_v cannot show it at 3 % strain: 18 bins of about 33 contacts each carry a
+    // counting noise of about 1 / sqrt(33) = 0.17, its own size (it fell in two of the six).
+    EXPECT_GT(at(series, "fabric_dev", rows - 1), at(series, "fabric_dev", 0));
 
     // Rose files: 3 planes x 18 bins; every contact in one bin per plane (none lies exactly
     // along a plane's normal), so each plane's counts sum to N_c = Z N_p / 2 at the end.

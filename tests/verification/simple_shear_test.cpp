@@ -38,7 +38,11 @@ boundary::CellLoading simple_shear(double rate) {
 //   f = f_n n - k_t gamma d / (1 + gamma^2) (1, -gamma, 0),   f_n = k_n (2r - |l|),
 // the contacts along x and z are untouched, and with one y contact per sphere
 //   sigma_xy = (N / V) f_x l_y,   sigma_yx = (N / V) f_y l_x
-// (compression positive; to first order sigma_xy = gamma (f_n - k_t d) / d^2).
+// (compression positive; to first order sigma_xy = gamma (f_n - k_t d) / d^2). The spring
+// takes the mean of the step's two frames (contact/start_frame.hpp): the displacement
+// gamma d x lies in the old contact plane, whose normal the spring reconstructs to first
+// order in the step, so the spring force differs from the new-frame closed form at order
+// gamma^2 relative (5e-9 of the stress measured; the tolerance is gamma^2 = 1e-8).
 TEST(SimpleShear, LatticeShearStressMatchesTheContactLaw) {
     const double r = 1e-3, d = 2.0 * r * (1.0 - 1e-4), gamma = 1e-4;
     const int side = 6;
@@ -65,8 +69,8 @@ TEST(SimpleShear, LatticeShearStressMatchesTheContactLaw) {
     const double per_volume = 1.0 / (d * d * d);  // N / V
     const double sigma_xy = per_volume * f_x * d, sigma_yx = per_volume * f_y * gamma * d;
     const auto& stress = sim.observation().stress;
-    EXPECT_NEAR(stress[1], sigma_xy, 1e-9 * std::abs(sigma_xy));
-    EXPECT_NEAR(stress[3], sigma_yx, 1e-9 * std::abs(sigma_yx));
+    EXPECT_NEAR(stress[1], sigma_xy, gamma * gamma * std::abs(sigma_xy));
+    EXPECT_NEAR(stress[3], sigma_yx, gamma * gamma * std::abs(sigma_yx));
     EXPECT_NEAR(sim.strain().shear.x, gamma, 1e-18);
 }
 

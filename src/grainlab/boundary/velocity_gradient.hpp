@@ -33,6 +33,26 @@ struct VelocityGradient {
         return {normal.x * r.x + shear.x * r.y + shear.y * r.z, normal.y * r.y + shear.z * r.z,
                 normal.z * r.z};
     }
+
+    // The gradient that gives a step's affine displacement from the positions at its end.
+    // A step maps every branch l -> M l, M = I + L dt (engine/cell_deformation.hpp), so a
+    // branch that is l at the end of the step moved by L dt M^-1 l, not by L dt l. The two
+    // differ by L^2 dt^2 l per step, which sums to an energy error of order L dt of the work
+    // (first order in dt; none in simple shear, where L^2 = 0). The contacts take their
+    // affine displacement from L M^-1 and the cell books its work with it, so both see the
+    // step's exact displacement (docs/theory/energy-ledger.md). L and M commute, and both
+    // are upper triangular, so the result is too.
+    VelocityGradient at_step_end(double dt) const {
+        const Vec3 m{1.0 + normal.x * dt, 1.0 + normal.y * dt, 1.0 + normal.z * dt};
+        const Vec3 g = shear * dt;
+        // M^-1 of the upper-triangular M = [[mx, gxy, gxz], [0, my, gyz], [0, 0, mz]].
+        const double inv_xy = -g.x / (m.x * m.y), inv_yz = -g.z / (m.y * m.z);
+        const double inv_xz = (g.x * g.z - g.y * m.y) / (m.x * m.y * m.z);
+        return {{normal.x / m.x, normal.y / m.y, normal.z / m.z},
+                {normal.x * inv_xy + shear.x / m.y,                      // xy
+                 normal.x * inv_xz + shear.x * inv_yz + shear.y / m.z,   // xz
+                 normal.y * inv_yz + shear.z / m.z}};                    // yz
+    }
 };
 
 }  // namespace grainlab::boundary

@@ -12,6 +12,9 @@ struct ContactKinematics {
     double effective_mass;     // m* = mi mj / (mi + mj); mi for a wall
     Vec3 relative_velocity;    // velocity of i's contact point relative to j's
     double time_step;
+    // The tangential velocity of the previous frame less this one's (start_frame.hpp); zero
+    // where the caller does not reconstruct it (the spring then takes the new frame's).
+    Vec3 start_frame_velocity_change{};
 };
 
 // Only what the next step needs: the ledger sums the friction of each step (eq 29) as it is

@@ -62,7 +62,8 @@ template <TangentialForm Form = TangentialForm::incremental>
     double tangential_damping, double friction, double normal_force) {
     const Vec3 v_normal = k.normal * dot(k.relative_velocity, k.normal);
     const Vec3 v_tangential = k.relative_velocity - v_normal;
-    const Vec3 displacement = v_tangential * k.time_step;  // delta alpha_t of eq 2
+    // delta alpha_t of eq 2, the mean of the step's two frames (start_frame.hpp).
+    const Vec3 displacement = (v_tangential + k.start_frame_velocity_change * 0.5) * k.time_step;
     const Vec3 old_spring = rotate_into_plane(history.tangential_force, k.normal);
     const double compliance = 1.0 / tangential_stiffness;  // one division for both energies
     // The total form's 1/kt_old (above); kt where the history holds no energy to tell it.

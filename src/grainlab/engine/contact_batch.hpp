@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "grainlab/contact/contact_state.hpp"
+#include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/core/vec3f.hpp"
 #include "grainlab/neighbor/history_pool.hpp"
@@ -101,14 +102,21 @@ struct ContactBatch {
             const double a = reach - dist;
             const Vec3 n = b * (1.0 / dist);
             const double arm_i = ri - 0.5 * a, arm_j = rj - 0.5 * a;
-            const Vec3 v_points = lane(velocity_gap, l) +
-                                  cross(lane(spin_i, l) * arm_i + lane(spin_j, l) * arm_j, n);
-            Vec3 v_rel = v_points;
-            if constexpr (Affine) v_rel -= lane(affine_velocity, l);
+            const Vec3 wi = lane(spin_i, l), wj = lane(spin_j, l);
+            const Vec3 spin_lever = wi * arm_i + wj * arm_j;
+            const Vec3 v_points = lane(velocity_gap, l) + cross(spin_lever, n);
+            Vec3 v_rel = v_points, centre_approach = lane(velocity_gap, l);
+            if constexpr (Affine) {
+                v_rel -= lane(affine_velocity, l);
+                centre_approach -= lane(affine_velocity, l);
+            }
             const double mi = ParticleStore::body_mass(density_i, ri, Discs);
             const double mj = ParticleStore::body_mass(density_j, rj, Discs);
             const double rs = ri * rj / reach;
-            const contact::ContactKinematics kin{n, a, rs, mi * mj / (mi + mj), v_rel, time_step};
+            const contact::ContactKinematics kin{
+                n, a, rs, mi * mj / (mi + mj), v_rel, time_step,
+                contact::start_frame_velocity_change(n, dist, centre_approach, spin_lever,
+                                                     wi + wj, v_rel, time_step)};
             contact::ContactHistory h{lane(spring, l), spring_energy[l]};
             const contact::ContactResponse r = Law::evaluate(law, kin, h);
             const Vec3 moment = cross(n, r.force_on_i);

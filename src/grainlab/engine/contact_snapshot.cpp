@@ -12,8 +12,9 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     const ParticleStore& p = sim.particles();
     const neighbor::PairContacts& pairs = sim.pair_contacts();
     const auto shifts = sim.box() ? sim.box()->shift_table() : std::array<Vec3, 27>{};
+    const boundary::VelocityGradient contact_gradient = sim.contact_velocity_gradient();
     const boundary::VelocityGradient* velocity_gradient =
-        sim.cell_loading().deforms() ? &sim.velocity_gradient() : nullptr;
+        sim.cell_loading().deforms() ? &contact_gradient : nullptr;
     std::vector<ContactRecord> out;
     std::visit(
         [&](const auto& table) {

@@ -9,6 +9,7 @@
 
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_state.hpp"
+#include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
 
 namespace grainlab::engine {
@@ -37,12 +38,20 @@ inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::ui
 inline contact::ContactKinematics pair_kinematics(
     const ParticleStore& p, std::uint32_t i, std::uint32_t j, const PairGeometry& g,
     const boundary::VelocityGradient* velocity_gradient, double time_step) {
-    Vec3 v_rel = p.velocity[i] - p.velocity[j] +
-                 cross(p.angular_velocity[i] * g.arm_i + p.angular_velocity[j] * g.arm_j, g.normal);
-    if (velocity_gradient)  // j moves by L l relative to i in the affine field
-        v_rel -= velocity_gradient->velocity(g.branch);
+    const Vec3 wi = p.angular_velocity[i], wj = p.angular_velocity[j];
+    const Vec3 spin_lever = wi * g.arm_i + wj * g.arm_j;
+    Vec3 centre_approach = p.velocity[i] - p.velocity[j];
+    Vec3 v_rel = centre_approach + cross(spin_lever, g.normal);
+    if (velocity_gradient) {  // j moves by L l relative to i in the affine field
+        const Vec3 affine = velocity_gradient->velocity(g.branch);
+        v_rel -= affine;
+        centre_approach -= affine;
+    }
     const double ri = p.radius[i], rj = p.radius[j], mi = p.mass(i), mj = p.mass(j);
-    return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
+    return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step,
+            contact::start_frame_velocity_change(g.normal, std::sqrt(norm2(g.branch)),
+                                                 centre_approach, spin_lever, wi + wj, v_rel,
+                                                 time_step)};
 }
 
 }  // namespace grainlab::engine

@@ -233,6 +233,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     const bool deforming = cell_loading_.deforms();
     const bool stress = observe || deforming || stress_every_step_;
     tally_has_stress_ = stress;
+    const boundary::VelocityGradient contact_gradient = contact_velocity_gradient();
     std::vector<double>* growth_force = nullptr;
     if (growth_.needs_growth_force()) {
         growth_force_.assign(particles_.size(), 0.0);
@@ -243,7 +244,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
-                pair_forces<Options>(table, particles_, pairs_, shifts, velocity_gradient_,
+                pair_forces<Options>(table, particles_, pairs_, shifts, contact_gradient,
                                      kinematic_step, tally_, dashpots,
                                      Options.observe ? &contact_count_ : nullptr, chunk_sweep_,
                                      growth_force);
@@ -312,7 +313,7 @@ void Simulation::step(bool observe) {
     planes_.book_work(ledger_);
     cylinders_.book_work(ledger_);
     meshes_.book_work(ledger_);
-    if (deforming) book_cell_work(stretch);
+    if (deforming) book_cell_work();
     ledger_.E_strain_n = tally_.strain_normal;
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;

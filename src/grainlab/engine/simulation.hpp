@@ -164,6 +164,11 @@ public:
     // next step (an automatic loading rate); the rest of the loading stays as it is.
     void set_cell_axis_strain_rate(int axis, double rate);
     const boundary::VelocityGradient& velocity_gradient() const { return velocity_gradient_; }
+    // The gradient whose product with a branch at the end of the step is the branch's affine
+    // velocity over the step (VelocityGradient::at_step_end): the one the contacts see.
+    boundary::VelocityGradient contact_velocity_gradient() const {
+        return velocity_gradient_.at_step_end(settings_.time_step);
+    }
     const boundary::StrainMeasures& strain() const { return strain_; }
     const energy::WorkSplit& work_split() const { return work_split_; }
 
@@ -240,7 +245,7 @@ private:
     // Replaces the body damping in the present forces by that of settings_.damping.
     void redamp_present_forces();
     void finish_observation();
-    void book_cell_work(const Vec3& stretch);
+    void book_cell_work();
     void rebuild_lists();
     void update_wall_servos();
 

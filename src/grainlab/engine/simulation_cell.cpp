@@ -9,31 +9,36 @@
 
 namespace grainlab::engine {
 
-void Simulation::book_cell_work(const Vec3& stretch) {
-    // Paper 002 eqs 5 and 12: dW = V sigma : d(eps), the stress at the middle of the step
-    // (mean of its two ends) and the affine strain increment the contacts felt, 1 - stretch.
-    double work = 0.0, mean_stress_sum = 0.0, volumetric_increment = 0.0;
-    for (int a = 0; a < 3; ++a) {
-        const double mid = 0.5 * (previous_stress_sum_[4 * a] + tally_.stress_sum[4 * a]);
-        const double increment = 1.0 - stretch[a];  // compression positive
-        work += mid * increment;
-        mean_stress_sum += mid / 3.0;
-        volumetric_increment += increment;
-    }
-    // Shear: the affine motion L_ab l_b dt of a contact's branch works against f_a, so the
-    // entry S_ab = sum f_a l_b (row a, column b) pairs with L_ab; compression positive,
-    // dW = -S_ab L_ab dt. It is deviatoric (trace free) and goes to W_distortional.
-    if (velocity_gradient_.has_shear()) {
-        constexpr int entry[3] = {1, 2, 5};  // xy, xz, yz in the row-major 3x3 sum
-        for (int k = 0; k < 3; ++k) {
-            const double mid =
-                0.5 * (previous_stress_sum_[entry[k]] + tally_.stress_sum[entry[k]]);
-            work -= mid * velocity_gradient_.shear[k] * settings_.time_step;
+void Simulation::book_cell_work() {
+    // Paper 002 eqs 5 and 12: dW = V sigma : d(eps), by the trapezoidal rule over the step:
+    // the stress sum at its start with the affine displacement written from the start
+    // positions (L dt), and the one at its end with the same displacement written from the
+    // end positions (L M^-1 dt, velocity_gradient.hpp), so that each contact's force is
+    // paired with its own branch's displacement. Compression positive: dW = -S_ab G_ab dt,
+    // S_ab = sum f_a l_b (row a, column b), paired with L_ab; the shear part is deviatoric
+    // (trace free) and goes to W_distortional.
+    const double dt = settings_.time_step;
+    const boundary::VelocityGradient start = velocity_gradient_;
+    const boundary::VelocityGradient end = velocity_gradient_.at_step_end(dt);
+    auto half_work = [&](const std::array<double, 9>& stress_sum,
+                         const boundary::VelocityGradient& gradient, double& mean_stress_work) {
+        double work = 0.0, mean_stress = 0.0, volumetric = 0.0;
+        for (int a = 0; a < 3; ++a) {
+            work -= stress_sum[4 * a] * gradient.normal[a] * dt;
+            mean_stress += stress_sum[4 * a] / 3.0;
+            volumetric -= gradient.normal[a] * dt;
         }
-    }
+        constexpr int entry[3] = {1, 2, 5};  // xy, xz, yz in the row-major 3x3 sum
+        for (int k = 0; k < 3; ++k) work -= stress_sum[entry[k]] * gradient.shear[k] * dt;
+        mean_stress_work += 0.5 * mean_stress * volumetric;  // eq 7, eq 14
+        return 0.5 * work;
+    };
+    double volumetric_work = 0.0;
+    const double work = half_work(previous_stress_sum_, start, volumetric_work) +
+                        half_work(tally_.stress_sum, end, volumetric_work);
     ledger_.W_boundary += work;
-    work_split_.W_volumetric += mean_stress_sum * volumetric_increment;   // eq 7, eq 14
-    work_split_.W_distortional += work - mean_stress_sum * volumetric_increment;  // eq 6, 13
+    work_split_.W_volumetric += volumetric_work;
+    work_split_.W_distortional += work - volumetric_work;  // eq 6, eq 13
     previous_stress_sum_ = tally_.stress_sum;
 }
 
