@@ -20,9 +20,11 @@ namespace grainlab::contact {
 // to first order in dt (which leaves O(dt^3) per step in the energy). The old frame is
 // reconstructed from the drift: the branch was l - dt c, c = d(x_j - x_i)/dt the centres'
 // relative velocity with the affine part, so the normal was n - dt P c / |l| and the overlap
-// alpha + dt n . c. `spin_lever` is w_i a_i + w_j a_j with the new arms, `spin_sum` w_i + w_j
-// (arms r_i - alpha/2 and r_j - alpha/2), `relative_velocity` the new frame's v_rel.
-[[gnu::always_inline]] inline Vec3 start_frame_velocity_change(const Vec3& normal, double distance,
+// alpha + dt n . c (`inverse_distance` is 1 / |l|). `spin_lever` is w_i a_i + w_j a_j with
+// the new arms r_i - alpha/2 and r_j - alpha/2, `spin_sum` w_i + w_j, `relative_velocity`
+// the new frame's v_rel.
+[[gnu::always_inline]] inline Vec3 start_frame_velocity_change(const Vec3& normal,
+                                                               double inverse_distance,
                                                                const Vec3& centre_approach,
                                                                const Vec3& spin_lever,
                                                                const Vec3& spin_sum,
@@ -30,12 +32,15 @@ namespace grainlab::contact {
                                                                double time_step) {
     // centre_approach = v_i - v_j less the affine velocity: -c.
     const double closing = dot(centre_approach, normal);  // -n . c, the overlap's growth rate
-    // n_old = n + normal_change; the arms were r - alpha_old / 2 = a + dt closing / 2.
-    const Vec3 normal_change = (centre_approach - normal * closing) * (time_step / distance);
-    const Vec3 lever_change = spin_sum * (0.5 * time_step * closing);
-    const Vec3 change = cross(lever_change, normal) + cross(spin_lever, normal_change) -
-                        normal_change * dot(relative_velocity, normal);
-    return change - normal * dot(change, normal);
+    // n_old = n + normal_change (in the plane); the arms were r - alpha_old / 2 = a + dt
+    // closing / 2. The old frame's velocity less the new one's, in the new plane, is then
+    //   P[(spin_sum dt closing / 2) x n + spin_lever x normal_change] - normal_change (n . v_rel),
+    // and with normal_change in the plane P(s x dn) = (s . n)(n x dn): one cross product.
+    const Vec3 normal_change =
+        (centre_approach - normal * closing) * (time_step * inverse_distance);
+    const Vec3 turn =
+        normal_change * dot(spin_lever, normal) - spin_sum * (0.5 * time_step * closing);
+    return cross(normal, turn) - normal_change * dot(relative_velocity, normal);
 }
 
 }  // namespace grainlab::contact

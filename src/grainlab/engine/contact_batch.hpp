@@ -100,7 +100,8 @@ struct ContactBatch {
             const double reach = ri + rj;
             const double dist = std::sqrt(norm2(b));
             const double a = reach - dist;
-            const Vec3 n = b * (1.0 / dist);
+            const double inverse_dist = 1.0 / dist;
+            const Vec3 n = b * inverse_dist;
             const double arm_i = ri - 0.5 * a, arm_j = rj - 0.5 * a;
             const Vec3 wi = lane(spin_i, l), wj = lane(spin_j, l);
             const Vec3 spin_lever = wi * arm_i + wj * arm_j;
@@ -115,7 +116,7 @@ struct ContactBatch {
             const double rs = ri * rj / reach;
             const contact::ContactKinematics kin{
                 n, a, rs, mi * mj / (mi + mj), v_rel, time_step,
-                contact::start_frame_velocity_change(n, dist, centre_approach, spin_lever,
+                contact::start_frame_velocity_change(n, inverse_dist, centre_approach, spin_lever,
                                                      wi + wj, v_rel, time_step)};
             contact::ContactHistory h{lane(spring, l), spring_energy[l]};
             const contact::ContactResponse r = Law::evaluate(law, kin, h);

@@ -49,7 +49,7 @@ inline contact::ContactKinematics pair_kinematics(
     }
     const double ri = p.radius[i], rj = p.radius[j], mi = p.mass(i), mj = p.mass(j);
     return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step,
-            contact::start_frame_velocity_change(g.normal, std::sqrt(norm2(g.branch)),
+            contact::start_frame_velocity_change(g.normal, 1.0 / std::sqrt(norm2(g.branch)),
                                                  centre_approach, spin_lever, wi + wj, v_rel,
                                                  time_step)};
 }
