@@ -65,7 +65,8 @@ double violent_relaxation_error(LawKind law, double step_fraction) {
 // jams with a prestress) settled under local damping 0.7 for `steps` steps.
 std::unique_ptr<engine::Simulation> settled_dense_packing(LawKind law, int cells_per_side,
                                                           int steps,
-                                                          contact::TangentialForm form) {
+                                                          contact::TangentialForm form,
+                                                          double step_fraction = 0.2) {
     testing::LatticeSpec spec;
     spec.cells_per_side = cells_per_side;
     spec.spacing_ratio = 1.86;
@@ -73,7 +74,8 @@ std::unique_ptr<engine::Simulation> settled_dense_packing(LawKind law, int cells
     const auto sample = testing::lattice_sample(spec);
     const std::vector<Material> materials{sand(0.3)};
     engine::SimulationSettings s;
-    s.time_step = 0.2 * engine::estimate_time_step(law, materials, sample.particles).stable;
+    s.time_step =
+        step_fraction * engine::estimate_time_step(law, materials, sample.particles).stable;
     s.damping.local_coefficient = 0.7;
     s.tangential_form = form;
     auto sim = std::make_unique<engine::Simulation>(sample.particles, materials, law, s,
@@ -137,20 +139,10 @@ INSTANTIATE_TEST_SUITE_P(BothLaws, EnergyBalance, testing::both_laws, testing::L
 // order). The test asks for a ratio above 3 between 0.2 and 0.1 (first order gives 2) and an
 // error below 1e-8 of the largest ledger term.
 double rolling_relaxation_error(double step_fraction) {
-    testing::LatticeSpec spec;
-    spec.cells_per_side = 6;
-    spec.spacing_ratio = 1.86;
-    spec.jitter_ratio = 0.05;
-    const auto sample = testing::lattice_sample(spec);
-    const std::vector<Material> materials{sand(0.3)};
-    engine::SimulationSettings s;
-    s.time_step = step_fraction *
-                  engine::estimate_time_step(LawKind::hertz_mindlin, materials, sample.particles)
-                      .stable;
-    s.damping.local_coefficient = 0.7;
-    engine::Simulation sim(sample.particles, materials, LawKind::hertz_mindlin, s, sample.box);
     const int settle = static_cast<int>(800 / step_fraction), steps = settle * 3 / 4;
-    for (int k = 0; k < settle; ++k) sim.step();
+    const auto settled = settled_dense_packing(LawKind::hertz_mindlin, 6, settle,
+                                               contact::TangentialForm::incremental, step_fraction);
+    engine::Simulation& sim = *settled;
     sim.set_damping({});
     sim.reset_ledger();
     for (int k = 0; k < steps; ++k) sim.step();
