@@ -103,8 +103,12 @@ TEST(CellEnergy, ElasticCompressionAndReleaseIsReversible) {
                 1e-12 * peak);
 }
 
-// Test 2: with friction and local damping the ledger closes to 1e-6 of the boundary work
-// through an isotropic compression (p0 -> 2 p0) and a strain-controlled shear.
+// Test 2: with friction and local damping the ledger closes through an isotropic
+// compression (p0 -> 2 p0) and a strain-controlled shear: the largest |energy_error| over
+// the run stays below 1e-7 of the final boundary work (measured 1.7e-8; a spring updated in
+// its new frame alone, contact/start_frame.hpp, gave 4.2e-7). The figure is taken against
+// the final work, not the running one: in the first steps the servo's start moves 1e-12 J
+// per step against a boundary work of 1e-6 J, a ratio that says nothing of the balance.
 TEST(CellEnergy, LedgerClosesWithFrictionAndDamping) {
     auto sim = loose_sample(LawKind::hertz_mindlin, 0.3, 0.3);
     sim.set_cell_loading(isotropic(1e5, 20.0));
@@ -115,8 +119,7 @@ TEST(CellEnergy, LedgerClosesWithFrictionAndDamping) {
     auto run = [&](int steps) {
         for (int k = 0; k < steps; ++k) {
             sim.step();
-            const auto& l = sim.ledger();
-            if (l.W_boundary > 0) worst = std::max(worst, std::abs(l.error()) / l.W_boundary);
+            worst = std::max(worst, std::abs(sim.ledger().error()));
         }
     };
     run(5000);
@@ -126,7 +129,7 @@ TEST(CellEnergy, LedgerClosesWithFrictionAndDamping) {
     run(10000);
     const auto& l = sim.ledger();
     EXPECT_GT(l.E_friction, 0.01 * l.W_boundary);
-    EXPECT_LT(worst, 1e-6);
+    EXPECT_LT(worst, 1e-7 * l.W_boundary) << worst << " J of " << l.W_boundary << " J";
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, CellServo, ::testing::Values(1e5, 1e6),
