@@ -111,6 +111,9 @@ endforeach()
 # The set-up scripts' own checks (stubbed package tools; nothing is installed).
 add_test(NAME tools.setup_packages COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/setup_packages_test.sh)
 set_tests_properties(tools.setup_packages PROPERTIES LABELS tools)
+add_test(NAME tools.slurm_campaign
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/slurm_campaign_test.sh $<TARGET_FILE:grainlab>)
+set_tests_properties(tools.slurm_campaign PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 if(GRAINLAB_BUILD_BENCH)
   # bench/*_bench.cpp are the benchmark programs; the other sources (packing readers, tiling,

@@ -12,6 +12,10 @@ GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt
 # tools/fuzz.sh (the readers' fuzz targets) also needs clang and libFuzzer, which Debian ships
 # in compiler-rt (libclang-rt-dev: libclang_rt.fuzzer-x86_64.a, only recommended by clang).
 GRAINLAB_FUZZ_PACKAGES=(clang libclang-rt-dev)
+# tools/test.sh also runs `grainlab campaign --scheduler slurm` against a real single-node
+# Slurm (tests/tools/slurm_campaign_test.sh), which needs the controller, the node daemon and
+# MUNGE, its authentication.
+GRAINLAB_SLURM_PACKAGES=(slurm-wlm munge)
 
 # The VTK reader of the verification tests needs Python's `vtk` module. Debian ships it in
 # python3-vtk9 and, for ParaView users, in python3-paraview; the two conflict, so the one that

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite: the Release build with every test (unit and verification), then the
+# The whole test suite: the Release build with every test (unit and verification, and the
+# Slurm campaign test on a single-node Slurm it starts itself), then the
 # unit tests once more under AddressSanitizer + UndefinedBehaviorSanitizer (the long
 # verification runs would take too long there), then a short run of the readers' fuzz
 # targets (tools/fuzz.sh). Exits non-zero on any failure.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
-grainlab_install_packages
+grainlab_install_packages "${GRAINLAB_SLURM_PACKAGES[@]}"
 grainlab_build
 (cd "$GRAINLAB_BUILD" && ctest --output-on-failure -j "$(nproc)" --timeout 600)
 

@@ -11,7 +11,9 @@
 //   grainlab campaign FILE.toml -o DIR     the variants of a designed campaign (--set as
 //                                          for run, in every variant)
 //                                          (--jobs N, --resume, --plan; exit 0, 4 when some
-//                                          variants failed, 2 bad campaign file)
+//                                          variants failed, 2 bad campaign file;
+//                                          --scheduler slurm [--wait]: one Slurm job array,
+//                                          --collect: gather what has finished)
 //   grainlab calibrate FILE.toml -o DIR    fit parameters to targets (--jobs N, --resume;
 //                                          report.html unless --no-report)
 //   grainlab --version
@@ -121,6 +123,14 @@ int main(int argc, char** argv) {
     bool campaign_no_report = false;
     campaign->add_flag("--no-report", campaign_no_report,
                        "do not write the campaign's report.html and figures");
+    campaign->add_option("--scheduler", campaign_options.scheduler,
+                         "local (a process pool, the default) or slurm (one job array)")
+        ->check(CLI::IsMember({"local", "slurm"}));
+    campaign->add_flag("--wait", campaign_options.wait,
+                       "with --scheduler slurm: wait for the array to end, then collect");
+    campaign->add_flag("--collect", campaign_options.collect,
+                       "gather what the variants' folders hold now (a Slurm campaign)")
+        ->excludes("--plan");
 
     grainlab::campaign::CalibrateOptions calibrate_options;
     std::string calibrate_file, calibrate_outdir;
@@ -167,7 +177,10 @@ int main(int argc, char** argv) {
         campaign_options.fixed = overrides;
         const int status = grainlab::campaign::campaign_command(campaign_options, std::cout, std::cerr);
         const bool ran = status == 0 || status == grainlab::campaign::exit_some_variants_failed;
-        if (ran && !campaign_options.plan && !campaign_no_report)
+        // A job array only submitted has nothing to report yet.
+        const bool submitted_only = campaign_options.scheduler == "slurm" &&
+                                    !campaign_options.wait && !campaign_options.collect;
+        if (ran && !campaign_options.plan && !campaign_no_report && !submitted_only)
             grainlab::report::report_after_run(campaign_outdir, std::cerr);
         return status;
     }

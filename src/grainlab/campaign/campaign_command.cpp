@@ -15,6 +15,7 @@
 #include "grainlab/campaign/process_pool.hpp"
 #include "grainlab/campaign/results_table.hpp"
 #include "grainlab/campaign/run_folder.hpp"
+#include "grainlab/campaign/slurm_array.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
 #include "grainlab/io/folder_lock.hpp"
@@ -105,7 +106,8 @@ VariantOutcome outcome_of(const fs::path& run_dir, int exit_status) {
 }
 
 json campaign_json(const CampaignFile& cf, const std::vector<Variant>& variants,
-                   const std::vector<VariantOutcome>& outcomes) {
+                   const std::vector<VariantOutcome>& outcomes,
+                   const std::string& slurm_job = "") {
     json factors = json::array();
     for (const Factor& f : cf.factors) {
         json levels = json::array();
@@ -136,13 +138,15 @@ json campaign_json(const CampaignFile& cf, const std::vector<Variant>& variants,
         if (!outcomes[v].error.empty()) item["error"] = outcomes[v].error;
         list.push_back(item);
     }
-    return {{"grainlab_version", GRAINLAB_VERSION},
-            {"campaign_file", cf.file.string()},
-            {"scenario", cf.scenario.string()},
-            {"design", design},
-            {"factors", factors},
-            {"threads_per_run", cf.threads},
-            {"variants", list}};
+    json out = {{"grainlab_version", GRAINLAB_VERSION},
+                {"campaign_file", cf.file.string()},
+                {"scenario", cf.scenario.string()},
+                {"design", design},
+                {"factors", factors},
+                {"threads_per_run", cf.threads}};
+    if (!slurm_job.empty()) out["scheduler"] = {{"kind", "slurm"}, {"job_id", slurm_job}};
+    out["variants"] = list;
+    return out;
 }
 
 std::string main_effects_csv(const CampaignFile& cf, const std::vector<Variant>& variants,
@@ -188,22 +192,20 @@ int plan(const CampaignFile& cf, const std::vector<Variant>& variants, std::ostr
     return invalid == 0 ? 0 : exit_some_variants_failed;
 }
 
-int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
-                 const CampaignOptions& options, std::ostream& log) {
-    const fs::path& dir = options.outdir;
+void create_campaign_folder(const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir / "runs", ec);
     if (ec) throw InputError(fmt::format("{}: cannot create the campaign folder: {}", dir.string(), ec.message()));
-    io::FolderLock lock(dir);
-    for (const char* name : {"results.csv", "main_effects.csv"}) fs::remove(dir / name);
-    const std::string binary = grainlab_binary();
-    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-    const int jobs = options.jobs.value_or(std::max(1, static_cast<int>(cores) / cf.threads));
+}
 
-    std::vector<VariantOutcome> outcomes(variants.size());
+// The variants to run: all of them, or with --resume those not complete with the same
+// overrides (whose outcomes are filled in here).
+std::vector<std::size_t> variants_to_run(const CampaignFile& cf, const std::vector<Variant>& variants,
+                                         const CampaignOptions& options,
+                                         std::vector<VariantOutcome>& outcomes) {
     std::vector<std::size_t> queue;
     for (std::size_t v = 0; v < variants.size(); ++v) {
-        const fs::path run_dir = dir / "runs" / variants[v].id;
+        const fs::path run_dir = options.outdir / "runs" / variants[v].id;
         const json summary = read_json(run_dir / "summary.json");
         if (options.resume && summary_is_of(summary, cf.scenario, variants[v].overrides) &&
             summary.value("status", "") == "complete") {
@@ -212,6 +214,122 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
         }
         queue.push_back(v);
     }
+    return queue;
+}
+
+// A run of variant v as the pool or an array task starts it: resumed where --resume finds it
+// interrupted, else from the start.
+std::vector<std::string> variant_arguments(const CampaignFile& cf, const Variant& v,
+                                           const fs::path& run_dir, const CampaignOptions& options,
+                                           const std::string& binary) {
+    const json summary = read_json(run_dir / "summary.json");
+    const std::string run_status = summary.is_object() ? summary.value("status", "") : "";
+    const bool resumable = options.resume && summary_is_of(summary, cf.scenario, v.overrides) &&
+                           (run_status == "interrupted" || run_status == "running");
+    return resumable ? resume_arguments(binary, run_dir, cf.threads)
+                     : run_arguments(binary, cf.scenario, run_dir, v.overrides, cf.threads);
+}
+
+// results.csv and main_effects.csv of the outcomes; the exit status they give.
+int write_results(const CampaignFile& cf, const std::vector<Variant>& variants,
+                  const std::vector<VariantOutcome>& outcomes, const fs::path& dir,
+                  std::ostream& log) {
+    const ResultsTable table(cf.factors, variants, outcomes);
+    io::write_file_atomically(dir / "results.csv", table.csv());
+    if (cf.design.kind != DesignKind::latin_hypercube)
+        io::write_file_atomically(dir / "main_effects.csv", main_effects_csv(cf, variants, table));
+    std::size_t incomplete = 0;
+    for (const auto& o : outcomes) incomplete += o.status != "complete";
+    fmt::print(log, "campaign: {} of {} variants complete; results in {}\n",
+               variants.size() - incomplete, variants.size(), (dir / "results.csv").string());
+    return incomplete == 0 ? 0 : exit_some_variants_failed;
+}
+
+// What the variants' folders say now: a finished array task left its exit status; one that
+// has not finished is pending (queued) or running (its summary says so).
+int collect(const CampaignFile& cf, const std::vector<Variant>& variants, const fs::path& dir,
+            std::ostream& log) {
+    const json state = read_json(dir / "campaign.json");
+    if (!state.is_object())
+        throw InputError(fmt::format("{}: not a campaign folder (no campaign.json)", dir.string()));
+    const std::string job =
+        state.contains("scheduler") ? state["scheduler"].value("job_id", "") : "";
+    io::FolderLock lock(dir);
+    std::vector<VariantOutcome> outcomes(variants.size());
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        const fs::path run_dir = dir / "runs" / variants[v].id;
+        if (const auto status = task_exit_status(run_dir)) {
+            outcomes[v] = outcome_of(run_dir, *status);
+            continue;
+        }
+        const json summary = read_json(run_dir / "summary.json");
+        if (summary_is_of(summary, cf.scenario, variants[v].overrides) &&
+            summary.value("status", "") == "complete")
+            outcomes[v] = outcome_of(run_dir, 0);  // kept by --resume, or run locally
+        else if (summary.is_object() && summary.value("status", "") == "running")
+            outcomes[v].status = "running";
+    }
+    io::write_file_atomically(dir / "campaign.json",
+                              campaign_json(cf, variants, outcomes, job).dump(2) + "\n");
+    std::size_t finished = 0;
+    for (const auto& o : outcomes) finished += o.status != "pending" && o.status != "running";
+    fmt::print(log, "campaign: collected {}: {} of {} variants finished\n", dir.string(), finished,
+               variants.size());
+    return write_results(cf, variants, outcomes, dir, log);
+}
+
+int submit_to_slurm(const CampaignFile& cf, const std::vector<Variant>& variants,
+                    const CampaignOptions& options, std::ostream& log) {
+    const fs::path dir = fs::absolute(options.outdir);
+    create_campaign_folder(dir);
+    std::string job;
+    {
+        io::FolderLock lock(dir);
+        for (const char* name : {"results.csv", "main_effects.csv"}) fs::remove(dir / name);
+        std::vector<VariantOutcome> outcomes(variants.size());
+        const std::vector<std::size_t> queue = variants_to_run(cf, variants, options, outcomes);
+        if (queue.empty()) {
+            fmt::print(log, "campaign: every variant is complete already\n");
+            return write_results(cf, variants, outcomes, dir, log);
+        }
+        const std::string binary = grainlab_binary();
+        std::vector<SlurmTask> tasks;
+        for (std::size_t v : queue) {
+            const fs::path run_dir = dir / "runs" / variants[v].id;
+            fs::create_directories(run_dir);
+            tasks.push_back({run_dir, variant_arguments(cf, variants[v], run_dir, options, binary)});
+        }
+        const std::string name = "grainlab-" + cf.file.stem().string();
+        // Recorded before the submission, so that a --wait interrupted leaves a folder that
+        // --collect can read.
+        io::write_file_atomically(dir / "campaign.json",
+                                  campaign_json(cf, variants, outcomes).dump(2) + "\n");
+        fmt::print(log, "campaign: submitting {} variants as a Slurm job array{}\n", tasks.size(),
+                   options.wait ? ", waiting for it to end" : "");
+        job = submit_job_array(dir, name, tasks, cf.threads, cf.slurm, options.wait);
+        io::write_file_atomically(dir / "campaign.json",
+                                  campaign_json(cf, variants, outcomes, job).dump(2) + "\n");
+        fmt::print(log, "campaign: Slurm job {} ({} tasks, {} cpus each)\n", job, tasks.size(),
+                   cf.threads);
+    }
+    if (options.wait) return collect(cf, variants, dir, log);
+    fmt::print(log, "campaign: gather the results with: grainlab campaign {} -o {} --collect\n",
+               cf.file.string(), options.outdir.string());
+    return 0;
+}
+
+int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
+                 const CampaignOptions& options, std::ostream& log) {
+    const fs::path& dir = options.outdir;
+    create_campaign_folder(dir);
+    io::FolderLock lock(dir);
+    for (const char* name : {"results.csv", "main_effects.csv"}) fs::remove(dir / name);
+    const std::string binary = grainlab_binary();
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    const int jobs = options.jobs.value_or(std::max(1, static_cast<int>(cores) / cf.threads));
+
+    std::vector<VariantOutcome> outcomes(variants.size());
+    const std::vector<std::size_t> queue = variants_to_run(cf, variants, options, outcomes);
     auto save_state = [&] {
         io::write_file_atomically(dir / "campaign.json", campaign_json(cf, variants, outcomes).dump(2) + "\n");
     };
@@ -228,14 +346,8 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
             const Variant& v = variants[queue[next++]];
             const fs::path run_dir = dir / "runs" / v.id;
             fs::create_directories(run_dir);
-            const json summary = read_json(run_dir / "summary.json");
-            const std::string run_status = summary.is_object() ? summary.value("status", "") : "";
-            const bool resumable = options.resume && summary_is_of(summary, cf.scenario, v.overrides) &&
-                                   (run_status == "interrupted" || run_status == "running");
-            pool.start(v.id,
-                       resumable ? resume_arguments(binary, run_dir, cf.threads)
-                                 : run_arguments(binary, cf.scenario, run_dir, v.overrides, cf.threads),
-                       run_dir / "run.log");
+            fs::remove(run_dir / "exit_status");  // an earlier array task's
+            pool.start(v.id, variant_arguments(cf, v, run_dir, options, binary), run_dir / "run.log");
             outcomes[index_of[v.id]].status = "running";
         }
         const auto finished = pool.wait_any();
@@ -258,20 +370,13 @@ int run_campaign(const CampaignFile& cf, const std::vector<Variant>& variants,
     for (auto& o : outcomes)
         if (o.status == "running" || o.status == "pending") o.status = "interrupted";
     save_state();
-    const ResultsTable table(cf.factors, variants, outcomes);
-    io::write_file_atomically(dir / "results.csv", table.csv());
-    if (cf.design.kind != DesignKind::latin_hypercube)
-        io::write_file_atomically(dir / "main_effects.csv", main_effects_csv(cf, variants, table));
-    std::size_t incomplete = 0;
-    for (const auto& o : outcomes) incomplete += o.status != "complete";
-    fmt::print(log, "campaign: {} of {} variants complete; results in {}\n",
-               variants.size() - incomplete, variants.size(), (dir / "results.csv").string());
+    const int status = write_results(cf, variants, outcomes, dir, log);
     if (pool.interrupted()) {
         fmt::print(log, "campaign: interrupted; continue with: grainlab campaign {} -o {} --resume\n",
                    cf.file.string(), dir.string());
         return 128 + pool.interrupted();
     }
-    return incomplete == 0 ? 0 : exit_some_variants_failed;
+    return status;
 }
 
 // The command line's --set values first in every variant, so that its factors' values are
@@ -303,6 +408,8 @@ int campaign_command(const CampaignOptions& options, std::ostream& out, std::ost
         for (const io::ScenarioOverride& f : options.fixed)
             fmt::print(out, "every variant: --set {}\n", f.text());
         if (options.plan) return plan(cf, variants, out);
+        if (options.collect) return collect(cf, variants, options.outdir, log);
+        if (options.scheduler == "slurm") return submit_to_slurm(cf, variants, options, log);
         return run_campaign(cf, variants, options, log);
     });
 }

@@ -14,6 +14,11 @@
 // command line then writes DIR/report.html (grainlab report on a campaign folder).
 // Exit 0 when every variant completed, 4 when some did not (results.csv says which and
 // why), 2 for an invalid campaign file or folder, 130/143 when interrupted.
+// --scheduler slurm submits the variants to run (those --resume does not keep) as one Slurm
+// job array (campaign/slurm_array.hpp) instead of the local pool and returns 0 once it is
+// queued; with --wait it waits for the array and then collects. --collect gathers what the
+// variants' folders hold now (finished, still queued or running) into campaign.json,
+// results.csv and main_effects.csv: exit 0 when all completed, 4 otherwise.
 #include <filesystem>
 #include <optional>
 #include <ostream>
@@ -31,6 +36,9 @@ struct CampaignOptions {
     bool resume = false;
     bool plan = false;
     std::vector<io::ScenarioOverride> fixed;  // --set: the same in every variant
+    std::string scheduler = "local";          // local | slurm
+    bool wait = false;                        // --scheduler slurm: until the array has ended
+    bool collect = false;
 };
 
 int campaign_command(const CampaignOptions& options, std::ostream& out, std::ostream& log);

@@ -112,7 +112,7 @@ std::vector<std::vector<int>> table_rows(io::TableReader& c) {
 CampaignFile read_campaign(const std::filesystem::path& file) {
     toml::table document = read_toml_file(file, "campaign file");
     io::TableReader root(document, file.string(), "");
-    root.accept_only({"campaign", "factors", "analysis"});
+    root.accept_only({"campaign", "factors", "analysis", "slurm"});
     CampaignFile cf;
     cf.file = file;
     io::TableReader c = root.table("campaign");
@@ -158,6 +158,31 @@ CampaignFile read_campaign(const std::filesystem::path& file) {
             a->fail("signal_to_noise", "\"larger\", \"smaller\" or \"nominal\"",
                     fmt::format("\"{}\"", cf.signal_to_noise));
         a->finish();
+    }
+    if (auto sl = root.optional_table("slurm")) {
+        sl->accept_only({"partition", "time", "memory", "options"});
+        // Each value becomes an #SBATCH line of the array script: one line, no spaces.
+        auto one_word = [&](const char* key) -> std::optional<std::string> {
+            const auto text = sl->optional_string(key);
+            if (text && (text->empty() || text->find_first_of(" \t\n\r") != std::string::npos))
+                sl->fail(key, "one word (an sbatch value)", fmt::format("\"{}\"", *text));
+            return text;
+        };
+        cf.slurm.partition = one_word("partition");
+        cf.slurm.time = one_word("time");
+        cf.slurm.memory = one_word("memory");
+        if (const toml::node* o = sl->node("options")) {
+            const auto* list = o->as_array();
+            if (!list) sl->fail("options", "an array of sbatch options (strings)", io::describe_node(*o));
+            for (const auto& item : *list) {
+                const auto text = item.value<std::string>();
+                if (!text || text->rfind("--", 0) != 0 || text->find('\n') != std::string::npos)
+                    sl->fail("options", "sbatch options of one line, each starting with --",
+                             io::describe_node(item));
+                cf.slurm.options.push_back(*text);
+            }
+        }
+        sl->finish();
     }
     root.finish();
     return cf;

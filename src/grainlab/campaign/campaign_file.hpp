@@ -20,11 +20,18 @@
 //   [analysis]
 //   responses = ["shear.results.phi_peak_deg"]   # columns of results.csv (default below)
 //   signal_to_noise = "larger"        # larger | smaller | nominal (the best)
+//
+//   [slurm]                           # --scheduler slurm: what each array task asks for
+//   partition = "compute"             # all optional; --cpus-per-task is `threads`
+//   time = "2:00:00"
+//   memory = "4G"
+//   options = ["--account=geo"]       # further sbatch options
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "grainlab/campaign/design.hpp"
+#include "grainlab/campaign/slurm_array.hpp"
 
 namespace grainlab::campaign {
 
@@ -36,6 +43,7 @@ struct CampaignFile {
     int threads = 1;
     std::vector<std::string> responses;  // empty: the defaults (campaign/main_effects.hpp)
     std::string signal_to_noise = "larger";
+    SlurmResources slurm;
 };
 
 // Throws InputError naming the file, the key path, what was expected and what was found.
