@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `grainlab campaign --scheduler slurm` against a real Slurm: a single-node cluster (MUNGE,
 # slurmctld, slurmd) started here in a scratch folder, on free ports, and stopped at the end.
-# A four-variant campaign (one variant invalid) submitted as a job array with --wait gives
+# A four-variant campaign of examples/periodic_gas.toml (friction x count, two variants with
+# more spheres than fit, so invalid) submitted as a job array with --wait gives
 # results.csv and main_effects.csv byte-identical to the local process pool's; submitted
 # without --wait, --collect reports the variants still queued as pending and, once the array
 # has ended, the same files again; the [slurm] table's resources reach the array script and
@@ -12,6 +13,7 @@
 # usage: tests/tools/slurm_campaign_test.sh GRAINLAB_BINARY
 set -uo pipefail
 GRAINLAB="$1"
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 for tool in slurmctld slurmd munged sbatch squeue sinfo; do
     command -v "$tool" >/dev/null || { echo "SKIP: $tool not installed (slurm-wlm, munge)"; exit 77; }
 done
@@ -81,33 +83,10 @@ done
 # --- the campaign -----------------------------------------------------------------------
 W="$T/work"
 mkdir -p "$W"
-cat > "$W/base.toml" <<'TOML'
-[simulation]
-law = "hertz_mindlin"
-seed = 3
-[damping]
-local = 0.3
-[[materials]]
-name = "sand"
-density = "2670 kg/m3"
-shear_modulus = "1 GPa"
-poisson_ratio = 0.2
-friction = 0.3
-[box]
-min = [0, 0, 0]
-max = ["10 mm", "10 mm", "10 mm"]
-[sample.gas]
-count = 20
-radius = "0.5 mm"
-speed = "1 m/s"
-[[stages]]
-name = "fly"
-steps = 3000
-TOML
 campaign_text() {  # the [slurm] table's lines
     cat <<TOML
 [campaign]
-scenario = "base.toml"
+scenario = "$ROOT/examples/periodic_gas.toml"
 design = "full_factorial"
 [[factors]]
 name = "friction"
