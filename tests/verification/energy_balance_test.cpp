@@ -16,6 +16,7 @@
 #include <memory>
 
 #include "grainlab/boundary/cell_loading.hpp"
+#include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "support/law_param.hpp"
 #include "grainlab/engine/time_step.hpp"
@@ -155,6 +156,29 @@ TEST(EnergyBalanceRolling, FrictionalRelaxationErrorIsSecondOrderInTheStep) {
     const double coarse = rolling_relaxation_error(0.2), fine = rolling_relaxation_error(0.1);
     EXPECT_GT(coarse / fine, 3.0) << coarse << " vs " << fine;
     EXPECT_LT(coarse, 1e-8);
+}
+
+// A sphere launched around the inside of a cylinder wall (no gravity): it slides, then
+// rolls, pressed on the wall by its own motion, so the contact normal turns with it. With the
+// wall's curvature in the spring's two frames (boundary/wall_motion.hpp) the error after
+// 200,000 steps is 1.2e-6 of the initial energy; with the new frame alone it was 1.35e-5,
+// falling as the step (6.3e-6, 2.6e-6 at half and a quarter of it).
+TEST(EnergyBalanceRolling, SphereCirclingInACylinderWall) {
+    ParticleStore p;
+    const double r = 1e-3, radius = 5e-3;
+    p.add_sphere({radius - 0.999 * r, 0, 0}, r, 2650.0, 0, {0, 0.5, 0.05}, {0, 0, 30.0});
+    const std::vector<Material> materials{testing::grain({.shear_modulus = 1e8, .friction = 0.3})};
+    boundary::CylinderWall cylinder;
+    cylinder.radius = radius;
+    engine::SimulationSettings s;
+    s.time_step =
+        0.2 * engine::estimate_time_step(LawKind::hertz_mindlin, materials, p).stable;
+    engine::Simulation sim(p, materials, LawKind::hertz_mindlin, s, std::nullopt, {}, {cylinder});
+    for (int k = 0; k < 200000; ++k) sim.step();
+    const auto& l = sim.ledger();
+    EXPECT_GT(l.E_friction, 0.3 * l.initial_energy);  // it slid (4.6e-7 of 1.4e-6 J)...
+    EXPECT_GT(l.kinetic(), 0.5 * l.initial_energy);   // ...then rolled on
+    EXPECT_LT(std::abs(l.error()), 3e-6 * l.initial_energy) << l.error() << " J";
 }
 
 // An FCC lattice (108 spheres, 1 % overlaps) compressed along z by the cell, affinely (by

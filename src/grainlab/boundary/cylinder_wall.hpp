@@ -43,7 +43,10 @@ struct CylinderWall {
         const double overlap = rho + r - radius;
         if (overlap <= 0.0 || rho == 0.0) return std::nullopt;
         const Vec3 radial{(x.x - axis_point.x) / rho, (x.y - axis_point.y) / rho, 0.0};
-        return WallContactPoint{radial, overlap, radial * radial_velocity, radial};
+        // The normal is the radial direction through the centre: it turns with the centre's
+        // motion around the axis, -1/rho per metre, not with its motion along the axis.
+        return WallContactPoint{radial, overlap, radial * radial_velocity, radial, -1.0 / rho,
+                                {0.0, 0.0, 1.0}};
     }
 
     WallMotion motion() const { return {{}, radial_velocity}; }

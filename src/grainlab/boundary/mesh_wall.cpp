@@ -39,8 +39,15 @@ void MeshWall::contacts(const Vec3& x, double radius, std::span<const std::uint3
                         std::vector<FeatureContact>& out) const {
     mesh_.resolve_contacts(x, radius, facets, resolved_);
     out.clear();
-    for (const MeshContact& c : resolved_)
-        out.push_back({c.facet, {c.normal, c.overlap, velocity, {}}});
+    for (const MeshContact& c : resolved_) {
+        // A face's normal does not turn as the sphere slides over it; an edge's or a vertex's
+        // points from the centre to the feature, as a pair's (contact/start_frame.hpp), and
+        // an edge's does not turn with motion along the edge.
+        const double distance = radius - c.overlap;
+        const double curvature =
+            c.feature == MeshContact::Feature::face || !(distance > 0.0) ? 0.0 : 1.0 / distance;
+        out.push_back({c.facet, {c.normal, c.overlap, velocity, {}, curvature, c.edge_direction}});
+    }
 }
 
 }  // namespace grainlab::boundary

@@ -41,7 +41,7 @@ struct PlaneWall {
     std::optional<WallContactPoint> contact(const Vec3& x, double radius) const {
         const double d = distance(x);
         if (d >= radius) return std::nullopt;
-        return WallContactPoint{-normal, radius - d, velocity, {}};
+        return WallContactPoint{-normal, radius - d, velocity, {}, 0.0, {}};  // does not turn
     }
 
     WallMotion motion() const { return {velocity, 0.0}; }

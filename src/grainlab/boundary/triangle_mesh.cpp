@@ -353,6 +353,11 @@ void TriangleMesh::resolve_contacts(Vec3 center, double radius,
         contact.facet = owner;
         contact.point = geometry.point;  // mesh frame until the end
         contact.feature = geometry.feature;
+        if (geometry.feature == ClosestPoint::Feature::edge) {
+            const Triangle& t = local_[nearest];
+            const Vec3 edge = geometry.index == 0 ? t.b - t.a : geometry.index == 1 ? t.c - t.b : t.a - t.c;
+            contact.edge_direction = edge * (1.0 / norm(edge));
+        }
         const double distance = norm(geometry.point - c);
         contact.overlap = radius - distance;
         // A centre exactly on the facet has no centre-to-point direction; the wall then

@@ -49,6 +49,7 @@ struct MeshContact {
     Vec3 normal;              // unit vector from the sphere centre to the contact point
     double overlap = 0.0;     // radius - distance, > 0
     Feature feature = Feature::face;
+    Vec3 edge_direction;      // unit, along the edge of an edge contact; zero otherwise
 };
 
 class TriangleMesh {

@@ -43,6 +43,11 @@ struct WallContactPoint {
     double overlap = 0.0;   // > 0 in contact
     Vec3 surface_velocity;  // velocity of the wall surface at the contact
     Vec3 radial;            // unit radial direction (cylinders), zero otherwise
+    // How the normal turns as the particle's centre moves by dx relative to the surface:
+    // dn = curvature (dx - n (n . dx) - axis (axis . dx)) (contact/start_frame.hpp); 0 for
+    // a plane or a facet, -1/rho about a cylinder's axis for a sphere inside it.
+    double curvature = 0.0;  // 1/m
+    Vec3 curvature_axis;     // unit, the direction of motion that does not turn the normal
 };
 
 // A contact of a shape made of features (the facets of a mesh): the feature that owns it

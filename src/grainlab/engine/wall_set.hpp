@@ -15,6 +15,7 @@
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/contact/contact_model.hpp"
+#include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/contact_record.hpp"
@@ -116,7 +117,12 @@ struct WallContactEvaluation {
         const double arm = ri - 0.5 * point.overlap;
         const Vec3 v_point = p.velocity[i] + cross(p.angular_velocity[i] * arm, n_pw);
         const Vec3 v_rel = v_point - point.surface_velocity;
-        const contact::ContactKinematics kin{n_pw, point.overlap, ri, p.mass(i), v_rel, time_step};
+        const contact::ContactKinematics kin{
+            n_pw, point.overlap, ri, p.mass(i), v_rel, time_step,
+            contact::wall_start_frame_velocity_change(
+                n_pw, point.curvature, point.curvature_axis,
+                p.velocity[i] - point.surface_velocity, p.angular_velocity[i], arm, v_rel,
+                time_step)};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], wall.material), kin, history);
         p.force[i] += r.force_on_i;
