@@ -123,11 +123,13 @@ int main(int argc, char** argv) {
     bool campaign_no_report = false;
     campaign->add_flag("--no-report", campaign_no_report,
                        "do not write the campaign's report.html and figures");
-    campaign->add_option("--scheduler", campaign_options.scheduler,
-                         "local (a process pool, the default) or slurm (one job array)")
-        ->check(CLI::IsMember({"local", "slurm"}));
+    CLI::Option* scheduler = campaign->add_option(
+        "--scheduler", campaign_options.scheduler,
+        "local (a process pool, the default) or slurm (one job array)");
+    scheduler->check(CLI::IsMember({"local", "slurm"}));
     campaign->add_flag("--wait", campaign_options.wait,
-                       "with --scheduler slurm: wait for the array to end, then collect");
+                       "with --scheduler slurm: wait for the array to end, then collect")
+        ->needs(scheduler);
     campaign->add_flag("--collect", campaign_options.collect,
                        "gather what the variants' folders hold now (a Slurm campaign)")
         ->excludes("--plan");

@@ -5,8 +5,10 @@
 # more spheres than fit, so invalid) submitted as a job array with --wait gives
 # results.csv and main_effects.csv byte-identical to the local process pool's; submitted
 # without --wait, --collect reports the variants still queued as pending and, once the array
-# has ended, the same files again; the [slurm] table's resources reach the array script and
-# Slurm accepts them; a bad [slurm] value and a missing sbatch are exit 2 with a message.
+# has ended, the same files again; a second submission while the first is queued is refused;
+# the tasks of an array cancelled before they ran are failed once it has left the queue; the
+# [slurm] table's resources reach the array script and Slurm accepts them; a bad [slurm]
+# value and a missing sbatch are exit 2 with a message.
 # Needs root (the daemons) and slurm-wlm and munge (tools/test.sh installs them): without
 # them it reports itself skipped (exit 77).
 #
@@ -23,6 +25,8 @@ T="$(mktemp -d /tmp/grainlab-slurm.XXXXXX)"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 stop_daemons() {
+    scancel --user=root 2>/dev/null
+    sleep 1
     for pid in "$T"/slurmd.pid "$T"/slurmctld.pid "$T"/munge/munged.pid; do
         [ -f "$pid" ] && kill "$(cat "$pid")" 2>/dev/null
     done
@@ -44,10 +48,10 @@ import socket
 s = [socket.socket() for _ in range(2)]
 for x in s: x.bind(("127.0.0.1", 0))
 print(*[x.getsockname()[1] for x in s])')
-node="$(hostname)"
+node="$(hostname -s)"
 cat > "$T/slurm.conf" <<CONF
 ClusterName=grainlabtest
-SlurmctldHost=$node
+SlurmctldHost=$node(127.0.0.1)
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -68,7 +72,7 @@ ReturnToService=2
 MpiDefault=none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
-NodeName=$node CPUs=$(nproc) State=UNKNOWN
+NodeName=$node NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=lab Nodes=$node Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$T/slurm.conf"
@@ -105,10 +109,10 @@ time = "10:00"
 options = ["--nice=0"]' > "$W/c.toml"
 cd "$W"
 
-"$GRAINLAB" campaign c.toml -o local --jobs 2 --no-report >/dev/null 2>local.log
+timeout 200 "$GRAINLAB" campaign c.toml -o local --jobs 2 --no-report >/dev/null 2>local.log
 [ $? -eq 4 ] || fail "local campaign: expected exit 4 (two invalid variants)"
 
-"$GRAINLAB" campaign c.toml -o waited --scheduler slurm --wait --no-report >/dev/null 2>waited.log
+timeout 200 "$GRAINLAB" campaign c.toml -o waited --scheduler slurm --wait --no-report >/dev/null 2>waited.log
 status=$?
 [ $status -eq 4 ] || { fail "slurm --wait: exit $status, expected 4"; cat waited.log; }
 grep -q "Slurm job [0-9]* (4 tasks, 1 cpus each)" waited.log || fail "no job id on stderr"
@@ -129,26 +133,37 @@ PY
 
 # Without --wait: queued behind a job that holds every CPU, the variants are pending.
 blocker=$(sbatch --parsable --cpus-per-task="$(nproc)" --wrap "sleep 30" --output=/dev/null)
-"$GRAINLAB" campaign c.toml -o queued --scheduler slurm --no-report >/dev/null 2>queued.log
+timeout 200 "$GRAINLAB" campaign c.toml -o queued --scheduler slurm --no-report >/dev/null 2>queued.log
 [ $? -eq 0 ] || { fail "slurm without --wait: expected exit 0 once queued"; cat queued.log; }
-"$GRAINLAB" campaign c.toml -o queued --collect --no-report >/dev/null 2>collect1.log
+timeout 200 "$GRAINLAB" campaign c.toml -o queued --collect --no-report >/dev/null 2>collect1.log
 [ $? -eq 4 ] || fail "--collect while queued: expected exit 4"
 grep -q "0 of 4 variants finished" collect1.log || { fail "queued variants counted finished"; cat collect1.log; }
 [ "$(grep -c ',pending,' queued/results.csv)" -eq 4 ] || fail "queued variants not pending"
+timeout 200 "$GRAINLAB" campaign c.toml -o queued --scheduler slurm --no-report >/dev/null 2>again.log
+[ $? -eq 2 ] || fail "a second submission while the first is queued: expected exit 2"
+grep -q "is still queued or running" again.log || { fail "no message for the second submission"; cat again.log; }
+# An array cancelled before its tasks ran: once it has left the queue, its variants failed.
+timeout 200 "$GRAINLAB" campaign c.toml -o cancelled --scheduler slurm --no-report >/dev/null 2>&1
+scancel "$(tr -d '\n' < cancelled/slurm/job_id)"
+sleep 2
+timeout 200 "$GRAINLAB" campaign c.toml -o cancelled --collect --no-report >/dev/null 2>cancel.log
+[ $? -eq 4 ] || fail "--collect of a cancelled array: expected exit 4"
+[ "$(grep -c ',failed,' cancelled/results.csv)" -eq 4 ] || { fail "cancelled tasks not failed"; cat cancelled/results.csv; }
+grep -q "ended without this task's exit status" cancelled/results.csv || fail "no reason for the cancelled tasks"
 scancel "$blocker"
 job=$(tr -d '\n' < queued/slurm/job_id)
 for _ in $(seq 120); do
     [ -z "$(squeue -h -j "$job" 2>/dev/null)" ] && break
     sleep 0.5
 done
-"$GRAINLAB" campaign c.toml -o queued --collect --no-report >/dev/null 2>collect2.log
+timeout 200 "$GRAINLAB" campaign c.toml -o queued --collect --no-report >/dev/null 2>collect2.log
 [ $? -eq 4 ] || fail "--collect after the array: expected exit 4"
 grep -q "4 of 4 variants finished" collect2.log || { fail "not every variant finished"; cat collect2.log; }
 cmp -s local/results.csv queued/results.csv || fail "collected results.csv differs from the local pool's"
 
 # Bad use: a [slurm] value that is not one sbatch word; no sbatch on PATH.
 campaign_text 'time = "1 hour"' > bad.toml
-"$GRAINLAB" campaign bad.toml -o bad --scheduler slurm 2>bad.log >/dev/null
+timeout 200 "$GRAINLAB" campaign bad.toml -o bad --scheduler slurm 2>bad.log >/dev/null
 [ $? -eq 2 ] || fail "a bad [slurm] time: expected exit 2"
 grep -q "slurm.time" bad.log || { fail "the bad key is not named"; cat bad.log; }
 PATH=/nonexistent "$GRAINLAB" campaign c.toml -o nosbatch --scheduler slurm 2>nosbatch.log >/dev/null

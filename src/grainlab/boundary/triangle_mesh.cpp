@@ -355,7 +355,9 @@ void TriangleMesh::resolve_contacts(Vec3 center, double radius,
         contact.feature = geometry.feature;
         if (geometry.feature == ClosestPoint::Feature::edge) {
             const Triangle& t = local_[nearest];
-            const Vec3 edge = geometry.index == 0 ? t.b - t.a : geometry.index == 1 ? t.c - t.b : t.a - t.c;
+            const Vec3 edge = geometry.index == 0   ? t.b - t.a
+                              : geometry.index == 1 ? t.c - t.b
+                                                    : t.a - t.c;
             contact.edge_direction = edge * (1.0 / norm(edge));
         }
         const double distance = norm(geometry.point - c);

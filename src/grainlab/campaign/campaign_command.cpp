@@ -255,6 +255,9 @@ int collect(const CampaignFile& cf, const std::vector<Variant>& variants, const 
     const std::string job =
         state.contains("scheduler") ? state["scheduler"].value("job_id", "") : "";
     io::FolderLock lock(dir);
+    // A task that Slurm ended without letting it write its status (killed at its time or
+    // memory limit, its node lost) shows once the job has left the queue.
+    const bool job_ended = !job.empty() && job_is_queued(job) == std::optional<bool>(false);
     std::vector<VariantOutcome> outcomes(variants.size());
     for (std::size_t v = 0; v < variants.size(); ++v) {
         const fs::path run_dir = dir / "runs" / variants[v].id;
@@ -263,11 +266,17 @@ int collect(const CampaignFile& cf, const std::vector<Variant>& variants, const 
             continue;
         }
         const json summary = read_json(run_dir / "summary.json");
-        if (summary_is_of(summary, cf.scenario, variants[v].overrides) &&
-            summary.value("status", "") == "complete")
+        const std::string run_status = summary.is_object() ? summary.value("status", "") : "";
+        if (summary_is_of(summary, cf.scenario, variants[v].overrides) && run_status == "complete") {
             outcomes[v] = outcome_of(run_dir, 0);  // kept by --resume, or run locally
-        else if (summary.is_object() && summary.value("status", "") == "running")
+        } else if (job_ended) {
+            outcomes[v].status = run_status == "interrupted" ? "interrupted" : "failed";
+            outcomes[v].error = fmt::format(
+                "Slurm job {} ended without this task's exit status (killed by the scheduler?); "
+                "see {}", job, (dir / "slurm").string());
+        } else if (run_status == "running") {
             outcomes[v].status = "running";
+        }
     }
     io::write_file_atomically(dir / "campaign.json",
                               campaign_json(cf, variants, outcomes, job).dump(2) + "\n");
@@ -300,19 +309,21 @@ int submit_to_slurm(const CampaignFile& cf, const std::vector<Variant>& variants
             tasks.push_back({run_dir, variant_arguments(cf, variants[v], run_dir, options, binary)});
         }
         const std::string name = "grainlab-" + cf.file.stem().string();
-        // Recorded before the submission, so that a --wait interrupted leaves a folder that
-        // --collect can read.
         io::write_file_atomically(dir / "campaign.json",
                                   campaign_json(cf, variants, outcomes).dump(2) + "\n");
         fmt::print(log, "campaign: submitting {} variants as a Slurm job array{}\n", tasks.size(),
                    options.wait ? ", waiting for it to end" : "");
-        job = submit_job_array(dir, name, tasks, cf.threads, cf.slurm, options.wait);
+        job = submit_job_array(dir, name, tasks, cf.threads, cf.slurm);
         io::write_file_atomically(dir / "campaign.json",
                                   campaign_json(cf, variants, outcomes, job).dump(2) + "\n");
         fmt::print(log, "campaign: Slurm job {} ({} tasks, {} cpus each)\n", job, tasks.size(),
                    cf.threads);
     }
-    if (options.wait) return collect(cf, variants, dir, log);
+    // The folder is free while the array runs: --collect may read it meanwhile.
+    if (options.wait) {
+        wait_for_job(job);
+        return collect(cf, variants, dir, log);
+    }
     fmt::print(log, "campaign: gather the results with: grainlab campaign {} -o {} --collect\n",
                cf.file.string(), options.outdir.string());
     return 0;

@@ -173,7 +173,8 @@ CampaignFile read_campaign(const std::filesystem::path& file) {
         cf.slurm.memory = one_word("memory");
         if (const toml::node* o = sl->node("options")) {
             const auto* list = o->as_array();
-            if (!list) sl->fail("options", "an array of sbatch options (strings)", io::describe_node(*o));
+            if (!list)
+                sl->fail("options", "an array of sbatch options (strings)", io::describe_node(*o));
             for (const auto& item : *list) {
                 const auto text = item.value<std::string>();
                 if (!text || text->rfind("--", 0) != 0 || text->find('\n') != std::string::npos)
