@@ -390,6 +390,33 @@ void Simulation::check_restored_state(const StateReader& io) const {
     if (box_ && (!finite(box_->origin) || !finite(box_->tilt) || !(box_->length.x > 0.0) ||
                  !(box_->length.y > 0.0) || !(box_->length.z > 0.0) || !finite(box_->length)))
         io.fail("its periodic box has a side that is not a positive length");
+    // The cell keeps its tilts within half an edge (PeriodicBox::reduce_tilt), and every
+    // particle within the skin of the cell along a periodic axis (wrapped at each list
+    // build): anything further is not a state grainlab wrote, and its images would not be
+    // the neighbouring ones the lists code.
+    if (box_) {
+        const Vec3 t = box_->tilt, l = box_->length;
+        const double half = 0.5 * (1.0 + 1e-12);
+        if (std::abs(t.x) > half * l.x || std::abs(t.y) > half * l.x || std::abs(t.z) > half * l.y)
+            io.fail(fmt::format("its periodic cell's tilt ({}, {}, {}) m exceeds half an edge",
+                                t.x, t.y, t.z));
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const Vec3 f = box_->fractional(p.position[i] - box_->origin);
+            for (int a = 0; a < 3; ++a)
+                if (box_->periodic[a] && !(f[a] >= -1.0 && f[a] <= 2.0))
+                    io.fail(fmt::format("particle {} lies {} cell lengths along {} from its "
+                                        "periodic cell", p.id[i], f[a], "xyz"[a]));
+        }
+    }
+    // The body forces the first kicks book (damping, dashpot sums): none, or one per particle.
+    auto per_particle = [&](std::size_t forces, std::size_t torques) {
+        return forces == torques && (forces == 0 || forces == p.size());
+    };
+    if (!per_particle(dissipative_.local.force.size(), dissipative_.local.torque.size()) ||
+        !per_particle(dissipative_.viscous.force.size(), dissipative_.viscous.torque.size()) ||
+        !per_particle(dissipative_.dashpot.force.size(), dissipative_.dashpot.torque.size()))
+        io.fail(fmt::format("its damping and dashpot forces do not match its {} particles",
+                            p.size()));
     const auto one_feature = [](std::size_t) { return std::size_t{1}; };
     std::optional<std::string> wrong = neighbor::pair_list_inconsistency(pairs_, p.size(), box_.has_value());
     if (!wrong) wrong = wall_set_inconsistency(planes_, p.size(), one_feature);

@@ -126,7 +126,20 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
                                   const std::optional<boundary::PeriodicBox>& box) {
     const std::size_t n = particles.size();
     if (box)
-        for (Vec3& x : particles.position) x = box->wrap(x);
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec3& x = particles.position[i];
+            x = box->wrap(x);
+            // A coordinate too large for the wrap to bring back (a blow-up: 1e300 m less a
+            // multiple of a millimetre cell is not exact) would code images that are not the
+            // neighbouring ones: diagnose it here rather than list garbage.
+            const Vec3 f = box->fractional(x - box->origin);
+            for (int a = 0; a < 3; ++a)
+                if (box->periodic[a] && !(f[a] > -1e-6 && f[a] < 1.0 + 1e-6))
+                    throw NumericalError(fmt::format(
+                        "particle {} is at ({:.6g}, {:.6g}, {:.6g}) m, beyond what its periodic "
+                        "cell can wrap: its motion blew up (speed {:.6g} m/s)",
+                        particles.id[i], x.x, x.y, x.z, norm(particles.velocity[i])));
+        }
     const double r_max =
         n ? *std::max_element(particles.radius.begin(), particles.radius.end()) : 0.0;
     const double cutoff = std::max(2.0 * r_max + skin_, 1e-300);
@@ -262,14 +275,13 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
             out.push_back(0);
         } else if (periodic && 2 * reach + 1 > cells_[a]) {
             for (int c = 0; c < cells_[a]; ++c) out.push_back(c);
+        } else if (!periodic) {
+            // Only the cells that exist: a particle far larger than the grid (up to 2^30
+            // cells of reach) must not walk its whole reach.
+            const int last = std::min(cells_[a] - 1, home + reach);
+            for (int c = std::max(0, home - reach); c <= last; ++c) out.push_back(c);
         } else {
-            for (int o = -reach; o <= reach; ++o) {
-                const int c = home + o;
-                if (c >= 0 && c < cells_[a])
-                    out.push_back(c);
-                else if (periodic)
-                    out.push_back((c + cells_[a]) % cells_[a]);
-            }
+            for (int o = -reach; o <= reach; ++o) out.push_back((home + o + cells_[a]) % cells_[a]);
         }
     };
 
