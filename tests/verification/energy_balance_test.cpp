@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "grainlab/boundary/cell_loading.hpp"
@@ -161,8 +162,9 @@ TEST(EnergyBalanceRolling, FrictionalRelaxationErrorIsSecondOrderInTheStep) {
 // A sphere launched around the inside of a cylinder wall (no gravity): it slides, then
 // rolls, pressed on the wall by its own motion, so the contact normal turns with it. With the
 // wall's curvature in the spring's two frames (boundary/wall_motion.hpp) the error after
-// 200,000 steps is 1.2e-6 of the initial energy; with the new frame alone it was 1.35e-5,
-// falling as the step (6.3e-6, 2.6e-6 at half and a quarter of it).
+// 200,000 steps is 5.2e-7 of the initial energy (1.2e-6 before the spring's share of the
+// drift in which a contact opens was booked, engine/wall_set.hpp); with the new frame alone
+// it was 1.35e-5, falling as the step (6.3e-6, 2.6e-6 at half and a quarter of it).
 TEST(EnergyBalanceRolling, SphereCirclingInACylinderWall) {
     ParticleStore p;
     const double r = 1e-3, radius = 5e-3;
@@ -178,6 +180,7 @@ TEST(EnergyBalanceRolling, SphereCirclingInACylinderWall) {
     const auto& l = sim.ledger();
     EXPECT_GT(l.E_friction, 0.3 * l.initial_energy);  // it slid (4.6e-7 of 1.4e-6 J)...
     EXPECT_GT(l.kinetic(), 0.5 * l.initial_energy);   // ...then rolled on
+    std::printf("[ circling ] error %.3g of the initial energy\n", l.error() / l.initial_energy);
     EXPECT_LT(std::abs(l.error()), 3e-6 * l.initial_energy) << l.error() << " J";
 }
 

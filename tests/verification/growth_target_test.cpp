@@ -4,14 +4,15 @@
 // servo top platen at 100 kPa, the linear law of paper 001's Table 1, local damping 0.7 and
 // the preparation friction 0.05.
 //  - To 100 kPa: the Love-Weber mean stress ends within the stage's tolerance (1 %) in
-//    equilibrium (99.93 kPa measured); the stored energy never exceeds twice its final value
-//    on the way (1.075 times measured: the servo brings the stress up from below, it does not
-//    overshoot and release); the stage's balance error is the integrator's: 1.1e-4 of the
-//    largest ledger change (W_growth) at 0.2 x the time-step estimate and 3.3e-5 at 0.1,
-//    measured; asserted below 2.5e-4 and to fall by more than 2.5 when the step is halved
-//    (second order gives 4, first order 2). The error enters while the gas's contacts open
-//    and close in mid-step, as in a consolidation from a gas (docs/theory/energy-ledger.md);
-//    it is not the growth's booking, which growth_servo_test.cpp checks on closed contacts.
+//    equilibrium (99.85 kPa measured); the stored energy never exceeds twice its final value
+//    on the way (1.19 times measured: the servo brings the stress up from below, it does not
+//    overshoot and release); with contact_onset = "balanced" the stage's balance error is
+//    below 1e-6 of its largest ledger change (W_growth): 2.9e-8 at 0.2 x the time-step
+//    estimate and 1.2e-8 at 0.1, measured. With the law's force at onset it is the
+//    integrator's error where the gas's contacts open and close in mid-step: 1.07e-4 and
+//    2.6e-5, second order (asserted to fall by more than 2.5 when the step is halved; first
+//    order gives 2), as in a consolidation from a gas (docs/theory/energy-ledger.md); it is
+//    not the growth's booking, which growth_servo_test.cpp checks on closed contacts.
 //  - To a porosity, in fixed walls: reached within 0.005 (the last step lands on it: 0.44000000
 //    measured, at 1.5 MPa: denser than the packing jams at, the grains are pressed together).
 //  - The growth factor reported is the radii's common ratio to their size at the start.
@@ -33,10 +34,12 @@ namespace {
 const std::string platen_servo = "{ stress = \"100 kPa\", max_speed = \"0.05 m/s\" }";
 
 std::string cylinder_gas(const std::string& growth, double safety = 0.2,
-                         const std::string& top_servo = platen_servo) {
+                         const std::string& top_servo = platen_servo,
+                         const std::string& onset = "balanced") {
     return R"([simulation]
 law = "linear"
 seed = 3
+contact_onset = ")" + onset + R"("
 time_step_safety = )" + std::to_string(safety) + R"(
 
 [damping]
@@ -123,14 +126,21 @@ TEST_F(GrowthTarget, GasGrowsToTheMeanStressWithoutOvershoot) {
                 stage_balance(summary));
     EXPECT_LE(largest, 2.0 * final_strain) << "largest " << largest << " J, final " << final_strain;
     EXPECT_GT(final_strain, 0.0);
-    EXPECT_LT(std::abs(stage_balance(summary)), 2.5e-4);
+    EXPECT_LT(std::abs(stage_balance(summary)), 1e-6);
 }
 
-TEST_F(GrowthTarget, BalanceErrorIsTheIntegratorsSecondOrderError) {
-    const double coarse = stage_balance(run_scenario("coarse", cylinder_gas("pressure = \"100 kPa\"\n")));
-    const double fine = stage_balance(run_scenario("fine", cylinder_gas("pressure = \"100 kPa\"\n", 0.1)));
-    std::printf("[ growth ] stage balance %.3g at 0.2 x the estimate, %.3g at 0.1 x\n", coarse, fine);
+TEST_F(GrowthTarget, BalanceErrorWithTheLawsForceAtOnsetIsSecondOrder) {
+    const std::string target = "pressure = \"100 kPa\"\n";
+    const double coarse =
+        stage_balance(run_scenario("coarse", cylinder_gas(target, 0.2, platen_servo, "law")));
+    const double fine =
+        stage_balance(run_scenario("fine", cylinder_gas(target, 0.1, platen_servo, "law")));
+    const double balanced = stage_balance(run_scenario("balanced", cylinder_gas(target, 0.1)));
+    std::printf("[ growth ] stage balance with the law's force at onset %.3g at 0.2 x the "
+                "estimate, %.3g at 0.1 x; balanced %.3g at 0.1 x\n", coarse, fine, balanced);
+    EXPECT_LT(std::abs(coarse), 2.5e-4);
     EXPECT_GT(std::abs(coarse), 2.5 * std::abs(fine)) << coarse << " then " << fine;
+    EXPECT_LT(std::abs(balanced), 1e-6);
 }
 
 TEST_F(GrowthTarget, GasGrowsToThePorosityInFixedWalls) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -175,7 +176,11 @@ void check_contacts(const json& vtp, const std::map<std::string, double>& row,
         const double fn = data["normal_force"][k].get<double>();
         EXPECT_GT(fn, 0.0);
         EXPECT_GE(data["tangential_force"][k].get<double>(), 0.0);
-        EXPECT_LE(data["tangential_force"][k].get<double>(), 0.1 * fn * (1 + 1e-9));  // mu Fn
+        // mu Fn, with the law's Fn (kn 1e6 N/m per body, in series): a contact that starts or
+        // ends within the step has its normal force set for the step (engine/contact_onset.hpp).
+        const double fn_law = 0.5e6 * overlap;
+        EXPECT_LE(data["tangential_force"][k].get<double>(),
+                  0.1 * std::max(fn, fn_law) * (1 + 1e-9));
         const json& normal = data["normal"][k];
         double fn_from_force = 0.0;
         for (int c = 0; c < 3; ++c) {

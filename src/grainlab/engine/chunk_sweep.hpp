@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 
 namespace grainlab::engine {
@@ -66,6 +67,9 @@ class ChunkSweep {
     void wait_for(std::size_t c) const;
 
     std::vector<ContactTally> tallies;  // one per chunk, summed in chunk order
+    // Per chunk, in list order: the contacts whose onset force the step sets
+    // (contact_onset.hpp), after the sweep, chunk by chunk.
+    std::vector<std::vector<ContactOnset>> onsets;
 
     std::size_t bytes() const;
 

@@ -62,6 +62,7 @@ struct ContactBatch {
     alignas(64) Columns3 spring;   // history: tangential spring force, in and out
     alignas(64) Column spring_energy;  // history: E_st, in and out
     std::uint32_t first[capacity], second[capacity], pair[capacity];
+    bool starts[capacity];  // the contact is new this step (its history was taken now)
     // Where the pair's history lives: a pool and a slot, not an address, since a later pair
     // of the batch may take a slot that moves the pool's storage.
     neighbor::HistoryPool* pool[capacity];

@@ -11,6 +11,7 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/contact_batch.hpp"
+#include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
@@ -32,17 +33,37 @@ struct SweepOptions {
 // (Thornton's mechanical coordination), so a byte is enough.
 inline void count_contact(std::uint8_t& count) { count += count < 255 ? 1 : 0; }
 
+// Keeps lane l of `batch` for the onset forces (contact_onset.hpp) if its contact
+// started this step or, at its present rate, would open within two steps.
+template <SweepOptions Options, class Law>
+void note_onset(const ContactBatch<Law>& batch, std::size_t l, double time_step,
+                std::vector<ContactOnset>& onsets) {
+    using Batch = ContactBatch<Law>;
+    const Vec3 n = Batch::lane(batch.normal, l);
+    Vec3 affine{};
+    if constexpr (Options.affine) affine = Batch::lane(batch.affine_velocity, l);
+    const double overlap = batch.overlap[l];
+    const double closing = dot(n, Batch::lane(batch.velocity_gap, l) - affine);
+    if (!batch.starts[l] && overlap + 2.0 * time_step * closing >= 0.0) return;
+    // E_sn = F a / (exponent), exponent = 2 (linear) or 5/2 (Hertz).
+    const double elastic = Law::strain_overlap_exponent * batch.normal_strain_energy[l] / overlap;
+    onsets.push_back({batch.first[l], batch.second[l], n, Batch::lane(batch.branch, l), affine,
+                      overlap, elastic, batch.starts[l]});
+}
+
 // Books the pairs of `batch` (evaluated) in lane order, which is list order: forces,
 // torques, history and ledger terms as a pair-by-pair loop would.
 template <SweepOptions Options, class Law>
 void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, ContactTally& tally,
                         double* friction_total, DashpotSums* dashpots,
                         std::vector<std::uint8_t>* contact_count,
-                        std::vector<double>* growth_force) {
+                        std::vector<double>* growth_force, std::vector<ContactOnset>* onsets,
+                        double time_step) {
     using Batch = ContactBatch<Law>;
     for (std::size_t l = 0; l < batch.count; ++l) {
         const std::uint32_t i = batch.first[l], j = batch.second[l];
         const Vec3 force = Batch::lane(batch.force, l);
+        if (onsets) note_onset<Options>(batch, l, time_step, *onsets);
         p.force[i] += force;
         p.force[j] -= force;
         p.torque[i] += Batch::lane(batch.torque_i, l);
@@ -113,7 +134,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
                           ContactTally& out, DashpotSums* dashpots,
                           std::vector<std::uint8_t>* contact_count,
-                          std::vector<double>* growth_force) {
+                          std::vector<double>* growth_force, std::vector<ContactOnset>* onsets) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
     ContactBatch<Law> batch;
@@ -125,7 +146,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
         else
             evaluate_batch<Options.affine, false>(batch, dashpots != nullptr, time_step);
         book_contact_batch<Options>(batch, p, tally, friction_total, dashpots, contact_count,
-                                    growth_force);
+                                    growth_force, onsets, time_step);
         batch.count = 0;
     };
     neighbor::BlockPools<neighbor::HistoryPool> pools = pairs.block_pools(chunk);
@@ -153,7 +174,16 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                     if (history.tangential_force != Vec3{} ||
                         history.tangential_strain_energy != 0.0) {
                         book_batch();
-                        release_contact(history, tally);
+                        // The contact points' relative displacement over the drift (the
+                        // arms at full radius: the overlap is gone).
+                        const Vec3 n = branch * (1.0 / std::sqrt(norm2(branch)));
+                        const Vec3 spin_lever = spin_i * ri + p.angular_velocity[j] * rj;
+                        Vec3 slip = velocity_i - p.velocity[j] + cross(spin_lever, n);
+                        if constexpr (Options.affine)
+                            slip -= Options.shear ? velocity_gradient.velocity(branch)
+                                                  : velocity_gradient.normal_velocity(branch);
+                        release_contact(history, tally,
+                                        -0.5 * time_step * dot(history.tangential_force, slip));
                         if (friction_total) friction_total[k] = 0.0;
                     }
                     pool.free(slot);
@@ -169,9 +199,11 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 batch.density_j = p.material_density[p.material[j]];
                 batch.discs = p.discs;
             }
-            if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
+            const bool starts = slot == neighbor::PairContacts::no_slot;
+            if (starts) slot = pool.take();
             contact::ContactHistory& history = pool[slot];
             const std::size_t l = batch.count++;
+            batch.starts[l] = starts;
             if constexpr (Options.affine) {  // j moves by L l relative to i in the affine field
                 const Vec3 affine = Options.shear ? velocity_gradient.velocity(branch)
                                                   : velocity_gradient.normal_velocity(branch);
@@ -212,9 +244,17 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
     const std::size_t count = pairs.chunks.count();
     sweep.prepare(count, pairs.chunks.colours);
     sweep.tallies.assign(count, ContactTally{});
+    // The onsets are kept for a step that moves the bodies (not a re-evaluation in place).
+    if (time_step > 0.0) sweep.onsets.resize(count);
     const auto run = [&](std::size_t c) {
+        std::vector<ContactOnset>* onsets = nullptr;
+        if (time_step > 0.0) {
+            onsets = &sweep.onsets[c];
+            onsets->clear();
+        }
         pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,
-                                      sweep.tallies[c], dashpots, contact_count, growth_force);
+                                      sweep.tallies[c], dashpots, contact_count, growth_force,
+                                      onsets);
     };
     const int threads = count > 1 ? max_threads() : 1;
     if (threads == 1) {

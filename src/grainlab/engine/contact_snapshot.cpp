@@ -2,11 +2,38 @@
 
 #include <array>
 #include <cmath>
+#include <unordered_map>
 #include <variant>
 
 #include "grainlab/engine/pair_kinematics.hpp"
 
 namespace grainlab::engine {
+
+namespace {
+
+std::uint64_t onset_key(std::uint32_t first, std::uint32_t second) {
+    return (std::uint64_t{first} << 32) | second;
+}
+
+// The records' forces as the last step applied them: the law's, with the normal force of
+// the contacts that started or ended set as contact_onset.hpp does.
+void apply_onsets(std::vector<ContactRecord>& records, const std::vector<ContactOnset>& onsets) {
+    std::unordered_map<std::uint64_t, double> change;
+    for (const ContactOnset& c : onsets)
+        if (c.change != 0.0)
+            change[onset_key(c.i, c.j == ContactOnset::wall
+                                      ? static_cast<std::uint32_t>(c.wall_number)
+                                      : c.j)] = c.change;
+    if (change.empty()) return;
+    for (ContactRecord& r : records) {
+        const auto it = change.find(onset_key(r.first, r.second));
+        if (it == change.end()) continue;
+        r.force_on_i -= r.normal * it->second;
+        r.normal_force += it->second;
+    }
+}
+
+}  // namespace
 
 std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
     const ParticleStore& p = sim.particles();
@@ -33,6 +60,7 @@ std::vector<ContactRecord> contact_snapshot(const Simulation& sim) {
             });
         },
         sim.contact_model());
+    for (const auto& onsets : sim.pair_onsets()) apply_onsets(out, onsets);
     return out;
 }
 
@@ -56,6 +84,7 @@ std::vector<ContactRecord> wall_contact_snapshot(const Simulation& sim) {
                         planes_count + cylinders_count, nullptr, &out);
         },
         sim.contact_model());
+    apply_onsets(out, sim.wall_onsets());
     return out;
 }
 

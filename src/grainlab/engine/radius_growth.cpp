@@ -82,6 +82,24 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
     grew_ = changed;
 }
 
+void RadiusGrowth::increments(const ParticleStore& p, double time_step, std::vector<double>& last,
+                              std::vector<double>& next) const {
+    last.clear();
+    next.clear();
+    if (!grew_ && !growing_) return;
+    last.assign(p.size(), 0.0);
+    next.assign(p.size(), 0.0);
+    const double factor = 1.0 + rate_ * time_step;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const ParticleId id = p.id[i];
+        if (grew_) last[i] = increment_by_id_[id];
+        if (growing_) {
+            const double r = p.radius[i];
+            next[i] = std::min(target_by_id_[id], std::max(start_by_id_[id], r * factor)) - r;
+        }
+    }
+}
+
 void RadiusGrowth::book_strain_work(const ParticleStore& p, std::span<const double> growth_force,
                                     energy::EnergyLedger& ledger) const {
     if (!grew_) return;

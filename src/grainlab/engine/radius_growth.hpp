@@ -59,6 +59,11 @@ public:
     void book_strain_work(const ParticleStore& particles, std::span<const double> growth_force,
                           energy::EnergyLedger& ledger) const;
 
+    // The radius increments by storage index: of the drift that just ended (`last`) and of
+    // the coming one at the present rate (`next`); both empty while no radius changes.
+    void increments(const ParticleStore& particles, double time_step, std::vector<double>& last,
+                    std::vector<double>& next) const;
+
     // The largest radius increase since the last neighbour-list build (skin criterion).
     double growth_since_build() const { return since_build_; }
     void mark_built() { since_build_ = 0.0; }

@@ -266,13 +266,35 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress, 0,
-                                growth_force);
-            engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots, stress,
-                                static_cast<std::uint32_t>(planes_.size()), growth_force);
+            // A step that moves the bodies sets the onset forces (contact_onset.hpp): the
+            // pairs' first, chunk by chunk, then the walls'.
+            const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
+            std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_ : nullptr;
+            wall_onsets_.clear();
+            if (!onsets)
+                for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
+            growth_.increments(particles_, kinematic_step, onset_last_increment_,
+                               onset_next_increment_);
+            const OnsetMotion motion{kinematic_step, &onset_last_increment_,
+                                     &onset_next_increment_, settings_.damping};
+            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress,
+                                0, growth_force, nullptr, wall_onsets, &motion);
+            engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots,
+                                stress, static_cast<std::uint32_t>(planes_.size()), growth_force,
+                                nullptr, wall_onsets, &motion);
             engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots, stress,
                                 static_cast<std::uint32_t>(planes_.size() + cylinders_.size()),
-                                growth_force);
+                                growth_force, nullptr, wall_onsets, &motion);
+            if (onsets) {
+                using Law = typename std::decay_t<decltype(table)>::Law_t;
+                const double exponent = Law::strain_overlap_exponent - 1.0;
+                for (auto& pair_onsets : chunk_sweep_.onsets)
+                    solve_onset_forces(pair_onsets, exponent, motion, particles_);
+                solve_onset_forces(wall_onsets_, exponent, motion, particles_);
+                for (const auto& pair_onsets : chunk_sweep_.onsets)
+                    apply_onset_forces(pair_onsets, particles_, growth_force, tally_, stress);
+                apply_onset_forces(wall_onsets_, particles_, growth_force, tally_, stress);
+            }
         },
         model_);
     if (dashpots) {

@@ -56,6 +56,10 @@ struct SimulationSettings {
     // 3, or 2: discs of unit thickness moving in the x-y plane (core/particles.hpp), which
     // the engine keeps there exactly (forces, torques and motion stay in the plane).
     int dimension = 3;
+    // [simulation] contact_onset = "balanced": the normal force of a contact in the step
+    // where it starts or ends is set so that its work equals the strain energy it stores or
+    // gives back (contact_onset.hpp); "law" (false) applies the law's force as it is.
+    bool onset_forces = false;
 };
 
 // Micro and macro quantities of an observed step.
@@ -125,6 +129,13 @@ public:
     }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     const neighbor::PairContacts& pair_contacts() const { return pairs_; }
+    // The contacts whose normal force the last step set at their onset (contact_onset.hpp):
+    // the pairs' chunk by chunk, then the walls' (`change` zero where the law's force stayed);
+    // none after a re-evaluation in place.
+    const std::vector<std::vector<ContactOnset>>& pair_onsets() const {
+        return chunk_sweep_.onsets;
+    }
+    const std::vector<ContactOnset>& wall_onsets() const { return wall_onsets_; }
     // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,
     // `pair_contacts().friction_total`, from now on, starting at zero for every pair.
     void track_pair_friction(bool on);
@@ -280,6 +291,9 @@ private:
     energy::WorkSplit work_split_;
     RadiusGrowth growth_;
     std::vector<double> growth_force_;  // dE_sn/dr per particle (storage order) while growing
+    // Scratch of the onset forces (contact_onset.hpp): the radii's increments by storage index.
+    std::vector<double> onset_last_increment_, onset_next_increment_;
+    std::vector<ContactOnset> wall_onsets_;  // the wall contacts' (the pairs' are per chunk)
     long long step_count_ = 0;
     double time_ = 0.0;
 };

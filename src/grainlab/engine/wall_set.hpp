@@ -18,6 +18,7 @@
 #include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
+#include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_record.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
@@ -27,9 +28,13 @@
 namespace grainlab::engine {
 
 // A contact that has opened hands its residual tangential strain energy to friction
-// (paper 002, after eq 36) and forgets its history.
-inline void release_contact(contact::ContactHistory& h, ContactTally& tally) {
-    tally.friction_step += h.tangential_strain_energy;
+// (paper 002, after eq 36) and forgets its history. `last_drift_work` is the energy the
+// contact received from its bodies in the drift in which it opened, -F_old . d / 2 with d
+// the tangential displacement of that drift: the trapezoidal share of the last spring force
+// (F_new = 0) that the kicks applied over it, which no later step books.
+inline void release_contact(contact::ContactHistory& h, ContactTally& tally,
+                            double last_drift_work = 0.0) {
+    tally.friction_step += h.tangential_strain_energy + last_drift_work;
     h = {};
 }
 
@@ -107,6 +112,10 @@ struct WallContactEvaluation {
     std::uint32_t wall_number_offset;
     std::vector<double>* growth_force;  // dE_sn/dr per particle while radii grow, else null
     std::vector<ContactRecord>* record = nullptr;  // each contact, when given (snapshots)
+    // Where given (a step that moves the bodies), the contacts that may start or end now
+    // (contact_onset.hpp), with the coming drift's motion.
+    std::vector<ContactOnset>* onsets = nullptr;
+    const OnsetMotion* motion = nullptr;
 
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                     contact::ContactHistory& history) const {
@@ -152,6 +161,21 @@ struct WallContactEvaluation {
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
             tally.growth_stiffness_sum += r.normal_stiffness * ri * arm;
         }
+        if (onsets && wall_onset_candidate(point, p.velocity[i], i, *motion)) {
+            ContactOnset& c = onsets->emplace_back();
+            c.i = i;
+            c.j = ContactOnset::wall;
+            c.normal = n_pw;
+            c.other_velocity = point.surface_velocity;
+            c.overlap = point.overlap;
+            c.elastic_force = Law::strain_overlap_exponent * r.normal_strain_energy / point.overlap;
+            c.starts = false;
+            c.wall_number = static_cast<std::int32_t>(wall_number_offset + w);
+            c.wall_force = &set.force[w];
+            c.radial = point.radial;
+            c.curvature = point.curvature;
+            c.curvature_axis = point.curvature_axis;
+        }
         if (record) {
             const std::uint32_t number = wall_number_offset + w;
             record->push_back(contact_record(i, number, static_cast<std::int32_t>(number),
@@ -166,9 +190,26 @@ inline bool holds_spring(const contact::ContactHistory& h) {
     return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0;
 }
 
-// A candidate without a contact this step: an open contact releases its history.
-inline void open_wall_candidate(contact::ContactHistory& history, ContactTally& tally) {
-    if (holds_spring(history)) release_contact(history, tally);
+// A candidate without a contact this step: an open contact releases its history
+// (`last_drift_work` as for release_contact).
+inline void open_wall_candidate(contact::ContactHistory& history, ContactTally& tally,
+                                double last_drift_work = 0.0) {
+    if (holds_spring(history)) release_contact(history, tally, last_drift_work);
+}
+
+// The energy a wall contact that opened in the last drift received from its particle over
+// it, -F_old . d / 2 (release_contact), with the normal of the surface point nearest the
+// particle and the arm at full radius.
+template <class Wall>
+double wall_release_work(const Wall& wall, const ParticleStore& p, std::uint32_t i,
+                         const contact::ContactHistory& history, double time_step) {
+    if (time_step == 0.0 || !holds_spring(history)) return 0.0;
+    const double r = p.radius[i];
+    const auto nearest = wall.contact(p.position[i], r + wall.gap(p.position[i], r) + 1e-9 * r);
+    if (!nearest) return 0.0;
+    const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, nearest->normal) -
+                      nearest->surface_velocity;
+    return -0.5 * time_step * dot(history.tangential_force, slip);
 }
 
 // Buffers of the feature runs, reused across particles.
@@ -247,7 +288,9 @@ template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
                  ContactTally& tally, DashpotSums* dashpots, bool stress,
                  std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr,
-                 std::vector<ContactRecord>* record = nullptr) {
+                 std::vector<ContactRecord>* record = nullptr,
+                 std::vector<ContactOnset>* onsets = nullptr,
+                 const OnsetMotion* motion = nullptr) {
     const std::size_t n = set.walls.size();
     set.force.assign(n, {});
     set.dashpot.assign(n, {});
@@ -258,7 +301,8 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
                                                       set,    time_step,
                                                       tally,  dashpots,
                                                       stress, wall_number_offset,
-                                                      growth_force, record};
+                                                      growth_force, record,
+                                                      onsets,       motion};
     if constexpr (boundary::MultiContactWall<Wall>) {
         FeatureRunScratch scratch;
         for (std::size_t begin = 0; begin < contacts.size();) {
@@ -286,7 +330,9 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
             if (point)
                 evaluate(i, w, *point, contacts.history[k]);
             else
-                open_wall_candidate(contacts.history[k], tally);
+                open_wall_candidate(contacts.history[k], tally,
+                                    wall_release_work(set.walls[w], p, i, contacts.history[k],
+                                                      time_step));
         }
     }
 }

@@ -42,6 +42,7 @@ struct SimulationSection {
     // the linear law, CSV samples with z = 0, gravity and walls in the plane, and generic
     // stages (the 2D protocols, gas and outputs are issue 21's next steps).
     int dimension = 3;
+    bool balanced_onsets = false;  // contact_onset = "balanced" (engine::SimulationSettings)
 };
 
 // [box]: a region, periodic along the flagged axes. A face across a non-periodic axis is not

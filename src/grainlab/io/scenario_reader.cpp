@@ -60,7 +60,7 @@ contact::MaterialIndex material_index(TableReader& t, std::string_view key,
 
 SimulationSection read_simulation(TableReader t) {
     t.accept_only({"law", "time_step", "time_step_safety", "force_time_step", "skin", "gravity",
-                   "seed", "failure_overlap_ratio", "tangential", "dimension"});
+                   "seed", "failure_overlap_ratio", "tangential", "dimension", "contact_onset"});
     SimulationSection s;
     const std::string law = t.string("law");
     if (law == "hertz_mindlin")
@@ -78,6 +78,14 @@ SimulationSection read_simulation(TableReader t) {
         else
             fail_name(t, "tangential", form, {"incremental", "total"},
                       "a tangential spring form");
+    }
+    if (t.node("contact_onset")) {
+        const std::string onset = t.string("contact_onset");
+        if (onset == "balanced")
+            s.balanced_onsets = true;
+        else if (onset != "law")
+            fail_name(t, "contact_onset", onset, {"law", "balanced"},
+                      "how a contact's force is applied in the step where it starts or ends");
     }
 
     if (const toml::node* n = t.node("time_step")) {

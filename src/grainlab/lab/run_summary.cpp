@@ -21,6 +21,7 @@ void RunSummary::set_scenario(const io::Scenario& s) {
     head_["law"] = io::law_name(s.simulation.law);
     head_["tangential"] =
         s.simulation.tangential == contact::TangentialForm::total ? "total" : "incremental";
+    head_["contact_onset"] = s.simulation.balanced_onsets ? "balanced" : "law";
     head_["seed"] = s.simulation.seed;
     json materials = json::array();
     // In SI, with the default wall material if added; only the elastic constants of the run's

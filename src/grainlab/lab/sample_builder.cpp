@@ -297,6 +297,7 @@ PreparedRun prepare_run(const io::Scenario& s) {
     settings.damping = s.simulation.damping;
     settings.failure_overlap_ratio = s.simulation.failure_overlap_ratio;
     settings.tangential_form = s.simulation.tangential;
+    settings.onset_forces = s.simulation.balanced_onsets;
     settings.dimension = s.simulation.dimension;
     try {
         run.simulation = std::make_unique<engine::Simulation>(std::move(particles), s.materials,
