@@ -198,6 +198,7 @@ struct Sample {
     std::vector<PlaneWall> walls;
     Vec3 gravity;
     double skin = 0.0;
+    bool onset_forces = false;  // [simulation] contact_onset = "balanced"
 };
 
 // A jittered cubic lattice whose spacing is slightly below the largest diameter, so about
@@ -232,6 +233,7 @@ engine::Simulation make_simulation(const Sample& s, LawKind law, engine::Damping
     auto settings = settings_for(law, materials, s.particles, s.skin);
     settings.gravity = s.gravity;
     settings.damping = damping;
+    settings.onset_forces = s.onset_forces;
     return engine::Simulation(s.particles, materials, law, settings, s.box, s.walls);
 }
 
@@ -301,6 +303,8 @@ TEST(PermutationInvariance, PeriodicSampleGivesSamePerIdResults) {
         damping.local_coefficient = 0.1;  // per particle: order independent
         damping.viscous_rate = 50.0;
         expect_permutation_invariance(s, law, damping, 60);
+        s.onset_forces = true;  // solved on the loops' sums, added after: order independent
+        expect_permutation_invariance(s, law, damping, 60);
     }
 }
 
@@ -318,71 +322,76 @@ TEST(PermutationInvariance, WalledSampleUnderGravityGivesSamePerIdResults) {
             testing::plane_wall("roof", {0, 0, last_layer(5) + touching}, {0, 0, -1}, {}, 1)};
         s.gravity = {0, 0, -9.81};
         expect_permutation_invariance(s, law, {}, 60);
+        s.onset_forces = true;
+        expect_permutation_invariance(s, law, {}, 60);
     }
 }
 
 // Rotating everything by Q maps every force to Q F and leaves every energy unchanged.
 TEST(RotationInvariance, RotatedConfigurationGivesRotatedForcesAndSameLedger) {
-    for (const LawKind law : {LawKind::hertz_mindlin, LawKind::linear}) {
-        Sample probe = lattice_sample(5, 71, 0.0);
-        const auto dt = settings_for(law, two_materials(), probe.particles, probe.skin).time_step;
-        Sample s = lattice_sample(5, 71, 2.0 * probe.skin / (40 * dt));
-        // An open box: a rising floor that touches the bottom layer, two side walls and
-        // gravity along -z; one side wall moves in.
-        s.walls = {
-            testing::plane_wall("floor", {0, 0, first_layer() - touching}, {0, 0, 1}, {0, 0, 0.05},
-                                1),
-            testing::plane_wall("left", {first_layer() - touching, 0, 0}, {1, 0, 0}, {0.02, 0, 0},
-                                1),
-            testing::plane_wall("back", {0, last_layer(5) + touching, 0}, {0, -1, 0}, {}, 0)};
-        s.gravity = {0, 0, -9.81};
+    for (const LawKind law : {LawKind::hertz_mindlin, LawKind::linear})
+        for (const bool onset_forces : {false, true}) {
+            Sample probe = lattice_sample(5, 71, 0.0);
+            const auto dt =
+                settings_for(law, two_materials(), probe.particles, probe.skin).time_step;
+            Sample s = lattice_sample(5, 71, 2.0 * probe.skin / (40 * dt));
+            s.onset_forces = onset_forces;
+            // An open box: a rising floor that touches the bottom layer, two side walls and
+            // gravity along -z; one side wall moves in.
+            s.walls = {
+                testing::plane_wall("floor", {0, 0, first_layer() - touching}, {0, 0, 1},
+                                    {0, 0, 0.05}, 1),
+                testing::plane_wall("left", {first_layer() - touching, 0, 0}, {1, 0, 0},
+                                    {0.02, 0, 0}, 1),
+                testing::plane_wall("back", {0, last_layer(5) + touching, 0}, {0, -1, 0}, {}, 0)};
+            s.gravity = {0, 0, -9.81};
 
-        Random rng(72);
-        const Rotation q = Rotation::random(rng);
-        Sample rotated = s;
-        for (std::size_t i = 0; i < s.particles.size(); ++i) {
-            rotated.particles.position[i] = q(s.particles.position[i]);
-            rotated.particles.velocity[i] = q(s.particles.velocity[i]);
-            rotated.particles.angular_velocity[i] = q(s.particles.angular_velocity[i]);
-        }
-        for (auto& w : rotated.walls) {
-            w.point = q(w.point);
-            w.normal = q(w.normal);
-            w.velocity = q(w.velocity);
-        }
-        rotated.gravity = q(s.gravity);
+            Random rng(72);
+            const Rotation q = Rotation::random(rng);
+            Sample rotated = s;
+            for (std::size_t i = 0; i < s.particles.size(); ++i) {
+                rotated.particles.position[i] = q(s.particles.position[i]);
+                rotated.particles.velocity[i] = q(s.particles.velocity[i]);
+                rotated.particles.angular_velocity[i] = q(s.particles.angular_velocity[i]);
+            }
+            for (auto& w : rotated.walls) {
+                w.point = q(w.point);
+                w.normal = q(w.normal);
+                w.velocity = q(w.velocity);
+            }
+            rotated.gravity = q(s.gravity);
 
-        engine::DampingSettings damping;
-        damping.viscous_rate = 50.0;  // isotropic, so rotation invariant (local damping is not)
-        engine::Simulation a = make_simulation(s, law, damping);
-        engine::Simulation b = make_simulation(rotated, law, damping);
-        for (int step = 0; step < 40; ++step) {
-            a.step();
-            b.step();
-        }
-        const IdState sa = by_id(a.particles()), sb = by_id(b.particles());
-        const double f = largest(sa.force), t = largest(sa.torque);
-        const double v = largest(sa.velocity), w = largest(sa.angular_velocity);
-        for (std::size_t id = 0; id < sa.force.size(); ++id) {
-            EXPECT_LE(norm(q(sa.force[id]) - sb.force[id]), 1e-9 * f) << law_name(law) << id;
-            EXPECT_LE(norm(q(sa.torque[id]) - sb.torque[id]), 1e-9 * t) << law_name(law) << id;
-            EXPECT_LE(norm(q(sa.velocity[id]) - sb.velocity[id]), 1e-9 * v);
-            EXPECT_LE(norm(q(sa.angular_velocity[id]) - sb.angular_velocity[id]), 1e-9 * w);
-            EXPECT_LE(norm(q(sa.position[id]) - sb.position[id]), 1e-9 * 1e-3);
-        }
-        for (std::size_t k = 0; k < s.walls.size(); ++k)
-            EXPECT_LE(norm(q(a.wall_forces()[k]) - b.wall_forces()[k]), 1e-9 * f);
-        expect_same_ledger(a.ledger(), b.ledger(), 1e-9, law_name(law));
+            engine::DampingSettings damping;
+            damping.viscous_rate = 50.0;  // isotropic, so rotation invariant (local damping is not)
+            engine::Simulation a = make_simulation(s, law, damping);
+            engine::Simulation b = make_simulation(rotated, law, damping);
+            for (int step = 0; step < 40; ++step) {
+                a.step();
+                b.step();
+            }
+            const IdState sa = by_id(a.particles()), sb = by_id(b.particles());
+            const double f = largest(sa.force), t = largest(sa.torque);
+            const double v = largest(sa.velocity), w = largest(sa.angular_velocity);
+            for (std::size_t id = 0; id < sa.force.size(); ++id) {
+                EXPECT_LE(norm(q(sa.force[id]) - sb.force[id]), 1e-9 * f) << law_name(law) << id;
+                EXPECT_LE(norm(q(sa.torque[id]) - sb.torque[id]), 1e-9 * t) << law_name(law) << id;
+                EXPECT_LE(norm(q(sa.velocity[id]) - sb.velocity[id]), 1e-9 * v);
+                EXPECT_LE(norm(q(sa.angular_velocity[id]) - sb.angular_velocity[id]), 1e-9 * w);
+                EXPECT_LE(norm(q(sa.position[id]) - sb.position[id]), 1e-9 * 1e-3);
+            }
+            for (std::size_t k = 0; k < s.walls.size(); ++k)
+                EXPECT_LE(norm(q(a.wall_forces()[k]) - b.wall_forces()[k]), 1e-9 * f);
+            expect_same_ledger(a.ledger(), b.ledger(), 1e-9, law_name(law));
 
-        // Friction, dashpots, walls and rebuilds were all exercised.
-        EXPECT_GT(a.ledger().E_friction, 0.0);
-        EXPECT_GT(a.ledger().E_damp_contact, 0.0);
-        EXPECT_NE(a.ledger().W_boundary, 0.0);
-        EXPECT_GE(a.neighbor_builds(), 2u);
-        double wall_load = 0.0;
-        for (const Vec3& fw : a.wall_forces()) wall_load += norm(fw);
-        EXPECT_GT(wall_load, 0.0);
-    }
+            // Friction, dashpots, walls and rebuilds were all exercised.
+            EXPECT_GT(a.ledger().E_friction, 0.0);
+            EXPECT_GT(a.ledger().E_damp_contact, 0.0);
+            EXPECT_NE(a.ledger().W_boundary, 0.0);
+            EXPECT_GE(a.neighbor_builds(), 2u);
+            double wall_load = 0.0;
+            for (const Vec3& fw : a.wall_forces()) wall_load += norm(fw);
+            EXPECT_GT(wall_load, 0.0);
+        }
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(EnergyBalanceRolling, FrictionalRelaxationErrorIsSecondOrderInTheStep) {
 // A sphere launched around the inside of a cylinder wall (no gravity): it slides, then
 // rolls, pressed on the wall by its own motion, so the contact normal turns with it. With the
 // wall's curvature in the spring's two frames (boundary/wall_motion.hpp) the error after
-// 200,000 steps is 5.2e-7 of the initial energy (1.2e-6 before the spring's share of the
+// 200,000 steps is 5.4e-7 of the initial energy (1.2e-6 before the spring's share of the
 // drift in which a contact opens was booked, engine/wall_set.hpp); with the new frame alone
 // it was 1.35e-5, falling as the step (6.3e-6, 2.6e-6 at half and a quarter of it).
 TEST(EnergyBalanceRolling, SphereCirclingInACylinderWall) {

@@ -240,15 +240,16 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
                  const boundary::VelocityGradient& velocity_gradient, double time_step,
                  ContactTally& tally, DashpotSums* dashpots,
                  std::vector<std::uint8_t>* contact_count, ChunkSweep& sweep,
-                 std::vector<double>* growth_force = nullptr) {
+                 std::vector<double>* growth_force = nullptr, bool keep_onsets = false) {
     const std::size_t count = pairs.chunks.count();
     sweep.prepare(count, pairs.chunks.colours);
     sweep.tallies.assign(count, ContactTally{});
-    // The onsets are kept for a step that moves the bodies (not a re-evaluation in place).
-    if (time_step > 0.0) sweep.onsets.resize(count);
+    // `keep_onsets`: the contacts that start or may end are kept for the onset forces
+    // (contact_onset.hpp), in a step that moves the bodies.
+    if (keep_onsets) sweep.onsets.resize(count);
     const auto run = [&](std::size_t c) {
         std::vector<ContactOnset>* onsets = nullptr;
-        if (time_step > 0.0) {
+        if (keep_onsets) {
             onsets = &sweep.onsets[c];
             onsets->clear();
         }

@@ -241,13 +241,16 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     } else {
         growth_force_.clear();
     }
+    // A step that moves the bodies sets the onset forces (contact_onset.hpp): the pairs'
+    // first, chunk by chunk, then the walls'.
+    const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
                 pair_forces<Options>(table, particles_, pairs_, shifts, contact_gradient,
                                      kinematic_step, tally_, dashpots,
                                      Options.observe ? &contact_count_ : nullptr, chunk_sweep_,
-                                     growth_force);
+                                     growth_force, onsets);
             };
             // The shear product only where the cell shears: the diagonal and rigid cells
             // keep their kernels.
@@ -266,23 +269,22 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            // A step that moves the bodies sets the onset forces (contact_onset.hpp): the
-            // pairs' first, chunk by chunk, then the walls'.
-            const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
             std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_ : nullptr;
             wall_onsets_.clear();
             if (!onsets)
                 for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
-            growth_.increments(particles_, kinematic_step, onset_last_increment_,
-                               onset_next_increment_);
+            if (onsets)
+                growth_.increments(particles_, kinematic_step, onset_last_increment_,
+                                   onset_next_increment_);
             const OnsetMotion motion{kinematic_step, &onset_last_increment_,
                                      &onset_next_increment_, settings_.damping};
-            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots, stress,
-                                0, growth_force, nullptr, wall_onsets, &motion);
+            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots,
+                                stress, 0, growth_force, nullptr, wall_onsets, &motion);
             engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots,
                                 stress, static_cast<std::uint32_t>(planes_.size()), growth_force,
                                 nullptr, wall_onsets, &motion);
-            engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots, stress,
+            engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots,
+                                stress,
                                 static_cast<std::uint32_t>(planes_.size() + cylinders_.size()),
                                 growth_force, nullptr, wall_onsets, &motion);
             if (onsets) {
