@@ -219,7 +219,29 @@ struct FeatureRunScratch {
     std::vector<std::size_t> owner;      // candidate of each resolved contact, or none
     std::vector<char> owns;              // per candidate of the run: it owns a contact
     std::vector<std::uint64_t> touched;  // (wall << 32 | feature) of the step's contacts
+    std::vector<boundary::FeatureContact> released;  // the nearest point of an opened one
 };
+
+// wall_release_work for a wall of features: the opened contact's feature, resolved for a
+// sphere grown by twice the particle's travel over a step relative to the wall (it touched
+// the feature at the last step), gives the normal.
+template <class Wall>
+double feature_release_work(const Wall& wall, const ParticleStore& p, std::uint32_t i,
+                            std::uint32_t feature, const contact::ContactHistory& history,
+                            double time_step, std::vector<boundary::FeatureContact>& nearest) {
+    if (time_step == 0.0 || !holds_spring(history)) return 0.0;
+    const double r = p.radius[i];
+    const Vec3 relative = p.velocity[i] - wall.motion().velocity;
+    const double reach = r + 2.0 * time_step * norm(relative) + 1e-9 * r;
+    wall.contacts(p.position[i], reach, std::span<const std::uint32_t>(&feature, 1), nearest);
+    for (const boundary::FeatureContact& c : nearest) {
+        if (c.feature != feature) continue;
+        const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, c.point.normal) -
+                          c.point.surface_velocity;
+        return -0.5 * time_step * dot(history.tangential_force, slip);
+    }
+    return 0.0;
+}
 
 // The candidates [begin, end) of one particle and one wall made of features: resolves the
 // sphere's contacts with those features and evaluates each with the history of the candidate
@@ -266,7 +288,11 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
             std::swap(contacts.history[s.owner[fresh_contact]], contacts.history[orphan]);
     }
     for (std::size_t c = begin; c < end; ++c)
-        if (!s.owns[c - begin]) open_wall_candidate(contacts.history[c], evaluate.tally);
+        if (!s.owns[c - begin])
+            open_wall_candidate(contacts.history[c], evaluate.tally,
+                                feature_release_work(evaluate.set.walls[w], evaluate.p, i,
+                                                     contacts.feature[c], contacts.history[c],
+                                                     evaluate.time_step, s.released));
     for (std::size_t j = 0; j < s.resolved.size(); ++j) {
         s.touched.push_back((std::uint64_t{w} << 32) | s.resolved[j].feature);
         if (s.owner[j] != none) {
