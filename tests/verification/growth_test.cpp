@@ -205,32 +205,38 @@ void expect_same_state(const engine::Simulation& a, const engine::Simulation& b)
         EXPECT_EQ(va[k], vb[k]) << energy::EnergyLedger::column_names[k];
 }
 
+// With the law's force at onset and with the onset forces (contact_onset = "balanced",
+// whose changed forces are part of the saved state).
 TEST_P(Growth, StateSavedMidGrowthRestoresBitForBit) {
-    const auto sample = half_size_sample(2.1, 0.0);
-    const auto s = settings_for(GetParam(), sample.particles, 0.2);
-    engine::Simulation sim(sample.particles, {testing::grain({})}, GetParam(), s, sample.box);
-    sim.set_growth(sample.targets, std::log(2.0) / (1000 * s.time_step));
-    for (int k = 0; k < 600; ++k) sim.step();
-    ASSERT_TRUE(sim.growing());
-    std::stringstream saved;
-    sim.save_state(saved);
-    const std::string bytes = saved.str();
+    for (const bool onset_forces : {false, true}) {
+        SCOPED_TRACE(onset_forces ? "balanced onsets" : "law's force at onset");
+        const auto sample = half_size_sample(2.1, 0.0);
+        auto s = settings_for(GetParam(), sample.particles, 0.2);
+        s.onset_forces = onset_forces;
+        engine::Simulation sim(sample.particles, {testing::grain({})}, GetParam(), s, sample.box);
+        sim.set_growth(sample.targets, std::log(2.0) / (1000 * s.time_step));
+        for (int k = 0; k < 600; ++k) sim.step();
+        ASSERT_TRUE(sim.growing());
+        std::stringstream saved;
+        sim.save_state(saved);
+        const std::string bytes = saved.str();
 
-    std::istringstream for_particles(bytes), for_state(bytes);
-    engine::Simulation restored(
-        engine::Simulation::particles_of_state(for_particles, "saved", {testing::grain({})}),
-        {testing::grain({})}, GetParam(), s, sample.box);
-    restored.restore_state(for_state, "saved");
-    std::stringstream again;
-    restored.save_state(again);
-    EXPECT_EQ(again.str(), bytes);  // the restored state is the saved one
+        std::istringstream for_particles(bytes), for_state(bytes);
+        engine::Simulation restored(
+            engine::Simulation::particles_of_state(for_particles, "saved", {testing::grain({})}),
+            {testing::grain({})}, GetParam(), s, sample.box);
+        restored.restore_state(for_state, "saved");
+        std::stringstream again;
+        restored.save_state(again);
+        EXPECT_EQ(again.str(), bytes);  // the restored state is the saved one
 
-    for (int k = 0; k < 600; ++k) {
-        sim.step();
-        restored.step();
+        for (int k = 0; k < 600; ++k) {
+            sim.step();
+            restored.step();
+        }
+        EXPECT_FALSE(sim.growing());
+        expect_same_state(sim, restored);
     }
-    EXPECT_FALSE(sim.growing());
-    expect_same_state(sim, restored);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, Growth, testing::both_laws, testing::LawName());
