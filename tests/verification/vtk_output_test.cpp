@@ -63,6 +63,7 @@ std::string lattice_csv() {
 const char* lattice_scenario = R"(
 [simulation]
 law = "linear"
+contact_onset = "balanced"   # the snapshots report the onset forces as applied
 [[materials]]
 name = "sand"
 density = "2650 kg/m3"

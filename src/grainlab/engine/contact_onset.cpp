@@ -1,5 +1,6 @@
 #include "grainlab/engine/contact_onset.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace grainlab::engine {
@@ -114,7 +115,10 @@ void solve_onset_forces(std::vector<ContactOnset>& onsets, double overlap_expone
         if (!(c.elastic_force > 0.0) || !(c.overlap > 0.0)) continue;
         // The law through this contact's present point: F = coefficient a^q, E = F a / (q + 1).
         const double coefficient = c.elastic_force / std::pow(c.overlap, q);
-        const auto law_force = [&](double a) { return coefficient * std::pow(a, q); };
+        // Open (a <= 0) the law has no force: a secant iterate may try an opening overlap.
+        const auto law_force = [&](double a) {
+            return coefficient * std::pow(std::max(a, 0.0), q);
+        };
         const auto energy = [&](double a) { return law_force(a) * a / (q + 1.0); };
         const ComingOverlap coming(c, motion, p);
         const double before = last_overlap(c, motion, p);
@@ -148,8 +152,12 @@ void apply_onset_forces(const std::vector<ContactOnset>& onsets, ParticleStore& 
         const Vec3 on_j = c.normal * c.change;
         p.force[c.i] -= on_j;
         const bool wall = c.j == ContactOnset::wall;
-        if (wall) *c.wall_force += {-on_j, -dot(on_j, c.radial)};
-        else p.force[c.j] += on_j;
+        if (wall) {
+            *c.wall_force += {-on_j, -dot(on_j, c.radial)};
+        } else {
+            p.force[c.j] += on_j;
+            tally.normal_force_sum += c.change;  // observed steps' mean pair normal force
+        }
         if (growth_force && !growth_force->empty()) {
             (*growth_force)[c.i] += c.change;
             if (!wall) (*growth_force)[c.j] += c.change;

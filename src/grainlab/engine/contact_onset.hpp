@@ -58,6 +58,20 @@ struct ContactOnset {
     double change = 0.0;  // solved: the onset force less the law's
 };
 
+// The wall contacts' onsets of a step: scratch, so that a copy of a simulation starts
+// empty (as ChunkSweep's pair onsets do) rather than holding pointers into another's walls.
+struct WallOnsets {
+    std::vector<ContactOnset> items;
+    WallOnsets() = default;
+    WallOnsets(const WallOnsets&) {}
+    WallOnsets& operator=(const WallOnsets& other) {
+        if (this != &other) items.clear();
+        return *this;
+    }
+    WallOnsets(WallOnsets&&) noexcept = default;
+    WallOnsets& operator=(WallOnsets&&) noexcept = default;
+};
+
 // What the coming drift will do besides the forces: the radii's growth increments (of the
 // drift that ended and of the next one, by storage index; empty without growth) and the body
 // damping the forces will get.

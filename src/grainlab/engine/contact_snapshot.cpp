@@ -16,20 +16,27 @@ std::uint64_t onset_key(std::uint32_t first, std::uint32_t second) {
 }
 
 // The records' forces as the last step applied them: the law's, with the normal force of
-// the contacts that started or ended set as contact_onset.hpp does.
+// the contacts that started or ended set as contact_onset.hpp does. A contact is found by its
+// bodies (particle, partner or wall number) and, for a wall, its normal: a mesh wall touches
+// one particle at several features, each with its own normal, evaluated by the same code
+// here and in the step.
 void apply_onsets(std::vector<ContactRecord>& records, const std::vector<ContactOnset>& onsets) {
-    std::unordered_map<std::uint64_t, double> change;
+    std::unordered_multimap<std::uint64_t, const ContactOnset*> changed;
     for (const ContactOnset& c : onsets)
         if (c.change != 0.0)
-            change[onset_key(c.i, c.j == ContactOnset::wall
-                                      ? static_cast<std::uint32_t>(c.wall_number)
-                                      : c.j)] = c.change;
-    if (change.empty()) return;
+            changed.emplace(onset_key(c.i, c.j == ContactOnset::wall
+                                               ? static_cast<std::uint32_t>(c.wall_number)
+                                               : c.j),
+                            &c);
+    if (changed.empty()) return;
     for (ContactRecord& r : records) {
-        const auto it = change.find(onset_key(r.first, r.second));
-        if (it == change.end()) continue;
-        r.force_on_i -= r.normal * it->second;
-        r.normal_force += it->second;
+        const auto [first, last] = changed.equal_range(onset_key(r.first, r.second));
+        for (auto it = first; it != last; ++it) {
+            if (r.wall >= 0 && it->second->normal != r.normal) continue;
+            r.force_on_i -= r.normal * it->second->change;
+            r.normal_force += it->second->change;
+            break;
+        }
     }
 }
 

@@ -269,8 +269,8 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_ : nullptr;
-            wall_onsets_.clear();
+            std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_.items : nullptr;
+            wall_onsets_.items.clear();
             if (!onsets)
                 for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
             if (onsets)
@@ -292,10 +292,10 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 const double exponent = Law::strain_overlap_exponent - 1.0;
                 for (auto& pair_onsets : chunk_sweep_.onsets)
                     solve_onset_forces(pair_onsets, exponent, motion, particles_);
-                solve_onset_forces(wall_onsets_, exponent, motion, particles_);
+                solve_onset_forces(wall_onsets_.items, exponent, motion, particles_);
                 for (const auto& pair_onsets : chunk_sweep_.onsets)
                     apply_onset_forces(pair_onsets, particles_, growth_force, tally_, stress);
-                apply_onset_forces(wall_onsets_, particles_, growth_force, tally_, stress);
+                apply_onset_forces(wall_onsets_.items, particles_, growth_force, tally_, stress);
             }
         },
         model_);

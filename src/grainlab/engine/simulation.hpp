@@ -135,7 +135,7 @@ public:
     const std::vector<std::vector<ContactOnset>>& pair_onsets() const {
         return chunk_sweep_.onsets;
     }
-    const std::vector<ContactOnset>& wall_onsets() const { return wall_onsets_; }
+    const std::vector<ContactOnset>& wall_onsets() const { return wall_onsets_.items; }
     // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,
     // `pair_contacts().friction_total`, from now on, starting at zero for every pair.
     void track_pair_friction(bool on);
@@ -293,7 +293,7 @@ private:
     std::vector<double> growth_force_;  // dE_sn/dr per particle (storage order) while growing
     // Scratch of the onset forces (contact_onset.hpp): the radii's increments by storage index.
     std::vector<double> onset_last_increment_, onset_next_increment_;
-    std::vector<ContactOnset> wall_onsets_;  // the wall contacts' (the pairs' are per chunk)
+    WallOnsets wall_onsets_;  // the wall contacts' (the pairs' are per chunk)
     long long step_count_ = 0;
     double time_ = 0.0;
 };
