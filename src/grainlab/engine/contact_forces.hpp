@@ -182,8 +182,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                         if constexpr (Options.affine)
                             slip -= Options.shear ? velocity_gradient.velocity(branch)
                                                   : velocity_gradient.normal_velocity(branch);
-                        release_contact(history, tally,
-                                        -0.5 * time_step * dot(history.tangential_force, slip));
+                        release_contact(history, tally, release_work(history, slip, time_step));
                         if (friction_total) friction_total[k] = 0.0;
                     }
                     pool.free(slot);

@@ -61,7 +61,7 @@ void RadiusGrowth::grow(ParticleStore& p, double time_step, std::span<const doub
     for (std::size_t i = 0; i < p.size(); ++i) {
         const ParticleId id = p.id[i];
         const double r = p.radius[i], target = target_by_id_[id], floor = start_by_id_[id];
-        const double grown = std::min(target, std::max(floor, r * factor));
+        const double grown = grown_radius(id, r, factor);
         const double dr = grown - r;
         increment_by_id_[id] = dr;
         room = room || (rate_ > 0.0 ? grown < target : rate_ < 0.0 && grown > floor);
@@ -93,10 +93,7 @@ void RadiusGrowth::increments(const ParticleStore& p, double time_step, std::vec
     for (std::size_t i = 0; i < p.size(); ++i) {
         const ParticleId id = p.id[i];
         if (grew_) last[i] = increment_by_id_[id];
-        if (growing_) {
-            const double r = p.radius[i];
-            next[i] = std::min(target_by_id_[id], std::max(start_by_id_[id], r * factor)) - r;
-        }
+        if (growing_) next[i] = grown_radius(id, p.radius[i], factor) - p.radius[i];
     }
 }
 

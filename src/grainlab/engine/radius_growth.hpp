@@ -90,6 +90,12 @@ public:
     }
 
 private:
+    // Radius r of particle `id` after a drift that multiplies it by `factor`, kept between its
+    // start and its target.
+    double grown_radius(ParticleId id, double r, double factor) const {
+        return std::min(target_by_id_[id], std::max(start_by_id_[id], r * factor));
+    }
+
     double rate_ = 0.0;
     bool growing_ = false;
     bool grew_ = false;           // the last grow() changed a radius

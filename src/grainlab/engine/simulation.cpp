@@ -271,11 +271,11 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, false, false}>();
             std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_.items : nullptr;
             wall_onsets_.items.clear();
-            if (!onsets)
-                for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
             if (onsets)
                 growth_.increments(particles_, kinematic_step, onset_last_increment_,
                                    onset_next_increment_);
+            else  // a re-evaluation in place applies the law's forces: no onsets to report
+                for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
             const OnsetMotion motion{kinematic_step, &onset_last_increment_,
                                      &onset_next_increment_, settings_.damping};
             engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots,

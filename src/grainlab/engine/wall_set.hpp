@@ -38,6 +38,11 @@ inline void release_contact(contact::ContactHistory& h, ContactTally& tally,
     h = {};
 }
 
+// That -F_old . d / 2, from the contact points' relative velocity `slip` over the drift.
+inline double release_work(const contact::ContactHistory& h, const Vec3& slip, double time_step) {
+    return -0.5 * time_step * dot(h.tangential_force, slip);
+}
+
 template <class Wall>
 struct WallSet {
     std::vector<Wall> walls;
@@ -209,7 +214,7 @@ double wall_release_work(const Wall& wall, const ParticleStore& p, std::uint32_t
     if (!nearest) return 0.0;
     const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, nearest->normal) -
                       nearest->surface_velocity;
-    return -0.5 * time_step * dot(history.tangential_force, slip);
+    return release_work(history, slip, time_step);
 }
 
 // Buffers of the feature runs, reused across particles.
@@ -238,7 +243,7 @@ double feature_release_work(const Wall& wall, const ParticleStore& p, std::uint3
         if (c.feature != feature) continue;
         const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, c.point.normal) -
                           c.point.surface_velocity;
-        return -0.5 * time_step * dot(history.tangential_force, slip);
+        return release_work(history, slip, time_step);
     }
     return 0.0;
 }
