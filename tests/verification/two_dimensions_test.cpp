@@ -182,8 +182,10 @@ TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
          "simulation.gravity: expected a gravity in the x-y plane in 2D"},
         {"csv = \"discs.csv\"", "csv = \"tilted.csv\"", "tilted.csv:2: a 2D sample lies in the x-y plane: expected z = 0"},
         {"normal = [1, 0, 0]", "normal = [1, 0, 1]", "wall 'left': a wall of a 2D sample is a line in the x-y plane"},
-        {"wall_velocity = { lid = [0, \"-0.11 m/s\", 0] }", "protocol = \"drained_triaxial\"",
-         "stages[1].protocol: expected a stage of wall motions"},
+        {"wall_velocity = { lid = [0, \"-0.11 m/s\", 0] }",
+         "protocol = \"drained_triaxial\"\nloading = { confining = \"1 kPa\", "
+         "axial_strain_rate = \"1 /s\" }\nwork_equations = {}",
+         "stages[1].work_equations: expected no [stages.work_equations] in 2D"},
     };
     write("tilted.csv", "x,y,z,r\n0.001,0.001,0.0005,0.0005\n");
     for (std::size_t k = 0; k < cases.size(); ++k) {

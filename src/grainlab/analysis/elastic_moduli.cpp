@@ -10,8 +10,9 @@
 namespace grainlab::analysis {
 
 double shear_modulus_from_probe(std::span<const double> deviator_stress,
-                                std::span<const double> deviatoric_strain) {
-    return fit_line(deviatoric_strain, deviator_stress).slope / 3.0;  // paper 002: G = slope / 3
+                                std::span<const double> deviatoric_strain, bool planar) {
+    // Paper 002: G = slope / 3. In the plane q = s1 - s2 = 2 G (eps_1 - eps_2) = 4 G eps_q.
+    return fit_line(deviatoric_strain, deviator_stress).slope / (planar ? 4.0 : 3.0);
 }
 
 std::optional<SwellingLine> swelling_line_from_unloading(std::span<const double> mean_stress,

@@ -13,9 +13,10 @@
 
 namespace grainlab::analysis {
 
-// Needs two probe samples with distinct eps_q.
+// Needs two probe samples with distinct eps_q. `planar`: the plane's q and eps_q
+// (docs/theory/two-dimensions.md), G = dq / (4 d eps_q).
 double shear_modulus_from_probe(std::span<const double> deviator_stress,
-                                std::span<const double> deviatoric_strain);
+                                std::span<const double> deviatoric_strain, bool planar = false);
 
 struct SwellingLine {
     double kappa = 0.0;       // -d e / d ln p' on unloading

@@ -24,6 +24,12 @@ inline double friction_angle_from_extension_stress_ratio(double stress_ratio) {
     return std::asin(3.0 * stress_ratio / (6.0 - stress_ratio));
 }
 
+// In the plane (paper 003, eq 6.5 with p' = (s1 + s3) / 2, q = s1 - s3): sin phi = eta / 2,
+// in compression and in extension alike.
+inline double friction_angle_from_planar_stress_ratio(double stress_ratio) {
+    return std::asin(0.5 * stress_ratio);
+}
+
 inline double stress_ratio_from_friction_angle(double friction_angle) {
     const double s = std::sin(friction_angle);
     return 6.0 * s / (3.0 - s);

@@ -20,8 +20,10 @@ std::optional<SecantModulus> secant_modulus_at_half_peak(const TriaxialSeries& s
     const double eps_v = interpolate(series.volumetric_strain, i - 1, t);
     const double d_axial = eps_a - series.axial_strain[0];
     if (d_axial == 0.0) return std::nullopt;
-    const double d_radial = radial_strain(eps_a, eps_v) -
-                            radial_strain(series.axial_strain[0], series.volumetric_strain[0]);
+    const bool planar = series.planar;
+    const double d_radial =
+        radial_strain(eps_a, eps_v, planar) -
+        radial_strain(series.axial_strain[0], series.volumetric_strain[0], planar);
     SecantModulus m;
     m.young_modulus = (q50 - q0) / d_axial;
     m.poisson_ratio = -d_radial / d_axial;

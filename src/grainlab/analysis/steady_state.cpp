@@ -53,7 +53,9 @@ std::optional<CriticalState> critical_state_at_end(const TriaxialSeries& series,
     if (!check.reached) return std::nullopt;
     CriticalState cs;
     cs.stress_ratio = check.stress_ratio;
-    cs.friction_angle = friction_angle_from_stress_ratio(cs.stress_ratio);  // sin = 3M/(6+M)
+    cs.friction_angle = series.planar  // sin = M / 2 in the plane, else 3M / (6 + M)
+                            ? friction_angle_from_planar_stress_ratio(cs.stress_ratio)
+                            : friction_angle_from_stress_ratio(cs.stress_ratio);
     cs.mean_stress = mean(series.p.subspan(check.first_index));
     cs.deviator_stress = mean(series.q.subspan(check.first_index));
     return cs;

@@ -20,6 +20,9 @@ struct TriaxialSeries {
     std::span<const double> sigma3;             // minor (radial) principal stress
     std::span<const double> q;                  // deviator stress (paper 002, eq 10)
     std::span<const double> p;                  // mean effective stress p' (eq 11)
+    // A biaxial test in the plane (docs/theory/two-dimensions.md): eps_v = eps_1 + eps_3,
+    // p' = (sigma1 + sigma3) / 2, q = sigma1 - sigma3.
+    bool planar = false;
 
     std::size_t size() const { return axial_strain.size(); }
 
@@ -33,9 +36,10 @@ struct TriaxialSeries {
     }
 };
 
-// Radial strain of an axisymmetric sample: eps_v = eps_a + 2 eps_r.
-inline double radial_strain(double axial_strain, double volumetric_strain) {
-    return 0.5 * (volumetric_strain - axial_strain);
+// Radial strain of an axisymmetric sample: eps_v = eps_a + 2 eps_r; in the plane the
+// lateral strain, eps_v = eps_a + eps_r.
+inline double radial_strain(double axial_strain, double volumetric_strain, bool planar = false) {
+    return (volumetric_strain - axial_strain) / (planar ? 1.0 : 2.0);
 }
 
 // Linear interpolation of `column` at fractional position i + t between samples i and i + 1.

@@ -22,8 +22,13 @@ struct StrainMeasures {
     }
     void add_shear(const Vec3& shear_rate, double time_step) { shear += shear_rate * time_step; }
     double volumetric() const { return normal.x + normal.y + normal.z; }
-    // Triaxial shear strain with z the axial direction (eq 8).
-    double deviatoric() const { return 2.0 / 3.0 * (normal.z - 0.5 * (normal.x + normal.y)); }
+    // Triaxial shear strain with z the axial direction (eq 8). In the plane (`planar`, y the
+    // axial direction, docs/theory/two-dimensions.md) eps_q = (eps_y - eps_x) / 2, the
+    // conjugate of q = sigma_1 - sigma_2: p' eps_v + q eps_q = sigma : eps there too.
+    double deviatoric(bool planar) const {
+        if (planar) return 0.5 * (normal.y - normal.x);
+        return 2.0 / 3.0 * (normal.z - 0.5 * (normal.x + normal.y));
+    }
 };
 
 }  // namespace grainlab::boundary

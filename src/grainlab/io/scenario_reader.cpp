@@ -378,12 +378,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                            "a box not periodic along both");
         }
     }
-    // 2D has the generic stages and consolidation so far; its laboratory protocols are to come.
-    if (scenario.simulation.dimension == 2 && t.has("protocol"))
-        t.fail("protocol",
-               "a stage of wall motions, servos, gravity, damping, growth, removal or "
-               "consolidation in 2D (the 2D laboratory protocols are not there yet)",
-               describe_node(*t.node("protocol")));
+    // The work equations are Cam Clay's, of the axisymmetric triaxial path (paper 002).
+    if (scenario.simulation.dimension == 2 && t.has("work_equations"))
+        t.fail("work_equations",
+               "no [stages.work_equations] in 2D (the Cam Clay work equations are those of the "
+               "axisymmetric triaxial path)",
+               "a work_equations table");
     if (auto c = t.optional_table("consolidate")) {
         s.consolidate = read_consolidation(*c, scenario, s);
         s.protocol = Protocol::consolidation;

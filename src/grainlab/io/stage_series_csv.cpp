@@ -7,6 +7,7 @@
 
 #include "grainlab/analysis/inertia_number.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
+#include "grainlab/engine/axial_direction.hpp"
 #include "grainlab/prep/grain_scale.hpp"
 
 namespace grainlab::io {
@@ -70,8 +71,10 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
         written_.empty() ? o.strain : written_.front().observation.strain;
     const boundary::StrainMeasures e{o.strain.normal - start.normal, o.strain.shear - start.shear};
     if (layout_.stress) {
-        fmt::format_to(out, ",{},{},{},{},{},{}", e.normal.z, e.normal.x, e.normal.y, e.normal.z,
-                       e.volumetric(), e.deviatoric());
+        // The axial strain is along z, in the plane along y (engine/axial_direction.hpp).
+        const double axial = e.normal[engine::axial_axis(o.planar)];
+        fmt::format_to(out, ",{},{},{},{},{},{}", axial, e.normal.x, e.normal.y, e.normal.z,
+                       e.volumetric(), e.deviatoric(o.planar));
         using analysis::shear;
         fmt::format_to(out, ",{},{},{},{},{},{},{},{},{},{}", s[0], s[4], s[8], shear(s, 0, 1),
                        shear(s, 0, 2), shear(s, 1, 2), analysis::mean_stress(s, o.planar),
@@ -86,22 +89,24 @@ void StageSeriesCsv::write_row(const SeriesRow& r) {
         // The axial natural strain rate since the previous row; none at a stage's first row.
         double rate = 0.0;
         if (!written_.empty() && r.time > written_.back().time)
-            rate = (o.strain.normal.z - written_.back().observation.strain.normal.z) /
+            rate = (engine::axial_strain(o) - engine::axial_strain(written_.back().observation)) /
                    (r.time - written_.back().time);
         const double inertia = analysis::inertia_number(rate, layout_.d50, layout_.particle_density,
-                                                        analysis::mean_stress(s));
+                                                        analysis::mean_stress(s, o.planar));
         peak_inertia_number_ = std::max(peak_inertia_number_, inertia);
         fmt::format_to(out, ",{}", inertia);
     }
     fmt::format_to(out, ",{},{}", r.fabric_dev, r.fabric_dev_sliding);
-    // K0 = sigma_h / sigma_v (paper 003, eq 5.4), sigma_h the mean of the lateral stresses.
-    if (layout_.earth_pressure) fmt::format_to(out, ",{}", (s[0] + s[4]) / (2.0 * s[8]));
+    // K0 = sigma_h / sigma_v (paper 003, eq 5.4), sigma_h the mean of the lateral stresses
+    // (in the plane sxx).
+    if (layout_.earth_pressure)
+        fmt::format_to(out, ",{}", engine::lateral_stress(o) / engine::axial_stress(o));
     for (double v : r.fabric) fmt::format_to(out, ",{}", v);
     for (double v : r.fabric_sliding) fmt::format_to(out, ",{}", v);
     fmt::format_to(out, ",{},{}", r.rose_cv, r.rose_cv_dissipation);
     if (layout_.stress) {
         fmt::format_to(out, ",{},{},{}", e.shear.x, e.shear.y, e.shear.z);
-        fmt::format_to(out, ",{},{}", o.strain.normal.z, o.strain.volumetric());
+        fmt::format_to(out, ",{},{}", engine::axial_strain(o), o.strain.volumetric());
     }
     for (const engine::WallReading& w : r.walls)
         fmt::format_to(out, ",{},{},{},{},{},{},{}", w.force.x, w.force.y, w.force.z, w.stress,

@@ -1,6 +1,8 @@
 #pragma once
 // The boundary control of an axial test along z (paper 000: a cube with servo walls; paper
-// 001: a cylinder with platens and a radial servo wall; paper 002: a periodic cell):
+// 001: a cylinder with platens and a radial servo wall; paper 002: a periodic cell), or in
+// the plane along y (paper 003: a top plate and two servo side walls, or the plane's cell;
+// engine/axial_direction.hpp):
 //   drained triaxial   the lateral boundaries hold the confining stress (servo),
 //   undrained          the lateral boundaries follow so that the volume stays constant,
 //   oedometer          the lateral boundaries stay put (no lateral strain),
@@ -51,7 +53,7 @@ class AxialTestControl {
     struct WallRef {
         Kind kind;
         std::size_t index;
-        int axis;  // 0, 1 (lateral planes and meshes), 2 (platen); the cylinder is radial
+        int axis;  // the wall's normal axis (the platen's the axial one); the cylinder's -1
     };
 
     void set_compression_speed(engine::Simulation& sim, const WallRef& w, double speed) const;
@@ -59,6 +61,8 @@ class AxialTestControl {
     double automatic_rate(const engine::Simulation& sim) const;
 
     bool cell_ = false;
+    int axial_ = 2;               // z, in the plane y
+    double lateral_share_ = 0.5;  // a lateral length's share of the axial rate at constant volume
     bool lateral_follows_volume_ = false;  // undrained and shear probe
     double rate_ = 0.0;                    // natural axial strain rate, compression positive
     double sense_ = 1.0;                   // +1 compression, -1 extension

@@ -11,6 +11,7 @@
 #include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/lab/automatic_speeds.hpp"
+#include "grainlab/engine/axial_direction.hpp"
 #include "grainlab/lab/axial_test_control.hpp"
 #include "grainlab/lab/isotropic_loading.hpp"
 
@@ -21,18 +22,20 @@ using json = nlohmann::ordered_json;
 
 // The columns the stop criteria read, counted from the start of the stage, as the stage's
 // results read them (lab/stage_results.hpp), so that a stage stopped at steady state reports
-// its critical state: the axisymmetric q = sigma_z - (sigma_x + sigma_y) / 2, signed, and
+// its critical state: q = sigma_axial - sigma_lateral (engine/axial_direction.hpp), signed, and
 // both it and eps_a in the sense the test is driven (-q and -eps_a in extension), so that a
 // peak, a drop and the stress ratio of a steady state mean the same as in compression.
 struct ShearSeries {
     double sense = 1.0;  // +1 compression, -1 extension
+    bool planar = false;
     std::vector<double> axial_strain, volumetric_strain, q, p;
 
     void add(const engine::Observation& o, const engine::Observation& start) {
-        axial_strain.push_back(sense * (o.strain.normal.z - start.strain.normal.z));
+        planar = o.planar;
+        axial_strain.push_back(sense * (engine::axial_strain(o) - engine::axial_strain(start)));
         volumetric_strain.push_back(o.strain.volumetric() - start.strain.volumetric());
-        q.push_back(sense * (o.stress[8] - 0.5 * (o.stress[0] + o.stress[4])));
-        p.push_back(analysis::mean_stress(o.stress));
+        q.push_back(sense * (axial_stress(o) - lateral_stress(o)));
+        p.push_back(analysis::mean_stress(o.stress, o.planar));
     }
     analysis::TriaxialSeries view() const {
         analysis::TriaxialSeries s;
@@ -40,6 +43,7 @@ struct ShearSeries {
         s.volumetric_strain = volumetric_strain;
         s.q = q;
         s.p = p;
+        s.planar = planar;
         return s;
     }
 };
@@ -96,10 +100,11 @@ json run_axial_test(engine::Simulation& sim, const io::Stage& stage, long long m
     }
     if (stage.protocol == io::Protocol::undrained_triaxial) {
         // Total stress path of a drained compression from the same start: sigma3 held, so
-        // p_total = p0 + q/3; the effective path is the sample's.
+        // p_total = p0 + q/3 (in the plane p0 + q/2); the effective path is the sample's.
         const double p0 = series.p.front();
         const double q = series.sense * series.q.back();
-        report["excess_pore_pressure_Pa"] = p0 + q / 3.0 - series.p.back();
+        const double axes = series.planar ? 2.0 : 3.0;
+        report["excess_pore_pressure_Pa"] = p0 + q / axes - series.p.back();
         report["volume_change_rel"] = sim.observation().volume / start.volume - 1.0;
     }
     return report;
@@ -111,7 +116,8 @@ json run_isotropic_test(engine::Simulation& sim, const io::Stage& stage, long lo
         throw InputError("an isotropic test needs boundaries that define the sample's volume");
     std::vector<double> pressures = stage.loading->pressures;
     if (stage.protocol == io::Protocol::isotropic_probe) {
-        const double p = analysis::mean_stress(sim.observation().stress);
+        const engine::Observation& o = sim.observation();
+        const double p = analysis::mean_stress(o.stress, o.planar);
         if (!(p > 0.0)) throw InputError("an isotropic probe needs a loaded sample (p > 0)");
         pressures = {p * (1.0 + stage.loading->probe_amplitude), p};
     }

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "grainlab/analysis/stress_invariants.hpp"
+#include "grainlab/engine/axial_direction.hpp"
 
 namespace grainlab::lab {
 namespace {
@@ -20,9 +21,9 @@ std::optional<std::string> missing_peak(const io::Stage& stage, const json& resu
     const double sense = stage.loading && stage.loading->extension ? -1.0 : 1.0;
     std::vector<double> eta;
     for (const io::SeriesRow& row : rows) {
-        const auto& s = row.observation.stress;
-        const double p = analysis::mean_stress(s);
-        eta.push_back(p > 0.0 ? sense * (s[8] - 0.5 * (s[0] + s[4])) / p : 0.0);
+        const engine::Observation& o = row.observation;
+        const double p = analysis::mean_stress(o.stress, o.planar);
+        eta.push_back(p > 0.0 ? sense * (axial_stress(o) - lateral_stress(o)) / p : 0.0);
     }
     if (eta.empty()) return "no rows";
     const auto peak = std::max_element(eta.begin(), eta.end());
@@ -90,11 +91,14 @@ ResultValidity result_validity(const io::Stage& stage, const json& results,
     }
     if (results.contains("nu50") && v.validity["nu50"] == "valid") {
         const double nu = results["nu50"].get<double>();
-        if (!(nu >= 0.0 && nu <= 0.5))
+        // An isotropic elastic solid has nu < 1/2, in the plane nu < 1 (its bulk modulus
+        // E / (3 (1 - 2 nu)), in 2D E / (2 (1 - nu)), positive).
+        const double bound = !rows.empty() && rows.front().observation.planar ? 1.0 : 0.5;
+        if (!(nu >= 0.0 && nu <= bound))
             v.validity["nu50"] = fmt::format(
-                "not valid: {:.3g} lies outside [0, 0.5], so the radial strain at half the peak "
+                "not valid: {:.3g} lies outside [0, {}], so the radial strain at half the peak "
                 "is not an elastic response",
-                nu);
+                nu, bound);
     }
     return v;
 }

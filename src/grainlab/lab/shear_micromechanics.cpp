@@ -51,7 +51,8 @@ void MeasuredConstants::learn(const std::string& stage, const json& results) {
     }
 }
 
-bool ShearMicromechanics::applies(io::Protocol p) {
+bool ShearMicromechanics::applies(io::Protocol p, int dimension) {
+    if (dimension == 2) return false;  // the roses, layers and work equations are of 3D
     return p == io::Protocol::drained_triaxial || p == io::Protocol::undrained_triaxial ||
            p == io::Protocol::oedometer || p == io::Protocol::shear_probe;
 }

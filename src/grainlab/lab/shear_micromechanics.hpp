@@ -36,8 +36,10 @@ struct MeasuredConstants {
 
 class ShearMicromechanics {
   public:
-    // Whether a stage of `protocol` shears (the axial protocols).
-    static bool applies(io::Protocol protocol);
+    // Whether a stage of `protocol` shears (the axial protocols) in a sample of `dimension`:
+    // in the plane its rose diagrams, layers along z and Cam Clay work equations would be
+    // those of 3D, so a 2D stage writes none of them (docs/theory/two-dimensions.md).
+    static bool applies(io::Protocol protocol, int dimension);
     // Removes the files a stage of this name writes (before it runs again).
     static void remove_outputs(const std::filesystem::path& outdir, const std::string& stage);
 

@@ -15,6 +15,7 @@
 #include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/analysis/triaxial_series.hpp"
 #include "grainlab/energy/stage_balance.hpp"
+#include "grainlab/engine/axial_direction.hpp"
 
 namespace grainlab::lab {
 
@@ -22,34 +23,36 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-// The stage's rows as the columns the extractions read, strains from the first row. An
-// extension test is read in the sense it is driven: eps_a is the axial stretch (-eps_z),
-// sigma1 the lateral and sigma3 the axial stress, so q = sigma1 - sigma3 and the peak grow
-// as it shears, as in compression.
+// The stage's rows as the columns the extractions read, strains from the first row, along
+// the axial direction of engine/axial_direction.hpp (z, in the plane y). An extension test is
+// read in the sense it is driven: eps_a is the axial stretch, sigma1 the lateral and sigma3
+// the axial stress, so q = sigma1 - sigma3 and the peak grow as it shears, as in compression.
 struct StageColumns {
+    bool planar = false;
     std::vector<double> axial_strain, volumetric_strain, deviatoric_strain;
     std::vector<double> sigma1, sigma3, q, p, void_ratio;
 
-    StageColumns(std::span<const io::SeriesRow> rows, AxialSense sense) {
-        const auto& start = rows.front().observation.strain;
+    StageColumns(std::span<const io::SeriesRow> rows, AxialSense sense)
+        : planar(rows.front().observation.planar) {
+        const engine::Observation& start = rows.front().observation;
         const bool extension = sense == AxialSense::extension;
         for (const io::SeriesRow& row : rows) {
             const auto& o = row.observation;
-            const double axial = o.strain.normal.z - start.normal.z;
+            const double axial = engine::axial_strain(o) - engine::axial_strain(start);
             axial_strain.push_back(extension ? -axial : axial);
-            volumetric_strain.push_back(o.strain.volumetric() - start.volumetric());
-            deviatoric_strain.push_back(o.strain.deviatoric() - start.deviatoric());
-            const double lateral = 0.5 * (o.stress[0] + o.stress[4]);
-            sigma1.push_back(extension ? lateral : o.stress[8]);
-            sigma3.push_back(extension ? o.stress[8] : lateral);
+            volumetric_strain.push_back(o.strain.volumetric() - start.strain.volumetric());
+            deviatoric_strain.push_back(o.strain.deviatoric(planar) -
+                                        start.strain.deviatoric(planar));
+            sigma1.push_back(extension ? lateral_stress(o) : axial_stress(o));
+            sigma3.push_back(extension ? axial_stress(o) : lateral_stress(o));
             q.push_back(sigma1.back() - sigma3.back());
-            p.push_back(analysis::mean_stress(o.stress));
+            p.push_back(analysis::mean_stress(o.stress, planar));
             void_ratio.push_back(o.void_ratio);
         }
     }
 
     analysis::TriaxialSeries triaxial() const {
-        return {axial_strain, volumetric_strain, sigma1, sigma3, q, p};
+        return {axial_strain, volumetric_strain, sigma1, sigma3, q, p, planar};
     }
 };
 
@@ -101,9 +104,11 @@ void add_shear_parameters(json& out, io::Protocol protocol, const ResultsReading
     }
     if (const auto cs = analysis::critical_state_at_end(series, reading.steady_state)) {
         // M_cs = |q| / p' at steady state; in extension sin phi = 3 M / (6 - M).
+        // In the plane sin phi = M / 2 either way (cs->friction_angle reads it so).
         out["phi_cs_deg"] = analysis::degrees(
-            extension ? analysis::friction_angle_from_extension_stress_ratio(cs->stress_ratio)
-                      : cs->friction_angle);
+            extension && !c.planar
+                ? analysis::friction_angle_from_extension_stress_ratio(cs->stress_ratio)
+                : cs->friction_angle);
         out["M_cs"] = cs->stress_ratio;
     }
 }
@@ -122,7 +127,7 @@ void add_shear_modulus(json& out, const StageColumns& c) {
     const auto& strain = c.deviatoric_strain;
     const auto [lo, hi] = std::minmax_element(strain.begin(), strain.end());
     if (strain.size() < 2 || *lo == *hi) return;  // the probe has not moved
-    out["G_Pa"] = analysis::shear_modulus_from_probe(c.q, strain);
+    out["G_Pa"] = analysis::shear_modulus_from_probe(c.q, strain, c.planar);
 }
 
 void add_swelling_index(json& out, const StageColumns& c) {

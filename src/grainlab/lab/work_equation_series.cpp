@@ -8,6 +8,7 @@
 #include "grainlab/analysis/plastic_dilatancy.hpp"
 #include "grainlab/analysis/stress_invariants.hpp"
 #include "grainlab/analysis/work_equations.hpp"
+#include "grainlab/engine/axial_direction.hpp"
 
 namespace grainlab::lab {
 
@@ -26,12 +27,12 @@ WorkEquationTable work_equation_series(std::span<const io::SeriesRow> rows,
     for (const io::SeriesRow& row : rows) {
         const engine::Observation& o = row.observation;
         step.push_back(static_cast<double>(row.step));
-        axial.push_back(o.strain.normal.z - start.strain.normal.z);
+        axial.push_back(axial_strain(o) - axial_strain(start));
         eps_v.push_back(o.strain.volumetric() - start.strain.volumetric());
-        eps_q.push_back(o.strain.deviatoric() - start.strain.deviatoric());
-        p.push_back(analysis::mean_stress(o.stress));
-        q.push_back(analysis::deviator_stress(o.stress));
-        eta.push_back(analysis::stress_ratio(o.stress));
+        eps_q.push_back(o.strain.deviatoric(o.planar) - start.strain.deviatoric(o.planar));
+        p.push_back(analysis::mean_stress(o.stress, o.planar));
+        q.push_back(analysis::deviator_stress(o.stress, o.planar));
+        eta.push_back(analysis::stress_ratio(o.stress, o.planar));
         e.push_back(o.void_ratio);
         volume.push_back(o.volume);
         friction.push_back(row.ledger.E_friction - friction_start);
