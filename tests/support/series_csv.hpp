@@ -1,9 +1,10 @@
 #pragma once
-// Reading a stage's time series (<stage>.csv, docs/output.md) back in the tests: a table of
-// named numeric columns, one row per observed step.
+// Reading a stage's time series (<stage>.csv, docs/output.md) or a particle file back in the
+// tests: a table of named numeric columns, one row per observed step or particle.
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -30,7 +31,7 @@ class SeriesCsv {
             std::vector<double> values;
             std::stringstream cells(line);
             for (std::string cell; std::getline(cells, cell, ',');)
-                values.push_back(std::stod(cell));
+                values.push_back(number(cell));
             if (values.size() != names_.size())
                 throw std::runtime_error(file.string() + ": row " + std::to_string(rows_.size()) +
                                          " has " + std::to_string(values.size()) +
@@ -70,6 +71,15 @@ class SeriesCsv {
     }
 
   private:
+    // A text cell (the material column of a particle file) reads as NaN.
+    static double number(const std::string& cell) {
+        try {
+            return std::stod(cell);
+        } catch (const std::invalid_argument&) {
+            return std::numeric_limits<double>::quiet_NaN();
+        }
+    }
+
     std::vector<std::string> names_;
     std::map<std::string, std::size_t> index_;
     std::vector<std::vector<double>> rows_;

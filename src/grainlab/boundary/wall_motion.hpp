@@ -48,6 +48,10 @@ struct WallContactPoint {
     // a plane or a facet, -1/rho about a cylinder's axis for a sphere inside it.
     double curvature = 0.0;  // 1/m
     Vec3 curvature_axis;     // unit, the direction of motion that does not turn the normal
+    // A 2D ellipse: the lever from its centre to the contact point, off the normal
+    // (engine/wall_set.hpp); otherwise (r - overlap / 2) along the normal.
+    bool offset = false;
+    Vec3 lever{};
 };
 
 // A contact of a shape made of features (the facets of a mesh): the feature that owns it

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace grainlab::contact {
 namespace {
@@ -49,8 +50,9 @@ struct PairOverlap {
     std::array<Shape, 2> shapes;
     int bodies;  // 1: an ellipse against a point, 2: two ellipses
     double dx, dy;
-    Overlap operator()(double theta) const {
-        const double c = std::cos(theta), s = std::sin(theta);
+    Overlap operator()(double theta) const { return at(std::cos(theta), std::sin(theta)); }
+    // At the direction (c, s) = (cos theta, sin theta).
+    Overlap at(double c, double s) const {
         Overlap o;
         for (int k = 0; k < bodies; ++k) add_support(shapes[k], c, s, o);
         o.g -= c * dx + s * dy;
@@ -74,11 +76,17 @@ Minimum refine(const F& f, double theta, double lo, double hi, bool ends) {
         const Overlap o = f(theta);
         if (o.slope > 0.0) hi = theta;
         else lo = theta;
-        double next = o.curvature > 0.0 ? theta - o.slope / o.curvature : 0.5 * (lo + hi);
+        const bool newton = o.curvature > 0.0;
+        double next = newton ? theta - o.slope / o.curvature : 0.5 * (lo + hi);
+        // Converged when the Newton step is below the tolerance: tested before the bracket,
+        // since a step below theta's last digit leaves next on the bracket's end.
+        if (newton && std::abs(next - theta) < 1e-14 * (1.0 + std::abs(theta))) {
+            if (next > lo && next < hi) theta = next;
+            break;
+        }
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        const bool converged = std::abs(next - theta) < 1e-14 * (1.0 + std::abs(theta));
         theta = next;
-        if (converged || hi - lo < 1e-15) break;
+        if (hi - lo < 1e-15) break;
     }
     Minimum m{theta, f(theta).g};
     if (ends)
@@ -89,15 +97,39 @@ Minimum refine(const F& f, double theta, double lo, double hi, bool ends) {
     return m;
 }
 
+constexpr int cold_samples = 24;
+constexpr double sample_step = two_pi / cold_samples;  // also pi / (cold_samples / 2)
+
+// (cos, sin) of k sample steps, k = 0 .. cold_samples.
+const std::array<std::pair<double, double>, cold_samples + 1> sample_turns = [] {
+    std::array<std::pair<double, double>, cold_samples + 1> t{};
+    for (int k = 0; k <= cold_samples; ++k)
+        t[k] = {std::cos(k * sample_step), std::sin(k * sample_step)};
+    return t;
+}();
+
 // The minimum of f over the arc [start, start + span] (span = 2 pi: the whole circle, which
-// has no ends): `samples` directions, the two lowest sampled local minima refined.
+// has no ends): `samples` directions, the two lowest sampled local minima refined. A sample
+// at or below 0 is a separating direction (the bodies are apart): it is returned at once.
 template <class F>
 Minimum minimise(const F& f, double start, double span, int samples) {
     const bool circle = span >= two_pi;
     const int n = circle ? samples : samples + 1;  // an arc samples both of its ends
     const double step = span / samples;
     std::array<double, 65> g{};
-    for (int k = 0; k < n; ++k) g[k] = f(start + k * step).g;
+    // The sampled directions turned from (cos, sin)(start) by the table's multiples of the
+    // step, when the step is the table's, rather than a sine and cosine each.
+    const bool tabled = step == sample_step && n <= static_cast<int>(sample_turns.size());
+    const double c0 = std::cos(start), s0 = std::sin(start);
+    for (int k = 0; k < n; ++k) {
+        if (tabled) {
+            const auto [ck, sk] = sample_turns[k];
+            g[k] = f.at(c0 * ck - s0 * sk, s0 * ck + c0 * sk).g;
+        } else {
+            g[k] = f(start + k * step).g;
+        }
+        if (!(g[k] > 0.0)) return {start + k * step, g[k]};
+    }
     // The two lowest samples no higher than their neighbours (an arc's end has one).
     int best[2] = {-1, -1};
     for (int k = 0; k < n; ++k) {
@@ -114,17 +146,23 @@ Minimum minimise(const F& f, double start, double span, int samples) {
     Minimum m{0.0, std::numeric_limits<double>::infinity()};
     for (int k : best) {
         if (k < 0) continue;
-        const double theta = start + k * step;
+        const double sampled = start + k * step;
         const bool at_end = !circle && (k == 0 || k == n - 1);
-        const double lo = circle || k > 0 ? theta - step : theta;
-        const double hi = circle || k < n - 1 ? theta + step : theta;
+        const double lo = circle || k > 0 ? sampled - step : sampled;
+        const double hi = circle || k < n - 1 ? sampled + step : sampled;
+        // Newton starts from the vertex of the parabola through the sample and its two
+        // neighbours, a few steps closer than the sample (the same minimum, found sooner).
+        double theta = sampled;
+        if (!at_end) {
+            const double before = g[(k + n - 1) % n], after = g[(k + 1) % n];
+            const double bend = before - 2.0 * g[k] + after;
+            if (bend > 0.0) theta = std::clamp(sampled + 0.5 * step * (before - after) / bend, lo, hi);
+        }
         const Minimum r = refine(f, theta, lo, hi, at_end);
         if (r.g < m.g) m = r;
     }
     return m;
 }
-
-constexpr int cold_samples = 24;
 
 PairOverlap pair_overlap(const Ellipse& first, const Ellipse& second) {
     return {{Shape(first), Shape(second)},

@@ -53,14 +53,20 @@ void ParticleStore::select(std::span<const std::size_t> order) {
     apply_order(angular_velocity, order);
     apply_order(force, order);
     apply_order(torque, order);
+    if (ellipses()) {
+        apply_order(semi_minor, order);
+        apply_order(orientation, order);
+    }
 }
 
 void ParticleStore::permute(std::span<const std::size_t> order) { select(order); }
 
 double ParticleStore::solid_volume() const {
     double v = 0.0;
-    for (double r : radius)
-        v += discs ? std::numbers::pi * r * r : 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    for (std::size_t i = 0; i < size(); ++i) {
+        const double r = radius[i];
+        v += discs ? std::numbers::pi * r * minor_axis(i) : 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    }
     return v;
 }
 

@@ -34,9 +34,17 @@ struct ParticleStore {
     // of boundary (N/m, numerically Pa over the unit thickness).
     bool discs = false;
 
-    // Every particle is a solid sphere (a disc in 2D) of its material's density, so its mass
-    // and moment of inertia are derived from its radius rather than stored (16 bytes per
-    // particle); the same expressions everywhere, so every reader sees the same values.
+    // 2D ellipses (paper 003): each particle's semi-minor axis b and orientation (the angle
+    // of its semi-major axis, `radius`, from x, counter-clockwise, rad), or both empty when
+    // the sample holds none. A disc among ellipses has b = radius. The semi-major axis bounds
+    // the body, so the neighbour search reads `radius` as for discs.
+    std::vector<double> semi_minor, orientation;
+    bool ellipses() const { return !semi_minor.empty(); }
+    double minor_axis(std::size_t i) const { return ellipses() ? semi_minor[i] : radius[i]; }
+
+    // Every particle is a solid sphere (a disc or an ellipse in 2D) of its material's density,
+    // so its mass and moment of inertia are derived from its axes rather than stored (16 bytes
+    // per particle); the same expressions everywhere, so every reader sees the same values.
     static double body_mass(double density, double r, bool discs) {
         return discs ? density * std::numbers::pi * r * r
                      : density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
@@ -44,10 +52,21 @@ struct ParticleStore {
     static double body_inertia(double m, double r, bool discs) {
         return (discs ? 0.5 : 0.4) * m * r * r;  // about the disc's axis; the sphere's
     }
+    // An ellipse of semi-axes a, b: m = rho pi a b, I = m (a^2 + b^2) / 4 about its centre.
+    static double ellipse_mass(double density, double a, double b) {
+        return density * std::numbers::pi * a * b;
+    }
+    static double ellipse_inertia(double m, double a, double b) { return 0.25 * m * (a * a + b * b); }
     double mass(std::size_t i) const {
+        if (ellipses()) return ellipse_mass(material_density[material[i]], radius[i], semi_minor[i]);
         return body_mass(material_density[material[i]], radius[i], discs);
     }
-    double inertia(std::size_t i) const { return body_inertia(mass(i), radius[i], discs); }
+    // The moment of inertia of particle i of mass `m` (its mass(i), passed where known).
+    double inertia(std::size_t i, double m) const {
+        if (ellipses()) return ellipse_inertia(m, radius[i], semi_minor[i]);
+        return body_inertia(m, radius[i], discs);
+    }
+    double inertia(std::size_t i) const { return inertia(i, mass(i)); }
 
     // Appends a solid sphere of the given density; returns its storage index. Every sphere of
     // one material has that material's density: a different one is an std::invalid_argument.

@@ -14,6 +14,7 @@
 #include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/ellipse_pair_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "grainlab/engine/wall_set.hpp"
@@ -28,10 +29,6 @@ struct SweepOptions {
     bool affine;         // add the affine part of a deforming cell to relative velocities
     bool shear = false;  // that part has shear components (else the diagonal product alone)
 };
-
-// A particle's contact number, saturating: the observations only tell 0, 1 and more apart
-// (Thornton's mechanical coordination), so a byte is enough.
-inline void count_contact(std::uint8_t& count) { count += count < 255 ? 1 : 0; }
 
 // Keeps lane l of `batch` for the onset forces (contact_onset.hpp) if its contact
 // started this step or, at its present rate, would open within two steps.
@@ -139,6 +136,7 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     ContactTally tally;  // a local, so that its sums can stay in registers
     ContactBatch<Law> batch;
     double* const friction_total = pairs.tracking_friction ? pairs.friction_total.data() : nullptr;
+    const bool ellipses = p.ellipses();
     const auto book_batch = [&] {
         if (batch.count == 0) return;
         if (batch.discs)
@@ -164,30 +162,48 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             const std::uint32_t j = neighbor::partner_index(partner);
             neighbor::HistoryPool& pool = pools.at(k);
             neighbor::PairContacts::Slot& slot = pairs.history_slot[k];
-            const Vec3 branch =
-                p.position[j] + shifts[neighbor::partner_image(partner)] - position_i;
+            const Vec3& shift = shifts[neighbor::partner_image(partner)];
+            const Vec3 branch = p.position[j] + shift - position_i;
             const double rj = p.radius[j];
             const double reach = ri + rj;
-            if (norm2(branch) >= reach * reach) {
-                if (slot != neighbor::PairContacts::no_slot) {
-                    contact::ContactHistory& history = pool[slot];
-                    if (history.tangential_force != Vec3{} ||
-                        history.tangential_strain_energy != 0.0) {
-                        book_batch();
-                        // The contact points' relative displacement over the drift (the
-                        // arms at full radius: the overlap is gone).
-                        const Vec3 n = branch * (1.0 / std::sqrt(norm2(branch)));
-                        const Vec3 spin_lever = spin_i * ri + p.angular_velocity[j] * rj;
-                        Vec3 slip = velocity_i - p.velocity[j] + cross(spin_lever, n);
-                        if constexpr (Options.affine)
-                            slip -= Options.shear ? velocity_gradient.velocity(branch)
-                                                  : velocity_gradient.normal_velocity(branch);
-                        release_contact(history, tally, release_work(history, slip, time_step));
-                        if (friction_total) friction_total[k] = 0.0;
-                    }
-                    pool.free(slot);
-                    slot = neighbor::PairContacts::no_slot;
+            // A pair that has come apart gives its history back.
+            const auto release = [&] {
+                if (slot == neighbor::PairContacts::no_slot) return;
+                contact::ContactHistory& history = pool[slot];
+                if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0) {
+                    book_batch();
+                    // The contact points' relative displacement over the drift (the arms at
+                    // full radius: the overlap is gone; for ellipses, those of the bounding
+                    // circles, a second-order share of a second-order term).
+                    const Vec3 n = branch * (1.0 / std::sqrt(norm2(branch)));
+                    const Vec3 spin_lever = spin_i * ri + p.angular_velocity[j] * rj;
+                    Vec3 slip = velocity_i - p.velocity[j] + cross(spin_lever, n);
+                    if constexpr (Options.affine)
+                        slip -= Options.shear ? velocity_gradient.velocity(branch)
+                                              : velocity_gradient.normal_velocity(branch);
+                    release_contact(history, tally, release_work(history, slip, time_step));
+                    if (friction_total) friction_total[k] = 0.0;
                 }
+                pool.free(slot);
+                slot = neighbor::PairContacts::no_slot;
+            };
+            if (ellipses) {  // scalar, in list order (ellipse_pair_forces.hpp)
+                const auto g = norm2(branch) < reach * reach ? touching_pair(p, i, j, shift)
+                                                             : std::nullopt;
+                if (!g) {
+                    release();
+                    continue;
+                }
+                book_batch();
+                if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
+                book_ellipse_pair<Options.stress, Options.observe, Law>(
+                    table(material_i, p.material[j]), p, i, j, *g, pool[slot],
+                    Options.affine ? &velocity_gradient : nullptr, time_step, tally,
+                    friction_total ? &friction_total[k] : nullptr, dashpots, contact_count);
+                continue;
+            }
+            if (norm2(branch) >= reach * reach) {
+                release();
                 continue;
             }
             const auto* params = &table(material_i, p.material[j]);

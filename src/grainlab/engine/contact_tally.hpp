@@ -9,6 +9,10 @@
 
 namespace grainlab::engine {
 
+// A particle's contact number, saturating: the observations only tell 0, 1 and more apart
+// (Thornton's mechanical coordination), so a byte is enough.
+inline void count_contact(std::uint8_t& count) { count += count < 255 ? 1 : 0; }
+
 struct ContactTally {
     double strain_normal = 0.0;      // sum of E_sn (state)
     double strain_tangential = 0.0;  // sum of per-contact E_st (state, eq 35)

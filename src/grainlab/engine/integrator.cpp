@@ -36,7 +36,7 @@ struct KineticSums {
 
 void add_kinetic_energy(const ParticleStore& p, std::size_t i, double mass, KineticSums& s) {
     s.translational += mass * norm2(p.velocity[i]);
-    s.rotational += ParticleStore::body_inertia(mass, p.radius[i], p.discs) * norm2(p.angular_velocity[i]);
+    s.rotational += p.inertia(i, mass) * norm2(p.angular_velocity[i]);
 }
 
 void book_kinetic_energy(const KineticSums& sums, energy::EnergyLedger& ledger) {
@@ -63,11 +63,12 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
           energy::EnergyLedger& ledger) {
     DashpotSums& dashpot = dissipative.dashpot;
     const double h = 0.5 * time_step;
+    const bool ellipses = p.ellipses();
     const KickSums sums = fixed_chunk_sum<KickSums>(p.size(), [&](std::size_t i, KickSums& s) {
         KickWork& w = s.work;
         const double m = p.mass(i);
         const double step_per_mass = h / m;
-        const double step_per_inertia = h / ParticleStore::body_inertia(m, p.radius[i], p.discs);
+        const double step_per_inertia = h / p.inertia(i, m);
         const Vec3 dv = p.force[i] * step_per_mass, dw = p.torque[i] * step_per_inertia;
         const Vec3 v_mid = p.velocity[i] + dv * 0.5, w_mid = p.angular_velocity[i] + dw * 0.5;
         w.gravity += m * dot(gravity, v_mid);
@@ -77,8 +78,11 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
             w.dashpot += dot(Vec3(dashpot.force[i]), dv) + dot(Vec3(dashpot.torque[i]), dw);
         p.velocity[i] += dv;
         p.angular_velocity[i] += dw;
-        if constexpr (After != AfterKick::kinetic_energy)
+        if constexpr (After != AfterKick::kinetic_energy) {
             p.position[i] += p.velocity[i] * time_step;
+            // An ellipse turns with its spin about z (in the plane, the only one).
+            if (ellipses) p.orientation[i] += p.angular_velocity[i].z * time_step;
+        }
         if constexpr (After == AfterKick::drift_and_restart_forces)
             start_force_sums(p, i, m, gravity, Dashpot ? &dashpot : nullptr);
         if constexpr (After == AfterKick::kinetic_energy) add_kinetic_energy(p, i, m, s.kinetic);

@@ -9,6 +9,7 @@
 
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_state.hpp"
+#include "grainlab/contact/ellipse_geometry.hpp"
 #include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
 
@@ -19,7 +20,15 @@ struct PairGeometry {
     Vec3 normal;  // unit, from i towards j
     double overlap = 0.0;
     double arm_i = 0.0, arm_j = 0.0;  // centre to contact point (radius less half the overlap)
+    // Ellipses (2D): the contact point is off the line of centres, so the lever arms from
+    // each centre to it (contact/ellipse_geometry.hpp) replace arm * normal.
+    bool offset = false;
+    Vec3 lever_i{}, lever_j{};
 };
+
+inline contact::Ellipse ellipse_of(const ParticleStore& p, std::uint32_t i, const Vec3& centre) {
+    return {centre, p.radius[i], p.semi_minor[i], p.orientation[i]};
+}
 
 // The geometry of i and j's image shifted by `shift`; empty when they do not touch.
 inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::uint32_t i,
@@ -28,6 +37,14 @@ inline std::optional<PairGeometry> touching_pair(const ParticleStore& p, std::ui
     const double reach = p.radius[i] + p.radius[j];
     const double dist2 = norm2(branch);
     if (dist2 >= reach * reach) return std::nullopt;
+    if (p.ellipses()) {  // the bounding circles touch: do the ellipses?
+        const Vec3 centre_j = p.position[i] + branch;
+        const auto c = contact::ellipse_contact(ellipse_of(p, i, p.position[i]),
+                                                ellipse_of(p, j, centre_j));
+        if (!c) return std::nullopt;
+        return PairGeometry{branch, c->normal, c->overlap, 0.0, 0.0, true,
+                            c->point - p.position[i], c->point - centre_j};
+    }
     const double dist = std::sqrt(dist2);
     const double overlap = reach - dist;
     return PairGeometry{branch, branch * (1.0 / dist), overlap, p.radius[i] - 0.5 * overlap,
@@ -39,6 +56,15 @@ inline contact::ContactKinematics pair_kinematics(
     const ParticleStore& p, std::uint32_t i, std::uint32_t j, const PairGeometry& g,
     const boundary::VelocityGradient* velocity_gradient, double time_step) {
     const Vec3 wi = p.angular_velocity[i], wj = p.angular_velocity[j];
+    if (g.offset) {
+        // The contact points' velocities about the levers. The spring takes the new frame's
+        // tangential displacement (no start-frame term): its booking is of first order in
+        // the frame's turn (contact/start_frame.hpp).
+        Vec3 v_rel = p.velocity[i] + cross(wi, g.lever_i) - p.velocity[j] - cross(wj, g.lever_j);
+        if (velocity_gradient) v_rel -= velocity_gradient->velocity(g.branch);
+        const double ri = p.radius[i], rj = p.radius[j], mi = p.mass(i), mj = p.mass(j);
+        return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
+    }
     const Vec3 spin_lever = wi * g.arm_i + wj * g.arm_j;
     Vec3 centre_approach = p.velocity[i] - p.velocity[j];
     Vec3 v_rel = centre_approach + cross(spin_lever, g.normal);

@@ -103,7 +103,7 @@ double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
         for (std::size_t k = 0; k < c.size(); ++k) {
             const std::uint32_t i = c.particle[k];
             if (!plan.removed[i]) continue;
-            if (const auto point = set.walls[c.wall[k]].contact(p.position[i], p.radius[i])) {
+            if (const auto point = particle_wall_contact(set.walls[c.wall[k]], p, i)) {
                 add(i, c.wall[k], *point, c.history[k]);
                 energy += c.history[k].tangential_strain_energy;
             }

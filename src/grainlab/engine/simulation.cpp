@@ -49,6 +49,18 @@ void require_planar(const ParticleStore& p, const Vec3& gravity,
                                          w.name));
 }
 
+// 2D ellipses have the plane walls and the linear law's forces so far (two-dimensions.md).
+void require_ellipse_support(const SimulationSettings& settings,
+                             const std::vector<boundary::CylinderWall>& cylinders,
+                             const std::vector<boundary::MeshWall>& meshes) {
+    if (!cylinders.empty() || !meshes.empty())
+        throw InputError("ellipses (the sample's column b) touch plane walls only so far: "
+                         "expected no [[cylinders]] or [[meshes]] with them");
+    if (settings.onset_forces)
+        throw InputError("ellipses (the sample's column b) take the law's onset forces: "
+                         "expected [simulation] contact_onset = \"law\" with them");
+}
+
 }  // namespace
 
 Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> materials,
@@ -70,6 +82,7 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
         throw InputError(fmt::format("dimension must be 2 or 3, found {}", settings_.dimension));
     particles_.discs = settings_.dimension == 2;
     if (particles_.discs) require_planar(particles_, settings_.gravity, walls);
+    if (particles_.ellipses()) require_ellipse_support(settings_, cylinders, meshes);
     if (!(settings_.time_step > 0.0))
         throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));
     if (box_) {
@@ -161,6 +174,9 @@ void Simulation::refresh_forces() {
 }
 
 void Simulation::set_growth(std::span<const double> target_by_id, double rate) {
+    if (particles_.ellipses())  // a growth scales radii: an ellipse's two axes are to come
+        throw InputError("a growth of ellipses (the sample's column b) is not there yet: "
+                         "expected no [stages.grow] with them");
     growth_.start(particles_, target_by_id, rate);
     if (box_) {
         double r_max = 0.0;

@@ -22,8 +22,9 @@ namespace {
 // contact history in per-chunk pools, the reference positions as float offsets, no stored
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
 // as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
-// stored masses, byte contact numbers; 7: the materials by name; 8: the dimension.
-constexpr char format_tag[] = "grainlab-state-8";
+// stored masses, byte contact numbers; 7: the materials by name; 8: the dimension; 9: the
+// ellipses' second semi-axes and orientations.
+constexpr char format_tag[] = "grainlab-state-9";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -44,6 +45,8 @@ void transfer_particles(Io& io, ParticleStore& p) {
     io(p.angular_velocity);
     io(p.force);
     io(p.torque);
+    io(p.semi_minor);  // 2D ellipses: empty otherwise
+    io(p.orientation);
 }
 
 template <class Io>
@@ -377,6 +380,12 @@ void Simulation::check_restored_state(const StateReader& io) const {
         if (!(p.radius[i] > 0.0 && std::isfinite(p.radius[i])) || !finite(p.position[i]))
             io.fail(fmt::format("particle {} has radius {} m at ({}, {}, {}) m", p.id[i],
                                 p.radius[i], p.position[i].x, p.position[i].y, p.position[i].z));
+    if (p.ellipses() && (p.semi_minor.size() != p.size() || p.orientation.size() != p.size()))
+        io.fail("its ellipses' axes do not cover its particles");
+    for (std::size_t i = 0; i < p.semi_minor.size(); ++i)
+        if (!(p.semi_minor[i] > 0.0 && p.semi_minor[i] <= p.radius[i]))
+            io.fail(fmt::format("particle {} has semi-axes {} and {} m", p.id[i], p.radius[i],
+                                p.semi_minor[i]));
     std::vector<ParticleId> ids = p.id;
     std::sort(ids.begin(), ids.end());
     if (std::adjacent_find(ids.begin(), ids.end()) != ids.end() ||

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -23,6 +25,7 @@
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/growth_force.hpp"
+#include "grainlab/engine/pair_kinematics.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 
 namespace grainlab::engine {
@@ -103,6 +106,30 @@ struct WallSet {
     }
 };
 
+// The contact of particle i with a wall. A 2D ellipse touches a plane at its support point
+// along the plane's normal, its deepest point (contact/ellipse_geometry.hpp), by its
+// support distance less its centre's distance; the contact point lies half the overlap back.
+template <class Wall>
+std::optional<boundary::WallContactPoint> particle_wall_contact(const Wall& wall,
+                                                                const ParticleStore& p,
+                                                                std::uint32_t i) {
+    if constexpr (std::is_same_v<Wall, boundary::PlaneWall>) {
+        if (p.ellipses()) {
+            const Vec3 towards_wall = wall.normal * -1.0;
+            const contact::Ellipse e = ellipse_of(p, i, p.position[i]);
+            const double overlap =
+                contact::support_distance(e, towards_wall) - wall.distance(p.position[i]);
+            if (!(overlap > 0.0)) return std::nullopt;
+            boundary::WallContactPoint c{towards_wall, overlap, wall.velocity, {}, 0.0, {}};
+            c.offset = true;
+            c.lever = contact::support_point(e, towards_wall) - towards_wall * (0.5 * overlap) -
+                      p.position[i];
+            return c;
+        }
+    }
+    return wall.contact(p.position[i], p.radius[i]);
+}
+
 // Evaluates one particle-wall contact with the law and books it: forces and torques on
 // the particle, the wall's generalised force, dashpot and stiffness sums, the tally.
 template <class Table, class Wall>
@@ -129,24 +156,32 @@ struct WallContactEvaluation {
         const double ri = p.radius[i];
         const Vec3 n_pw = point.normal;  // from the particle towards the wall
         const double arm = ri - 0.5 * point.overlap;
-        const Vec3 v_point = p.velocity[i] + cross(p.angular_velocity[i] * arm, n_pw);
+        // The moment about the centre of a force at the contact point.
+        const auto moment = [&](const Vec3& f) {
+            return point.offset ? cross(point.lever, f) : cross(n_pw, f) * arm;
+        };
+        const Vec3 v_point = p.velocity[i] + (point.offset
+                                                  ? cross(p.angular_velocity[i], point.lever)
+                                                  : cross(p.angular_velocity[i] * arm, n_pw));
         const Vec3 v_rel = v_point - point.surface_velocity;
+        // An ellipse's spring takes the new frame's displacement (pair_kinematics.hpp).
         const contact::ContactKinematics kin{
             n_pw, point.overlap, ri, p.mass(i), v_rel, time_step,
-            contact::wall_start_frame_velocity_change(
-                n_pw, point.curvature, point.curvature_axis,
-                p.velocity[i] - point.surface_velocity, p.angular_velocity[i], arm, v_rel,
-                time_step)};
+            point.offset ? Vec3{}
+                         : contact::wall_start_frame_velocity_change(
+                               n_pw, point.curvature, point.curvature_axis,
+                               p.velocity[i] - point.surface_velocity, p.angular_velocity[i],
+                               arm, v_rel, time_step)};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], wall.material), kin, history);
         p.force[i] += r.force_on_i;
-        p.torque[i] += cross(n_pw, r.force_on_i) * arm;
+        p.torque[i] += moment(r.force_on_i);
         set.force[w] += {r.force_on_i, dot(r.force_on_i, point.radial)};
         set.stiffness[w] += r.normal_stiffness;
         ++set.contact_count[w];
         if (dashpots) {
             dashpots->force[i] += r.dashpot_on_i;
-            dashpots->torque[i] += cross(n_pw, r.dashpot_on_i) * arm;
+            dashpots->torque[i] += moment(r.dashpot_on_i);
             // The power on the particle alone: book_work books the wall's side.
             tally.dashpot_power += dot(r.dashpot_on_i, v_point);
             set.dashpot[w] += {r.dashpot_on_i, dot(r.dashpot_on_i, point.radial)};
@@ -155,13 +190,13 @@ struct WallContactEvaluation {
         tally.strain_tangential += history.tangential_strain_energy;
         tally.friction_step += r.friction_step;
         tally.stiffness_work += r.stiffness_work;
-        tally.note_overlap(point.overlap, ri, i, wall_number_offset + w, true);
+        tally.note_overlap(point.overlap, p.minor_axis(i), i, wall_number_offset + w, true);
         if (growth_force)
             (*growth_force)[i] +=
                 strain_radius_derivative<Law>(r.normal_strain_energy, point.overlap, ri, ri);
         if (stress) {
             // Love's formula with the branch from the particle centre to the contact point.
-            const Vec3 f_on_wall = -r.force_on_i, branch = n_pw * arm;
+            const Vec3 f_on_wall = -r.force_on_i, branch = point.offset ? point.lever : n_pw * arm;
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
             tally.growth_stiffness_sum += r.normal_stiffness * ri * arm;
@@ -184,7 +219,9 @@ struct WallContactEvaluation {
         if (record) {
             const std::uint32_t number = wall_number_offset + w;
             record->push_back(contact_record(i, number, static_cast<std::int32_t>(number),
-                                             n_pw * (ri - point.overlap),  // to the surface
+                                             point.offset  // to the wall's surface
+                                                 ? point.lever + n_pw * (0.5 * point.overlap)
+                                                 : n_pw * (ri - point.overlap),
                                              n_pw, point.overlap, r, history,
                                              table(p.material[i], wall.material).friction));
         }
@@ -357,7 +394,7 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
         for (std::size_t k = 0; k < contacts.size(); ++k) {
             const std::uint32_t i = contacts.particle[k];
             const std::uint16_t w = contacts.wall[k];
-            const auto point = set.walls[w].contact(p.position[i], p.radius[i]);
+            const auto point = particle_wall_contact(set.walls[w], p, i);
             if (point)
                 evaluate(i, w, *point, contacts.history[k]);
             else

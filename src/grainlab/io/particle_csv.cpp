@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -37,13 +38,15 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
     if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::vector<std::string> header = split(line);
     std::map<std::string, std::size_t> column;
-    static const char* known[] = {"x", "y", "z", "r", "vx", "vy", "vz", "wx", "wy", "wz", "material"};
+    static const char* known[] = {"x",  "y",  "z",  "r",        "vx", "vy", "vz",
+                                  "wx", "wy", "wz", "material", "b",  "angle"};
     for (std::size_t c = 0; c < header.size(); ++c) {
         bool ok = false;
         for (const char* k : known) ok = ok || header[c] == k;
         if (!ok)
             throw InputError(fmt::format(
-                "{}:1: unknown column '{}'; expected x,y,z,r and optionally vx,vy,vz,wx,wy,wz,material",
+                "{}:1: unknown column '{}'; expected x,y,z,r and optionally vx,vy,vz,wx,wy,wz,"
+                "material,b,angle",
                 path, header[c]));
         if (!column.emplace(header[c], c).second)
             throw InputError(fmt::format("{}:1: column {} repeats '{}' (column {}); each column once",
@@ -53,6 +56,10 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
         if (!column.count(required))
             throw InputError(fmt::format("{}:1: missing required column '{}' (header is '{}')",
                                          path, required, line));
+    if (column.count("angle") && !column.count("b"))
+        throw InputError(fmt::format("{}:1: column 'angle' turns an ellipse: it needs the "
+                                     "column 'b' (the other semi-axis) too",
+                                     path));
 
     std::vector<ParticleRecord> records;
     std::size_t line_number = 1;
@@ -86,6 +93,19 @@ std::vector<ParticleRecord> read_particle_csv(const std::string& path) {
         if (!(r.radius > 0.0))
             throw InputError(fmt::format("{}:{}: radius must be positive, found {}", path,
                                          line_number, cells[column["r"]]));
+        if (column.count("b")) {
+            r.semi_minor = number("b", 0);
+            r.orientation = number("angle", 0);
+            if (!(r.semi_minor > 0.0))
+                throw InputError(fmt::format("{}:{}: an ellipse's semi-axis b must be positive, "
+                                             "found {}",
+                                             path, line_number, cells[column["b"]]));
+            // r is the semi-major axis: the other one is turned a quarter turn from it.
+            if (r.semi_minor > r.radius) {
+                std::swap(r.radius, r.semi_minor);
+                r.orientation += 0.5 * std::numbers::pi;
+            }
+        }
         r.velocity = {number("vx", 0), number("vy", 0), number("vz", 0)};
         r.angular_velocity = {number("wx", 0), number("wy", 0), number("wz", 0)};
         if (auto it = column.find("material"); it != column.end()) r.material = cells[it->second];

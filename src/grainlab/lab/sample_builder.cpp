@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
+#include "grainlab/contact/ellipse_geometry.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/time_step.hpp"
 #include "grainlab/io/did_you_mean.hpp"
@@ -72,28 +74,56 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
                     "[{:.6g}, {:.6g}] m); a non-periodic face of the box is not a wall: enlarge "
                     "the box, or bound the sample with [[walls]]",
                     csv, r.line, "xyz"[a], "xyz"[a], r.position[a], s.box->min[a], s.box->max[a]));
+    // Ellipses (the column b, 2D only): r the semi-major axis, b the other, at `angle`.
+    const bool ellipses = std::any_of(records.begin(), records.end(),
+                                      [](const io::ParticleRecord& r) { return r.semi_minor > 0.0; });
+    if (ellipses && s.simulation.dimension != 2)
+        throw InputError(fmt::format("{}:1: the column 'b' makes ellipses, bodies of the plane: "
+                                     "expected [simulation] dimension = 2, found dimension = {}",
+                                     csv, s.simulation.dimension));
+    const auto body = [&](std::size_t k) {
+        const io::ParticleRecord& r = records[k];
+        return contact::Ellipse{r.position, r.radius, ellipses ? r.semi_minor : r.radius,
+                                r.orientation};
+    };
+    prep::PairOverlap ellipse_overlap;
+    if (ellipses)
+        ellipse_overlap = [&](std::size_t i, std::size_t j, const Vec3& separation) {
+            contact::Ellipse second = body(j);
+            second.center = records[i].position + separation;
+            const auto c = contact::ellipse_contact(body(i), second);
+            return c ? c->overlap : 0.0;
+        };
     const std::string hint =
         fmt::format("; set allow_overlap = true in [sample] of {} to accept it", s.file.string());
     if (!sample.allow_overlap) {
-        if (auto o = prep::find_overlap(positions, radii, periodic_box(s)))
+        if (auto o = prep::find_overlap(positions, radii, periodic_box(s), 1e-6, ellipse_overlap))
             throw InputError(fmt::format(
                 "{}:{}: the particle overlaps the particle on line {} by {:.6g} m ({:.3g} of "
                 "the smaller radius){}",
                 csv, records[o->second].line, records[o->first].line, o->overlap,
                 o->overlap / std::min(radii[o->first], radii[o->second]), hint));
-        for (const auto& r : records)
-            for (const auto& w : s.walls)
-                if (w.distance(r.position) < r.radius * (1.0 - 1e-6))
+        for (std::size_t k = 0; k < records.size(); ++k)
+            for (const auto& w : s.walls) {
+                const io::ParticleRecord& r = records[k];
+                // The body's reach towards the wall: its support distance along -n.
+                const double reach = contact::support_distance(body(k), w.normal * -1.0);
+                if (w.distance(r.position) < reach * (1.0 - 1e-6))
                     throw InputError(fmt::format(
                         "{}:{}: the particle overlaps wall '{}' (its centre is {:.6g} m from the "
-                        "plane, its radius {:.6g} m){}",
-                        csv, r.line, w.name, w.distance(r.position), r.radius, hint));
+                        "plane, its reach towards it {:.6g} m){}",
+                        csv, r.line, w.name, w.distance(r.position), reach, hint));
+            }
     }
     ParticleStore p;
     for (const auto& r : records) {
         const auto m = csv_material(r, csv, sample, s.materials);
         p.add_sphere(r.position, r.radius, s.materials[m].density, m, r.velocity,
                      r.angular_velocity);
+        if (ellipses) {
+            p.semi_minor.push_back(r.semi_minor > 0.0 ? r.semi_minor : r.radius);
+            p.orientation.push_back(r.orientation);
+        }
     }
     return p;
 }

@@ -10,7 +10,7 @@ namespace grainlab::prep {
 std::optional<Overlap> find_overlap(const std::vector<Vec3>& positions,
                                     const std::vector<double>& radii,
                                     const std::optional<boundary::PeriodicBox>& box,
-                                    double tolerance) {
+                                    double tolerance, const PairOverlap& overlap_of) {
     const std::size_t n = positions.size();
     if (n < 2) return std::nullopt;
     std::vector<Vec3> x(positions);
@@ -35,8 +35,9 @@ std::optional<Overlap> find_overlap(const std::vector<Vec3>& positions,
     for (std::size_t i = 0; i < n; ++i) {
         std::optional<Overlap> found;
         grid.for_each_near(x[i], [&](std::uint32_t j) {
-            const double d = norm(grid.separation(x[j], x[i]));
-            const double overlap = radii[i] + radii[j] - d;
+            const Vec3 separation = grid.separation(x[j], x[i]);
+            double overlap = radii[i] + radii[j] - norm(separation);
+            if (overlap > 0.0 && overlap_of) overlap = overlap_of(j, i, separation);
             if (overlap > tolerance * std::min(radii[i], radii[j]) && (!found || j < found->first))
                 found = Overlap{j, i, overlap};
         });

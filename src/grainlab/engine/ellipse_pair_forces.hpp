@@ -1,0 +1,70 @@
+#pragma once
+// The force loop's path for a touching pair of a 2D ellipse sample (docs/theory/
+// two-dimensions.md, "Ellipses"): the geometry of contact/ellipse_geometry.hpp through
+// touching_pair, the law in its scalar form, and the booking a batch lane gets
+// (contact_forces.hpp), with the lever arms from each centre to the contact point for the
+// torques, the dashpot's moments and its power. The normal force acts off the line of centres,
+// so it turns the bodies too; the ledger books it as it books any contact force.
+#include <vector>
+
+#include "grainlab/boundary/velocity_gradient.hpp"
+#include "grainlab/core/particles.hpp"
+#include "grainlab/engine/contact_tally.hpp"
+#include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/pair_kinematics.hpp"
+
+namespace grainlab::engine {
+
+template <bool Stress, bool Observe, class Law>
+void book_ellipse_pair(const typename Law::PairParams& params, ParticleStore& p,
+                       std::uint32_t i, std::uint32_t j, const PairGeometry& g,
+                       contact::ContactHistory& history,
+                       const boundary::VelocityGradient* velocity_gradient, double time_step,
+                       ContactTally& tally, double* friction_total, DashpotSums* dashpots,
+                       std::vector<std::uint8_t>* contact_count) {
+    const contact::ContactKinematics kin =
+        pair_kinematics(p, i, j, g, velocity_gradient, time_step);
+    const contact::ContactResponse r = Law::evaluate(params, kin, history);
+    const Vec3 force = r.force_on_i;
+    p.force[i] += force;
+    p.force[j] -= force;
+    p.torque[i] += cross(g.lever_i, force);
+    p.torque[j] -= cross(g.lever_j, force);
+    if (dashpots) {
+        const Vec3 d = r.dashpot_on_i;
+        Vec3f f, moment_i, moment_j;  // in single precision, as a lane keeps them
+        f += d;
+        moment_i += cross(g.lever_i, d);
+        moment_j -= cross(g.lever_j, d);
+        dashpots->add_pair(i, j, f, moment_i, moment_j);
+        // The power on the contact points' relative motion, as a lane books it (without the
+        // cell's affine part: the kicks see the bodies' own velocities).
+        const Vec3 v_points = p.velocity[i] + cross(p.angular_velocity[i], g.lever_i) -
+                              p.velocity[j] - cross(p.angular_velocity[j], g.lever_j);
+        tally.dashpot_power += dot(d, v_points);
+    }
+    tally.strain_normal += r.normal_strain_energy;
+    tally.strain_tangential += history.tangential_strain_energy;
+    tally.friction_step += r.friction_step;
+    tally.stiffness_work += r.stiffness_work;
+    if (friction_total) *friction_total += r.friction_step;
+    tally.note_overlap(g.overlap, std::min(p.semi_minor[i], p.semi_minor[j]), i, j, false);
+    if constexpr (Stress) {
+        const Vec3 f_on_j = force * -1.0;
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * g.branch[b];
+        for (int a = 0; a < 3; ++a) {
+            const double reach_a = g.normal[a] * g.branch[a];
+            tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
+        }
+    }
+    if constexpr (Observe) {
+        ++tally.contacts;
+        tally.sliding += r.sliding ? 1 : 0;
+        tally.normal_force_sum += r.normal_force;
+        count_contact((*contact_count)[i]);
+        count_contact((*contact_count)[j]);
+    }
+}
+
+}  // namespace grainlab::engine
