@@ -95,6 +95,33 @@ TEST_F(Ellipses, ATiltedEllipseFallsFlatOnAFrictionlessFloor) {
     EXPECT_LT(std::abs(csv.back("energy_error")) / csv.back("W_gravity"), 1e-5);
 }
 
+// The same ellipse on a frictional floor, undamped, rocks by rolling: its spring turns with
+// the contact frame every step, and the ledger's error falls as the square of the step (its
+// start-frame term, ellipse_frames.hpp; without it the error was of first order, 2.9e-4 of
+// the gravity work at the default step).
+TEST_F(Ellipses, AnEllipseRockingOnAFrictionalFloorClosesItsLedgerToSecondOrder) {
+    const double tilt = 0.5;
+    const double h = std::sqrt(a * a * std::sin(tilt) * std::sin(tilt) +
+                               b * b * std::cos(tilt) * std::cos(tilt));
+    const auto largest_error = [&](const std::string& name, double safety) {
+        std::string scenario = head(0.5, 0.0, true) + floor_wall + stage("time = \"0.3 s\"", 50);
+        scenario.replace(scenario.find("law = \"linear\"\n"), 15,
+                         "law = \"linear\"\ntime_step_safety = " + std::to_string(safety) + "\n");
+        run_bodies(name, columns + row(0.0, h, a, b, tilt), scenario);
+        const SeriesCsv csv(dir_ / name / "run.csv");
+        double error = 0.0;
+        for (std::size_t k = 1; k < csv.rows(); ++k) {
+            error = std::max(error, std::abs(csv.at(k, "energy_error")));
+            EXPECT_GE(csv.at(k, "wall_floor_contacts"), 1.0) << k;  // it rocks, never jumps
+        }
+        EXPECT_GT(csv.back("E_strain_t"), 0.0);  // the spring holds it
+        return error / csv.back("W_gravity");
+    };
+    const double coarse = largest_error("coarse", 0.2), fine = largest_error("fine", 0.1);
+    EXPECT_LT(coarse, 1e-4);
+    EXPECT_GT(coarse / fine, 3.0) << coarse << " " << fine;
+}
+
 // Two ellipses meet off their line of centres without friction or damping: the normal force
 // at the contact point sets both spinning, while the linear momentum and the angular momentum
 // about the origin, sum m x * v + I w, are kept to round-off, and the kinetic energy comes back
@@ -187,13 +214,15 @@ TEST_F(Ellipses, APileSettlesAlikeOnAnyThreadCountAndClosesItsLedgerToSecondOrde
     EXPECT_LT(finer_error, error / 3.0) << error << " " << finer_error;
 }
 
-// An ellipse whose two semi-axes are equal is a disc: an oblique collision of two spinning
-// ones gives the discs' velocities and spins (a CSV without the column b) to round-off in the
-// overlap (the support-function minimum against r_i + r_j - d). Frictionless: with friction
-// the discs' spring has its start-frame term (contact/start_frame.hpp) and the ellipses' not,
-// which differ by a first-order share of the spring's increment (2e-4 of the velocities here).
+// An ellipse whose two semi-axes are equal is a disc: an oblique frictional collision of two
+// of them, one spinning, gives the discs' velocities and spins (a CSV without the column b).
+// The overlap agrees to round-off (the support-function minimum against r_i + r_j - d); the
+// spring's start-frame terms are two first-order reconstructions of the old frame (the
+// discs' from the centres' motion, start_frame.hpp; the ellipses' from the contact found
+// again a drift back, ellipse_frames.hpp), so they differ at second order: 2e-8 of the
+// velocities and 7e-8 of the spin here, against 3e-5 and 8e-4 without the ellipses' term.
 TEST_F(Ellipses, EqualSemiAxesCollideAsDiscs) {
-    std::string scenario = head(0.0, 0.0, false) + stage("time = \"0.05 s\"", 100);
+    std::string scenario = head(0.5, 0.0, false) + stage("time = \"0.05 s\"", 100);
     run_bodies("round", columns + row(0.0, 0.0, a, a, 0.3, 0.1, 0.0, 5.0) +
                             row(0.0085, 0.003, a, a, 1.2), scenario);
     run_bodies("discs", "x,y,z,r,vx,vy,wz\n0,0,0,0.004,0.1,0,5\n0.0085,0.003,0,0.004,0,0,0\n",
@@ -201,9 +230,10 @@ TEST_F(Ellipses, EqualSemiAxesCollideAsDiscs) {
     const SeriesCsv round(dir_ / "round" / "sample-run.csv"), disc(dir_ / "discs" / "sample-run.csv");
     ASSERT_EQ(disc.rows(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
-        for (const char* c : {"vx", "vy"}) EXPECT_NEAR(round.at(k, c), disc.at(k, c), 1e-12) << k << c;
-        EXPECT_NEAR(round.at(k, "wz"), disc.at(k, "wz"), 1e-12) << k;  // no torque but round-off
-        EXPECT_GT(std::abs(disc.at(k, "vy")), 1e-3) << k;       // an oblique one
+        for (const char* c : {"vx", "vy"}) EXPECT_NEAR(round.at(k, c), disc.at(k, c), 1e-8) << k << c;
+        EXPECT_NEAR(round.at(k, "wz"), disc.at(k, "wz"), 2e-6) << k;
+        EXPECT_GT(std::abs(disc.at(k, "vy")), 1e-3) << k;                      // an oblique one
+        EXPECT_GT(std::abs(disc.at(k, "wz") - (k == 0 ? 5.0 : 0.0)), 0.1) << k;  // friction turned them
     }
 }
 

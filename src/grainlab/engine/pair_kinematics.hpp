@@ -12,6 +12,7 @@
 #include "grainlab/contact/ellipse_geometry.hpp"
 #include "grainlab/contact/start_frame.hpp"
 #include "grainlab/core/particles.hpp"
+#include "grainlab/engine/ellipse_frames.hpp"
 
 namespace grainlab::engine {
 
@@ -56,14 +57,17 @@ inline contact::ContactKinematics pair_kinematics(
     const ParticleStore& p, std::uint32_t i, std::uint32_t j, const PairGeometry& g,
     const boundary::VelocityGradient* velocity_gradient, double time_step) {
     const Vec3 wi = p.angular_velocity[i], wj = p.angular_velocity[j];
-    if (g.offset) {
-        // The contact points' velocities about the levers. The spring takes the new frame's
-        // tangential displacement (no start-frame term): its booking is of first order in
-        // the frame's turn (contact/start_frame.hpp).
-        Vec3 v_rel = p.velocity[i] + cross(wi, g.lever_i) - p.velocity[j] - cross(wj, g.lever_j);
-        if (velocity_gradient) v_rel -= velocity_gradient->velocity(g.branch);
+    if (g.offset) {  // the contact points' velocities about the levers (ellipse_frames.hpp)
+        const Vec3 affine = velocity_gradient ? velocity_gradient->velocity(g.branch) : Vec3{};
+        const Vec3 v_rel =
+            p.velocity[i] + cross(wi, g.lever_i) - p.velocity[j] - cross(wj, g.lever_j) - affine;
         const double ri = p.radius[i], rj = p.radius[j], mi = p.mass(i), mj = p.mass(j);
-        return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step};
+        const Vec3 frame_change =
+            time_step > 0.0 ? ellipse_pair_frame_change(p, i, j, p.position[i] + g.branch, affine,
+                                                        g.normal, v_rel, time_step)
+                            : Vec3{};
+        return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step,
+                frame_change};
     }
     const Vec3 spin_lever = wi * g.arm_i + wj * g.arm_j;
     Vec3 centre_approach = p.velocity[i] - p.velocity[j];

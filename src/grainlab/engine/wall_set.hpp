@@ -149,6 +149,14 @@ struct WallContactEvaluation {
     std::vector<ContactOnset>* onsets = nullptr;
     const OnsetMotion* motion = nullptr;
 
+    // An ellipse's start-frame term (ellipse_frames.hpp): against plane walls only.
+    Vec3 ellipse_frame_change(const Wall& wall, std::uint32_t i, const Vec3& lever) const {
+        if constexpr (std::is_same_v<Wall, boundary::PlaneWall>) {
+            if (time_step > 0.0) return ellipse_wall_frame_change(p, i, wall, lever, time_step);
+        }
+        return {};
+    }
+
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                     contact::ContactHistory& history) const {
         using Law = typename Table::Law_t;
@@ -164,10 +172,9 @@ struct WallContactEvaluation {
                                                   ? cross(p.angular_velocity[i], point.lever)
                                                   : cross(p.angular_velocity[i] * arm, n_pw));
         const Vec3 v_rel = v_point - point.surface_velocity;
-        // An ellipse's spring takes the new frame's displacement (pair_kinematics.hpp).
         const contact::ContactKinematics kin{
             n_pw, point.overlap, ri, p.mass(i), v_rel, time_step,
-            point.offset ? Vec3{}
+            point.offset ? ellipse_frame_change(wall, i, point.lever)
                          : contact::wall_start_frame_velocity_change(
                                n_pw, point.curvature, point.curvature_axis,
                                p.velocity[i] - point.surface_velocity, p.angular_velocity[i],
