@@ -257,6 +257,33 @@ TEST_F(Ellipses, BadEllipseInputExitsWithTwoNamingIt) {
              "radius = \"50 mm\"\nmaterial = \"grain\"\n" + stage("steps = 10", 10),
          "expected no [[cylinders]] or [[meshes]] with them"},
     };
+    // A gas of ellipses: semi-axes in 3D, a bad layout, rows that do not fit.
+    const auto gas = [&](const std::string& keys, bool planar) {
+        std::string text = planar ? head(0.0, 0.3, true)
+                                  : "[simulation]\nlaw = \"linear\"\n" +
+                                        head(0.0, 0.3, true).substr(head(0.0, 0.3, true).find("[[materials]]"));
+        return text + floor_wall + "[sample.gas]\n" + keys +
+               "region_min = [0, 0, \"-1 mm\"]\nregion_max = [\"50 mm\", \"50 mm\", \"1 mm\"]\n"
+               "[[stages]]\nname = \"run\"\nsteps = 10\n";
+    };
+    const std::string axes = "count = 10\nsemi_axes = [\"2 mm\", \"1.5 mm\"]\n";
+    const std::vector<Case> gases{
+        {"", gas(axes, false), "sample.gas.semi_axes: ellipses and rows are bodies and layouts of the plane"},
+        {"", gas(axes + "layout = \"grid\"\n", true), "sample.gas.layout: expected \"random\" or \"rows\", found \"grid\""},
+        {"", gas("count = 200\nsemi_axes = [\"2 mm\", \"1.5 mm\"]\nlayout = \"rows\"\n", true),
+         "200 bodies in rows of pitch 0.0042 m"},
+        {"", gas("count = 10\nsemi_axes = [\"2 mm\"]\n", true), "sample.gas.semi_axes: expected two lengths"},
+    };
+    for (std::size_t k = 0; k < gases.size(); ++k) {
+        SCOPED_TRACE(gases[k].expected);
+        const std::string name = "gas" + std::to_string(k);
+        write(name + ".toml", gases[k].scenario);
+        EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report " + name + ".toml -o " + name,
+                                                  name + ".log"),
+                  2);
+        EXPECT_NE(slurp(dir_ / (name + ".log")).find(gases[k].expected), std::string::npos)
+            << slurp(dir_ / (name + ".log"));
+    }
     for (std::size_t k = 0; k < cases.size(); ++k) {
         SCOPED_TRACE(cases[k].expected);
         write("bodies.csv", cases[k].csv);

@@ -165,6 +165,16 @@ TEST_F(ExamplesRun, SettleAndPush) {
 // As written: 800 discs in the plane (the 2D mode).
 TEST_F(ExamplesRun, Discs2d) { run_to_completion({"discs_2d.toml", {}, {}}); }
 
+// Paper 003: 150 of the 800 ellipses in 7 rows, the plate above them, to 1 % vertical strain.
+TEST_F(ExamplesRun, Paper003Oedometer) {
+    run_to_completion({"paper003_oedometer.toml",
+                       {"sample.gas.count=150", "walls[3].point=[0, \"45 mm\", 0]",
+                        "sample.gas.region_max=[\"100 mm\", \"44 mm\", \"1 mm\"]",
+                        "stages[0].time=\"0.25 s\"", "stages[1].time=\"0.2 s\"",
+                        "stages[2].stop.axial_strain=0.01"},
+                       {"compress"}});
+}
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }

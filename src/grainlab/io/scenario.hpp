@@ -85,6 +85,11 @@ struct GasSample {
     Vec3 region_min, region_max;
     double speed = 0.0;  // every particle moves at this speed in a random direction
     contact::MaterialIndex material = 0;
+    // 2D ellipses of these semi-axes (a >= b; radius_min = radius_max = a bounds them), at
+    // orientations uniform in [0, pi) from the seed (prep/ellipse_rows.hpp).
+    std::optional<double> semi_minor;
+    // Placed in rows from the region's floor up (paper 003, section 4.1) rather than at random.
+    bool rows = false;
 };
 
 // [stages.consolidate]: isotropic consolidation to a mean stress by the servo walls or the

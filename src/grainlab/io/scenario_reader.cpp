@@ -224,7 +224,8 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
                    const std::vector<contact::Material>& materials) {
     t.accept_only({"count", "void_ratio", "radius", "radius_min", "radius_max", "grading",
-                   "radius_factor", "region_min", "region_max", "speed", "material"});
+                   "radius_factor", "region_min", "region_max", "speed", "material",
+                   "semi_axes", "layout"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
     g.void_ratio = t.optional_quantity("void_ratio", dim::none, Bounds::positive());
@@ -235,9 +236,30 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
         t.fail("void_ratio", "a grading to draw the spheres from (grading = {...})",
                "radius or radius_min and radius_max");
     g.count = count ? static_cast<std::size_t>(*count) : 0;
-    const auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
+    auto radius = t.optional_quantity("radius", dim::length, Bounds::positive());
     const bool range = t.has("radius_min") || t.has("radius_max");
     if (radius && range) t.fail("radius", "either radius or radius_min and radius_max", "both");
+    if (t.has("semi_axes")) {  // ellipses (2D, checked with the dimension)
+        if (radius || range || t.has("grading"))
+            t.fail("semi_axes", "either semi_axes or radius, radius_min and radius_max, grading",
+                   "both");
+        const toml::array* axes = t.node("semi_axes")->as_array();
+        if (!axes || axes->size() != 2)
+            t.fail("semi_axes", "two lengths, e.g. [\"2 mm\", \"1.5 mm\"]",
+                   describe_node(*t.node("semi_axes")));
+        double axis[2];
+        for (std::size_t k = 0; k < 2; ++k)
+            axis[k] = t.to_quantity(*axes->get(k), fmt::format("{}[{}]", t.path_of("semi_axes"), k),
+                                    dim::length, Bounds::positive());
+        radius = std::max(axis[0], axis[1]);
+        g.semi_minor = std::min(axis[0], axis[1]);
+    }
+    if (t.has("layout")) {
+        const std::string layout = t.string("layout");
+        if (layout != "random" && layout != "rows")
+            t.fail("layout", "\"random\" or \"rows\"", fmt::format("\"{}\"", layout));
+        g.rows = layout == "rows";
+    }
     if (t.has("grading") && (radius || range))
         t.fail("grading", "either a grading or radius (or radius_min and radius_max)", "both");
     if (t.has("grading")) {
@@ -522,6 +544,14 @@ Scenario read_scenario(const std::filesystem::path& file,
                 "{}: sample.gas.{}: expected a 2D gas of count and radius_min, radius_max (a "
                 "grading and a void ratio are counted in 3D so far), found {}",
                 s.locations.where(fmt::format("sample.gas.{}", key)), key, key));
+    }
+    if (const auto* gas = std::get_if<GasSample>(&s.sample);
+        gas && (gas->semi_minor || gas->rows) && s.simulation.dimension != 2) {
+        const char* key = gas->semi_minor ? "semi_axes" : "layout";
+        throw InputError(fmt::format(
+            "{}: sample.gas.{}: ellipses and rows are bodies and layouts of the plane: expected "
+            "[simulation] dimension = 2, found dimension = {}",
+            s.locations.where(fmt::format("sample.gas.{}", key)), key, s.simulation.dimension));
     }
 
     long long interval = default_output_interval;

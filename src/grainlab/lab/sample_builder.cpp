@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "grainlab/contact/ellipse_geometry.hpp"
 #include "grainlab/core/errors.hpp"
@@ -18,6 +19,7 @@
 #include "grainlab/prep/overlap_check.hpp"
 #include "grainlab/prep/random_close_packing.hpp"
 #include "grainlab/prep/random_gas.hpp"
+#include "grainlab/prep/ellipse_rows.hpp"
 #include "grainlab/prep/grading_statistics.hpp"
 #include "grainlab/prep/sphere_placement.hpp"
 
@@ -211,11 +213,60 @@ void refuse_if_beyond_memory(const io::Scenario& s, std::size_t count) {
             s.locations.where("sample.gas.count"), memory / 1e9, count, needed / 1e9));
 }
 
+// Ellipses (or discs) of one size in rows (prep/ellipse_rows.hpp) or, at random, by random
+// sequential addition of their bounding circles; at orientations uniform in [0, pi).
+ParticleStore particles_of_the_plane(const io::Scenario& s, const io::GasSample& g) {
+    std::vector<prep::PlacedBody> bodies;
+    try {
+        if (g.speed > 0.0 || g.radius_factor != 1.0)
+            throw InputError("ellipses and rows start at rest and at full size: expected no "
+                             "speed or radius_factor with semi_axes or layout = \"rows\"");
+        if (g.rows) {
+            if (g.radius_min != g.radius_max)
+                throw InputError("rows are of one size: expected radius or semi_axes, found "
+                                 "radius_min and radius_max");
+            prep::RowsRequest q;
+            q.count = g.count;
+            q.bounding_radius = g.radius_max;
+            q.region_min = g.region_min;
+            q.region_max = g.region_max;
+            q.seed = s.simulation.seed;
+            bodies = prep::place_in_rows(q);
+        } else {
+            prep::GasRequest q;
+            q.count = g.count;
+            q.radius_min = q.radius_max = g.radius_max;
+            q.region_min = g.region_min;
+            q.region_max = g.region_max;
+            q.seed = s.simulation.seed;
+            q.box = periodic_box(s);
+            q.walls = s.walls;
+            q.planar = true;
+            prep::RandomStream turns(s.simulation.seed + 1);
+            for (const auto& particle : prep::place_random_gas(q))
+                bodies.push_back({particle.position, turns.uniform(0.0, std::numbers::pi)});
+        }
+    } catch (const InputError& e) {
+        throw InputError(fmt::format("{}: sample.gas: {}", s.locations.where("sample.gas"), e.what()));
+    }
+    ParticleStore p;
+    const double density = s.materials[g.material].density;
+    for (const auto& body : bodies) {
+        p.add_sphere(body.position, g.radius_max, density, g.material);
+        if (g.semi_minor) {
+            p.semi_minor.push_back(*g.semi_minor);
+            p.orientation.push_back(body.orientation);
+        }
+    }
+    return p;
+}
+
 ParticleStore particles_from_gas(const io::Scenario& s, const io::GasSample& given) {
     io::GasSample g = given;
     if (g.void_ratio) g.count = gas_count_for_void_ratio(s, g);
     refuse_if_beyond_memory(s, g.count);
     if (g.grading) return particles_from_graded_gas(s, g);
+    if (g.rows || g.semi_minor) return particles_of_the_plane(s, g);
     prep::GasRequest q;
     q.count = g.count;
     q.radius_min = g.radius_min;
