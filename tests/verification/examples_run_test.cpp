@@ -175,6 +175,16 @@ TEST_F(ExamplesRun, Paper003Oedometer) {
                        {"compress"}});
 }
 
+// Paper 003: the same 150 ellipses, confined at 570 N/m and sheared to 1 % vertical strain.
+TEST_F(ExamplesRun, Paper003Biaxial) {
+    run_to_completion({"paper003_biaxial.toml",
+                       {"sample.gas.count=150", "walls[3].point=[0, \"45 mm\", 0]",
+                        "sample.gas.region_max=[\"100 mm\", \"44 mm\", \"1 mm\"]",
+                        "stages[0].time=\"0.25 s\"", "stages[1].time=\"0.2 s\"",
+                        "stages[2].stop.axial_strain=0.01"},
+                       {}});
+}
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
