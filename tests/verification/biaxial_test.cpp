@@ -28,6 +28,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/planar_mold.hpp"
 #include "support/scenario_run.hpp"
 #include "support/series_csv.hpp"
 
@@ -158,48 +159,7 @@ TEST_F(Biaxial, ConstantAreaTestsOfATriangularLatticeGiveItsShearModulus) {
 // 400 discs between a floor, a left wall, a servo right wall and a servo lid, consolidated
 // to 1 kPa, then sheared by the lid at 0.05 /s (the lid at about 5 mm/s, paper 003's 10 mm/s
 // on a sample twice as tall) while the right wall holds 1 kPa.
-const std::string walled = R"(
-[simulation]
-dimension = 2
-law = "linear"
-seed = 3
-[damping]
-local = 0.3
-[[materials]]
-name = "grain"
-density = "1000 kg/m3"
-normal_stiffness = "1e5 N/m"
-shear_stiffness = "1e5 N/m"
-friction = 0.5
-[[materials]]
-name = "wall"
-density = "1000 kg/m3"
-normal_stiffness = "1e5 N/m"
-shear_stiffness = "1e5 N/m"
-friction = 0.0
-[[walls]]
-name = "floor"
-point = [0, 0, 0]
-normal = [0, 1, 0]
-material = "wall"
-[[walls]]
-name = "left"
-point = [0, 0, 0]
-normal = [1, 0, 0]
-material = "wall"
-[[walls]]
-name = "right"
-point = ["80 mm", 0, 0]
-normal = [-1, 0, 0]
-material = "wall"
-servo = { stress = "1 kPa", max_speed = "auto" }
-[[walls]]
-name = "lid"
-point = [0, "120 mm", 0]
-normal = [0, -1, 0]
-material = "wall"
-servo = { stress = "1 kPa", max_speed = "auto" }
-[sample.gas]
+const std::string walled = grainlab::testing::planar_mold("120 mm", "1 kPa", false) + R"([sample.gas]
 count = 400
 radius_min = "1.5 mm"
 radius_max = "2 mm"

@@ -274,25 +274,17 @@ TEST_F(Ellipses, BadEllipseInputExitsWithTwoNamingIt) {
          "200 bodies in rows of pitch 0.0042 m"},
         {"", gas("count = 10\nsemi_axes = [\"2 mm\"]\n", true), "sample.gas.semi_axes: expected two lengths"},
     };
-    for (std::size_t k = 0; k < gases.size(); ++k) {
-        SCOPED_TRACE(gases[k].expected);
-        const std::string name = "gas" + std::to_string(k);
-        write(name + ".toml", gases[k].scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report " + name + ".toml -o " + name,
-                                                  name + ".log"),
-                  2);
-        EXPECT_NE(slurp(dir_ / (name + ".log")).find(gases[k].expected), std::string::npos)
-            << slurp(dir_ / (name + ".log"));
-    }
-    for (std::size_t k = 0; k < cases.size(); ++k) {
-        SCOPED_TRACE(cases[k].expected);
-        write("bodies.csv", cases[k].csv);
+    std::vector<Case> all = cases;
+    all.insert(all.end(), gases.begin(), gases.end());
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        SCOPED_TRACE(all[k].expected);
+        if (!all[k].csv.empty()) write("bodies.csv", all[k].csv);
         const std::string name = "bad" + std::to_string(k);
-        write(name + ".toml", cases[k].scenario);
+        write(name + ".toml", all[k].scenario);
         EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report " + name + ".toml -o " + name,
                                                   name + ".log"),
                   2);
-        EXPECT_NE(slurp(dir_ / (name + ".log")).find(cases[k].expected), std::string::npos)
+        EXPECT_NE(slurp(dir_ / (name + ".log")).find(all[k].expected), std::string::npos)
             << slurp(dir_ / (name + ".log"));
     }
 }

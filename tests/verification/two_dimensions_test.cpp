@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "support/planar_mold.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/series_csv.hpp"
 
@@ -29,47 +30,8 @@ using json = nlohmann::json;
 
 constexpr double mm = 1e-3;
 
-const std::string scenario = R"(
-[simulation]
-dimension = 2
-law = "linear"
-gravity = [0, "-9.81 m/s2", 0]
-seed = 3
-[damping]
-local = 0.3
-[[materials]]
-name = "grain"
-density = "1000 kg/m3"      # over the unit thickness: 1000 kg/m2, paper 003's grains
-normal_stiffness = "1e5 N/m"
-shear_stiffness = "1e5 N/m"
-friction = 0.5
-[[materials]]
-name = "wall"
-density = "1000 kg/m3"
-normal_stiffness = "1e5 N/m"
-shear_stiffness = "1e5 N/m"
-friction = 0.0
-[[walls]]
-name = "floor"
-point = [0, 0, 0]
-normal = [0, 1, 0]
-material = "wall"
-[[walls]]
-name = "left"
-point = [0, 0, 0]
-normal = [1, 0, 0]
-material = "wall"
-[[walls]]
-name = "right"
-point = ["80 mm", 0, 0]
-normal = [-1, 0, 0]
-material = "wall"
-[[walls]]
-name = "lid"
-point = [0, "54 mm", 0]      # above the discs; 11.5 mm above them once settled
-normal = [0, -1, 0]
-material = "wall"
-[sample]
+// The discs on the mold's floor, the lid 11.5 mm above them once settled.
+const std::string scenario = grainlab::testing::planar_mold("54 mm") + R"([sample]
 csv = "discs.csv"
 [[stages]]
 name = "settle"
