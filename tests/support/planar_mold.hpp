@@ -47,9 +47,11 @@ name = "right"
 point = ["80 mm", 0, 0]
 normal = [-1, 0, 0]
 material = "wall"
-)" + servo_line + R"([[walls]]
+)" + servo_line +
+           R"([[walls]]
 name = "lid"
-point = [0, ")" + lid_height + R"(", 0]
+point = [0, ")" +
+           lid_height + R"(", 0]
 normal = [0, -1, 0]
 material = "wall"
 )" + servo_line;

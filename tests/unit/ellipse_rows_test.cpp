@@ -2,13 +2,14 @@
 // square lattice of pitch 2 r (1 + gap) across the region, filled from its floor up, so that no
 // two bounding circles overlap; orientations uniform in [0, pi), the same for the same seed;
 // a region too small is refused naming how many fit.
+#include "grainlab/prep/ellipse_rows.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "grainlab/core/errors.hpp"
-#include "grainlab/prep/ellipse_rows.hpp"
 
 namespace {
 
@@ -46,7 +47,8 @@ TEST(EllipseRows, FillTheRegionFromItsFloorWithBoundingCirclesApart) {
         highest = std::max(highest, bodies[k].orientation);
     }
     // Uniform: the mean within 4 standard errors (pi / sqrt(12 n)) of pi / 2, both ends reached.
-    EXPECT_NEAR(sum / 800.0, 0.5 * std::numbers::pi, 4.0 * std::numbers::pi / std::sqrt(12.0 * 800.0));
+    EXPECT_NEAR(sum / 800.0, 0.5 * std::numbers::pi,
+                4.0 * std::numbers::pi / std::sqrt(12.0 * 800.0));
     EXPECT_LT(lowest, 0.02);
     EXPECT_GT(highest, std::numbers::pi - 0.02);
     const auto again = prep::place_in_rows(mold(800));

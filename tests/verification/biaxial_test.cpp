@@ -76,7 +76,8 @@ shear_stiffness = "5e4 N/m"
 friction = 1.0
 [box]
 min = [0, 0, "-1 mm"]
-max = [)" << columns * spacing << ", " << rows * row_height << R"(, "1 mm"]
+max = [)"
+      << columns * spacing << ", " << rows * row_height << R"(, "1 mm"]
 periodic = [true, true, false]
 [sample]
 csv = "lattice.csv"
@@ -84,7 +85,9 @@ allow_overlap = true
 [[stages]]
 name = "test"
 output_interval = 1000
-steps = )" << steps << "\nprotocol = \"" << protocol << "\"\n[stages.loading]\n" << loading << "\n";
+steps = )"
+      << steps << "\nprotocol = \"" << protocol << "\"\n[stages.loading]\n"
+      << loading << "\n";
     return s.str();
 }
 
@@ -118,9 +121,10 @@ TEST_F(Biaxial, OedometerOfATriangularLatticeGivesTheClosedFormK0) {
 }
 
 TEST_F(Biaxial, DrainedTestOfATriangularLatticeGivesItsYoungModulusAndPoissonRatio) {
-    const std::string loading = "axial_strain_rate = \"0.0002 /s\"\nconfining = \"" +
-                                std::to_string(prestress) + " Pa\"";
-    const json summary = run_scenario("drained", lattice_scenario("drained_triaxial", loading, 20000));
+    const std::string loading =
+        "axial_strain_rate = \"0.0002 /s\"\nconfining = \"" + std::to_string(prestress) + " Pa\"";
+    const json summary =
+        run_scenario("drained", lattice_scenario("drained_triaxial", loading, 20000));
     const json r = results(summary);
     const double young = 4.0 * mu * (lambda + mu) / (lambda + 2.0 * mu);
     EXPECT_NEAR(r.at("E50_Pa").get<double>() / young, 1.0, 0.005);
@@ -141,12 +145,13 @@ TEST_F(Biaxial, DrainedTestOfATriangularLatticeGivesItsYoungModulusAndPoissonRat
 
 TEST_F(Biaxial, ConstantAreaTestsOfATriangularLatticeGiveItsShearModulus) {
     const json probe = run_scenario(
-        "probe", lattice_scenario("shear_probe", "amplitude = 5e-5\naxial_strain_rate = \"0.001 /s\"",
-                                  20000));
+        "probe", lattice_scenario("shear_probe",
+                                  "amplitude = 5e-5\naxial_strain_rate = \"0.001 /s\"", 20000));
     EXPECT_NEAR(results(probe).at("G_Pa").get<double>() / mu, 1.0, 0.005);
 
     const json undrained = run_scenario(
-        "undrained", lattice_scenario("undrained_triaxial", "axial_strain_rate = \"0.0002 /s\"", 5000));
+        "undrained",
+        lattice_scenario("undrained_triaxial", "axial_strain_rate = \"0.0002 /s\"", 5000));
     const json r = results(undrained);
     EXPECT_LT(std::abs(r.at("volume_change_rel").get<double>()), 1e-9);
     const double q = r.at("q_peak_Pa").get<double>();
@@ -159,7 +164,8 @@ TEST_F(Biaxial, ConstantAreaTestsOfATriangularLatticeGiveItsShearModulus) {
 // 400 discs between a floor, a left wall, a servo right wall and a servo lid, consolidated
 // to 1 kPa, then sheared by the lid at 0.05 /s (the lid at about 5 mm/s, paper 003's 10 mm/s
 // on a sample twice as tall) while the right wall holds 1 kPa.
-const std::string walled = grainlab::testing::planar_mold("120 mm", "1 kPa", false) + R"([sample.gas]
+const std::string walled =
+    grainlab::testing::planar_mold("120 mm", "1 kPa", false) + R"([sample.gas]
 count = 400
 radius_min = "1.5 mm"
 radius_max = "2 mm"

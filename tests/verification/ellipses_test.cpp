@@ -33,14 +33,15 @@ const double mass = density * M_PI * a * b;
 std::string head(double friction, double local_damping, bool gravity) {
     std::ostringstream s;
     s << "[simulation]\ndimension = 2\nlaw = \"linear\"\n"
-      << (gravity ? "gravity = [0, \"-9.81 m/s2\", 0]\n" : "") << "[damping]\nlocal = "
-      << local_damping << R"(
+      << (gravity ? "gravity = [0, \"-9.81 m/s2\", 0]\n" : "")
+      << "[damping]\nlocal = " << local_damping << R"(
 [[materials]]
 name = "grain"
 density = "1000 kg/m3"
 normal_stiffness = "1e6 N/m"
 shear_stiffness = "1e6 N/m"
-friction = )" << friction << "\n";
+friction = )"
+      << friction << "\n";
     return s.str();
 }
 
@@ -79,8 +80,10 @@ TEST_F(Ellipses, ATiltedEllipseFallsFlatOnAFrictionlessFloor) {
     const double tilt = 0.5;
     const double h = std::sqrt(a * a * std::sin(tilt) * std::sin(tilt) +
                                b * b * std::cos(tilt) * std::cos(tilt));  // touching the floor
-    const json summary = run_bodies("tilt", columns + row(0.0, h, a, b, tilt),
-                                    head(0.0, 0.3, true) + floor_wall + stage("time = \"3 s\"", 5000));
+    const json summary =
+        run_bodies("tilt", columns + row(0.0, h, a, b, tilt),
+                   head(0.0, 0.3, true) + floor_wall + "[output]\nvtk_interval = 5000\n" +
+                                        stage("time = \"3 s\"", 5000));
     const SeriesCsv csv(dir_ / "tilt" / "run.csv");
     const SeriesCsv end(dir_ / "tilt" / "sample-run.csv");
     const double overlap = mass * g / contact_stiffness;
@@ -93,6 +96,19 @@ TEST_F(Ellipses, ATiltedEllipseFallsFlatOnAFrictionlessFloor) {
     EXPECT_NEAR(csv.back("W_gravity") / (mass * g * (h - end.back("y"))), 1.0, 3e-5);
     EXPECT_NEAR(csv.back("E_damp_local") / csv.back("W_gravity"), 1.0, 1e-2);  // less E_strain
     EXPECT_LT(std::abs(csv.back("energy_error")) / csv.back("W_gravity"), 1e-5);
+    // The snapshots carry the ellipse (its other semi-axis and orientation), and the wall
+    // contact's line ends on the floor (y = 0), half the overlap below the contact point.
+    const std::string particles = slurp(dir_ / "tilt" / "vtk" / "run_particles_5000.vtu");
+    for (const char* name : {"Name=\"semi_minor\"", "Name=\"orientation\""})
+        EXPECT_NE(particles.find(name), std::string::npos) << name;
+    const std::string contacts = slurp(dir_ / "tilt" / "vtk" / "run_contacts_5000.vtp");
+    const auto points = contacts.find("<Points>");
+    ASSERT_NE(points, std::string::npos);
+    std::istringstream line(contacts.substr(contacts.find("ascii\">", points) + 7));
+    double x0, y0, z0, x1, y1, z1;
+    line >> x0 >> y0 >> z0 >> x1 >> y1 >> z1;
+    EXPECT_NEAR(y1, 0.0, 1e-15);
+    EXPECT_GT(y0, 0.0);
 }
 
 // The same ellipse on a frictional floor, undamped, rocks by rolling: its spring turns with
@@ -131,14 +147,15 @@ TEST_F(Ellipses, AnOffCentreCollisionKeepsMomentumAndAngularMomentum) {
     std::string scenario = head(0.0, 0.0, false) + stage("time = \"0.1 s\"", 100);
     scenario.replace(scenario.find("law = \"linear\"\n"), 15,
                      "law = \"linear\"\ntime_step_safety = 0.02\n");
-    const json summary = run_bodies("collide", columns + row(0.0, 0.0, a, b, 0.3, speed) +
-                                                   row(0.0085, 0.002, a, b, 1.2),
-                                    scenario);
+    const json summary = run_bodies(
+        "collide", columns + row(0.0, 0.0, a, b, 0.3, speed) + row(0.0085, 0.002, a, b, 1.2),
+        scenario);
     const SeriesCsv end(dir_ / "collide" / "sample-run.csv");
     const double inertia = 0.25 * mass * (a * a + b * b);
     double px = 0.0, py = 0.0, angular = 0.0, kinetic = 0.0;
     for (std::size_t k = 0; k < end.rows(); ++k) {
-        const double x = end.at(k, "x"), y = end.at(k, "y"), vx = end.at(k, "vx"), vy = end.at(k, "vy");
+        const double x = end.at(k, "x"), y = end.at(k, "y"), vx = end.at(k, "vx"),
+                     vy = end.at(k, "vy");
         const double w = end.at(k, "wz");
         EXPECT_GT(std::abs(w), 1e-3) << k;  // set spinning
         px += mass * vx;
@@ -207,7 +224,8 @@ TEST_F(Ellipses, APileSettlesAlikeOnAnyThreadCountAndClosesItsLedgerToSecondOrde
     std::string half = pile_scenario();
     half.replace(half.find("law = \"linear\"\n"), 15, "law = \"linear\"\ntime_step_safety = 0.1\n");
     write("half.toml", half);
-    ASSERT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report half.toml -o half", "half.log"), 0);
+    ASSERT_EQ(
+        grainlab::testing::run_grainlab(dir_, "run --no-report half.toml -o half", "half.log"), 0);
     const SeriesCsv finer(dir_ / "half" / "run.csv");
     const double finer_error = std::abs(finer.back("energy_error")) / finer.back("W_gravity");
     EXPECT_LT(error, 5e-3);
@@ -223,17 +241,21 @@ TEST_F(Ellipses, APileSettlesAlikeOnAnyThreadCountAndClosesItsLedgerToSecondOrde
 // velocities and 7e-8 of the spin here, against 3e-5 and 8e-4 without the ellipses' term.
 TEST_F(Ellipses, EqualSemiAxesCollideAsDiscs) {
     std::string scenario = head(0.5, 0.0, false) + stage("time = \"0.05 s\"", 100);
-    run_bodies("round", columns + row(0.0, 0.0, a, a, 0.3, 0.1, 0.0, 5.0) +
-                            row(0.0085, 0.003, a, a, 1.2), scenario);
+    run_bodies("round",
+               columns + row(0.0, 0.0, a, a, 0.3, 0.1, 0.0, 5.0) + row(0.0085, 0.003, a, a, 1.2),
+               scenario);
     run_bodies("discs", "x,y,z,r,vx,vy,wz\n0,0,0,0.004,0.1,0,5\n0.0085,0.003,0,0.004,0,0,0\n",
                scenario);
-    const SeriesCsv round(dir_ / "round" / "sample-run.csv"), disc(dir_ / "discs" / "sample-run.csv");
+    const SeriesCsv round(dir_ / "round" / "sample-run.csv"),
+        disc(dir_ / "discs" / "sample-run.csv");
     ASSERT_EQ(disc.rows(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
-        for (const char* c : {"vx", "vy"}) EXPECT_NEAR(round.at(k, c), disc.at(k, c), 1e-8) << k << c;
+        for (const char* c : {"vx", "vy"})
+            EXPECT_NEAR(round.at(k, c), disc.at(k, c), 1e-8) << k << c;
         EXPECT_NEAR(round.at(k, "wz"), disc.at(k, "wz"), 2e-6) << k;
-        EXPECT_GT(std::abs(disc.at(k, "vy")), 1e-3) << k;                      // an oblique one
-        EXPECT_GT(std::abs(disc.at(k, "wz") - (k == 0 ? 5.0 : 0.0)), 0.1) << k;  // friction turned them
+        EXPECT_GT(std::abs(disc.at(k, "vy")), 1e-3) << k;  // an oblique one
+        EXPECT_GT(std::abs(disc.at(k, "wz") - (k == 0 ? 5.0 : 0.0)), 0.1)
+            << k;  // friction turned them
     }
 }
 
@@ -245,34 +267,42 @@ TEST_F(Ellipses, BadEllipseInputExitsWithTwoNamingIt) {
     const std::vector<Case> cases{
         {columns + row(0.0, 0.01, a, 0.0, 0.0), flat,
          "bodies.csv:2: an ellipse's semi-axis b must be positive, found 0"},
-        {"x,y,z,r,angle\n0,0.01,0,0.004,0.3\n", flat, "bodies.csv:1: column 'angle' turns an ellipse"},
+        {"x,y,z,r,angle\n0,0.01,0,0.004,0.3\n", flat,
+         "bodies.csv:1: column 'angle' turns an ellipse"},
         {columns + row(0.0, 0.01, a, b, 0.0),
-         "[simulation]\nlaw = \"linear\"\n[[materials]]\nname = \"grain\"\ndensity = \"1000 kg/m3\"\nnormal_stiffness = \"1e6 N/m\"\n"
-         "shear_stiffness = \"1e6 N/m\"\nfriction = 0.5\n" + floor_wall + stage("steps = 10", 10),
+         "[simulation]\nlaw = \"linear\"\n[[materials]]\nname = \"grain\"\ndensity = \"1000 "
+         "kg/m3\"\nnormal_stiffness = \"1e6 N/m\"\n"
+         "shear_stiffness = \"1e6 N/m\"\nfriction = 0.5\n" +
+             floor_wall + stage("steps = 10", 10),
          "bodies.csv:1: the column 'b' makes ellipses, bodies of the plane: expected [simulation] "
          "dimension = 2"},
         {columns + row(0.0, 0.01, a, b, 0.0),
          head(0.0, 0.3, true) + floor_wall +
              "[[cylinders]]\nname = \"drum\"\naxis_point = [0, 0, 0]\n"
-             "radius = \"50 mm\"\nmaterial = \"grain\"\n" + stage("steps = 10", 10),
+             "radius = \"50 mm\"\nmaterial = \"grain\"\n" +
+             stage("steps = 10", 10),
          "expected no [[cylinders]] or [[meshes]] with them"},
     };
     // A gas of ellipses: semi-axes in 3D, a bad layout, rows that do not fit.
     const auto gas = [&](const std::string& keys, bool planar) {
-        std::string text = planar ? head(0.0, 0.3, true)
-                                  : "[simulation]\nlaw = \"linear\"\n" +
-                                        head(0.0, 0.3, true).substr(head(0.0, 0.3, true).find("[[materials]]"));
+        std::string text =
+            planar ? head(0.0, 0.3, true)
+                   : "[simulation]\nlaw = \"linear\"\n" +
+                         head(0.0, 0.3, true).substr(head(0.0, 0.3, true).find("[[materials]]"));
         return text + floor_wall + "[sample.gas]\n" + keys +
                "region_min = [0, 0, \"-1 mm\"]\nregion_max = [\"50 mm\", \"50 mm\", \"1 mm\"]\n"
                "[[stages]]\nname = \"run\"\nsteps = 10\n";
     };
     const std::string axes = "count = 10\nsemi_axes = [\"2 mm\", \"1.5 mm\"]\n";
     const std::vector<Case> gases{
-        {"", gas(axes, false), "sample.gas.semi_axes: ellipses and rows are bodies and layouts of the plane"},
-        {"", gas(axes + "layout = \"grid\"\n", true), "sample.gas.layout: expected \"random\" or \"rows\", found \"grid\""},
+        {"", gas(axes, false),
+         "sample.gas.semi_axes: ellipses and rows are bodies and layouts of the plane"},
+        {"", gas(axes + "layout = \"grid\"\n", true),
+         "sample.gas.layout: expected \"random\" or \"rows\", found \"grid\""},
         {"", gas("count = 200\nsemi_axes = [\"2 mm\", \"1.5 mm\"]\nlayout = \"rows\"\n", true),
          "200 bodies in rows of pitch 0.0042 m"},
-        {"", gas("count = 10\nsemi_axes = [\"2 mm\"]\n", true), "sample.gas.semi_axes: expected two lengths"},
+        {"", gas("count = 10\nsemi_axes = [\"2 mm\"]\n", true),
+         "sample.gas.semi_axes: expected two lengths"},
     };
     std::vector<Case> all = cases;
     all.insert(all.end(), gases.begin(), gases.end());
@@ -281,8 +311,8 @@ TEST_F(Ellipses, BadEllipseInputExitsWithTwoNamingIt) {
         if (!all[k].csv.empty()) write("bodies.csv", all[k].csv);
         const std::string name = "bad" + std::to_string(k);
         write(name + ".toml", all[k].scenario);
-        EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report " + name + ".toml -o " + name,
-                                                  name + ".log"),
+        EXPECT_EQ(grainlab::testing::run_grainlab(
+                      dir_, "run --no-report " + name + ".toml -o " + name, name + ".log"),
                   2);
         EXPECT_NE(slurp(dir_ / (name + ".log")).find(all[k].expected), std::string::npos)
             << slurp(dir_ / (name + ".log"));

@@ -23,8 +23,6 @@ inline double lateral_stress(const Observation& o) {
 }
 
 // The natural axial strain since the run started.
-inline double axial_strain(const Observation& o) {
-    return o.strain.normal[axial_axis(o.planar)];
-}
+inline double axial_strain(const Observation& o) { return o.strain.normal[axial_axis(o.planar)]; }
 
 }  // namespace grainlab::engine

@@ -173,11 +173,14 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                 if (history.tangential_force != Vec3{} || history.tangential_strain_energy != 0.0) {
                     book_batch();
                     // The contact points' relative displacement over the drift (the arms at
-                    // full radius: the overlap is gone; for ellipses, those of the bounding
-                    // circles, a second-order share of a second-order term).
+                    // full radius: the overlap is gone; ellipses at their support points
+                    // along the line of centres).
                     const Vec3 n = branch * (1.0 / std::sqrt(norm2(branch)));
-                    const Vec3 spin_lever = spin_i * ri + p.angular_velocity[j] * rj;
-                    Vec3 slip = velocity_i - p.velocity[j] + cross(spin_lever, n);
+                    Vec3 slip = velocity_i - p.velocity[j];
+                    if (ellipses)
+                        slip += ellipse_release_turning(p, i, j, position_i + branch, n);
+                    else
+                        slip += cross(spin_i * ri + p.angular_velocity[j] * rj, n);
                     if constexpr (Options.affine)
                         slip -= Options.shear ? velocity_gradient.velocity(branch)
                                               : velocity_gradient.normal_velocity(branch);

@@ -29,9 +29,8 @@ inline contact::Ellipse ellipse_one_drift_back(const ParticleStore& p, std::uint
 // j's, the affine part removed). Zero when the two did not touch a drift back (a new contact
 // has no spring to carry over).
 inline Vec3 ellipse_pair_frame_change(const ParticleStore& p, std::uint32_t i, std::uint32_t j,
-                                      const Vec3& centre_j, const Vec3& affine,
-                                      const Vec3& normal, const Vec3& relative_velocity,
-                                      double time_step) {
+                                      const Vec3& centre_j, const Vec3& affine, const Vec3& normal,
+                                      const Vec3& relative_velocity, double time_step) {
     const contact::Ellipse old_i =
         ellipse_one_drift_back(p, i, p.position[i], p.velocity[i], time_step);
     const contact::Ellipse old_j =
@@ -53,8 +52,8 @@ inline Vec3 ellipse_wall_frame_change(const ParticleStore& p, std::uint32_t i,
     const contact::Ellipse old =
         ellipse_one_drift_back(p, i, p.position[i], p.velocity[i] - wall.velocity, time_step);
     const double overlap = contact::support_distance(old, towards_wall) - wall.distance(old.center);
-    const Vec3 old_lever = contact::support_point(old, towards_wall) -
-                           towards_wall * (0.5 * overlap) - old.center;
+    const Vec3 old_lever =
+        contact::support_point(old, towards_wall) - towards_wall * (0.5 * overlap) - old.center;
     return in_plane_of(towards_wall, cross(p.angular_velocity[i], old_lever - lever));
 }
 

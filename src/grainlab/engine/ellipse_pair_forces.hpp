@@ -15,10 +15,19 @@
 
 namespace grainlab::engine {
 
+// The contact points' velocity difference from the spins of a pair that has come apart, at
+// the bodies' support points along the line of centres `n` (their nearest points, to first
+// order in the gap), for its last drift's release booking (wall_set.hpp, release_work).
+inline Vec3 ellipse_release_turning(const ParticleStore& p, std::uint32_t i, std::uint32_t j,
+                                    const Vec3& centre_j, const Vec3& n) {
+    const Vec3 lever_i = contact::support_point(ellipse_of(p, i, p.position[i]), n) - p.position[i];
+    const Vec3 lever_j = contact::support_point(ellipse_of(p, j, centre_j), n * -1.0) - centre_j;
+    return cross(p.angular_velocity[i], lever_i) - cross(p.angular_velocity[j], lever_j);
+}
+
 template <bool Stress, bool Observe, class Law>
-void book_ellipse_pair(const typename Law::PairParams& params, ParticleStore& p,
-                       std::uint32_t i, std::uint32_t j, const PairGeometry& g,
-                       contact::ContactHistory& history,
+void book_ellipse_pair(const typename Law::PairParams& params, ParticleStore& p, std::uint32_t i,
+                       std::uint32_t j, const PairGeometry& g, contact::ContactHistory& history,
                        const boundary::VelocityGradient* velocity_gradient, double time_step,
                        ContactTally& tally, double* friction_total, DashpotSums* dashpots,
                        std::vector<std::uint8_t>* contact_count) {

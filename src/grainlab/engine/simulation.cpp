@@ -50,9 +50,12 @@ void require_planar(const ParticleStore& p, const Vec3& gravity,
 }
 
 // 2D ellipses have the plane walls and the linear law's forces so far (two-dimensions.md).
-void require_ellipse_support(const SimulationSettings& settings,
+void require_ellipse_support(contact::LawKind law, const SimulationSettings& settings,
                              const std::vector<boundary::CylinderWall>& cylinders,
                              const std::vector<boundary::MeshWall>& meshes) {
+    if (law != contact::LawKind::linear)
+        throw InputError("ellipses (the sample's column b) take the linear law: expected "
+                         "[simulation] law = \"linear\" with them");
     if (!cylinders.empty() || !meshes.empty())
         throw InputError("ellipses (the sample's column b) touch plane walls only so far: "
                          "expected no [[cylinders]] or [[meshes]] with them");
@@ -82,7 +85,7 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
         throw InputError(fmt::format("dimension must be 2 or 3, found {}", settings_.dimension));
     particles_.discs = settings_.dimension == 2;
     if (particles_.discs) require_planar(particles_, settings_.gravity, walls);
-    if (particles_.ellipses()) require_ellipse_support(settings_, cylinders, meshes);
+    if (particles_.ellipses()) require_ellipse_support(law, settings_, cylinders, meshes);
     if (!(settings_.time_step > 0.0))
         throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));
     if (box_) {

@@ -383,9 +383,10 @@ void Simulation::check_restored_state(const StateReader& io) const {
     if (p.ellipses() && (p.semi_minor.size() != p.size() || p.orientation.size() != p.size()))
         io.fail("its ellipses' axes do not cover its particles");
     for (std::size_t i = 0; i < p.semi_minor.size(); ++i)
-        if (!(p.semi_minor[i] > 0.0 && p.semi_minor[i] <= p.radius[i]))
-            io.fail(fmt::format("particle {} has semi-axes {} and {} m", p.id[i], p.radius[i],
-                                p.semi_minor[i]));
+        if (!(p.semi_minor[i] > 0.0 && p.semi_minor[i] <= p.radius[i] &&
+              std::isfinite(p.orientation[i])))
+            io.fail(fmt::format("particle {} has semi-axes {} and {} m at {} rad", p.id[i],
+                                p.radius[i], p.semi_minor[i], p.orientation[i]));
     std::vector<ParticleId> ids = p.id;
     std::sort(ids.begin(), ids.end());
     if (std::adjacent_find(ids.begin(), ids.end()) != ids.end() ||

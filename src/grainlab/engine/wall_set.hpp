@@ -227,7 +227,7 @@ struct WallContactEvaluation {
             const std::uint32_t number = wall_number_offset + w;
             record->push_back(contact_record(i, number, static_cast<std::int32_t>(number),
                                              point.offset  // to the wall's surface
-                                                 ? point.lever + n_pw * (0.5 * point.overlap)
+                                                 ? point.lever - n_pw * (0.5 * point.overlap)
                                                  : n_pw * (ri - point.overlap),
                                              n_pw, point.overlap, r, history,
                                              table(p.material[i], wall.material).friction));
@@ -256,8 +256,14 @@ double wall_release_work(const Wall& wall, const ParticleStore& p, std::uint32_t
     const double r = p.radius[i];
     const auto nearest = wall.contact(p.position[i], r + wall.gap(p.position[i], r) + 1e-9 * r);
     if (!nearest) return 0.0;
-    const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, nearest->normal) -
-                      nearest->surface_velocity;
+    // An ellipse's contact point is its support point towards the wall.
+    const Vec3 turning =
+        p.ellipses() ? cross(p.angular_velocity[i],
+                             contact::support_point(ellipse_of(p, i, p.position[i]),
+                                                    nearest->normal) -
+                                 p.position[i])
+                     : cross(p.angular_velocity[i] * r, nearest->normal);
+    const Vec3 slip = p.velocity[i] + turning - nearest->surface_velocity;
     return release_work(history, slip, time_step);
 }
 

@@ -34,6 +34,10 @@ void write_vtk_particles(std::ostream& out, const ParticleStore& p) {
     vtk::data_array(text, "angular_velocity", in_order(p.angular_velocity, order));
     vtk::data_array(text, "force", in_order(p.force, order));
     vtk::data_array<std::uint16_t>(text, "material", in_order(p.material, order));
+    if (p.ellipses()) {  // 2D ellipses: radius is the semi-major axis at `orientation` from x
+        vtk::data_array<double>(text, "semi_minor", in_order(p.semi_minor, order));
+        vtk::data_array<double>(text, "orientation", in_order(p.orientation, order));
+    }
     fmt::format_to(std::back_inserter(text), "</PointData>\n<Points>\n");
     vtk::data_array(text, "position", in_order(p.position, order));
     fmt::format_to(std::back_inserter(text), "</Points>\n<Cells>\n");

@@ -28,7 +28,8 @@ std::vector<PlacedBody> place_in_rows(const RowsRequest& q) {
     std::vector<PlacedBody> bodies;
     bodies.reserve(q.count);
     for (std::size_t k = 0; k < q.count; ++k) {
-        const auto row = static_cast<double>(k / per_row), column = static_cast<double>(k % per_row);
+        const auto row = static_cast<double>(k / per_row),
+                   column = static_cast<double>(k % per_row);
         bodies.push_back({{q.region_min.x + margin + (column + 0.5) * pitch,
                            q.region_min.y + (row + 0.5) * pitch, 0.0},
                           random.uniform(0.0, std::numbers::pi)});

@@ -37,8 +37,12 @@ std::vector<ParticleId> smallest_particle_ids(const ParticleStore& p, double fra
     const std::size_t count = selection_count(p.size(), fraction);
     std::vector<std::size_t> order(p.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    // By size: the radius, for ellipses the area's a b.
+    const auto size = [&](std::size_t i) {
+        return p.ellipses() ? p.radius[i] * p.semi_minor[i] : p.radius[i];
+    };
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return std::pair(p.radius[a], p.id[a]) < std::pair(p.radius[b], p.id[b]);
+        return std::pair(size(a), p.id[a]) < std::pair(size(b), p.id[b]);
     });
     std::vector<ParticleId> ids;
     for (std::size_t k = 0; k < count; ++k) ids.push_back(p.id[order[k]]);
