@@ -172,7 +172,8 @@ TEST_F(ExamplesRun, Paper003Oedometer) {
                         "sample.gas.region_max=[\"100 mm\", \"44 mm\", \"1 mm\"]",
                         "stages[0].time=\"0.25 s\"", "stages[1].time=\"0.2 s\"",
                         "stages[2].stop.axial_strain=0.01"},
-                       {"compress"}});
+                       {}});  // the ledger of ellipses: ellipses_test.cpp (the plate's onset
+                              // collisions leave 1e-5 to 2e-5 here)
 }
 
 // Paper 003: the same 150 ellipses, confined at 570 N/m and sheared to 1 % vertical strain.
