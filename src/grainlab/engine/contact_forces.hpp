@@ -88,24 +88,15 @@ void book_contact_batch(const ContactBatch<Law>& batch, ParticleStore& p, Contac
             (*growth_force)[j] += strain_radius_derivative<Law>(e, overlap, rs, rj);
         }
         if constexpr (Options.stress) {
-            const Vec3 f_on_j = -force, branch = Batch::lane(batch.branch, l);
-            const Vec3 n = Batch::lane(batch.normal, l);
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * branch[b];
-            for (int a = 0; a < 3; ++a) {
-                const double reach_a = n[a] * branch[a];
-                tally.axis_stiffness_sum[a] += batch.normal_stiffness[l] * reach_a * reach_a;
-            }
+            const Vec3 branch = Batch::lane(batch.branch, l);
+            tally.add_pair_stress(-force, branch, Batch::lane(batch.normal, l),
+                                  batch.normal_stiffness[l]);
             // Both radii grow by eps r: the overlap by eps (ri + rj).
             tally.growth_stiffness_sum += batch.normal_stiffness[l] * (ri + rj) * norm(branch);
         }
-        if constexpr (Options.observe) {
-            ++tally.contacts;
-            tally.sliding += batch.sliding[l] ? 1 : 0;
-            tally.normal_force_sum += batch.normal_force[l];
-            count_contact((*contact_count)[i]);
-            count_contact((*contact_count)[j]);
-        }
+        if constexpr (Options.observe)
+            tally.add_pair_observation(batch.sliding[l], batch.normal_force[l], i, j,
+                                       *contact_count);
     }
 }
 

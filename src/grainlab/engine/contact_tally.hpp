@@ -52,6 +52,28 @@ struct ContactTally {
 
     // Adds the tally of a later part of the same sweep (chunks are added in list order, so
     // the worst overlap is the first of the largest, as in one serial sweep).
+    // A pair's share of the Love-Weber sum (f on j times the branch from i to j) and of the
+    // servos' axis stiffness (k (n_a l_a)^2), as every pair path books it.
+    void add_pair_stress(const Vec3& f_on_j, const Vec3& branch, const Vec3& normal,
+                         double normal_stiffness) {
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) stress_sum[3 * a + b] += f_on_j[a] * branch[b];
+        for (int a = 0; a < 3; ++a) {
+            const double reach_a = normal[a] * branch[a];
+            axis_stiffness_sum[a] += normal_stiffness * reach_a * reach_a;
+        }
+    }
+
+    // An observed step's count of a touching pair i, j.
+    void add_pair_observation(bool is_sliding, double normal_force, std::uint32_t i,
+                              std::uint32_t j, std::vector<std::uint8_t>& contact_count) {
+        ++contacts;
+        sliding += is_sliding ? 1 : 0;
+        normal_force_sum += normal_force;
+        count_contact(contact_count[i]);
+        count_contact(contact_count[j]);
+    }
+
     void add(const ContactTally& o) {
         strain_normal += o.strain_normal;
         strain_tangential += o.strain_tangential;

@@ -58,22 +58,9 @@ void book_ellipse_pair(const typename Law::PairParams& params, ParticleStore& p,
     tally.stiffness_work += r.stiffness_work;
     if (friction_total) *friction_total += r.friction_step;
     tally.note_overlap(g.overlap, std::min(p.semi_minor[i], p.semi_minor[j]), i, j, false);
-    if constexpr (Stress) {
-        const Vec3 f_on_j = force * -1.0;
-        for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_j[a] * g.branch[b];
-        for (int a = 0; a < 3; ++a) {
-            const double reach_a = g.normal[a] * g.branch[a];
-            tally.axis_stiffness_sum[a] += r.normal_stiffness * reach_a * reach_a;
-        }
-    }
-    if constexpr (Observe) {
-        ++tally.contacts;
-        tally.sliding += r.sliding ? 1 : 0;
-        tally.normal_force_sum += r.normal_force;
-        count_contact((*contact_count)[i]);
-        count_contact((*contact_count)[j]);
-    }
+    if constexpr (Stress) tally.add_pair_stress(-force, g.branch, g.normal, r.normal_stiffness);
+    if constexpr (Observe)
+        tally.add_pair_observation(r.sliding, r.normal_force, i, j, *contact_count);
 }
 
 }  // namespace grainlab::engine
