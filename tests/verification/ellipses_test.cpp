@@ -281,7 +281,7 @@ TEST_F(Ellipses, BadEllipseInputExitsWithTwoNamingIt) {
              "[[cylinders]]\nname = \"drum\"\naxis_point = [0, 0, 0]\n"
              "radius = \"50 mm\"\nmaterial = \"grain\"\n" +
              stage("steps = 10", 10),
-         "expected no [[cylinders]] or [[meshes]] with them"},
+         "expected no [[cylinders]] with them"},
     };
     // A gas of ellipses: semi-axes in 3D, a bad layout, rows that do not fit.
     const auto gas = [&](const std::string& keys, bool planar) {

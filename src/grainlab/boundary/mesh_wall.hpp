@@ -10,12 +10,18 @@
 // contact is the sum of the areas of the facets that carry a contact, measured by the force
 // loop (WallSet::contact_area). The servo's target force is the target stress times the
 // area in contact, or times the whole area with servo.whole_wall_area.
+//
+// In 2D the wall is a planar outline of segments and fixed discs (planar_outline.hpp) and its
+// areas are lengths (per unit thickness). A wall may be removed at the start of a stage (the
+// hopper's plug, paper 003): it then touches nothing.
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "grainlab/boundary/planar_outline.hpp"
 #include "grainlab/boundary/triangle_mesh.hpp"
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -37,30 +43,37 @@ class MeshWall {
     // left zero it is the facets' normal of an aligned face and must be given otherwise.
     MeshWall(std::string name, TriangleMesh mesh, contact::MaterialIndex material,
              Vec3 velocity = {}, WallServo servo = {}, Vec3 servo_axis = {});
+    MeshWall(std::string name, PlanarOutline outline, contact::MaterialIndex material,
+             Vec3 velocity = {}, WallServo servo = {}, Vec3 servo_axis = {});
 
     std::string name;
     Vec3 velocity;  // prescribed translation velocity (m/s)
     contact::MaterialIndex material = 0;
     WallServo servo;
     Vec3 servo_axis;
+    bool removed = false;  // taken away (Simulation::remove_mesh_wall): touches nothing
 
-    const TriangleMesh& mesh() const { return mesh_; }
-    double total_area() const { return mesh_.total_area(); }  // paper 000 eq 5
+    // The 2D outline, or null for a triangle mesh.
+    const PlanarOutline* outline() const { return std::get_if<PlanarOutline>(&shape_); }
+    std::size_t feature_count() const;
+    double total_area() const;  // paper 000 eq 5; in 2D the outline's length
     // Box-face geometry (for the sample's extent), when the mesh is one.
     std::optional<AlignedFace> aligned_face() const;
 
-    // The MultiContactWall interface (wall_motion.hpp); features are facet indices.
-    void features_near(const Vec3& x, double reach, std::vector<std::uint32_t>& out) const {
-        mesh_.candidate_facets(x, reach, out);
-    }
-    void contacts(const Vec3& x, double radius, std::span<const std::uint32_t> facets,
+    // The MultiContactWall interface (wall_motion.hpp); features are facet indices, or an
+    // outline's features.
+    void features_near(const Vec3& x, double reach, std::vector<std::uint32_t>& out) const;
+    void contacts(const Vec3& x, double radius, std::span<const std::uint32_t> features,
                   std::vector<FeatureContact>& out) const;
-    double feature_area(std::uint32_t facet) const { return mesh_.facet_area(facet); }
+    // An ellipse's contacts with an outline (2D), the lever to each contact point set.
+    void ellipse_contacts(const contact::Ellipse& ellipse, std::span<const std::uint32_t> features,
+                          std::vector<FeatureContact>& out) const;
+    double feature_area(std::uint32_t feature) const;
 
     WallMotion motion() const { return {velocity, 0.0}; }
-    void move(const WallMotion& displacement) { mesh_.translate(displacement.velocity); }
-    Vec3 reference_point() const { return mesh_.offset(); }
-    void place_at(const Vec3& offset) { mesh_.place_at(offset); }  // e.g. from a saved state
+    void move(const WallMotion& displacement) { translate(displacement.velocity); }
+    Vec3 reference_point() const;
+    void place_at(const Vec3& offset);  // e.g. from a saved state
 
     // Servo: the measured force is the component along servo_axis of the force the wall
     // exerts on the particles (positive in compression).
@@ -68,12 +81,17 @@ class MeshWall {
     void set_compression_speed(double speed) { velocity = servo_axis * speed; }
 
   private:
-    TriangleMesh mesh_;
+    void translate(const Vec3& displacement);
+    void find_aligned_face();
+    WallContactPoint outline_point(const OutlineContact& c, const Vec3& centre, bool ellipse) const;
+
+    std::variant<TriangleMesh, PlanarOutline> shape_;
     std::optional<int> flat_axis_;  // axis of an aligned face (its sign in flat_sign_)
     int flat_sign_ = 1;
     // Scratch for resolve_contacts(), kept to avoid an allocation per sphere (the force
     // loop is serial).
     mutable std::vector<MeshContact> resolved_;
+    mutable std::vector<OutlineContact> outline_resolved_;
 };
 
 }  // namespace grainlab::boundary

@@ -8,6 +8,7 @@
 // normal (a warm start: one Newton refinement). Any first-order reconstruction serves.
 #include <cmath>
 
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/ellipse_geometry.hpp"
 #include "grainlab/core/particles.hpp"
@@ -55,6 +56,24 @@ inline Vec3 ellipse_wall_frame_change(const ParticleStore& p, std::uint32_t i,
     const Vec3 old_lever =
         contact::support_point(old, towards_wall) - towards_wall * (0.5 * overlap) - old.center;
     return in_plane_of(towards_wall, cross(p.angular_velocity[i], old_lever - lever));
+}
+
+// An ellipse against a feature of a 2D outline (a segment or a fixed disc) that translates at
+// the wall's velocity: the contact found again one drift back, the ellipse moved back relative
+// to the wall; `normal` and `relative_velocity` the present frame's, as for a pair.
+inline Vec3 ellipse_outline_frame_change(const ParticleStore& p, std::uint32_t i,
+                                         const boundary::MeshWall& wall, std::uint32_t feature,
+                                         const Vec3& normal, const Vec3& relative_velocity,
+                                         double time_step) {
+    const boundary::PlanarOutline* outline = wall.outline();
+    if (!outline) return {};
+    const contact::Ellipse old =
+        ellipse_one_drift_back(p, i, p.position[i], p.velocity[i] - wall.velocity, time_step);
+    const auto found = outline->ellipse_feature_contact(old, feature);
+    if (!found) return {};
+    const Vec3 v_old =
+        p.velocity[i] + cross(p.angular_velocity[i], found->point - old.center) - wall.velocity;
+    return in_plane_of(normal, in_plane_of(found->normal, v_old) - relative_velocity);
 }
 
 }  // namespace grainlab::engine

@@ -68,10 +68,11 @@ double removed_pair_strain_energy(const Table& table, const ParticleStore& p,
     return energy;
 }
 
-// Strain energy of the wall contacts of removed particles.
-template <class Table, class Wall>
-double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
-                                  const WallSet<Wall>& set, const RemovalPlan& plan) {
+// Strain energy of the wall contacts for which leaves(particle, wall) holds: those of removed
+// particles, or of a removed wall (Simulation::remove_mesh_wall).
+template <class Table, class Wall, class Leaves>
+double leaving_wall_strain_energy(const Table& table, const ParticleStore& p,
+                                  const WallSet<Wall>& set, Leaves&& leaves) {
     using Law = typename Table::Law_t;
     const auto& c = set.contacts;
     double energy = 0.0;
@@ -89,10 +90,10 @@ double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
                    c.wall[end] == c.wall[begin])
                 ++end;
             const std::uint32_t i = c.particle[begin];
-            if (plan.removed[i]) {
+            if (leaves(i, c.wall[begin])) {
                 const std::span<const std::uint32_t> features(c.feature.data() + begin,
                                                               end - begin);
-                set.walls[c.wall[begin]].contacts(p.position[i], p.radius[i], features, resolved);
+                particle_feature_contacts(set.walls[c.wall[begin]], p, i, features, resolved);
                 for (const auto& f : resolved) add(i, c.wall[begin], f.point, {});
                 for (std::size_t k = begin; k < end; ++k)
                     energy += c.history[k].tangential_strain_energy;
@@ -102,7 +103,7 @@ double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
     } else {
         for (std::size_t k = 0; k < c.size(); ++k) {
             const std::uint32_t i = c.particle[k];
-            if (!plan.removed[i]) continue;
+            if (!leaves(i, c.wall[k])) continue;
             if (const auto point = particle_wall_contact(set.walls[c.wall[k]], p, i)) {
                 add(i, c.wall[k], *point, c.history[k]);
                 energy += c.history[k].tangential_strain_energy;
@@ -110,6 +111,13 @@ double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
         }
     }
     return energy;
+}
+
+template <class Table, class Wall>
+double removed_wall_strain_energy(const Table& table, const ParticleStore& p,
+                                  const WallSet<Wall>& set, const RemovalPlan& plan) {
+    return leaving_wall_strain_energy(table, p, set,
+                                      [&](std::uint32_t i, std::uint16_t) { return plan.removed[i]; });
 }
 
 }  // namespace grainlab::engine

@@ -56,9 +56,14 @@ void require_ellipse_support(contact::LawKind law, const SimulationSettings& set
     if (law != contact::LawKind::linear)
         throw InputError("ellipses (the sample's column b) take the linear law: expected "
                          "[simulation] law = \"linear\" with them");
-    if (!cylinders.empty() || !meshes.empty())
-        throw InputError("ellipses (the sample's column b) touch plane walls only so far: "
-                         "expected no [[cylinders]] or [[meshes]] with them");
+    if (!cylinders.empty())
+        throw InputError("ellipses (the sample's column b) touch plane walls and 2D mesh walls "
+                         "(polylines and discs) only so far: expected no [[cylinders]] with them");
+    for (const auto& m : meshes)
+        if (!m.outline())
+            throw InputError(fmt::format("ellipses (the sample's column b) touch 2D mesh walls "
+                                         "(polylines and discs): mesh wall '{}' is a 3D mesh",
+                                         m.name));
     if (settings.onset_forces)
         throw InputError("ellipses (the sample's column b) take the law's onset forces: "
                          "expected [simulation] contact_onset = \"law\" with them");

@@ -227,6 +227,9 @@ public:
     // re-evaluated at the present state (any slip this causes is booked as friction).
     // Throws InputError for an unknown or repeated id. Choosing ids: prep/particle_selection.hpp.
     void remove_particles(std::span<const ParticleId> ids);
+    // Takes mesh wall k away (the hopper's plug, paper 003): it touches nothing from now on,
+    // and the strain energy of its contacts leaves with it (EnergyLedger::E_removed).
+    void remove_mesh_wall(std::size_t k);
 
     // The whole dynamic state (engine/simulation_state.cpp): particles with their last
     // forces, contact lists with their history in list order, walls' positions, velocities

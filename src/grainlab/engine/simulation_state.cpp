@@ -23,8 +23,8 @@ namespace {
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
 // as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
 // stored masses, byte contact numbers; 7: the materials by name; 8: the dimension; 9: the
-// ellipses' second semi-axes and orientations.
-constexpr char format_tag[] = "grainlab-state-9";
+// ellipses' second semi-axes and orientations; 10: removed mesh walls.
+constexpr char format_tag[] = "grainlab-state-10";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -207,6 +207,7 @@ void transfer_wall(Io& io, boundary::MeshWall& w) {
     io(w.velocity);
     transfer(io, w.servo);
     io(w.servo_axis);
+    io(w.removed);
 }
 
 template <class Io, class Wall>
@@ -433,7 +434,7 @@ void Simulation::check_restored_state(const StateReader& io) const {
     if (!wrong) wrong = wall_set_inconsistency(cylinders_, p.size(), one_feature);
     if (!wrong)
         wrong = wall_set_inconsistency(meshes_, p.size(), [this](std::size_t w) {
-            return meshes_.walls[w].mesh().size();
+            return meshes_.walls[w].feature_count();
         });
     if (wrong) io.fail(fmt::format("its contact lists are inconsistent: {}", *wrong));
 }

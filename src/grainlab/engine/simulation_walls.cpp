@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "grainlab/core/errors.hpp"
+#include "grainlab/engine/particle_removal.hpp"
 #include "grainlab/engine/servo_area.hpp"
 #include "grainlab/engine/simulation.hpp"
 
@@ -58,6 +59,24 @@ void Simulation::validate_walls() const {
                 "sample in), found length {}; it can be left out only for a flat, axis-aligned "
                 "mesh (a box face)",
                 m.name, norm(m.servo_axis)));
+}
+
+void Simulation::remove_mesh_wall(std::size_t k) {
+    if (meshes_.walls.at(k).removed) return;
+    const auto leaves = [k](std::uint32_t, std::uint16_t w) { return w == k; };
+    const double leaving = std::visit(
+        [&](const auto& table) {
+            return leaving_wall_strain_energy(table, particles_, meshes_, leaves);
+        },
+        model_);
+    auto& contacts = meshes_.contacts;
+    for (std::size_t c = 0; c < contacts.size(); ++c)
+        if (contacts.wall[c] == k) contacts.history[c] = {};
+    meshes_.walls[k].removed = true;
+    meshes_.walls[k].velocity = {};
+    meshes_.walls[k].servo.active = false;
+    ledger_.E_removed += leaving;
+    refresh_forces();
 }
 
 void Simulation::update_wall_servos() {

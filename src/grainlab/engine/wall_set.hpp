@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "grainlab/boundary/mesh_wall.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/boundary/wall_motion.hpp"
 #include "grainlab/core/errors.hpp"
@@ -130,6 +131,21 @@ std::optional<boundary::WallContactPoint> particle_wall_contact(const Wall& wall
     return wall.contact(p.position[i], p.radius[i]);
 }
 
+// The contacts of particle i with the candidate features of a wall made of features: an
+// ellipse's by its shape (a 2D outline), a sphere's or a disc's by its radius.
+template <class Wall>
+void particle_feature_contacts(const Wall& wall, const ParticleStore& p, std::uint32_t i,
+                               std::span<const std::uint32_t> features,
+                               std::vector<boundary::FeatureContact>& out) {
+    if constexpr (std::is_same_v<Wall, boundary::MeshWall>) {
+        if (p.ellipses()) {
+            wall.ellipse_contacts(ellipse_of(p, i, p.position[i]), features, out);
+            return;
+        }
+    }
+    wall.contacts(p.position[i], p.radius[i], features, out);
+}
+
 // Evaluates one particle-wall contact with the law and books it: forces and torques on
 // the particle, the wall's generalised force, dashpot and stiffness sums, the tally.
 template <class Table, class Wall>
@@ -149,16 +165,22 @@ struct WallContactEvaluation {
     std::vector<ContactOnset>* onsets = nullptr;
     const OnsetMotion* motion = nullptr;
 
-    // An ellipse's start-frame term (ellipse_frames.hpp): against plane walls only.
-    Vec3 ellipse_frame_change(const Wall& wall, std::uint32_t i, const Vec3& lever) const {
+    // An ellipse's start-frame term (ellipse_frames.hpp), against a plane or an outline's
+    // feature.
+    Vec3 ellipse_frame_change(const Wall& wall, std::uint32_t i, std::uint32_t feature,
+                              const boundary::WallContactPoint& point, const Vec3& v_rel) const {
+        if (!(time_step > 0.0)) return {};
         if constexpr (std::is_same_v<Wall, boundary::PlaneWall>) {
-            if (time_step > 0.0) return ellipse_wall_frame_change(p, i, wall, lever, time_step);
+            return ellipse_wall_frame_change(p, i, wall, point.lever, time_step);
+        } else if constexpr (std::is_same_v<Wall, boundary::MeshWall>) {
+            return ellipse_outline_frame_change(p, i, wall, feature, point.normal, v_rel,
+                                                time_step);
         }
         return {};
     }
 
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
-                    contact::ContactHistory& history) const {
+                    contact::ContactHistory& history, std::uint32_t feature = 0) const {
         using Law = typename Table::Law_t;
         const Wall& wall = set.walls[w];
         const double ri = p.radius[i];
@@ -174,7 +196,7 @@ struct WallContactEvaluation {
         const Vec3 v_rel = v_point - point.surface_velocity;
         const contact::ContactKinematics kin{
             n_pw, point.overlap, ri, p.mass(i), v_rel, time_step,
-            point.offset ? ellipse_frame_change(wall, i, point.lever)
+            point.offset ? ellipse_frame_change(wall, i, feature, point, v_rel)
                          : contact::wall_start_frame_velocity_change(
                                n_pw, point.curvature, point.curvature_axis,
                                p.velocity[i] - point.surface_velocity, p.angular_velocity[i],
@@ -291,8 +313,15 @@ double feature_release_work(const Wall& wall, const ParticleStore& p, std::uint3
     wall.contacts(p.position[i], reach, std::span<const std::uint32_t>(&feature, 1), nearest);
     for (const boundary::FeatureContact& c : nearest) {
         if (c.feature != feature) continue;
-        const Vec3 slip = p.velocity[i] + cross(p.angular_velocity[i] * r, c.point.normal) -
-                          c.point.surface_velocity;
+        // An ellipse's contact point is its support point towards the feature (its bounding
+        // circle's normal serves: any first-order estimate of the lever does).
+        const Vec3 lever =
+            p.ellipses() ? contact::support_point(ellipse_of(p, i, p.position[i]),
+                                                  c.point.normal) -
+                               p.position[i]
+                         : c.point.normal * r;
+        const Vec3 slip =
+            p.velocity[i] + cross(p.angular_velocity[i], lever) - c.point.surface_velocity;
         return release_work(history, slip, time_step);
     }
     return 0.0;
@@ -314,8 +343,7 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
     const std::uint32_t i = contacts.particle[begin];
     const std::uint16_t w = contacts.wall[begin];
     const std::span<const std::uint32_t> features(contacts.feature.data() + begin, end - begin);
-    evaluate.set.walls[w].contacts(evaluate.p.position[i], evaluate.p.radius[i], features,
-                                   s.resolved);
+    particle_feature_contacts(evaluate.set.walls[w], evaluate.p, i, features, s.resolved);
     // Both lists ascend by feature: match each contact to its owner's candidate by a merge.
     s.owner.assign(s.resolved.size(), none);
     s.owns.assign(end - begin, 0);
@@ -351,14 +379,15 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
     for (std::size_t j = 0; j < s.resolved.size(); ++j) {
         s.touched.push_back((std::uint64_t{w} << 32) | s.resolved[j].feature);
         if (s.owner[j] != none) {
-            evaluate(i, w, s.resolved[j].point, contacts.history[s.owner[j]]);
+            evaluate(i, w, s.resolved[j].point, contacts.history[s.owner[j]],
+                     s.resolved[j].feature);
             continue;
         }
         // An owner that is not a candidate (only possible at the reach limit, to the mesh's
         // coincidence tolerance): a contact that opens within the step, its spring energy
         // handed to friction at once.
         contact::ContactHistory once{};
-        evaluate(i, w, s.resolved[j].point, once);
+        evaluate(i, w, s.resolved[j].point, once, s.resolved[j].feature);
         evaluate.tally.strain_tangential -= once.tangential_strain_energy;
         evaluate.tally.friction_step += once.tangential_strain_energy;
     }

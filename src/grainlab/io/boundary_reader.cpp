@@ -104,9 +104,76 @@ boundary::CylinderWall read_cylinder(TableReader t, contact::MaterialIndex mater
     return c;
 }
 
-boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& scenario_dir,
-                                  contact::MaterialIndex material) {
-    const std::string name = t.string("name");
+namespace {
+
+// polylines = [[[x, y], [x, y], ...], ...]: each polyline two or more points in the plane.
+std::vector<std::vector<Vec3>> read_polylines(TableReader& t) {
+    std::vector<std::vector<Vec3>> polylines;
+    const std::string path = t.path_of("polylines");
+    const toml::array& lines =
+        t.array_at(*t.node("polylines"), path, "an array of polylines [[x, y], [x, y], ...]");
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+        const std::string line_path = fmt::format("{}[{}]", path, l);
+        const toml::array& points =
+            t.array_at(*lines.get(l), line_path, "a polyline: an array of points [x, y]");
+        if (points.size() < 2)
+            t.fail_node(lines.get(l), line_path, "a polyline of two or more points [x, y]",
+                        describe_node(*lines.get(l)));
+        auto& polyline = polylines.emplace_back();
+        for (std::size_t k = 0; k < points.size(); ++k) {
+            const auto xy = t.quantities_at(*points.get(k), fmt::format("{}[{}]", line_path, k),
+                                            dimension::length, 2);
+            polyline.push_back({xy[0], xy[1], 0.0});
+        }
+    }
+    return polylines;
+}
+
+// discs = [[x, y, radius], ...]: fixed discs (sieve wires).
+std::vector<boundary::OutlineDisc> read_discs(TableReader& t) {
+    std::vector<boundary::OutlineDisc> discs;
+    const std::string path = t.path_of("discs");
+    const toml::array& list = t.array_at(*t.node("discs"), path, "an array of discs [x, y, radius]");
+    for (std::size_t d = 0; d < list.size(); ++d) {
+        const std::string disc_path = fmt::format("{}[{}]", path, d);
+        const auto v = t.quantities_at(*list.get(d), disc_path, dimension::length, 3);
+        if (!(v[2] > 0.0))
+            t.fail_node(list.get(d), disc_path, "a disc [x, y, radius] of radius above zero",
+                        fmt::format("radius {} m", v[2]));
+        discs.push_back({{v[0], v[1], 0.0}, v[2]});
+    }
+    return discs;
+}
+
+// The 2D shape of a mesh wall: polylines and discs (boundary/planar_outline.hpp).
+boundary::PlanarOutline read_outline(TableReader& t) {
+    if (t.has("stl") || t.has("box_face"))
+        t.fail(t.has("stl") ? "stl" : "box_face",
+               "in 2D a mesh wall of polylines = [[[x, y], ...]] and discs = [[x, y, r], ...] (an "
+               "STL file or a box face is a 3D shape)",
+               t.has("stl") ? "stl" : "box_face");
+    if (!t.has("polylines") && !t.has("discs"))
+        t.fail_missing("polylines", "in 2D, polylines = [[[x, y], [x, y], ...]] and/or discs = "
+                                    "[[x, y, radius], ...]");
+    std::vector<std::vector<Vec3>> polylines;
+    std::vector<boundary::OutlineDisc> discs;
+    if (t.has("polylines")) polylines = read_polylines(t);
+    if (t.has("discs")) discs = read_discs(t);
+    try {
+        return boundary::PlanarOutline(std::move(polylines), std::move(discs));
+    } catch (const InputError& e) {
+        t.fail(t.has("polylines") ? "polylines" : "discs",
+               "segments of non-zero length and discs of positive radius", e.what());
+    }
+}
+
+std::vector<boundary::Triangle> read_triangles(TableReader& t,
+                                               const std::filesystem::path& scenario_dir) {
+    for (const char* key : {"polylines", "discs"})
+        if (t.has(key))
+            t.fail(key, "in 3D a mesh of stl = \"file.stl\" or box_face = { ... } (polylines and "
+                        "discs are 2D shapes: [simulation] dimension = 2)",
+                   key);
     std::vector<boundary::Triangle> triangles;
     if (t.has("stl") == t.has("box_face"))
         t.fail("stl", "exactly one of stl = \"file.stl\" and box_face = { ... }",
@@ -134,11 +201,27 @@ boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& sc
             lo, hi, static_cast<int>(a),
             side == "low" ? boundary::TriangleMesh::Side::low : boundary::TriangleMesh::Side::high);
     }
+    return triangles;
+}
+
+}  // namespace
+
+boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& scenario_dir,
+                                  contact::MaterialIndex material, int space_dimension) {
+    const std::string name = t.string("name");
     const Vec3 velocity = t.optional_vector("velocity", dimension::speed).value_or(Vec3{});
     boundary::WallServo servo;
     if (auto s = t.optional_table("servo")) servo = read_servo(*s);
     Vec3 axis = t.optional_vector("servo_axis", dimension::none).value_or(Vec3{});
     if (norm(axis) > 0.0) axis *= 1.0 / norm(axis);
+    if (space_dimension == 2) {
+        for (const auto& [vector, key] : {std::pair{velocity, "velocity"}, {axis, "servo_axis"}})
+            if (vector.z != 0.0)
+                t.fail(key, "a vector in the x-y plane in 2D (its z component 0)",
+                       fmt::format("{} along z", vector.z));
+        return boundary::MeshWall(name, read_outline(t), material, velocity, servo, axis);
+    }
+    std::vector<boundary::Triangle> triangles = read_triangles(t, scenario_dir);
     // The mesh's own checks (finite, non-degenerate facets: a box face far longer than it is
     // wide has a zero area in double precision) say what is wrong; the key says where.
     try {

@@ -26,8 +26,9 @@ boundary::CylinderWall read_cylinder(TableReader t, contact::MaterialIndex mater
 
 // [[meshes]] name, stl = "face.stl" (relative to the scenario, scale = 1e-3 for mm) or
 // box_face = { min = [...], max = [...], axis = "z", side = "high" }, velocity, material
-// (index given by the caller), servo, servo_axis.
+// (index given by the caller), servo, servo_axis. In 2D (space_dimension 2) the shape is
+// polylines = [[[x, y], ...], ...] and/or discs = [[x, y, radius], ...] instead.
 boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& scenario_dir,
-                                  contact::MaterialIndex material);
+                                  contact::MaterialIndex material, int space_dimension);
 
 }  // namespace grainlab::io

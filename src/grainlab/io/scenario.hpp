@@ -15,6 +15,7 @@
 #include "grainlab/boundary/cell_loading.hpp"
 #include "grainlab/boundary/cylinder_wall.hpp"
 #include "grainlab/boundary/mesh_wall.hpp"
+#include "grainlab/prep/pluviation_apparatus.hpp"
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/boundary/plane_wall.hpp"
 #include "grainlab/contact/contact_model.hpp"
@@ -218,6 +219,9 @@ struct Stage {
     std::vector<std::pair<std::size_t, boundary::WallServo>> wall_servos;
     std::vector<std::pair<std::size_t, boundary::WallServo>> cylinder_servos;
     std::vector<std::pair<std::size_t, boundary::WallServo>> mesh_servos;
+    // Mesh walls taken away at the start of the stage (index into Scenario::meshes): the
+    // hopper's plug (paper 003).
+    std::vector<std::size_t> removed_meshes;
     // Loading of the periodic cell from this stage on, if given.
     std::optional<boundary::CellLoading> cell;
     // A consolidation stage: `steps` (or time) is then the most each equilibrium may take.
@@ -251,7 +255,8 @@ struct Scenario {
     std::optional<BoxSection> box;
     std::vector<boundary::PlaneWall> walls;
     std::vector<boundary::CylinderWall> cylinders;
-    std::vector<boundary::MeshWall> meshes;
+    std::vector<boundary::MeshWall> meshes;  // [pluviation]'s walls last
+    std::optional<prep::PluviationApparatus> pluviation;
     std::variant<CsvSample, GasSample, StateSample> sample;
     std::vector<Stage> stages;
     CheckpointInterval checkpoint;

@@ -1,7 +1,9 @@
 // read_scenario(): TOML -> Scenario. Each section has one reader function; each declares its
 // keys first (accept_only) so a misspelt key is reported as such, with a suggestion.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -14,6 +16,7 @@
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/grading_reader.hpp"
 #include "grainlab/io/input_file.hpp"
+#include "grainlab/io/pluviation_reader.hpp"
 #include "grainlab/io/growth_reader.hpp"
 #include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
@@ -221,7 +224,7 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
     return w;
 }
 
-GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
+GasSample read_gas(TableReader t, const std::optional<std::pair<Vec3, Vec3>>& default_region,
                    const std::vector<contact::Material>& materials) {
     t.accept_only({"count", "void_ratio", "radius", "radius_min", "radius_max", "grading",
                    "radius_factor", "region_min", "region_max", "speed", "material",
@@ -277,10 +280,11 @@ GasSample read_gas(TableReader t, const std::optional<BoxSection>& box,
     }
     const auto lo = t.optional_vector("region_min", dim::length);
     const auto hi = t.optional_vector("region_max", dim::length);
-    if (!box && !lo) t.fail_missing("region_min", "a point [x, y, z] (there is no [box])");
-    if (!box && !hi) t.fail_missing("region_max", "a point [x, y, z] (there is no [box])");
-    g.region_min = lo ? *lo : box->min;
-    g.region_max = hi ? *hi : box->max;
+    const char* no_default = "a point [x, y, z] (there is no [box] or [pluviation])";
+    if (!default_region && !lo) t.fail_missing("region_min", no_default);
+    if (!default_region && !hi) t.fail_missing("region_max", no_default);
+    g.region_min = lo ? *lo : default_region->first;
+    g.region_max = hi ? *hi : default_region->second;
     for (int a = 0; a < 3; ++a)
         if (!(g.region_max[a] > g.region_min[a]))
             t.fail("region_max",
@@ -307,7 +311,8 @@ std::filesystem::path sample_file(TableReader& t, std::string_view key,
 }
 
 std::variant<CsvSample, GasSample, StateSample> read_sample(
-    TableReader t, const std::filesystem::path& file, const std::optional<BoxSection>& box,
+    TableReader t, const std::filesystem::path& file,
+    const std::optional<std::pair<Vec3, Vec3>>& default_region,
     const std::vector<contact::Material>& materials) {
     t.accept_only({"csv", "allow_overlap", "material", "gas", "state"});
     const int kinds = int(t.has("csv")) + int(t.has("gas")) + int(t.has("state"));
@@ -323,7 +328,7 @@ std::variant<CsvSample, GasSample, StateSample> read_sample(
                 t.fail(key, "no such key with [sample.gas] or sample.state (it applies to csv "
                             "samples)",
                        describe_node(*t.node(key)));
-    if (t.has("gas")) return read_gas(t.table("gas"), box, materials);
+    if (t.has("gas")) return read_gas(t.table("gas"), default_region, materials);
     if (t.has("state")) {
         StateSample s;
         s.path = sample_file(t, "state", file, s.path_as_written);
@@ -337,13 +342,45 @@ std::variant<CsvSample, GasSample, StateSample> read_sample(
 }
 
 
+// remove_walls = ["plug"]: mesh walls, by name, each once.
+std::vector<std::size_t> read_removed_walls(TableReader& t, const Scenario& scenario) {
+    std::vector<std::string> mesh_names;
+    for (const auto& m : scenario.meshes) mesh_names.push_back(m.name);
+    const std::string path = t.path_of("remove_walls");
+    const toml::array& list =
+        t.array_at(*t.node("remove_walls"), path, "an array of mesh wall names");
+    std::vector<std::size_t> removed;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        const std::string key_path = fmt::format("{}[{}]", path, k);
+        const auto* name = list.get(k)->as_string();
+        if (!name) t.fail_node(list.get(k), key_path, "a mesh wall's name", describe_node(*list.get(k)));
+        const auto found = std::find(mesh_names.begin(), mesh_names.end(), name->get());
+        if (found == mesh_names.end()) {
+            const auto close = closest_match(name->get(), mesh_names);
+            t.fail_node(list.get(k), key_path,
+                        mesh_names.empty() ? std::string("a [[meshes]] wall's name (there is none)")
+                                           : fmt::format("one of the [[meshes]] walls [{}]{}",
+                                                         fmt::join(mesh_names, ", "),
+                                                         close ? fmt::format(" (did you mean "
+                                                                             "\"{}\"?)", *close)
+                                                               : ""),
+                        fmt::format("\"{}\"", name->get()));
+        }
+        const auto index = static_cast<std::size_t>(found - mesh_names.begin());
+        if (std::find(removed.begin(), removed.end(), index) != removed.end())
+            t.fail_node(list.get(k), key_path, "each wall once", fmt::format("\"{}\" again", name->get()));
+        removed.push_back(index);
+    }
+    return removed;
+}
+
 Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
                  const Scenario& scenario) {
     const auto& walls = scenario.walls;
     t.accept_only(
         {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate", "protocol", "loading", "stop", "grow", "remove", "work_equations",
-         "damping", "gravity"});
+         "consolidate", "protocol", "loading", "stop", "grow", "remove", "remove_walls",
+         "work_equations", "damping", "gravity"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -384,6 +421,7 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                 s.mesh_servos.emplace_back(k, read_servo(*servo));
         servos->finish();
     }
+    if (t.has("remove_walls")) s.removed_meshes = read_removed_walls(t, scenario);
     if (auto cell = t.optional_table("cell")) {
         s.cell = read_cell_loading(*cell);
         // A tilt joins two periodic axes (boundary/periodic_box.hpp).
@@ -493,8 +531,8 @@ Scenario read_scenario(const std::filesystem::path& file,
     apply_overrides(document, overrides, file.string());
     TableReader root(document, file.string(), "");
     root.accept_only(
-        {"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes", "sample",
-         "stages", "output"});
+        {"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes", "pluviation",
+         "sample", "stages", "output"});
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
@@ -526,15 +564,42 @@ Scenario read_scenario(const std::filesystem::path& file,
     }
 
     for (auto& t : root.array_of_tables("meshes")) {
-        t.accept_only({"name", "stl", "scale", "box_face", "velocity", "material", "servo",
-                       "servo_axis"});
+        t.accept_only({"name", "stl", "scale", "box_face", "polylines", "discs", "velocity",
+                       "material", "servo", "servo_axis"});
         const auto material = t.has("material") ? material_index(t, "material", s.materials)
                                                 : default_wall_material(s.materials);
-        s.meshes.push_back(read_mesh_wall(t, file.parent_path(), material));
+        s.meshes.push_back(
+            read_mesh_wall(t, file.parent_path(), material, s.simulation.dimension));
         check_wall_name(t, s.meshes.back().name, wall_names);
     }
 
-    s.sample = read_sample(root.table("sample"), file, s.box, s.materials);
+    if (auto t = root.optional_table("pluviation")) {
+        if (s.simulation.dimension != 2)
+            root.fail("pluviation", "[simulation] dimension = 2 (paper 003's apparatus is of the "
+                                    "plane)",
+                      fmt::format("dimension = {}", s.simulation.dimension));
+        const auto material = t->has("material") ? material_index(*t, "material", s.materials)
+                                                 : default_wall_material(s.materials);
+        s.pluviation = read_pluviation(*t, material);
+        for (auto& wall : prep::pluviation_walls(*s.pluviation)) {
+            if (wall_names.count(wall.name))
+                root.fail("pluviation",
+                          fmt::format("no other wall named \"{}\" (the apparatus's walls are "
+                                      "mold, hopper, plug and sieves)",
+                                      wall.name),
+                          fmt::format("a wall \"{}\"", wall.name));
+            wall_names.insert(wall.name);
+            s.meshes.push_back(std::move(wall));
+        }
+    }
+
+    // A gas's region defaults to the periodic box, or to the pluviation hopper's inside.
+    std::optional<std::pair<Vec3, Vec3>> default_region;
+    if (s.box)
+        default_region = std::pair{s.box->min, s.box->max};
+    else if (s.pluviation)
+        default_region = s.pluviation->fill_region();
+    s.sample = read_sample(root.table("sample"), file, default_region, s.materials);
     // 2D: a gas of radii in [radius_min, radius_max] in the plane; gradings and void ratios
     // are counted by volume and random close packing in 3D, not yet for discs.
     if (const auto* gas = std::get_if<GasSample>(&s.sample); gas && s.simulation.dimension == 2) {

@@ -81,6 +81,27 @@ void TableReader::fail_node(const toml::node* n, const std::string& key_path,
         fmt::format("{}: {}: expected {}, found {}", location(n), key_path, expected, found));
 }
 
+std::vector<double> TableReader::quantities_at(const toml::node& n, const std::string& key_path,
+                                               Dimension d, std::size_t count) const {
+    const toml::array& a = array_at(
+        n, key_path, fmt::format("an array of {} values, each {}", count, expected_quantity(d, {})));
+    if (a.size() != count)
+        fail_node(&n, key_path,
+                  fmt::format("an array of {} values, each {}", count, expected_quantity(d, {})),
+                  describe_node(n));
+    std::vector<double> values;
+    for (std::size_t k = 0; k < count; ++k)
+        values.push_back(to_quantity(*a.get(k), fmt::format("{}[{}]", key_path, k), d, {}));
+    return values;
+}
+
+const toml::array& TableReader::array_at(const toml::node& n, const std::string& key_path,
+                                         std::string_view expected) const {
+    const auto* a = n.as_array();
+    if (!a) fail_node(&n, key_path, expected, describe_node(n));
+    return *a;
+}
+
 void TableReader::fail(std::string_view key, std::string_view expected,
                        std::string_view found) const {
     fail_node(table_.get(key), path_of(key), expected, found);

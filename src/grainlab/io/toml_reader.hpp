@@ -79,10 +79,16 @@ class TableReader {
     // Converts a number node (or a string with a unit) to SI; `key_path` names it in messages.
     double to_quantity(const toml::node& n, const std::string& key_path, Dimension d,
                        Bounds b) const;
-
-  private:
+    // The `count` quantities of an array node (a point [x, y], a disc [x, y, r]).
+    std::vector<double> quantities_at(const toml::node& n, const std::string& key_path,
+                                      Dimension d, std::size_t count) const;
+    // The elements of an array node (a list of points), failing on any other node.
+    const toml::array& array_at(const toml::node& n, const std::string& key_path,
+                                std::string_view expected) const;
     [[noreturn]] void fail_node(const toml::node* n, const std::string& key_path,
                                 std::string_view expected, std::string_view found) const;
+
+  private:
 
     const toml::table& table_;
     std::string file_;

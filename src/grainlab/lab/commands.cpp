@@ -1,3 +1,4 @@
+#include "grainlab/lab/deposit_results.hpp"
 #include "grainlab/lab/commands.hpp"
 
 #include <fmt/format.h>
@@ -271,6 +272,8 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             if (micromechanics)
                 merge_results(result.results, micromechanics->finish(sim, series.written(),
                                                                      result.results, measured));
+            if (scenario.pluviation)
+                merge_results(result.results, deposit_results(sim.particles(), *scenario.pluviation));
             const ResultValidity validity = result_validity(stage, result.results, series.written());
             add_validity(result.results, validity);
             for (const std::string& line : validity.warnings(stage.name))

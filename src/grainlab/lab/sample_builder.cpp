@@ -116,6 +116,24 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
                         "plane, its reach towards it {:.6g} m){}",
                         csv, r.line, w.name, w.distance(r.position), reach, hint));
             }
+        std::vector<std::uint32_t> near;
+        std::vector<boundary::OutlineContact> touching;
+        for (std::size_t k = 0; k < records.size(); ++k)
+            for (const auto& m : s.meshes) {
+                const boundary::PlanarOutline* outline = m.outline();
+                if (!outline) continue;
+                const io::ParticleRecord& r = records[k];
+                outline->candidate_features(r.position, r.radius, near);
+                if (ellipses)
+                    outline->resolve_ellipse(body(k), near, touching);
+                else
+                    outline->resolve_disc(r.position, r.radius, near, touching);
+                for (const auto& c : touching)
+                    if (c.overlap > 1e-6 * r.radius)
+                        throw InputError(fmt::format(
+                            "{}:{}: the particle overlaps mesh wall '{}' by {:.6g} m{}", csv,
+                            r.line, m.name, c.overlap, hint));
+            }
     }
     ParticleStore p;
     for (const auto& r : records) {

@@ -64,6 +64,10 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     for (const auto& [wall, servo] : stage.wall_servos) sim.walls()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
+    for (const std::size_t wall : stage.removed_meshes) {
+        sim.remove_mesh_wall(wall);
+        fmt::print(progress, "stage '{}': removed wall '{}'\n", stage.name, sim.meshes()[wall].name);
+    }
     sim.validate_walls();  // a servo switched on here must have an area to load
     set_automatic_servo_speeds(sim, default_consolidation_inertia_number);
     sim.set_damping(stage.damping);
