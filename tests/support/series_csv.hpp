@@ -1,6 +1,7 @@
 #pragma once
 // Reading a stage's time series (<stage>.csv, docs/output.md) or a particle file back in the
 // tests: a table of named numeric columns, one row per observed step or particle.
+#include <algorithm>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,11 @@ class SeriesCsv {
     }
     double front(const std::string& column) const { return at(0, column); }
     double back(const std::string& column) const { return at(rows_.size() - 1, column); }
+
+    double max(const std::string& column) const {
+        const auto values = this->column(column);
+        return *std::max_element(values.begin(), values.end());
+    }
 
     // The whole column, and the column less its first row's value (a change over the stage).
     std::vector<double> column(const std::string& name) const {

@@ -53,6 +53,8 @@ class MeshWall {
     Vec3 servo_axis;
     bool removed = false;  // taken away (Simulation::remove_mesh_wall): touches nothing
 
+    // The 3D triangle mesh (std::bad_variant_access for an outline).
+    const TriangleMesh& mesh() const { return std::get<TriangleMesh>(shape_); }
     // The 2D outline, or null for a triangle mesh.
     const PlanarOutline* outline() const { return std::get_if<PlanarOutline>(&shape_); }
     std::size_t feature_count() const;

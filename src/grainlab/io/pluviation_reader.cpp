@@ -24,7 +24,6 @@ prep::DiffuserSieves read_sieves(TableReader t, const prep::PluviationApparatus&
         t.fail_missing("heights", "the layers' heights, e.g. [\"160 mm\", \"180 mm\"]");
     const std::string path = t.path_of("heights");
     const toml::array& heights = t.array_at(*t.node("heights"), path, "an array of heights");
-    if (heights.empty()) t.fail("heights", "one height or more", "an empty array");
     for (std::size_t k = 0; k < heights.size(); ++k) {
         const std::string key_path = fmt::format("{}[{}]", path, k);
         const double y = t.to_quantity(*heights.get(k), key_path, dim::length, Bounds::positive());
@@ -67,7 +66,9 @@ prep::PluviationApparatus read_pluviation(TableReader t, contact::MaterialIndex 
                fmt::format("{} m", a.drop_height));
     if (auto n = t.optional_integer("density_heights", 1))
         a.density_heights = static_cast<std::size_t>(*n);
+    // heights = [] is the apparatus without its sieves (a campaign's level).
     if (auto s = t.optional_table("sieves")) a.sieves = read_sieves(*s, a);
+    if (a.sieves && a.sieves->heights.empty()) a.sieves.reset();
     return a;
 }
 

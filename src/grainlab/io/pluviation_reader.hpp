@@ -10,7 +10,7 @@ namespace grainlab::io {
 // [pluviation] hopper_width, opening, funnel_angle_deg = 45, hopper_height = "200 mm",
 // drop_height, mold_width, mold_height, density_heights = 200, material (index given by the
 // caller), and an optional [pluviation.sieves] wire_diameter, spacing, heights = [...], width
-// (default the mold's).
+// (default the mold's); heights = [] leaves the sieves out.
 prep::PluviationApparatus read_pluviation(TableReader t, contact::MaterialIndex material);
 
 }  // namespace grainlab::io
