@@ -186,6 +186,19 @@ TEST_F(ExamplesRun, Paper003Biaxial) {
                        {}});
 }
 
+// Paper 003: 100 of the 800 ellipses fill the hopper against its plug and rain through the
+// sieves once it is removed.
+TEST_F(ExamplesRun, Paper003Pluviation) {
+    run_to_completion({"paper003_pluviation.toml",
+                       {"sample.gas.count=100", "stages[0].time=\"0.3 s\"",
+                        "stages[1].time=\"0.8 s\""},
+                       {}});
+    const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+    const json& results = summary.at("stages").at(1).at("results");
+    EXPECT_GT(results.at("deposit_particles").get<int>(), 50);
+    EXPECT_GT(results.at("deposit_solids_fraction").get<double>(), 0.6);
+}
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
