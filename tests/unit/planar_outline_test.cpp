@@ -83,6 +83,15 @@ TEST(PlanarOutline, OneContactPerMinimumAtTheVerticesOfAPolyline) {
     ASSERT_EQ(c.size(), 1u);
     EXPECT_EQ(c[0].kind, OutlineContact::Kind::end);
     EXPECT_NEAR(c[0].overlap, 0.002, 1e-15);
+    // Two polylines meeting end to end share their vertex as one polyline's segments do.
+    const PlanarOutline halves({Polyline{{-1, 1, 0}, {0, 0, 0}}, Polyline{{1, 1, 0}, {0, 0, 0}}},
+                               {});
+    c = disc_contacts(halves, {0, -0.008, 0}, 0.01);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_NEAR(c[0].overlap, 0.002, 1e-15);
+    c = disc_contacts(halves, {0.006, -0.002, 0}, 0.01);
+    ASSERT_EQ(c.size(), 1u);
+    EXPECT_EQ(c[0].kind, OutlineContact::Kind::face);
     // A closed square joins its last segment to its first.
     const PlanarOutline square({Polyline{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 0}}},
                                {});
@@ -164,6 +173,11 @@ TEST(PlanarOutline, BadOutlinesAreRefusedNamingWhatIsWrong) {
     EXPECT_NE(message({Polyline{{0, NAN, 0}, {1, 0, 0}}}, {}).find("not finite"),
               std::string::npos);
     EXPECT_NE(message({}, {}).find("at least one"), std::string::npos);
+    EXPECT_NE(message({Polyline{{0, 0, 0}, {1, 0, 0}}, Polyline{{0, 0, 0}, {0, 1, 0}},
+                       Polyline{{0, 0, 0}, {-1, -1, 0}}},
+                      {})
+                  .find("three or more segments end at (0, 0) m"),
+              std::string::npos);
 }
 
 }  // namespace

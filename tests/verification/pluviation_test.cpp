@@ -9,6 +9,7 @@
 // and a state saved after the plug went keeps it away; bad input exits with 2 naming the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -193,9 +194,14 @@ TEST_F(Pluviation, TheGrainsRainThroughTheSievesIntoTheMoldOnceThePlugIsRemoved)
     EXPECT_GT(fill.back("wall_hopper_contacts"), 3.0);
     EXPECT_EQ(rain.back("wall_plug_contacts"), 0.0);
     EXPECT_GT(rain.max("wall_sieves_contacts"), 0.0);
-    // The plug took its contacts' strain energy away with it: booked once, at the start.
+    // The plug took its contacts' strain energy away with it: booked once, at the start, the
+    // balance unchanged by it to round-off.
     const double removed = rain.at(0, "E_removed") - fill.back("E_removed");
     EXPECT_GT(removed, 0.0);
+    EXPECT_NEAR(rain.at(0, "E_strain_n") + rain.at(0, "E_strain_t") + removed,
+                fill.back("E_strain_n") + fill.back("E_strain_t"), 1e-10 * fill.back("E_strain_n"));
+    EXPECT_NEAR(rain.at(0, "energy_error"), fill.back("energy_error"),
+                1e-9 * fill.back("W_gravity"));
     EXPECT_EQ(rain.back("E_removed"), rain.at(0, "E_removed"));
     EXPECT_LT(removed, fill.back("E_strain_n"));
     // The deposit: the hopper emptied; the grains the wires threw past the mold fell on (the
@@ -220,12 +226,27 @@ TEST_F(Pluviation, TheGrainsRainThroughTheSievesIntoTheMoldOnceThePlugIsRemoved)
         << slurp(dir_ / "msp2.log");
     for (const char* f : {"fill.csv", "rain.csv", "sample-rain.csv"})
         EXPECT_EQ(slurp(dir_ / "msp" / f), slurp(dir_ / "msp2" / f)) << f;
+    // A state saved just after the plug went, the grains still over the opening, goes on
+    // without it: they fall through.
+    std::string opened = apparatus;
+    opened.replace(opened.find("time = \"1 s\""), 12, "steps = 50");
+    run_scenario("opened", opened);
     std::string resumed = apparatus.substr(0, apparatus.find("[sample.gas]")) +
-                          "[sample]\nstate = \"msp/sample-rain.state\"\n[[stages]]\nname = "
-                          "\"more\"\nsteps = 2000\noutput_interval = 1000\n";
+                          "[sample]\nstate = \"opened/sample-rain.state\"\n[[stages]]\nname = "
+                          "\"more\"\nsteps = 3000\noutput_interval = 100\n";
     run_scenario("more", resumed);
     const SeriesCsv more(dir_ / "more" / "more.csv");
+    EXPECT_GT(more.front("wall_hopper_contacts"), 3.0);  // still in the hopper
     EXPECT_EQ(more.max("wall_plug_contacts"), 0.0);
+    const SeriesCsv at_start(dir_ / "opened" / "sample-rain.csv"),
+        later(dir_ / "more" / "sample-more.csv");
+    double lowest_before = 1.0, lowest_after = 1.0;
+    for (std::size_t k = 0; k < at_start.rows(); ++k)
+        lowest_before = std::min(lowest_before, at_start.at(k, "y"));
+    for (std::size_t k = 0; k < later.rows(); ++k)
+        lowest_after = std::min(lowest_after, later.at(k, "y"));
+    EXPECT_GT(lowest_before, 0.19);                 // none below the opening yet
+    EXPECT_LT(lowest_after, lowest_before - 0.01);  // they fell through it
 }
 
 TEST_F(Pluviation, BadPlanarWallInputExitsWithTwoNamingTheKey) {
@@ -260,12 +281,20 @@ TEST_F(Pluviation, BadPlanarWallInputExitsWithTwoNamingTheKey) {
         {three_d + mold.substr(mold.find("[pluviation]")) + rest,
          "pluviation: expected [simulation] dimension = 2"},
         {replaced("remove_walls = [\"plug\"]", "remove_walls = [\"plgu\"]"),
-         "stages[1].remove_walls[0]: expected one of the [[meshes]] walls [mold, hopper, plug, "
-         "sieves] (did you mean \"plug\"?), found \"plgu\""},
+         "stages[1].remove_walls[0]: expected one of the mesh walls (of [[meshes]] or "
+         "[pluviation]; plane and cylinder walls stay) [mold, hopper, plug, sieves] (did you "
+         "mean \"plug\"?), found \"plgu\""},
         {replaced("opening = \"20 mm\"", "opening = \"60 mm\""),
          "pluviation.opening: expected an opening narrower than the hopper"},
         {replaced("heights = [\"100 mm\", \"110 mm\"]", "heights = [\"50 mm\"]"),
          "pluviation.sieves.heights[0]: expected a height between the mold's walls"},
+        {replaced("heights = [\"100 mm\", \"110 mm\"]",
+                  "heights = [\"100 mm\", \"110 mm\", \"100.5 mm\"]"),
+         "pluviation.sieves.heights[2]: expected a layer whose wires clear the other layers'"},
+        {apparatus + "[[stages]]\nname = \"again\"\nsteps = 10\nwall_servo = { plug = { stress "
+                     "= \"1 Pa\" } }\n",
+         "stages[2].wall_servo: expected no setting for wall 'plug', which this or an earlier "
+         "stage removes"},
         {planar + segment_wall(-0.1, 0.0, 0.1, 0.0) + rest,  // body.csv overlaps the segment
          "the particle overlaps mesh wall 'slope'"},
     };

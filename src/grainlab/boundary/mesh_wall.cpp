@@ -4,59 +4,37 @@
 
 namespace grainlab::boundary {
 
-MeshWall::MeshWall(std::string wall_name, TriangleMesh mesh, contact::MaterialIndex wall_material,
+MeshWall::MeshWall(std::string wall_name, Shape shape, contact::MaterialIndex wall_material,
                    Vec3 wall_velocity, WallServo wall_servo, Vec3 compression_axis)
     : name(std::move(wall_name)),
       velocity(wall_velocity),
       material(wall_material),
       servo(wall_servo),
       servo_axis(compression_axis),
-      shape_(std::move(mesh)) {
-    find_aligned_face();
-}
-
-MeshWall::MeshWall(std::string wall_name, PlanarOutline outline,
-                   contact::MaterialIndex wall_material, Vec3 wall_velocity, WallServo wall_servo,
-                   Vec3 compression_axis)
-    : name(std::move(wall_name)),
-      velocity(wall_velocity),
-      material(wall_material),
-      servo(wall_servo),
-      servo_axis(compression_axis),
-      shape_(std::move(outline)) {
-    find_aligned_face();
-}
-
-// Flat and axis-aligned: no thickness along the axis (to the mesh's coincidence tolerance, or
-// 1e-12 of an outline's extent) and every facet or segment facing the same way along it.
-void MeshWall::find_aligned_face() {
+      shape_(std::move(shape)) {
+    // Flat and axis-aligned: no thickness along the axis (to the mesh's coincidence tolerance,
+    // or 1e-12 of an outline's extent) and every facet or segment facing the same way along it.
+    const auto find_axis = [&](const Vec3& extent, double tolerance, int axes, std::size_t count,
+                               const auto& normal) {
+        for (int a = 0; a < axes && !flat_axis_; ++a) {
+            if (extent[a] > tolerance) continue;
+            const int sign = normal(0)[a] > 0.0 ? 1 : -1;
+            bool same = true;
+            for (std::size_t k = 0; k < count && same; ++k) same = normal(k)[a] * sign > 0.0;
+            if (same) {
+                flat_axis_ = a;
+                flat_sign_ = sign;
+            }
+        }
+    };
     if (const TriangleMesh* mesh = std::get_if<TriangleMesh>(&shape_)) {
-        const Vec3 extent = mesh->bounds_hi() - mesh->bounds_lo();
-        for (int a = 0; a < 3 && !flat_axis_; ++a) {
-            if (extent[a] > mesh->coincidence_tolerance()) continue;
-            const int sign = mesh->facet_normal(0)[a] > 0.0 ? 1 : -1;
-            bool same = true;
-            for (std::size_t k = 0; k < mesh->size() && same; ++k)
-                same = mesh->facet_normal(k)[a] * sign > 0.0;
-            if (same) {
-                flat_axis_ = a;
-                flat_sign_ = sign;
-            }
-        }
-    } else {
-        const PlanarOutline& o = std::get<PlanarOutline>(shape_);
+        find_axis(mesh->bounds_hi() - mesh->bounds_lo(), mesh->coincidence_tolerance(), 3,
+                  mesh->size(), [&](std::size_t k) { return mesh->facet_normal(k); });
+    } else if (const PlanarOutline& o = std::get<PlanarOutline>(shape_);
+               o.segment_count() == o.size()) {
         const Vec3 extent = o.bounds_hi() - o.bounds_lo();
-        for (int a = 0; a < 2 && !flat_axis_ && o.segment_count() == o.size(); ++a) {
-            if (extent[a] > 1e-12 * norm(extent)) continue;
-            const int sign = o.face_normal(0)[a] > 0.0 ? 1 : -1;
-            bool same = true;
-            for (std::size_t k = 0; k < o.size() && same; ++k)
-                same = o.face_normal(k)[a] * sign > 0.0;
-            if (same) {
-                flat_axis_ = a;
-                flat_sign_ = sign;
-            }
-        }
+        find_axis(extent, 1e-12 * norm(extent), 2, o.size(),
+                  [&](std::size_t k) { return o.face_normal(k); });
     }
     if (servo_axis == Vec3{} && flat_axis_) servo_axis[*flat_axis_] = flat_sign_;
 }
@@ -88,7 +66,7 @@ void MeshWall::translate(const Vec3& displacement) {
 }
 
 std::optional<AlignedFace> MeshWall::aligned_face() const {
-    if (!flat_axis_) return std::nullopt;
+    if (!flat_axis_ || removed) return std::nullopt;  // a removed wall bounds nothing
     const int a = *flat_axis_;
     const auto [lo, hi] = std::visit(
         [](const auto& shape) {

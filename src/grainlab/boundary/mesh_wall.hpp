@@ -41,10 +41,10 @@ class MeshWall {
   public:
     // servo_axis: unit direction in which the servo pushes the wall (towards the sample);
     // left zero it is the facets' normal of an aligned face and must be given otherwise.
-    MeshWall(std::string name, TriangleMesh mesh, contact::MaterialIndex material,
-             Vec3 velocity = {}, WallServo servo = {}, Vec3 servo_axis = {});
-    MeshWall(std::string name, PlanarOutline outline, contact::MaterialIndex material,
-             Vec3 velocity = {}, WallServo servo = {}, Vec3 servo_axis = {});
+    // A triangle mesh (3D) or an outline of the plane (2D).
+    using Shape = std::variant<TriangleMesh, PlanarOutline>;
+    MeshWall(std::string name, Shape shape, contact::MaterialIndex material, Vec3 velocity = {},
+             WallServo servo = {}, Vec3 servo_axis = {});
 
     std::string name;
     Vec3 velocity;  // prescribed translation velocity (m/s)
@@ -84,10 +84,9 @@ class MeshWall {
 
   private:
     void translate(const Vec3& displacement);
-    void find_aligned_face();
     WallContactPoint outline_point(const OutlineContact& c, const Vec3& centre, bool ellipse) const;
 
-    std::variant<TriangleMesh, PlanarOutline> shape_;
+    Shape shape_;
     std::optional<int> flat_axis_;  // axis of an aligned face (its sign in flat_sign_)
     int flat_sign_ = 1;
     // Scratch for resolve_contacts(), kept to avoid an allocation per sphere (the force

@@ -28,17 +28,6 @@ std::pair<Vec3, double> closest_on_segment(const contact::Segment& s, const Vec3
     return {s.p + u * t, t};
 }
 
-// The end contact's end, from a contact of normal n (from the particle towards the segment):
-// the segment's deepest point is its support in -n, the end nearer along n; -1 at a face
-// contact (n along the face normal).
-int touched_end(const contact::Segment& s, const Vec3& n) {
-    const Vec3 u = s.q - s.p;
-    const double along = dot(n, u) / norm(u);
-    constexpr double parallel = 1e-9;
-    if (std::abs(along) < parallel) return -1;
-    return along > 0.0 ? 0 : 1;  // n . (q - p) > 0: p is the nearer end along n
-}
-
 }  // namespace
 
 PlanarOutline::PlanarOutline(std::vector<std::vector<Vec3>> polylines,
@@ -79,7 +68,6 @@ PlanarOutline::PlanarOutline(std::vector<std::vector<Vec3>> polylines,
     const double extent = norm(bounds_hi_ - bounds_lo_);
     for (std::size_t l = 0; l < polylines.size(); ++l) {
         const std::vector<Vec3>& points = polylines[l];
-        const std::size_t first = segments_.size();
         for (std::size_t k = 0; k + 1 < points.size(); ++k) {
             const contact::Segment s{in_plane(points[k]), in_plane(points[k + 1])};
             const double length = norm(s.q - s.p);
@@ -90,20 +78,31 @@ PlanarOutline::PlanarOutline(std::vector<std::vector<Vec3>> polylines,
             segments_.push_back(s);
             normal_.push_back(Vec3{-(s.q.y - s.p.y), s.q.x - s.p.x, 0.0} * (1.0 / length));
             length_.push_back(length);
-            previous_.push_back(k == 0 ? none : static_cast<std::int64_t>(segments_.size()) - 2);
-            next_.push_back(none);
-            if (k > 0)
-                next_[segments_.size() - 2] = static_cast<std::int64_t>(segments_.size()) - 1;
-        }
-        // A closed polyline (its last point on its first) joins its ends.
-        const std::size_t last = segments_.size() - 1;
-        if (last > first && norm(segments_[last].q - segments_[first].p) <= 1e-12 * extent) {
-            next_[last] = static_cast<std::int64_t>(first);
-            previous_[first] = static_cast<std::int64_t>(last);
         }
     }
+    link_shared_ends(1e-12 * extent);
     for (const OutlineDisc& d : discs_) length_.push_back(2.0 * std::numbers::pi * d.radius);
     for (const double l : length_) total_length_ += l;
+}
+
+void PlanarOutline::link_shared_ends(double tolerance) {
+    links_.assign(segments_.size(), {});
+    const auto end_point = [&](std::size_t k, int e) {
+        return e == 0 ? segments_[k].p : segments_[k].q;
+    };
+    for (std::size_t k = 0; k < segments_.size(); ++k)
+        for (int e = 0; e < 2; ++e)
+            for (std::size_t j = k + 1; j < segments_.size(); ++j)
+                for (int f = 0; f < 2; ++f) {
+                    if (norm(end_point(k, e) - end_point(j, f)) > tolerance) continue;
+                    if (links_[k][e].segment >= 0 || links_[j][f].segment >= 0)
+                        throw InputError(fmt::format(
+                            "three or more segments end at ({}, {}) m: at most two segments may "
+                            "share an end point",
+                            end_point(k, e).x, end_point(k, e).y));
+                    links_[k][e] = {static_cast<std::int64_t>(j), f};
+                    links_[j][f] = {static_cast<std::int64_t>(k), e};
+                }
 }
 
 void PlanarOutline::candidate_features(const Vec3& center, double reach,
@@ -153,7 +152,8 @@ void PlanarOutline::resolve_disc(const Vec3& center, double radius,
 }
 
 std::optional<OutlineContact> PlanarOutline::ellipse_feature_contact(
-    const contact::Ellipse& ellipse, std::uint32_t f) const {
+    const contact::Ellipse& ellipse, std::uint32_t f,
+    std::optional<double> normal_angle_guess) const {
     OutlineContact contact;
     contact.feature = f;
     std::optional<contact::PlanarContact> found;
@@ -161,11 +161,12 @@ std::optional<OutlineContact> PlanarOutline::ellipse_feature_contact(
         const contact::Segment s = segment(f);
         found = contact::ellipse_segment_contact(ellipse, s);
         if (!found) return std::nullopt;
-        contact.end = touched_end(s, found->normal);
+        contact.end = found->segment_end;
         contact.kind = contact.end < 0 ? OutlineContact::Kind::face : OutlineContact::Kind::end;
     } else {
         const OutlineDisc d = disc(f);
-        found = contact::ellipse_contact(ellipse, {d.center, d.radius, d.radius, 0.0});
+        found = contact::ellipse_contact(ellipse, {d.center, d.radius, d.radius, 0.0},
+                                         normal_angle_guess);
         if (!found) return std::nullopt;
         contact.kind = OutlineContact::Kind::disc;
     }
@@ -190,24 +191,22 @@ void PlanarOutline::drop_shared_vertex_duplicates(std::vector<OutlineContact>& o
             if (static_cast<std::int64_t>(c.feature) == feature) return &c;
         return nullptr;
     };
-    std::vector<char> drop(out.size(), 0);
+    drop_.assign(out.size(), 0);
     for (std::size_t n = 0; n < out.size(); ++n) {
         const OutlineContact& c = out[n];
         if (c.kind != OutlineContact::Kind::end) continue;
-        const std::int64_t neighbour = c.end == 0 ? previous_[c.feature] : next_[c.feature];
-        if (neighbour == none) continue;
-        const OutlineContact* other = contact_of(neighbour);
+        const Link& link = links_[c.feature][c.end];
+        const OutlineContact* other = link.segment < 0 ? nullptr : contact_of(link.segment);
         if (!other) continue;
-        // The neighbour's end at the shared vertex: its end if it precedes this segment.
-        const int shared_end = c.end == 0 ? 1 : 0;
-        if (other->kind == OutlineContact::Kind::face)
-            drop[n] = 1;
-        else if (other->end == shared_end && other->feature < c.feature)
-            drop[n] = 1;
+        // The other segment touches by its face (the vertex is no minimum), or at the same
+        // vertex (one contact, kept by the lower segment).
+        if (other->kind == OutlineContact::Kind::face ||
+            (other->end == link.end && other->feature < c.feature))
+            drop_[n] = 1;
     }
     std::size_t kept = 0;
     for (std::size_t n = 0; n < out.size(); ++n)
-        if (!drop[n]) out[kept++] = out[n];
+        if (!drop_[n]) out[kept++] = out[n];
     out.resize(kept);
 }
 

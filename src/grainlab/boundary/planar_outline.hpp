@@ -5,10 +5,14 @@
 // shape made of features: which features are near a particle, and which contacts a disc or an
 // ellipse has with them, each physical contact reported once.
 //
-// Features: the segments of the polylines in order, then the discs. A polyline's consecutive
-// segments share their end point (a vertex). Contacts are two-sided: a particle touches a
-// segment from either side. The left of a segment's direction of travel is its face normal
-// (for a flat outline normal to an axis, the side the sample is on: aligned_face()).
+// Features: the segments of the polylines in order, then the discs. Segments share an end
+// point (a vertex) where it coincides, to 1e-12 of the outline's extent, with the end of
+// another segment: consecutive ones of a polyline, the first and last of a closed one, and
+// polylines that meet end to end (at most two ends at a vertex: a third is refused). Contacts
+// are two-sided: a particle touches a segment from either side. The left of a segment's
+// direction of travel is its face normal (for a flat outline normal to an axis, the side the
+// sample is on: aligned_face()). The outline lies in the plane: its motion along z is
+// ignored.
 //
 // One contact per local minimum of the distance to the outline:
 //  - a disc touches a segment at its closest point (exact), an ellipse by the penetration
@@ -20,6 +24,7 @@
 //  - a particle in a concave corner keeps one face contact per side.
 // A fixed disc is touched as a disc of infinite mass (its overlap exact for a disc, by the
 // pair's penetration depth for an ellipse).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -43,9 +48,9 @@ struct OutlineContact {
     double overlap = 0.0;  // m, > 0
     // For an ellipse: midway between the two bodies' deepest points (the lever's end).
     Vec3 point;
-    // How far the particle's reference point is from the touched feature's centre of
-    // curvature (an end point, a disc's centre): the normal turns by 1/distance per unit of
-    // tangential motion; 0 for a face.
+    // A disc's: 1 / its centre's distance from the touched feature's centre of curvature (an
+    // end point, a fixed disc's centre), the rate the normal turns per unit of tangential
+    // motion; 0 for a face, and for an ellipse (whose frame term is found again instead).
     double curvature = 0.0;
     int end = -1;  // an end contact's end point: 0 the segment's start, 1 its end
 };
@@ -74,8 +79,10 @@ class PlanarOutline {
     // Unit left normal of segment k (its face normal).
     Vec3 face_normal(std::size_t k) const { return normal_[k]; }
 
-    void translate(const Vec3& displacement) { offset_ += displacement; }
-    void place_at(const Vec3& offset) { offset_ = offset; }
+    void translate(const Vec3& displacement) {
+        offset_ += Vec3{displacement.x, displacement.y, 0.0};
+    }
+    void place_at(const Vec3& offset) { offset_ = {offset.x, offset.y, 0.0}; }
     Vec3 offset() const { return offset_; }
     Vec3 bounds_lo() const { return bounds_lo_ + offset_; }
     Vec3 bounds_hi() const { return bounds_hi_ + offset_; }
@@ -92,23 +99,30 @@ class PlanarOutline {
                          std::vector<OutlineContact>& out) const;
 
     // The contact of an ellipse with one feature, without the vertex rules (the start-frame
-    // term finds a contact again one drift back).
-    std::optional<OutlineContact> ellipse_feature_contact(const contact::Ellipse& ellipse,
-                                                          std::uint32_t feature) const;
+    // term finds a contact again one drift back; `normal_angle_guess`, a fixed disc's warm
+    // start).
+    std::optional<OutlineContact> ellipse_feature_contact(
+        const contact::Ellipse& ellipse, std::uint32_t feature,
+        std::optional<double> normal_angle_guess = {}) const;
 
   private:
-    static constexpr std::int64_t none = -1;
+    // The other segment's end at a segment's end point, if another segment ends there.
+    struct Link {
+        std::int64_t segment = -1;
+        int end = 0;
+    };
+    void link_shared_ends(double tolerance);
     void drop_shared_vertex_duplicates(std::vector<OutlineContact>& out) const;
 
     std::vector<contact::Segment> segments_;  // in the outline's frame
     std::vector<Vec3> normal_;
-    // The segments sharing each segment's start and end (none at a polyline's free ends).
-    std::vector<std::int64_t> previous_, next_;
+    std::vector<std::array<Link, 2>> links_;  // per segment: at its start (0) and end (1)
     std::vector<OutlineDisc> discs_;
     std::vector<double> length_;
     double total_length_ = 0.0;
     Vec3 offset_;
     Vec3 bounds_lo_, bounds_hi_;
+    mutable std::vector<char> drop_;  // scratch of the vertex rules (the force loop is serial)
 };
 
 }  // namespace grainlab::boundary

@@ -208,7 +208,7 @@ std::optional<PlanarContact> ellipse_contact(const Ellipse& first, const Ellipse
     const Vec3 n = direction(m.theta);
     const Vec3 deepest_first = support_point(first, n), deepest_second = support_point(second, -n);
     return PlanarContact{m.g, n, 0.5 * (deepest_first + deepest_second),
-                         std::remainder(m.theta, two_pi)};
+                         std::remainder(m.theta, two_pi), -1};
 }
 
 std::optional<PlanarContact> ellipse_segment_contact(const Ellipse& ellipse,
@@ -239,11 +239,14 @@ std::optional<PlanarContact> ellipse_segment_contact(const Ellipse& ellipse,
     // along n, or the foot on the segment of the ellipse's deepest point at a face contact.
     const Vec3 deepest_ellipse = support_point(ellipse, n);
     const double to_p = dot(segment.p - deepest_ellipse, n), to_q = dot(segment.q - deepest_ellipse, n);
-    Vec3 deepest_segment = to_p < to_q ? segment.p : segment.q;
-    if (std::abs(to_p - to_q) <= 1e-12 * half_length)  // the face: both ends equally deep
+    int end = to_p < to_q ? 0 : 1;
+    Vec3 deepest_segment = end == 0 ? segment.p : segment.q;
+    if (std::abs(to_p - to_q) <= 1e-12 * half_length) {  // the face: both ends equally deep
+        end = -1;
         deepest_segment = deepest_ellipse + n * to_p;
+    }
     return PlanarContact{m.g, n, 0.5 * (deepest_ellipse + deepest_segment),
-                         std::remainder(m.theta, two_pi)};
+                         std::remainder(m.theta, two_pi), end};
 }
 
 }  // namespace grainlab::contact

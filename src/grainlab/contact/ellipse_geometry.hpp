@@ -51,6 +51,9 @@ struct PlanarContact {
     Vec3 normal;           // unit, in the plane, from the first body towards the second
     Vec3 point;            // midway between the two bodies' deepest points
     double normal_angle = 0.0;  // of `normal` (rad): the guess for the next step
+    // ellipse_segment_contact: the segment's end that is its deepest point (0: p, 1: q), or
+    // -1 at its face.
+    int segment_end = -1;
 };
 
 // The contact of two ellipses, or nothing when they do not overlap. `normal_angle_guess`:

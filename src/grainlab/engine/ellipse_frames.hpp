@@ -60,7 +60,8 @@ inline Vec3 ellipse_wall_frame_change(const ParticleStore& p, std::uint32_t i,
 
 // An ellipse against a feature of a 2D outline (a segment or a fixed disc) that translates at
 // the wall's velocity: the contact found again one drift back, the ellipse moved back relative
-// to the wall; `normal` and `relative_velocity` the present frame's, as for a pair.
+// to the wall; `normal` and `relative_velocity` the present frame's, as for a pair (a fixed
+// disc warm-started from the present normal; a segment's contact is found cold).
 inline Vec3 ellipse_outline_frame_change(const ParticleStore& p, std::uint32_t i,
                                          const boundary::MeshWall& wall, std::uint32_t feature,
                                          const Vec3& normal, const Vec3& relative_velocity,
@@ -69,7 +70,8 @@ inline Vec3 ellipse_outline_frame_change(const ParticleStore& p, std::uint32_t i
     if (!outline) return {};
     const contact::Ellipse old =
         ellipse_one_drift_back(p, i, p.position[i], p.velocity[i] - wall.velocity, time_step);
-    const auto found = outline->ellipse_feature_contact(old, feature);
+    const auto found =
+        outline->ellipse_feature_contact(old, feature, std::atan2(normal.y, normal.x));
     if (!found) return {};
     const Vec3 v_old =
         p.velocity[i] + cross(p.angular_velocity[i], found->point - old.center) - wall.velocity;

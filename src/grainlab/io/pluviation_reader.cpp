@@ -20,6 +20,9 @@ prep::DiffuserSieves read_sieves(TableReader t, const prep::PluviationApparatus&
         t.fail("spacing", fmt::format("a spacing above the wire diameter ({} m)", s.wire_diameter),
                fmt::format("{} m", s.spacing));
     s.width = t.quantity_or("width", dim::length, a.mold_width, Bounds::positive());
+    if (!(s.width >= s.wire_diameter))
+        t.fail("width", fmt::format("a span of at least a wire ({} m)", s.wire_diameter),
+               fmt::format("{} m", s.width));
     if (!t.has("heights"))
         t.fail_missing("heights", "the layers' heights, e.g. [\"160 mm\", \"180 mm\"]");
     const std::string path = t.path_of("heights");
@@ -36,6 +39,20 @@ prep::DiffuserSieves read_sieves(TableReader t, const prep::PluviationApparatus&
                                     a.mold_height, a.drop_height),
                         fmt::format("{} m", y));
         s.heights.push_back(y);
+        // Its wires clear of the earlier layers' (the same height twice, or layers closer
+        // than their wires).
+        prep::PluviationApparatus layers = a;
+        layers.sieves = s;
+        const std::vector<Vec3> wires = prep::sieve_wire_centres(layers);
+        for (std::size_t i = 0; i < wires.size(); ++i)
+            for (std::size_t j = i + 1; j < wires.size(); ++j)
+                if (!(norm(wires[i] - wires[j]) > s.wire_diameter))
+                    t.fail_node(heights.get(k), key_path,
+                                fmt::format("a layer whose wires clear the other layers' (the "
+                                            "wires are {} m across)",
+                                            s.wire_diameter),
+                                fmt::format("{} m, its wires within {:.3g} m of others", y,
+                                            norm(wires[i] - wires[j])));
     }
     return s;
 }

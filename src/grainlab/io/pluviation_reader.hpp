@@ -1,6 +1,7 @@
 #pragma once
 // Reader of a scenario's [pluviation] table (2D): paper 003's hopper, plug, sieves and mold
-// (prep/pluviation_apparatus.hpp; docs/user-guide.md, "Multiple sieve pluviation").
+// (prep/pluviation_apparatus.hpp; docs/theory/two-dimensions.md, "Multiple sieve
+// pluviation"; its keys in examples/README.md).
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/io/toml_reader.hpp"
 #include "grainlab/prep/pluviation_apparatus.hpp"

@@ -211,6 +211,9 @@ struct Stage {
     std::optional<double> duration;  // s
     long long output_interval = 100;
     long long vtk_interval = 0;  // steps between VTK snapshots ([output]); 0 = none
+    // [output] boundary_smoothing: steps each side of the means of <stage>_smoothed.csv
+    // (lab/boundary_smoothing.hpp); 0 = none.
+    long long boundary_smoothing = 0;
     // Wall velocities set at the start of the stage (index into Scenario::walls, m/s);
     // walls not named keep the velocity they had.
     std::vector<std::pair<std::size_t, Vec3>> wall_velocities;

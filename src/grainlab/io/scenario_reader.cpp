@@ -358,8 +358,9 @@ std::vector<std::size_t> read_removed_walls(TableReader& t, const Scenario& scen
         if (found == mesh_names.end()) {
             const auto close = closest_match(name->get(), mesh_names);
             t.fail_node(list.get(k), key_path,
-                        mesh_names.empty() ? std::string("a [[meshes]] wall's name (there is none)")
-                                           : fmt::format("one of the [[meshes]] walls [{}]{}",
+                        mesh_names.empty() ? std::string("a mesh wall's name (of [[meshes]] or [pluviation]; "
+                                                         "plane and cylinder walls stay): there is none")
+                                           : fmt::format("one of the mesh walls (of [[meshes]] or [pluviation]; plane and cylinder walls stay) [{}]{}",
                                                          fmt::join(mesh_names, ", "),
                                                          close ? fmt::format(" (did you mean "
                                                                              "\"{}\"?)", *close)
@@ -422,6 +423,18 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         servos->finish();
     }
     if (t.has("remove_walls")) s.removed_meshes = read_removed_walls(t, scenario);
+    // A removed wall is gone: no later stage (nor this one) moves or servoes it.
+    std::vector<std::size_t> removed = s.removed_meshes;
+    for (const Stage& earlier : scenario.stages)
+        removed.insert(removed.end(), earlier.removed_meshes.begin(), earlier.removed_meshes.end());
+    const auto refuse_removed = [&](const char* key, std::size_t mesh) {
+        if (std::find(removed.begin(), removed.end(), mesh) == removed.end()) return;
+        t.fail(key, fmt::format("no setting for wall '{}', which this or an earlier stage removes",
+                                scenario.meshes[mesh].name),
+               fmt::format("{}.{}", key, scenario.meshes[mesh].name));
+    };
+    for (const auto& [mesh, v] : s.mesh_velocities) refuse_removed("wall_velocity", mesh);
+    for (const auto& [mesh, servo] : s.mesh_servos) refuse_removed("wall_servo", mesh);
     if (auto cell = t.optional_table("cell")) {
         s.cell = read_cell_loading(*cell);
         // A tilt joins two periodic axes (boundary/periodic_box.hpp).
@@ -622,10 +635,12 @@ Scenario read_scenario(const std::filesystem::path& file,
     long long interval = default_output_interval;
     std::optional<TableReader> out = root.optional_table("output");
     std::optional<long long> vtk_interval;
+    long long boundary_smoothing = 0;
     if (out) {
-        out->accept_only({"interval", "vtk_interval", "checkpoint_interval"});
+        out->accept_only({"interval", "vtk_interval", "checkpoint_interval", "boundary_smoothing"});
         interval = out->optional_integer("interval", 1).value_or(interval);
         vtk_interval = out->optional_integer("vtk_interval", 1);
+        boundary_smoothing = out->optional_integer("boundary_smoothing", 1).value_or(0);
         s.checkpoint = read_checkpoint_interval(*out);
     }
     std::set<std::string> stage_names;
@@ -641,6 +656,7 @@ Scenario read_scenario(const std::filesystem::path& file,
                       std::to_string(*vtk_interval));
         stage.vtk_interval = *vtk_interval;
     }
+    for (Stage& stage : s.stages) stage.boundary_smoothing = boundary_smoothing;
     if (s.stages.empty())
         root.fail_missing("stages", "at least one [[stages]] table (name and steps or time)");
     return s;

@@ -1,4 +1,3 @@
-#include "grainlab/lab/deposit_results.hpp"
 #include "grainlab/lab/commands.hpp"
 
 #include <fmt/format.h>
@@ -13,6 +12,8 @@
 #include "grainlab/io/folder_lock.hpp"
 #include "grainlab/io/particle_csv_writer.hpp"
 #include "grainlab/io/scenario.hpp"
+#include "grainlab/lab/boundary_smoothing.hpp"
+#include "grainlab/lab/deposit_results.hpp"
 #include "grainlab/lab/interruption.hpp"
 #include "grainlab/lab/output_estimate.hpp"
 #include "grainlab/lab/result_validity.hpp"
@@ -245,12 +246,29 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             if (progress && micromechanics) micromechanics->resume_from(progress->peak);
             // What the stage sets up (a servo, a cell loading) is checked as it starts, and a
             // servo is found unloadable only while it runs: name the stage that asked for it.
+            std::optional<SmoothedWallSeries> smoothing;
+            if (stage.boundary_smoothing > 0 && runs_step_by_step(stage)) {
+                if (progress)
+                    fmt::print(log, "warning: stage '{}' goes on from a checkpoint: its steps "
+                                    "before it are not saved, so {}_smoothed.csv is not written\n",
+                               stage.name, stage.name);
+                else
+                    smoothing.emplace(outdir / (stage.name + "_smoothed.csv"), sim,
+                                      stage.boundary_smoothing);
+            }
+            const std::function<void(long long)> each_step = [&](long long stage_steps) {
+                if (smoothing) {
+                    smoothing->record(sim);
+                    smoothing->mark_rows(series.written());
+                }
+                if (periodic_checkpoint) periodic_checkpoint(stage_steps);
+            };
             StageResult result = [&] {
                 try {
                     return run_stage(sim, stage, stage_steps(stage, sim.settings().time_step),
                                      series, log, snapshots ? &*snapshots : nullptr,
                                      micromechanics ? &*micromechanics : nullptr, progress,
-                                     periodic_checkpoint);
+                                     each_step);
                 } catch (const Interrupted& e) {
                     fmt::print(log, "grainlab: stage '{}' stopped at step {} (t = {:.6g} s)\n",
                                stage.name, sim.step_count(), sim.time());
@@ -265,6 +283,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
                 }
             }();
             series.commit();
+            if (smoothing) smoothing->finish(sim, series.written());
             ResultsReading reading;
             if (stage.loading && stage.loading->extension) reading.sense = AxialSense::extension;
             reading.steady_state = stage.stop.steady_criteria;

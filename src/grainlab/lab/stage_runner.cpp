@@ -159,12 +159,13 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
         write(SeriesRow::of(sim));
         fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n",
                    stage.name, steps, sim.settings().time_step, interval);
-        advance(sim, stage.name, steps, interval,
-                [&](const engine::Simulation& s) {
-                    write(SeriesRow::of(s));
-                    return false;
-                },
-                progress);
+        advance(
+            sim, stage.name, steps, interval,
+            [&](const engine::Simulation& s) {
+                write(SeriesRow::of(s));
+                return false;
+            },
+            progress, {}, 0, after_step);
     }
     if (snapshots) snapshots->take(sim);
     if (stage.remove) r.results["removed_particles"] = removed;
