@@ -1,9 +1,10 @@
 #pragma once
-// Paper 003's smoothing of boundary data (section 5.2: the wall forces "averaged over 50 time
-// steps on either side of the data point"): with [output] boundary_smoothing = W, a stage also
-// writes OUTDIR/<stage>_smoothed.csv, one row per row of <stage>.csv, holding for each wall
-// the mean over the steps k - W .. k + W of the stage (fewer at its ends, the window cut to
-// the stage's steps) of the force it exerts on the particles and of its stress:
+// Paper 003's smoothing of boundary data (section 5.1: "each value on the graphs is the average
+// of the values from the 50 previous timesteps and the next 50 timesteps"; section 6.1: 500): with
+// [output] boundary_smoothing = W, a stage also writes OUTDIR/<stage>_smoothed.csv, one row per row
+// of <stage>.csv, holding for each wall the mean over the steps k - W .. k + W of the stage (fewer
+// at its ends, the window cut to the stage's steps) of the force it exerts on the particles and of
+// its stress:
 //
 //   step,time,steps_averaged,wall_<name>_fx,_fy,_fz,_stress,...
 //
