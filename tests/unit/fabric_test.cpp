@@ -149,5 +149,19 @@ TEST(Coordination, RejectsInconsistentCounts) {
     EXPECT_EQ(none.mechanical_coordination, 0.0);
 }
 
+// In the plane the deviatoric fabric is of the plane's two eigenvalues: contacts along x and y
+// alike are isotropic there (0, where the 3D measure, against the empty z, says 1/2), a
+// triangular lattice's three directions too, and contacts all along x give 1.
+TEST(Fabric, ThePlanesDeviatoricIsOfItsTwoEigenvalues) {
+    const std::vector<Vec3> square{{1, 0, 0}, {0, 1, 0}};
+    EXPECT_NEAR(planar_deviatoric(fabric(square)), 0.0, 1e-15);
+    EXPECT_NEAR(fabric(square).deviatoric, 0.5, 1e-15);
+    const double s = std::sqrt(3.0) / 2.0;
+    const std::vector<Vec3> triangular{{1, 0, 0}, {0.5, s, 0}, {-0.5, s, 0}};
+    EXPECT_NEAR(planar_deviatoric(fabric(triangular)), 0.0, 1e-15);
+    const std::vector<Vec3> aligned{{1, 0, 0}, {-1, 0, 0}};
+    EXPECT_NEAR(planar_deviatoric(fabric(aligned)), 1.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace grainlab::analysis

@@ -119,7 +119,8 @@ TEST(RoseDiagram, UniformBinsHaveZeroCoefficientOfVariation) {
     const auto roses = rose_diagrams(c.set());
     for (const RoseDiagram* rose : {&roses[1], &roses[2]})
         for (const RoseBin& bin : rose->bins) EXPECT_EQ(bin.contacts, 1u);
-    EXPECT_NEAR(dissipation_anisotropy(roses[1], roses[2]), 0.0, 1e-12);
+    EXPECT_NEAR(dissipation_anisotropy(std::span<const RoseDiagram>(roses).subspan(1, 2)), 0.0,
+                1e-12);
     const std::array<RoseDiagram, 2> planes{roses[1], roses[2]};
     EXPECT_EQ(bin_values(planes, &RoseBin::friction_dissipation).size(), 36u);
 }
@@ -135,7 +136,8 @@ TEST(RoseDiagram, CoefficientOfVariationOfKnownValues) {
     c.add({1, 0, 1}, 1, 0.25, true, 1.0);
     c.add({0, 1, 1}, 1, 0.25, true, 1.0);
     const auto roses = rose_diagrams(c.set());
-    EXPECT_NEAR(dissipation_anisotropy(roses[1], roses[2]), std::sqrt(8.0), 1e-12);
+    EXPECT_NEAR(dissipation_anisotropy(std::span<const RoseDiagram>(roses).subspan(1, 2)),
+                std::sqrt(8.0), 1e-12);
 }
 
 TEST(RepresentativeVolume, SpreadOfLayerStressAndVoidRatio) {
@@ -150,6 +152,23 @@ TEST(RepresentativeVolume, SpreadOfLayerStressAndVoidRatio) {
     EXPECT_FALSE(rve.within(0.05));
     EXPECT_THROW(representative_volume(stress, std::vector<double>(7, 0.55)),
                  std::invalid_argument);
+}
+
+// In the plane (2D) the measure is of the x-y diagram's 18 bins: one contact in each, alike,
+// gives 0; all in one bin gives the c_v of one full bin among 18, sqrt(17).
+TEST(RoseDiagram, ThePlanesMeasureIsOfItsOwnDiagram) {
+    Contacts c;
+    for (int k = 0; k < 18; ++k) {
+        const double a = (5.0 + 10.0 * k) * deg;
+        c.add({std::cos(a), std::sin(a), 0.0}, 1.0, 0.2, true, 1e-3);
+    }
+    const auto roses = rose_diagrams(c.set());
+    EXPECT_NEAR(contact_anisotropy(std::span<const RoseDiagram>(roses).first(1)), 0.0, 1e-12);
+    Contacts along_x;
+    for (int k = 0; k < 5; ++k) along_x.add({1.0, 0.0, 0.0}, 1.0, 0.2, true, 1e-3);
+    const auto aligned = rose_diagrams(along_x.set());
+    EXPECT_NEAR(contact_anisotropy(std::span<const RoseDiagram>(aligned).first(1)),
+                std::sqrt(17.0), 1e-12);
 }
 
 }  // namespace

@@ -29,4 +29,9 @@ Fabric fabric(std::span<const Vec3> directions);
 // Over the contacts flagged sliding (reads direction and sliding).
 Fabric sliding_fabric(const ContactSet& contacts);
 
+// The deviatoric fabric in the plane (2D): the directions lie in x-y, the tensor's z
+// eigenvalue is 0, and the difference of the plane's two, phi_1 - phi_2, is 0 for a set
+// isotropic in the plane and 1 when every contact is along one axis.
+inline double planar_deviatoric(const Fabric& f) { return f.eigenvalues[0] - f.eigenvalues[1]; }
+
 }  // namespace grainlab::analysis

@@ -93,13 +93,11 @@ std::vector<double> bin_values(std::span<const RoseDiagram> diagrams,
     return values;
 }
 
-double contact_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz) {
-    const std::array<RoseDiagram, 2> planes{xz, yz};
+double contact_anisotropy(std::span<const RoseDiagram> planes) {
     return coefficient_of_variation(bin_values(planes, &RoseBin::contacts));
 }
 
-double dissipation_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz) {
-    const std::array<RoseDiagram, 2> planes{xz, yz};
+double dissipation_anisotropy(std::span<const RoseDiagram> planes) {
     return coefficient_of_variation(bin_values(planes, &RoseBin::friction_dissipation));
 }
 

@@ -12,7 +12,8 @@
 // total accumulated frictional dissipation (sum of E_f_j, paper 002, eq 30).
 //
 // The anisotropy of the dissipation is measured by the coefficient of variation of the 36
-// bins of the x-z and y-z diagrams (paper 002, Fig 9): 0 when all bins are alike.
+// bins of the x-z and y-z diagrams (paper 002, Fig 9): 0 when all bins are alike. In 2D the
+// contacts lie in the x-y plane, and the measure is of its 18 bins.
 #include <array>
 #include <cstddef>
 #include <span>
@@ -57,11 +58,12 @@ std::vector<double> bin_values(std::span<const RoseDiagram> diagrams, double Ros
 std::vector<double> bin_values(std::span<const RoseDiagram> diagrams,
                                std::size_t RoseBin::*count);
 
-// c_v of the 36 frictional-dissipation bins of the x-z and y-z diagrams (paper 002, Fig 9).
-double dissipation_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz);
+// c_v of the frictional-dissipation bins of the given diagrams (paper 002, Fig 9): in 3D the
+// 36 bins of the x-z and y-z diagrams, in 2D the 18 of the x-y diagram, the plane's.
+double dissipation_anisotropy(std::span<const RoseDiagram> planes);
 
-// c_v of the 36 contact-count bins of the x-z and y-z diagrams: the anisotropy of the contact
+// c_v of the contact-count bins of the given diagrams: the anisotropy of the contact
 // orientations themselves (Fig 10, left column), in the measure of Fig 9.
-double contact_anisotropy(const RoseDiagram& xz, const RoseDiagram& yz);
+double contact_anisotropy(std::span<const RoseDiagram> planes);
 
 }  // namespace grainlab::analysis

@@ -17,13 +17,18 @@ SeriesRow SeriesRow::of(const engine::Simulation& sim) {
     const ContactColumns contacts = ContactColumns::of(sim);
     const analysis::Fabric all = analysis::fabric(contacts.normal);
     const analysis::Fabric sliding = analysis::sliding_fabric(contacts.set(false));
-    row.fabric_dev = all.deviatoric;
-    row.fabric_dev_sliding = sliding.deviatoric;
+    // In the plane: the deviator of the plane's two eigenvalues, the roses of the x-y plane.
+    const bool planar = sim.dimension() == 2;
+    row.fabric_dev = planar ? analysis::planar_deviatoric(all) : all.deviatoric;
+    row.fabric_dev_sliding = planar ? analysis::planar_deviatoric(sliding) : sliding.deviatoric;
     row.fabric = all.eigenvalues;
     row.fabric_sliding = sliding.eigenvalues;
     const auto roses = analysis::rose_diagrams(contacts.set());
-    row.rose_cv = analysis::contact_anisotropy(roses[1], roses[2]);
-    row.rose_cv_dissipation = analysis::dissipation_anisotropy(roses[1], roses[2]);
+    const std::span<const analysis::RoseDiagram> planes =
+        planar ? std::span<const analysis::RoseDiagram>(roses.data(), 1)
+               : std::span<const analysis::RoseDiagram>(roses.data() + 1, 2);
+    row.rose_cv = analysis::contact_anisotropy(planes);
+    row.rose_cv_dissipation = analysis::dissipation_anisotropy(planes);
     return row;
 }
 
