@@ -1,5 +1,6 @@
 """Rose diagrams of the report (report.py): roses/<stage>_end.csv and _peak.csv, columns plane
-(xy, xz, yz), bin (0..17, 10 degrees each) and one column per quantity (docs/output.md).
+(xy, xz, yz; a 2D stage's only xy), bin (0..17, 10 degrees each) and one column per quantity
+(docs/output.md).
 
 In the a–b plane the angle is measured from +a towards +b (x–z: 0° along +x, 90° along +z, the
 axial direction). The three planes of one quantity share one radial scale, printed on each
@@ -62,17 +63,18 @@ def figure_rose(plt, path, dpi):
     quantities = [q for q in QUANTITIES if q[0] in table]
     if not quantities:
         return f"{path.name}: none of the columns {', '.join(c for c, _, _ in QUANTITIES)}"
-    width, row_height = 7.8, 2.45
+    planes = [p for p in PLANES if any(p in table[c] for c, _, _ in quantities)]
+    width, row_height = 2.2 * len(planes) + 1.2, 2.45  # 1.2 in: the quantities' labels
     height = len(quantities) * row_height + 0.6
-    fig, axes = plt.subplots(len(quantities), 3, figsize=(width, height), dpi=dpi,
+    fig, axes = plt.subplots(len(quantities), len(planes), figsize=(width, height), dpi=dpi,
                              squeeze=False, subplot_kw={"projection": "polar"})
-    fig.subplots_adjust(left=0.15, right=0.95, bottom=0.3 / height, top=1 - 0.5 / height,
+    fig.subplots_adjust(left=1.2 / width, right=0.95, bottom=0.3 / height, top=1 - 0.5 / height,
                         hspace=0.4, wspace=0.5)
     for k, (column, legend, paper) in enumerate(quantities):
-        largest = max((max(table[column].get(p, {0: 0.0}).values()) for p in PLANES),
+        largest = max((max(table[column].get(p, {0: 0.0}).values()) for p in planes),
                       default=0.0)
         ticks = scale_ticks(largest)
-        for ax, plane in zip(axes[k], PLANES):
+        for ax, plane in zip(axes[k], planes):
             bins = table[column].get(plane, {})
             theta = np.array([(b + 0.5) * BIN_WIDTH for b in bins] * 2)
             theta[len(bins):] += math.pi  # a direction and its opposite: the rose is symmetric

@@ -229,8 +229,27 @@ TEST_F(Biaxial, ServoWallsHoldTheConfiningStressWhileTheLidShearsTheDiscs) {
     EXPECT_LT(r.at("phi_peak_deg").get<double>(), 35.0);
     ASSERT_TRUE(r.contains("psi_dilatancy_deg"));
     ASSERT_TRUE(r.contains("E50_Pa"));
-    // No 3D micromechanics files for a 2D stage (two-dimensions.md).
+    // The plane's rose diagrams at the end and the peak, of the x-y plane alone; the series'
+    // rose_cv is the c_v of the same 18 bins; no 3D layers or work equations (two-dimensions.md).
     EXPECT_FALSE(std::filesystem::exists(dir_ / "walls" / "biaxial_work.csv"));
+    EXPECT_FALSE(r.contains("layers"));
+    ASSERT_TRUE(r.contains("peak_roses"));
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "walls" / "roses" / "biaxial_peak.csv"));
+    const SeriesCsv rose(dir_ / "walls" / "roses" / "biaxial_end.csv");
+    ASSERT_EQ(rose.rows(), 18u);
+    double sum = 0.0, sum_squares = 0.0;
+    for (std::size_t k = 0; k < rose.rows(); ++k) {
+        EXPECT_TRUE(std::isnan(rose.at(k, "plane")));  // the text "xy"
+        sum += rose.at(k, "contacts");
+        sum_squares += rose.at(k, "contacts") * rose.at(k, "contacts");
+    }
+    EXPECT_GT(sum, 300.0);  // 400 discs at Z near 3 (walls' contacts not among them)
+    const double mean = sum / 18.0;
+    EXPECT_NEAR(csv.back("rose_cv"), std::sqrt(sum_squares / 18.0 - mean * mean) / mean, 1e-12);
+    EXPECT_EQ(slurp(dir_ / "walls" / "roses" / "biaxial_end.csv").find("\nxz,"), std::string::npos);
+    EXPECT_GT(csv.back("fabric_1"), csv.back("fabric_2"));  // sheared: anisotropic
+    EXPECT_NEAR(csv.back("fabric_3"), 0.0, 1e-15);  // the eigenvalue solver's round-off
+    EXPECT_NEAR(csv.back("fabric_dev"), csv.back("fabric_1") - csv.back("fabric_2"), 1e-15);
     // The ledger closes as in 3D: 3.0e-5 of the stage's largest change (the collisions'
     // onset error of the law's force, energy-ledger.md).
     EXPECT_LT(std::abs(r.at("energy").at("energy_error_rel").get<double>()), 1e-4);

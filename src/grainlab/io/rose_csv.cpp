@@ -17,7 +17,7 @@ const char* rose_plane_name(analysis::RosePlane plane) {
 }
 
 void write_rose_csv(const std::filesystem::path& path,
-                    const std::array<analysis::RoseDiagram, 3>& diagrams) {
+                    std::span<const analysis::RoseDiagram> diagrams) {
     std::filesystem::create_directories(path.parent_path());
     AtomicFile file(path);
     std::ostream& out = file.stream();

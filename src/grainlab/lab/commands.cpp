@@ -223,7 +223,7 @@ int run_scenario(const std::filesystem::path& scenario_file, const std::filesyst
             if (stage.vtk_interval > 0)
                 snapshots.emplace(outdir / "vtk", stage.name, stage.vtk_interval, sim.step_count());
             std::optional<ShearMicromechanics> micromechanics;
-            if (ShearMicromechanics::applies(stage.protocol, sim.dimension()))
+            if (ShearMicromechanics::applies(stage.protocol))
                 micromechanics.emplace(outdir, stage);
             const StageProgress* progress =
                 resume && resume->progress && k == first_stage ? &*resume->progress : nullptr;

@@ -51,8 +51,7 @@ void MeasuredConstants::learn(const std::string& stage, const json& results) {
     }
 }
 
-bool ShearMicromechanics::applies(io::Protocol p, int dimension) {
-    if (dimension == 2) return false;  // the roses, layers and work equations are of 3D
+bool ShearMicromechanics::applies(io::Protocol p) {
     return p == io::Protocol::drained_triaxial || p == io::Protocol::undrained_triaxial ||
            p == io::Protocol::oedometer || p == io::Protocol::shear_probe;
 }
@@ -82,12 +81,19 @@ json ShearMicromechanics::finish(const engine::Simulation& sim,
                                  const MeasuredConstants& measured) const {
     json out = json::object();
     const io::ContactColumns contacts = io::ContactColumns::of(sim);
+    // In 2D the contacts lie in the x-y plane: its rose alone.
+    const bool planar = sim.dimension() == 2;
+    const auto planes = [planar](const std::array<analysis::RoseDiagram, 3>& roses) {
+        return std::span<const analysis::RoseDiagram>(roses).first(planar ? 1 : 3);
+    };
     io::write_rose_csv(outdir_ / rose_file(stage_.name, "end"),
-                       analysis::rose_diagrams(contacts.set()));
+                       planes(analysis::rose_diagrams(contacts.set())));
     if (peak_) {
-        io::write_rose_csv(outdir_ / rose_file(stage_.name, "peak"), peak_->roses);
+        io::write_rose_csv(outdir_ / rose_file(stage_.name, "peak"), planes(peak_->roses));
         out["peak_roses"] = {{"step", peak_->step}, {"eta", peak_->stress_ratio}};
     }
+    // The layers along z and Cam Clay's work equations (of the axisymmetric path) are of 3D.
+    if (planar) return out;
     if (sim.observation().has_stress) out["layers"] = layer_check(sim, contacts).to_json();
 
     // M: given, or the stage's own critical state, or (an estimate) eta at its last row.

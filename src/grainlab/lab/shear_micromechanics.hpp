@@ -36,10 +36,10 @@ struct MeasuredConstants {
 
 class ShearMicromechanics {
   public:
-    // Whether a stage of `protocol` shears (the axial protocols) in a sample of `dimension`:
-    // in the plane its rose diagrams, layers along z and Cam Clay work equations would be
-    // those of 3D, so a 2D stage writes none of them (docs/theory/two-dimensions.md).
-    static bool applies(io::Protocol protocol, int dimension);
+    // Whether a stage of `protocol` shears (the axial protocols). In the plane (2D) it writes
+    // the x-y rose diagrams only: the layers along z and Cam Clay's work equations are of 3D
+    // (docs/theory/two-dimensions.md).
+    static bool applies(io::Protocol protocol);
     // Removes the files a stage of this name writes (before it runs again).
     static void remove_outputs(const std::filesystem::path& outdir, const std::string& stage);
 
