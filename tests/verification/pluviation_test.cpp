@@ -249,6 +249,82 @@ TEST_F(Pluviation, TheGrainsRainThroughTheSievesIntoTheMoldOnceThePlugIsRemoved)
     EXPECT_LT(lowest_after, lowest_before - 0.01);  // they fell through it
 }
 
+// After the rain the hopper and the sieves go, and with them the grains outside the mold; a
+// plate absent until then is put in above the deposit and seated on it, and the oedometer
+// follows in the mold (its side walls the lateral boundaries, its floor the base).
+TEST_F(Pluviation, TheMoldTakesAnOedometerTestOnceTheApparatusIsCleared) {
+    std::string scenario = apparatus;
+    scenario.replace(scenario.find("[sample.gas]"), 12, R"([[meshes]]
+name = "plate"
+polylines = [[["60 mm", "30 mm"], [0, "30 mm"]]]
+material = "apparatus"
+present = false
+[sample.gas])");
+    scenario += R"([[stages]]
+name = "clear"
+time = "0.1 s"
+output_interval = 1000
+remove_walls = ["hopper", "sieves"]
+remove = { outside = { min = [0, 0, -1], max = ["60 mm", "60 mm", 1] } }
+damping = { viscous = "300 /s" }
+[[stages]]
+name = "seat"
+time = "0.4 s"
+output_interval = 1000
+add_walls = ["plate"]
+damping = { viscous = "300 /s" }
+wall_servo = { plate = { stress = "20 Pa", max_speed = "200 mm/s" } }
+[[stages]]
+name = "compress"
+steps = 20000
+output_interval = 500
+protocol = "oedometer"
+damping = { viscous = "300 /s" }
+[stages.loading]
+axial_strain_rate = "0.2 /s"
+max_platen_speed = "10 mm/s"
+[stages.stop]
+axial_strain = 0.01
+)";
+    const json summary = run_scenario("cleared", scenario);
+    const json& stages = summary["stages"];
+    const int in_mold = stages[1]["results"]["deposit_particles"];
+    EXPECT_EQ(stages[2]["results"]["removed_particles"], 60 - in_mold);
+    EXPECT_EQ(stages[2]["results"]["deposit_particles"], in_mold);
+    const SeriesCsv seat(dir_ / "cleared" / "seat.csv"),
+        compress(dir_ / "cleared" / "compress.csv");
+    EXPECT_EQ(seat.front("wall_plate_contacts"), 0.0);  // put in clear of the deposit
+    EXPECT_GT(seat.back("wall_plate_contacts"), 0.0);
+    EXPECT_NEAR(seat.back("wall_plate_stress") / 20.0, 1.0, 0.1);
+    const json& oedometer = stages[4]["results"];
+    EXPECT_EQ(oedometer.value("stopped_by", ""), "axial_strain");
+    ASSERT_TRUE(oedometer.contains("K0"));
+    EXPECT_GT(oedometer["K0"].get<double>(), 0.2);
+    EXPECT_LT(oedometer["K0"].get<double>(), 1.2);
+    EXPECT_EQ(compress.back("wall_mold_left_position"), compress.front("wall_mold_left_position"));
+    // A plate that would cut the deposit, or added twice, is refused.
+    const auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string text = scenario;
+        text.replace(text.find(from), from.size(), to);
+        return text;
+    };
+    write("cutting.toml", replaced("[[[\"60 mm\", \"30 mm\"], [0, \"30 mm\"]]]",
+                                   "[[[\"60 mm\", \"3 mm\"], [0, \"3 mm\"]]]"));
+    EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report cutting.toml -o cutting",
+                                              "cutting.log"),
+              2);
+    EXPECT_NE(slurp(dir_ / "cutting.log")
+                  .find("mesh wall 'plate', put in at the start of the stage, cuts"),
+              std::string::npos)
+        << slurp(dir_ / "cutting.log");
+    write("twice.toml", replaced("add_walls = [\"plate\"]", "add_walls = [\"mold_left\"]"));
+    EXPECT_EQ(grainlab::testing::run_grainlab(dir_, "check twice.toml", "twice.log"), 2);
+    EXPECT_NE(
+        slurp(dir_ / "twice.log").find("stages[3].add_walls: expected walls that are absent here"),
+        std::string::npos)
+        << slurp(dir_ / "twice.log");
+}
+
 TEST_F(Pluviation, BadPlanarWallInputExitsWithTwoNamingTheKey) {
     struct Case {
         std::string scenario, expected;
@@ -282,7 +358,8 @@ TEST_F(Pluviation, BadPlanarWallInputExitsWithTwoNamingTheKey) {
          "pluviation: expected [simulation] dimension = 2"},
         {replaced("remove_walls = [\"plug\"]", "remove_walls = [\"plgu\"]"),
          "stages[1].remove_walls[0]: expected one of the mesh walls (of [[meshes]] or "
-         "[pluviation]; plane and cylinder walls stay) [mold, hopper, plug, sieves] (did you "
+         "[pluviation]; plane and cylinder walls stay) [mold_floor, mold_left, mold_right, hopper, "
+         "plug, sieves] (did you "
          "mean \"plug\"?), found \"plgu\""},
         {replaced("opening = \"20 mm\"", "opening = \"60 mm\""),
          "pluviation.opening: expected an opening narrower than the hopper"},
@@ -293,8 +370,8 @@ TEST_F(Pluviation, BadPlanarWallInputExitsWithTwoNamingTheKey) {
          "pluviation.sieves.heights[2]: expected a layer whose wires clear the other layers'"},
         {apparatus + "[[stages]]\nname = \"again\"\nsteps = 10\nwall_servo = { plug = { stress "
                      "= \"1 Pa\" } }\n",
-         "stages[2].wall_servo: expected no setting for wall 'plug', which this or an earlier "
-         "stage removes"},
+         "stages[2].wall_servo: expected no setting for wall 'plug', absent in this stage "
+         "(removed, or not yet added)"},
         {planar + segment_wall(-0.1, 0.0, 0.1, 0.0) + rest,  // body.csv overlaps the segment
          "the particle overlaps mesh wall 'slope'"},
     };

@@ -51,7 +51,9 @@ class MeshWall {
     contact::MaterialIndex material = 0;
     WallServo servo;
     Vec3 servo_axis;
-    bool removed = false;  // taken away (Simulation::remove_mesh_wall): touches nothing
+    // Absent: taken away (Simulation::remove_mesh_wall) or not yet put in (add_mesh_wall); it
+    // then touches nothing and bounds nothing.
+    bool removed = false;
 
     // The 3D triangle mesh (std::bad_variant_access for an outline).
     const TriangleMesh& mesh() const { return std::get<TriangleMesh>(shape_); }

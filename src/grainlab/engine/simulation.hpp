@@ -230,6 +230,9 @@ public:
     // Takes mesh wall k away (the hopper's plug, paper 003): it touches nothing from now on,
     // and the strain energy of its contacts leaves with it (EnergyLedger::E_removed).
     void remove_mesh_wall(std::size_t k);
+    // Puts in mesh wall k, absent until now ([[meshes]] present = false: the 1-D compression's
+    // plate, after the rain). Throws InputError if it cuts a particle.
+    void add_mesh_wall(std::size_t k);
 
     // The whole dynamic state (engine/simulation_state.cpp): particles with their last
     // forces, contact lists with their history in list order, walls' positions, velocities
@@ -261,6 +264,7 @@ private:
     void finish_observation();
     void book_cell_work();
     void rebuild_lists();
+    void reference_new_extents();
     void update_wall_servos();
 
     void check_health() const;

@@ -23,8 +23,8 @@ void Simulation::validate_walls() const {
                     "wall '{}': the servo's target stress must be positive (compression), "
                     "found {} Pa",
                     w.name, w.servo.target_stress));
-            if (w.servo.active && !(w.servo.max_speed > 0.0 && w.servo.relaxation > 0.0 &&
-                                    w.servo.relaxation <= 1.0))
+            if (w.servo.active &&
+                !(w.servo.max_speed > 0.0 && w.servo.relaxation > 0.0 && w.servo.relaxation <= 1.0))
                 throw InputError(fmt::format(
                     "wall '{}': the servo needs max_speed > 0 and relaxation in (0, 1]", w.name));
         }
@@ -35,8 +35,7 @@ void Simulation::validate_walls() const {
     constexpr std::size_t max_walls = std::numeric_limits<std::uint16_t>::max() + std::size_t{1};
     if (std::max({planes_.size(), cylinders_.size(), meshes_.size()}) > max_walls)
         throw InputError(fmt::format("at most {} walls of one kind are supported", max_walls));
-    if (cylinders_.size() > 1)
-        throw InputError("at most one cylinder wall is supported");
+    if (cylinders_.size() > 1) throw InputError("at most one cylinder wall is supported");
     const SampleGeometry g = geometry();
     for (const auto& w : planes_.walls) {
         int sign = 0;
@@ -61,6 +60,14 @@ void Simulation::validate_walls() const {
                 m.name, norm(m.servo_axis)));
 }
 
+// An axis that a wall put in or taken away bounds from now on (the plate over the deposit)
+// counts its natural strain from its present extent; one it bounded before keeps its reference.
+void Simulation::reference_new_extents() {
+    const SampleGeometry g = geometry();
+    for (int a = 0; a < 3; ++a)
+        if (g.extent[a] && !initial_geometry_.extent[a]) initial_geometry_.extent[a] = g.extent[a];
+}
+
 void Simulation::remove_mesh_wall(std::size_t k) {
     if (meshes_.walls.at(k).removed) return;
     const auto leaves = [k](std::uint32_t, std::uint16_t w) { return w == k; };
@@ -76,7 +83,21 @@ void Simulation::remove_mesh_wall(std::size_t k) {
     meshes_.walls[k].velocity = {};
     meshes_.walls[k].servo.active = false;
     ledger_.E_removed += leaving;
+    reference_new_extents();
     refresh_forces();
+}
+
+void Simulation::add_mesh_wall(std::size_t k) {
+    if (!meshes_.walls.at(k).removed) return;
+    meshes_.walls[k].removed = false;
+    reference_new_extents();
+    rebuild_lists();  // its candidates
+    refresh_forces();
+    if (meshes_.contact_count[k] > 0)
+        throw InputError(fmt::format(
+            "mesh wall '{}', put in at the start of the stage, cuts {} particle(s): place it "
+            "clear of the sample (its strain energy would come from nowhere)",
+            meshes_.walls[k].name, meshes_.contact_count[k]));
 }
 
 void Simulation::update_wall_servos() {
@@ -98,10 +119,12 @@ void Simulation::update_wall_servos() {
             }
         return norm(hi - lo);
     };
-    update_servos(planes_, dt, [&](std::size_t w) { return servo_area(planes_, w, g); }, reach_of);
-    update_servos(cylinders_, dt, [&](std::size_t w) { return servo_area(cylinders_, w, g); },
-                  reach_of);
-    update_servos(meshes_, dt, [&](std::size_t w) { return servo_area(meshes_, w, g); }, reach_of);
+    update_servos(
+        planes_, dt, [&](std::size_t w) { return servo_area(planes_, w, g); }, reach_of);
+    update_servos(
+        cylinders_, dt, [&](std::size_t w) { return servo_area(cylinders_, w, g); }, reach_of);
+    update_servos(
+        meshes_, dt, [&](std::size_t w) { return servo_area(meshes_, w, g); }, reach_of);
 }
 
 std::vector<Vec3> Simulation::wall_forces() const {

@@ -49,8 +49,8 @@ boundary::WallServo read_servo(TableReader t) {
 }
 
 boundary::CellLoading read_cell_loading(TableReader t) {
-    t.accept_only({"x", "y", "z", "xy", "xz", "yz", "yx", "zx", "zy", "relaxation",
-                   "max_strain_rate"});
+    t.accept_only(
+        {"x", "y", "z", "xy", "xz", "yz", "yx", "zx", "zy", "relaxation", "max_strain_rate"});
     boundary::CellLoading c;
     // The cell stays upper triangular (boundary/periodic_box.hpp): a lower entry would
     // rotate it. Simple shear in a plane is the same deformation, bar a rigid rotation, as
@@ -133,7 +133,8 @@ std::vector<std::vector<Vec3>> read_polylines(TableReader& t) {
 std::vector<boundary::OutlineDisc> read_discs(TableReader& t) {
     std::vector<boundary::OutlineDisc> discs;
     const std::string path = t.path_of("discs");
-    const toml::array& list = t.array_at(*t.node("discs"), path, "an array of discs [x, y, radius]");
+    const toml::array& list =
+        t.array_at(*t.node("discs"), path, "an array of discs [x, y, radius]");
     for (std::size_t d = 0; d < list.size(); ++d) {
         const std::string disc_path = fmt::format("{}[{}]", path, d);
         const auto v = t.quantities_at(*list.get(d), disc_path, dimension::length, 3);
@@ -153,8 +154,9 @@ boundary::PlanarOutline read_outline(TableReader& t) {
                "STL file or a box face is a 3D shape)",
                t.has("stl") ? "stl" : "box_face");
     if (!t.has("polylines") && !t.has("discs"))
-        t.fail_missing("polylines", "in 2D, polylines = [[[x, y], [x, y], ...]] and/or discs = "
-                                    "[[x, y, radius], ...]");
+        t.fail_missing("polylines",
+                       "in 2D, polylines = [[[x, y], [x, y], ...]] and/or discs = "
+                       "[[x, y, radius], ...]");
     std::vector<std::vector<Vec3>> polylines;
     std::vector<boundary::OutlineDisc> discs;
     if (t.has("polylines")) polylines = read_polylines(t);
@@ -171,8 +173,9 @@ std::vector<boundary::Triangle> read_triangles(TableReader& t,
                                                const std::filesystem::path& scenario_dir) {
     for (const char* key : {"polylines", "discs"})
         if (t.has(key))
-            t.fail(key, "in 3D a mesh of stl = \"file.stl\" or box_face = { ... } (polylines and "
-                        "discs are 2D shapes: [simulation] dimension = 2)",
+            t.fail(key,
+                   "in 3D a mesh of stl = \"file.stl\" or box_face = { ... } (polylines and "
+                   "discs are 2D shapes: [simulation] dimension = 2)",
                    key);
     std::vector<boundary::Triangle> triangles;
     if (t.has("stl") == t.has("box_face"))
@@ -188,15 +191,18 @@ std::vector<boundary::Triangle> read_triangles(TableReader& t,
     } else {
         TableReader face = *t.optional_table("box_face");
         face.accept_only({"min", "max", "axis", "side"});
-        const Vec3 lo = face.vector("min", dimension::length), hi = face.vector("max", dimension::length);
+        const Vec3 lo = face.vector("min", dimension::length),
+                   hi = face.vector("max", dimension::length);
         const std::string axis = face.string("axis"), side = face.string("side");
         const auto a = axis.size() == 1 ? std::string("xyz").find(axis[0]) : std::string::npos;
-        if (a == std::string::npos) face.fail("axis", "\"x\", \"y\" or \"z\"", fmt::format("\"{}\"", axis));
+        if (a == std::string::npos)
+            face.fail("axis", "\"x\", \"y\" or \"z\"", fmt::format("\"{}\"", axis));
         if (side != "low" && side != "high")
             face.fail("side", "\"low\" or \"high\"", fmt::format("\"{}\"", side));
         for (int k = 0; k < 3; ++k)
             if (!(hi[k] > lo[k]))
-                face.fail("max", fmt::format("max[{0}] above min[{0}]", k), fmt::format("{} m", hi[k]));
+                face.fail("max", fmt::format("max[{0}] above min[{0}]", k),
+                          fmt::format("{} m", hi[k]));
         triangles = boundary::TriangleMesh::box_face(
             lo, hi, static_cast<int>(a),
             side == "low" ? boundary::TriangleMesh::Side::low : boundary::TriangleMesh::Side::high);
@@ -219,8 +225,12 @@ boundary::MeshWall read_mesh_wall(TableReader t, const std::filesystem::path& sc
             if (vector.z != 0.0)
                 t.fail(key, "a vector in the x-y plane in 2D (its z component 0)",
                        fmt::format("{} along z", vector.z));
-        return boundary::MeshWall(name, read_outline(t), material, velocity, servo, axis);
+        boundary::MeshWall wall(name, read_outline(t), material, velocity, servo, axis);
+        wall.removed = !t.boolean_or("present", true);  // put in by a stage's add_walls
+        return wall;
     }
+    if (t.has("present"))
+        t.fail("present", "no such key in 3D (a wall of the plane put in by a stage)", "present");
     std::vector<boundary::Triangle> triangles = read_triangles(t, scenario_dir);
     // The mesh's own checks (finite, non-degenerate facets: a box face far longer than it is
     // wide has a zero area in double precision) say what is wrong; the key says where.

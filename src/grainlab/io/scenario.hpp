@@ -191,6 +191,8 @@ struct Removal {
     double fraction = 0.0;
     bool smallest = false;
     std::uint64_t seed = 1;  // the scenario's seed plus the stage index
+    // Instead of a fraction: the particles whose centres lie outside this box.
+    std::optional<std::pair<Vec3, Vec3>> outside;
 };
 
 // [stages.work_equations] of an axial protocol: the constants of the work equations and the
@@ -225,6 +227,8 @@ struct Stage {
     // Mesh walls taken away at the start of the stage (index into Scenario::meshes): the
     // hopper's plug (paper 003).
     std::vector<std::size_t> removed_meshes;
+    // Mesh walls put in at the start of the stage ([[meshes]] present = false until then).
+    std::vector<std::size_t> added_meshes;
     // Loading of the periodic cell from this stage on, if given.
     std::optional<boundary::CellLoading> cell;
     // A consolidation stage: `steps` (or time) is then the most each equilibrium may take.

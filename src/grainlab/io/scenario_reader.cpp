@@ -15,9 +15,9 @@
 #include "grainlab/io/consolidation_reader.hpp"
 #include "grainlab/io/did_you_mean.hpp"
 #include "grainlab/io/grading_reader.hpp"
+#include "grainlab/io/growth_reader.hpp"
 #include "grainlab/io/input_file.hpp"
 #include "grainlab/io/pluviation_reader.hpp"
-#include "grainlab/io/growth_reader.hpp"
 #include "grainlab/io/protocol_reader.hpp"
 #include "grainlab/io/scenario.hpp"
 #include "grainlab/io/scenario_overrides.hpp"
@@ -79,8 +79,7 @@ SimulationSection read_simulation(TableReader t) {
         else if (form == "total")
             s.tangential = contact::TangentialForm::total;
         else
-            fail_name(t, "tangential", form, {"incremental", "total"},
-                      "a tangential spring form");
+            fail_name(t, "tangential", form, {"incremental", "total"}, "a tangential spring form");
     }
     if (t.node("contact_onset")) {
         const std::string onset = t.string("contact_onset");
@@ -110,8 +109,9 @@ SimulationSection read_simulation(TableReader t) {
     s.dimension = static_cast<int>(t.optional_integer("dimension", 2, 3).value_or(3));
     if (s.dimension == 2) {
         if (s.law != contact::LawKind::linear)
-            t.fail("law", "\"linear\" in 2D (the Hertz law is that of spheres; discs in the "
-                          "plane have the linear law)",
+            t.fail("law",
+                   "\"linear\" in 2D (the Hertz law is that of spheres; discs in the "
+                   "plane have the linear law)",
                    fmt::format("\"{}\"", law));
         if (s.gravity.z != 0.0)
             t.fail("gravity", "a gravity in the x-y plane in 2D (its z component 0)",
@@ -227,8 +227,8 @@ boundary::PlaneWall read_wall(TableReader t, std::size_t index,
 GasSample read_gas(TableReader t, const std::optional<std::pair<Vec3, Vec3>>& default_region,
                    const std::vector<contact::Material>& materials) {
     t.accept_only({"count", "void_ratio", "radius", "radius_min", "radius_max", "grading",
-                   "radius_factor", "region_min", "region_max", "speed", "material",
-                   "semi_axes", "layout"});
+                   "radius_factor", "region_min", "region_max", "speed", "material", "semi_axes",
+                   "layout"});
     GasSample g;
     const auto count = t.optional_integer("count", 1, 100'000'000);
     g.void_ratio = t.optional_quantity("void_ratio", dim::none, Bounds::positive());
@@ -304,8 +304,9 @@ std::filesystem::path sample_file(TableReader& t, std::string_view key,
     as_written = t.string(key);
     const auto path = file.parent_path() / as_written;
     if (const auto why = why_not_a_file(path))
-        t.fail(key, key == "csv" ? "an existing particle file (relative to the scenario)"
-                          : "an existing state file (relative to the scenario)",
+        t.fail(key,
+               key == "csv" ? "an existing particle file (relative to the scenario)"
+                            : "an existing state file (relative to the scenario)",
                fmt::format("\"{}\" ({})", as_written, *why));
     return path;
 }
@@ -320,13 +321,15 @@ std::variant<CsvSample, GasSample, StateSample> read_sample(
         t.fail(t.has("gas") ? "gas" : "state",
                "exactly one of sample.csv, [sample.gas] and sample.state", "more than one");
     if (kinds == 0)
-        t.fail_missing("csv", "exactly one of sample.csv = \"FILE\", [sample.gas] and "
-                              "sample.state = \"FILE\"");
+        t.fail_missing("csv",
+                       "exactly one of sample.csv = \"FILE\", [sample.gas] and "
+                       "sample.state = \"FILE\"");
     if (!t.has("csv"))
         for (const char* key : {"allow_overlap", "material"})
             if (t.has(key))
-                t.fail(key, "no such key with [sample.gas] or sample.state (it applies to csv "
-                            "samples)",
+                t.fail(key,
+                       "no such key with [sample.gas] or sample.state (it applies to csv "
+                       "samples)",
                        describe_node(*t.node(key)));
     if (t.has("gas")) return read_gas(t.table("gas"), default_region, materials);
     if (t.has("state")) {
@@ -341,35 +344,39 @@ std::variant<CsvSample, GasSample, StateSample> read_sample(
     return c;
 }
 
-
-// remove_walls = ["plug"]: mesh walls, by name, each once.
-std::vector<std::size_t> read_removed_walls(TableReader& t, const Scenario& scenario) {
+// remove_walls = ["plug"], add_walls = ["plate"]: mesh walls, by name, each once.
+std::vector<std::size_t> read_mesh_wall_names(TableReader& t, const char* key,
+                                              const Scenario& scenario) {
     std::vector<std::string> mesh_names;
     for (const auto& m : scenario.meshes) mesh_names.push_back(m.name);
-    const std::string path = t.path_of("remove_walls");
-    const toml::array& list =
-        t.array_at(*t.node("remove_walls"), path, "an array of mesh wall names");
+    const std::string path = t.path_of(key);
+    const toml::array& list = t.array_at(*t.node(key), path, "an array of mesh wall names");
     std::vector<std::size_t> removed;
     for (std::size_t k = 0; k < list.size(); ++k) {
         const std::string key_path = fmt::format("{}[{}]", path, k);
         const auto* name = list.get(k)->as_string();
-        if (!name) t.fail_node(list.get(k), key_path, "a mesh wall's name", describe_node(*list.get(k)));
+        if (!name)
+            t.fail_node(list.get(k), key_path, "a mesh wall's name", describe_node(*list.get(k)));
         const auto found = std::find(mesh_names.begin(), mesh_names.end(), name->get());
         if (found == mesh_names.end()) {
             const auto close = closest_match(name->get(), mesh_names);
             t.fail_node(list.get(k), key_path,
-                        mesh_names.empty() ? std::string("a mesh wall's name (of [[meshes]] or [pluviation]; "
-                                                         "plane and cylinder walls stay): there is none")
-                                           : fmt::format("one of the mesh walls (of [[meshes]] or [pluviation]; plane and cylinder walls stay) [{}]{}",
-                                                         fmt::join(mesh_names, ", "),
-                                                         close ? fmt::format(" (did you mean "
-                                                                             "\"{}\"?)", *close)
-                                                               : ""),
+                        mesh_names.empty()
+                            ? std::string("a mesh wall's name (of [[meshes]] or [pluviation]; "
+                                          "plane and cylinder walls stay): there is none")
+                            : fmt::format("one of the mesh walls (of [[meshes]] or [pluviation]; "
+                                          "plane and cylinder walls stay) [{}]{}",
+                                          fmt::join(mesh_names, ", "),
+                                          close ? fmt::format(" (did you mean "
+                                                              "\"{}\"?)",
+                                                              *close)
+                                                : ""),
                         fmt::format("\"{}\"", name->get()));
         }
         const auto index = static_cast<std::size_t>(found - mesh_names.begin());
         if (std::find(removed.begin(), removed.end(), index) != removed.end())
-            t.fail_node(list.get(k), key_path, "each wall once", fmt::format("\"{}\" again", name->get()));
+            t.fail_node(list.get(k), key_path, "each wall once",
+                        fmt::format("\"{}\" again", name->get()));
         removed.push_back(index);
     }
     return removed;
@@ -378,10 +385,9 @@ std::vector<std::size_t> read_removed_walls(TableReader& t, const Scenario& scen
 Stage read_stage(TableReader t, long long default_interval, std::set<std::string>& names,
                  const Scenario& scenario) {
     const auto& walls = scenario.walls;
-    t.accept_only(
-        {"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo", "cell",
-         "consolidate", "protocol", "loading", "stop", "grow", "remove", "remove_walls",
-         "work_equations", "damping", "gravity"});
+    t.accept_only({"name", "steps", "time", "output_interval", "wall_velocity", "wall_servo",
+                   "cell", "consolidate", "protocol", "loading", "stop", "grow", "remove",
+                   "remove_walls", "add_walls", "work_equations", "damping", "gravity"});
     Stage s;
     s.name = t.string("name");
     // The name becomes a file name (<name>.csv), so keep it portable.
@@ -422,15 +428,33 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                 s.mesh_servos.emplace_back(k, read_servo(*servo));
         servos->finish();
     }
-    if (t.has("remove_walls")) s.removed_meshes = read_removed_walls(t, scenario);
-    // A removed wall is gone: no later stage (nor this one) moves or servoes it.
-    std::vector<std::size_t> removed = s.removed_meshes;
-    for (const Stage& earlier : scenario.stages)
-        removed.insert(removed.end(), earlier.removed_meshes.begin(), earlier.removed_meshes.end());
+    if (t.has("remove_walls")) s.removed_meshes = read_mesh_wall_names(t, "remove_walls", scenario);
+    if (t.has("add_walls")) s.added_meshes = read_mesh_wall_names(t, "add_walls", scenario);
+    // A wall is absent from the start ([[meshes]] present = false) until a stage adds it, and
+    // from the stage that removes it on: no stage moves or servoes an absent wall.
+    std::vector<bool> absent(scenario.meshes.size());
+    for (std::size_t k = 0; k < absent.size(); ++k) absent[k] = scenario.meshes[k].removed;
+    for (const Stage& earlier : scenario.stages) {
+        for (const std::size_t k : earlier.added_meshes) absent[k] = false;
+        for (const std::size_t k : earlier.removed_meshes) absent[k] = true;
+    }
+    for (const std::size_t k : s.added_meshes)
+        if (!absent[k])
+            t.fail("add_walls",
+                   "walls that are absent here ([[meshes]] present = false, or removed by an "
+                   "earlier stage)",
+                   fmt::format("'{}', present", scenario.meshes[k].name));
+    for (const std::size_t k : s.added_meshes) absent[k] = false;
+    for (const std::size_t k : s.removed_meshes) absent[k] = true;
+    std::vector<std::size_t> removed;
+    for (std::size_t k = 0; k < absent.size(); ++k)
+        if (absent[k]) removed.push_back(k);
     const auto refuse_removed = [&](const char* key, std::size_t mesh) {
         if (std::find(removed.begin(), removed.end(), mesh) == removed.end()) return;
-        t.fail(key, fmt::format("no setting for wall '{}', which this or an earlier stage removes",
-                                scenario.meshes[mesh].name),
+        t.fail(key,
+               fmt::format("no setting for wall '{}', absent in this stage (removed, or not "
+                           "yet added)",
+                           scenario.meshes[mesh].name),
                fmt::format("{}.{}", key, scenario.meshes[mesh].name));
     };
     for (const auto& [mesh, v] : s.mesh_velocities) refuse_removed("wall_velocity", mesh);
@@ -443,12 +467,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
             if (s.cell->shear_rate[k] != 0.0 &&
                 !(scenario.box && scenario.box->periodic[plane.first_axis] &&
                   scenario.box->periodic[plane.second_axis]))
-                cell->fail(plane.name,
-                           fmt::format("a box periodic along {} and {} (the cell's tilt {} "
-                                       "joins two periodic axes)",
-                                       "xyz"[plane.first_axis], "xyz"[plane.second_axis],
-                                       plane.name),
-                           "a box not periodic along both");
+                cell->fail(
+                    plane.name,
+                    fmt::format("a box periodic along {} and {} (the cell's tilt {} "
+                                "joins two periodic axes)",
+                                "xyz"[plane.first_axis], "xyz"[plane.second_axis], plane.name),
+                    "a box not periodic along both");
         }
     }
     // The work equations are Cam Clay's, of the axisymmetric triaxial path (paper 002).
@@ -463,25 +487,44 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
         if (s.cell)
             for (const auto& axis : s.cell->axes)
                 if (axis.mode != boundary::AxisControl::fixed || s.cell->shear_rate != Vec3{})
-                    t.fail("cell", "only relaxation and max_strain_rate with [stages.consolidate] "
-                                   "(it loads the cell to its pressure on every axis)",
+                    t.fail("cell",
+                           "only relaxation and max_strain_rate with [stages.consolidate] "
+                           "(it loads the cell to its pressure on every axis)",
                            "an axis control");
     }
     if (auto g = t.optional_table("grow")) s.grow = read_growth(*g);
     if (auto r = t.optional_table("remove")) {
-        r->accept_only({"fraction", "smallest"});
-        s.remove = Removal{r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0)),
-                           r->boolean_or("smallest", false),
-                           scenario.simulation.seed + scenario.stages.size() + 1};
+        r->accept_only({"fraction", "smallest", "outside"});
+        if (r->has("fraction") == r->has("outside"))
+            r->fail("fraction",
+                    "exactly one of fraction and outside = { min = [...], max = [...] }",
+                    r->has("outside") ? "both" : "neither");
+        Removal removal;
+        removal.seed = scenario.simulation.seed + scenario.stages.size() + 1;
+        if (auto box = r->optional_table("outside")) {
+            box->accept_only({"min", "max"});
+            const Vec3 lo = box->vector("min", dim::length), hi = box->vector("max", dim::length);
+            for (int a = 0; a < (scenario.simulation.dimension == 2 ? 2 : 3); ++a)
+                if (!(hi[a] > lo[a]))
+                    box->fail("max", fmt::format("max[{0}] above min[{0}] = {1} m", a, lo[a]),
+                              fmt::format("{} m", hi[a]));
+            removal.outside = std::pair{lo, hi};
+        } else {
+            removal.fraction = r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0));
+            removal.smallest = r->boolean_or("smallest", false);
+        }
+        s.remove = removal;
     }
     auto damping = t.optional_table("damping");
     s.damping = damping ? read_damping(*damping) : scenario.simulation.damping;
-    s.gravity = t.optional_vector("gravity", dim::acceleration).value_or(scenario.simulation.gravity);
+    s.gravity =
+        t.optional_vector("gravity", dim::acceleration).value_or(scenario.simulation.gravity);
     read_protocol(t, s);
     // A growth to a target ends the stage in its own equilibrium.
     if (s.grow && s.grow->target != Growth::Target::factor && (s.consolidate || s.loading))
-        t.fail("grow", "a fixed growth factor in a stage that consolidates or runs a protocol (a "
-                       "pressure or porosity target is a stage of its own)",
+        t.fail("grow",
+               "a fixed growth factor in a stage that consolidates or runs a protocol (a "
+               "pressure or porosity target is a stage of its own)",
                s.consolidate ? "[stages.consolidate] too" : "a protocol too");
     if (scenario.simulation.dimension == 2) {
         if (s.gravity.z != 0.0)
@@ -492,10 +535,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     // drives the cell has none to follow.
     if (s.cell && s.cell->automatic_max_strain_rate && s.protocol == Protocol::generic) {
         bool stress = false;
-        for (const auto& axis : s.cell->axes) stress = stress || axis.mode == boundary::AxisControl::stress;
+        for (const auto& axis : s.cell->axes)
+            stress = stress || axis.mode == boundary::AxisControl::stress;
         if (!stress)
-            t.fail("cell", "an axis under stress control with max_strain_rate = \"auto\" (the "
-                           "cap follows the target stress), or a given max_strain_rate",
+            t.fail("cell",
+                   "an axis under stress control with max_strain_rate = \"auto\" (the "
+                   "cap follows the target stress), or a given max_strain_rate",
                    "no stress target");
     }
     return s;
@@ -526,8 +571,8 @@ CheckpointInterval read_checkpoint_interval(TableReader& out) {
         c.steps = *out.optional_integer("checkpoint_interval", 0);
         if (c.steps == 0) c.wall_seconds = 0.0;
     } else if (n && n->is_string()) {
-        c.wall_seconds = *out.optional_quantity("checkpoint_interval", dim::time,
-                                                Bounds::positive());
+        c.wall_seconds =
+            *out.optional_quantity("checkpoint_interval", dim::time, Bounds::positive());
     } else if (n) {
         out.fail("checkpoint_interval",
                  "a number of steps (an integer) or a wall-clock time with its unit (\"300 s\")",
@@ -543,9 +588,8 @@ Scenario read_scenario(const std::filesystem::path& file,
     toml::table document = parse_toml(file);
     apply_overrides(document, overrides, file.string());
     TableReader root(document, file.string(), "");
-    root.accept_only(
-        {"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes", "pluviation",
-         "sample", "stages", "output"});
+    root.accept_only({"simulation", "damping", "materials", "box", "walls", "cylinders", "meshes",
+                      "pluviation", "sample", "stages", "output"});
     Scenario s;
     s.file = file;
     s.echo = to_json(document);
@@ -577,19 +621,19 @@ Scenario read_scenario(const std::filesystem::path& file,
     }
 
     for (auto& t : root.array_of_tables("meshes")) {
-        t.accept_only({"name", "stl", "scale", "box_face", "polylines", "discs", "velocity",
-                       "material", "servo", "servo_axis"});
+        t.accept_only({"name", "stl", "scale", "box_face", "polylines", "discs", "present",
+                       "velocity", "material", "servo", "servo_axis"});
         const auto material = t.has("material") ? material_index(t, "material", s.materials)
                                                 : default_wall_material(s.materials);
-        s.meshes.push_back(
-            read_mesh_wall(t, file.parent_path(), material, s.simulation.dimension));
+        s.meshes.push_back(read_mesh_wall(t, file.parent_path(), material, s.simulation.dimension));
         check_wall_name(t, s.meshes.back().name, wall_names);
     }
 
     if (auto t = root.optional_table("pluviation")) {
         if (s.simulation.dimension != 2)
-            root.fail("pluviation", "[simulation] dimension = 2 (paper 003's apparatus is of the "
-                                    "plane)",
+            root.fail("pluviation",
+                      "[simulation] dimension = 2 (paper 003's apparatus is of the "
+                      "plane)",
                       fmt::format("dimension = {}", s.simulation.dimension));
         const auto material = t->has("material") ? material_index(*t, "material", s.materials)
                                                  : default_wall_material(s.materials);
@@ -598,7 +642,7 @@ Scenario read_scenario(const std::filesystem::path& file,
             if (wall_names.count(wall.name))
                 root.fail("pluviation",
                           fmt::format("no other wall named \"{}\" (the apparatus's walls are "
-                                      "mold, hopper, plug and sieves)",
+                                      "mold_floor, mold_left, mold_right, hopper, plug and sieves)",
                                       wall.name),
                           fmt::format("a wall \"{}\"", wall.name));
             wall_names.insert(wall.name);

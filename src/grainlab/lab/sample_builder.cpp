@@ -121,7 +121,7 @@ ParticleStore particles_from_csv(const io::Scenario& s, const io::CsvSample& sam
         for (std::size_t k = 0; k < records.size(); ++k)
             for (const auto& m : s.meshes) {
                 const boundary::PlanarOutline* outline = m.outline();
-                if (!outline) continue;
+                if (!outline || m.removed) continue;  // an absent wall touches nothing
                 const io::ParticleRecord& r = records[k];
                 outline->candidate_features(r.position, r.radius, near);
                 if (ellipses)

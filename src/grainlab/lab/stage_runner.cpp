@@ -37,8 +37,8 @@ long long advance(engine::Simulation& sim, const std::string& label, long long m
                   long long interval,
                   const std::function<bool(const engine::Simulation&)>& observed,
                   std::ostream& progress,
-                  const std::function<void(engine::Simulation&)>& before_step,
-                  long long steps_done, const std::function<void(long long)>& after_step) {
+                  const std::function<void(engine::Simulation&)>& before_step, long long steps_done,
+                  const std::function<void(long long)>& after_step) {
     ProgressLine line(progress, label, max_steps);
     for (long long k = steps_done + 1; k <= max_steps; ++k) {
         const bool row = k % interval == 0 || k == max_steps;
@@ -60,13 +60,19 @@ namespace {
 std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::ostream& progress) {
     for (const auto& [wall, velocity] : stage.wall_velocities)
         sim.walls()[wall].velocity = velocity;
-    for (const auto& [wall, velocity] : stage.mesh_velocities) sim.meshes()[wall].velocity = velocity;
+    for (const auto& [wall, velocity] : stage.mesh_velocities)
+        sim.meshes()[wall].velocity = velocity;
     for (const auto& [wall, servo] : stage.wall_servos) sim.walls()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.cylinder_servos) sim.cylinders()[wall].servo = servo;
     for (const auto& [wall, servo] : stage.mesh_servos) sim.meshes()[wall].servo = servo;
+    for (const std::size_t wall : stage.added_meshes) {
+        sim.add_mesh_wall(wall);
+        fmt::print(progress, "stage '{}': added wall '{}'\n", stage.name, sim.meshes()[wall].name);
+    }
     for (const std::size_t wall : stage.removed_meshes) {
         sim.remove_mesh_wall(wall);
-        fmt::print(progress, "stage '{}': removed wall '{}'\n", stage.name, sim.meshes()[wall].name);
+        fmt::print(progress, "stage '{}': removed wall '{}'\n", stage.name,
+                   sim.meshes()[wall].name);
     }
     sim.validate_walls();  // a servo switched on here must have an area to load
     set_automatic_servo_speeds(sim, default_consolidation_inertia_number);
@@ -74,14 +80,18 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     sim.set_gravity(stage.gravity);
     std::size_t removed = 0;
     if (stage.remove) {
-        const auto ids = stage.remove->smallest
-                             ? prep::smallest_particle_ids(sim.particles(), stage.remove->fraction)
-                             : prep::random_particle_ids(sim.particles(), stage.remove->fraction,
-                                                         stage.remove->seed);
+        const io::Removal& r = *stage.remove;
+        const auto ids =
+            r.outside
+                ? prep::particle_ids_outside(sim.particles(), r.outside->first, r.outside->second)
+            : r.smallest ? prep::smallest_particle_ids(sim.particles(), r.fraction)
+                         : prep::random_particle_ids(sim.particles(), r.fraction, r.seed);
         sim.remove_particles(ids);
         removed = ids.size();
         fmt::print(progress, "stage '{}': removed {} particles ({})\n", stage.name, ids.size(),
-                   stage.remove->smallest ? "the smallest" : "at random");
+                   r.outside    ? "outside the region"
+                   : r.smallest ? "the smallest"
+                                : "at random");
     }
     // A growth to a target is the stage's own run (lab/growth_stage.hpp).
     if (stage.grow && stage.grow->target == io::Growth::Target::factor)
@@ -92,7 +102,8 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
         // "auto" follows the largest stress target (the reader refuses a stage without one).
         double pressure = 0.0;
         for (const auto& a : loading.axes)
-            if (a.mode == boundary::AxisControl::stress) pressure = std::max(pressure, a.target_stress);
+            if (a.mode == boundary::AxisControl::stress)
+                pressure = std::max(pressure, a.target_stress);
         set_automatic_strain_rate(sim, loading, pressure, default_consolidation_inertia_number);
         sim.set_cell_loading(loading);
     }
@@ -133,8 +144,9 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
     const long long interval = stage.output_interval;
     if (snapshots && !resume) snapshots->take(sim);
     if (stage.consolidate) {
-        fmt::print(progress, "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
-                             "equilibrium, checked every {} steps\n",
+        fmt::print(progress,
+                   "stage '{}': consolidation to {:.6g} Pa, at most {} steps per "
+                   "equilibrium, checked every {} steps\n",
                    stage.name, stage.consolidate->pressure, steps, interval);
         ConsolidationRun c = consolidate(sim, stage, steps, progress);
         for (const auto& row : c.rows) write(row);
@@ -149,16 +161,16 @@ StageResult run_stage(engine::Simulation& sim, const io::Stage& stage, long long
                    interval);
         const bool isotropic = stage.protocol == io::Protocol::isotropic ||
                                stage.protocol == io::Protocol::isotropic_probe;
-        r.results = isotropic ? run_isotropic_test(sim, stage, steps, write, progress)
-                              : run_axial_test(sim, stage, steps, write, progress, resume,
-                                               after_step);
+        r.results = isotropic
+                        ? run_isotropic_test(sim, stage, steps, write, progress)
+                        : run_axial_test(sim, stage, steps, write, progress, resume, after_step);
     } else if (stage.grow && stage.grow->target != io::Growth::Target::factor) {
         r.results["growth"] = grow_to_target(sim, stage, steps, write, progress);
     } else {
         // The observation of the last observed step (or of the set-up) describes this state.
         write(SeriesRow::of(sim));
-        fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n",
-                   stage.name, steps, sim.settings().time_step, interval);
+        fmt::print(progress, "stage '{}': {} steps of {:.4g} s, a row every {} steps\n", stage.name,
+                   steps, sim.settings().time_step, interval);
         advance(
             sim, stage.name, steps, interval,
             [&](const engine::Simulation& s) {

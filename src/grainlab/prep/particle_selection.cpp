@@ -1,10 +1,10 @@
 #include "grainlab/prep/particle_selection.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "grainlab/core/errors.hpp"
 #include "grainlab/prep/random_stream.hpp"
@@ -13,9 +13,10 @@ namespace grainlab::prep {
 
 std::size_t selection_count(std::size_t particles, double fraction) {
     if (!(fraction >= 0.0 && fraction <= 1.0))
-        throw InputError(fmt::format("the fraction of particles must be in [0, 1], found {}",
-                                     fraction));
-    return std::min(particles, static_cast<std::size_t>(std::llround(fraction * double(particles))));
+        throw InputError(
+            fmt::format("the fraction of particles must be in [0, 1], found {}", fraction));
+    return std::min(particles,
+                    static_cast<std::size_t>(std::llround(fraction * double(particles))));
 }
 
 std::vector<ParticleId> random_particle_ids(const ParticleStore& p, double fraction,
@@ -26,7 +27,8 @@ std::vector<ParticleId> random_particle_ids(const ParticleStore& p, double fract
     RandomStream random(seed);
     for (std::size_t k = 0; k < count; ++k) {
         const std::size_t left = ids.size() - k;
-        const auto pick = std::min(left - 1, static_cast<std::size_t>(random.uniform() * double(left)));
+        const auto pick =
+            std::min(left - 1, static_cast<std::size_t>(random.uniform() * double(left)));
         std::swap(ids[k], ids[k + pick]);
     }
     ids.resize(count);
@@ -46,6 +48,20 @@ std::vector<ParticleId> smallest_particle_ids(const ParticleStore& p, double fra
     });
     std::vector<ParticleId> ids;
     for (std::size_t k = 0; k < count; ++k) ids.push_back(p.id[order[k]]);
+    return ids;
+}
+
+std::vector<ParticleId> particle_ids_outside(const ParticleStore& p, const Vec3& lo,
+                                             const Vec3& hi) {
+    const int axes = p.discs ? 2 : 3;
+    std::vector<ParticleId> ids;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        for (int a = 0; a < axes; ++a)
+            if (!(p.position[i][a] >= lo[a] && p.position[i][a] <= hi[a])) {
+                ids.push_back(p.id[i]);
+                break;
+            }
+    std::sort(ids.begin(), ids.end());
     return ids;
 }
 

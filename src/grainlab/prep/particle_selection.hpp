@@ -1,7 +1,7 @@
 #pragma once
 // Choosing the particles to remove from a sample (engine: Simulation::remove_particles):
 // a fraction drawn at random, deterministic for a seed, or the smallest first (paper 003's
-// "sugar substitution" dissolves a chosen population of grains).
+// "sugar substitution" dissolves a chosen population of grains), or those outside a region.
 #include <cstdint>
 #include <vector>
 
@@ -20,5 +20,10 @@ std::vector<ParticleId> random_particle_ids(const ParticleStore& particles, doub
 
 // Ids of the smallest fraction of the particles (ties by ascending id).
 std::vector<ParticleId> smallest_particle_ids(const ParticleStore& particles, double fraction);
+
+// Ids of the particles whose centres lie outside the box [lo, hi] (its faces inside; in 2D
+// its z range ignored): the grains a pluviation threw past the mold, ascending.
+std::vector<ParticleId> particle_ids_outside(const ParticleStore& particles, const Vec3& lo,
+                                             const Vec3& hi);
 
 }  // namespace grainlab::prep

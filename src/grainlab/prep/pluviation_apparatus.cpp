@@ -38,11 +38,14 @@ std::vector<boundary::MeshWall> pluviation_walls(const PluviationApparatus& a) {
     const double y_open = a.drop_height, y_funnel = a.funnel_top();
     const double y_top = y_funnel + a.hopper_height;
     std::vector<boundary::MeshWall> walls;
-    // Left of each segment's direction is its inside: down the left wall, along the floor, up
-    // the right wall.
-    walls.emplace_back(
-        "mold", boundary::PlanarOutline({Polyline{{0, h, 0}, {0, 0, 0}, {w, 0, 0}, {w, h, 0}}}, {}),
-        a.material);
+    // Left of each segment's direction is its inside: along the floor, down the left wall, up
+    // the right one; each a flat wall facing the mold, as a box's faces are.
+    const auto wall = [&](const char* name, Vec3 from, Vec3 to) {
+        walls.emplace_back(name, boundary::PlanarOutline({Polyline{from, to}}, {}), a.material);
+    };
+    wall("mold_floor", {0, 0, 0}, {w, 0, 0});
+    wall("mold_left", {0, h, 0}, {0, 0, 0});
+    wall("mold_right", {w, 0, 0}, {w, h, 0});
     walls.emplace_back(
         "hopper",
         boundary::PlanarOutline(

@@ -5,8 +5,10 @@
 // and a mold of two side walls on a floor. The mold's floor is y = 0 from x = 0 to the mold's
 // width; the hopper is centred over it, its opening drop_height above the floor.
 //
-// Walls: "mold", "hopper", "plug" (removed at the start of a stage to let the grains rain) and,
-// with sieves, "sieves". Each outline's face normals point to where the grains are.
+// Walls: "mold_floor", "mold_left", "mold_right" (flat, so that a 1-D compression or a biaxial
+// test can follow in the mold, its side walls the lateral boundaries), "hopper", "plug" (removed
+// at the start of a stage to let the grains rain) and, with sieves, "sieves". Each outline's face
+// normals point to where the grains are.
 #include <optional>
 #include <vector>
 
@@ -47,7 +49,7 @@ struct PluviationApparatus {
     std::pair<Vec3, Vec3> fill_region() const;
 };
 
-// The apparatus as mesh walls: mold, hopper, plug, and sieves if any.
+// The apparatus as mesh walls: the mold's three, hopper, plug, and sieves if any.
 std::vector<boundary::MeshWall> pluviation_walls(const PluviationApparatus& a);
 
 // The centres of each layer's wires, layer by layer.
