@@ -199,6 +199,14 @@ TEST_F(ExamplesRun, Paper003Pluviation) {
     EXPECT_GT(results.at("deposit_solids_fraction").get<double>(), 0.6);
 }
 
+// Paper 003: 100 ellipses pluviated, the apparatus cleared, the plate seated, to 1 % strain.
+TEST_F(ExamplesRun, Paper003MspOedometer) {
+    run_to_completion({"paper003_msp_oedometer.toml",
+                       {"sample.gas.count=100", "stages[0].time=\"0.3 s\"",
+                        "stages[1].time=\"0.8 s\"", "stages[4].stop.axial_strain=0.01"},
+                       {}});
+}
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
