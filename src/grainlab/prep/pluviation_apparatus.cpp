@@ -40,8 +40,13 @@ std::vector<boundary::MeshWall> pluviation_walls(const PluviationApparatus& a) {
     std::vector<boundary::MeshWall> walls;
     // Left of each segment's direction is its inside: along the floor, down the left wall, up
     // the right one; each a flat wall facing the mold, as a box's faces are.
+    // Their stress is over the sample's face, as the thesis's sigma_h = (F_left + F_right) / 2h
+    // (its eq 5.3), h the sample's height, once a plate closes the sample; a servo is off.
+    boundary::WallServo sample_face;
+    sample_face.sample_face_area = true;
     const auto wall = [&](const char* name, Vec3 from, Vec3 to) {
-        walls.emplace_back(name, boundary::PlanarOutline({Polyline{from, to}}, {}), a.material);
+        walls.emplace_back(name, boundary::PlanarOutline({Polyline{from, to}}, {}), a.material,
+                           Vec3{}, sample_face);
     };
     wall("mold_floor", {0, 0, 0}, {w, 0, 0});
     wall("mold_left", {0, h, 0}, {0, 0, 0});
