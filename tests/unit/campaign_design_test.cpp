@@ -8,6 +8,7 @@
 
 #include "grainlab/campaign/design.hpp"
 #include "grainlab/campaign/main_effects.hpp"
+#include "grainlab/campaign/results_table.hpp"
 #include "grainlab/core/errors.hpp"
 
 namespace grainlab::campaign {
@@ -135,6 +136,13 @@ TEST(CampaignAnalysis, MainEffectsSignalToNoiseAndContributionsByHand) {
     EXPECT_EQ(missing.runs, 3u);
     EXPECT_EQ(missing.factors[0].levels[0].runs, 1u);
     EXPECT_DOUBLE_EQ(missing.factors[0].levels[0].mean, 12.0);
+}
+
+// A level written as an array or with quotes is one CSV field (results.csv, main_effects.csv).
+TEST(CampaignCsv, FieldsWithCommasOrQuotesAreQuoted) {
+    EXPECT_EQ(csv_field("400 mm"), "400 mm");
+    EXPECT_EQ(csv_field("[ '160 mm', '180 mm' ]"), "\"[ '160 mm', '180 mm' ]\"");
+    EXPECT_EQ(csv_field("say \"a\""), "\"say \"\"a\"\"\"");
 }
 
 }  // namespace

@@ -163,10 +163,11 @@ std::string main_effects_csv(const CampaignFile& cf, const std::vector<Variant>&
             analyse_response(r, values, variants, cf.factors, signal_to_noise_kind(cf.signal_to_noise));
         for (const FactorEffect& f : a.factors)
             for (const LevelEffect& l : f.levels)
-                out += fmt::format("{},{},{},{},{},{},{},{},{}\n", r, f.factor, l.label, l.runs,
+                out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(r),
+                                   csv_field(f.factor), csv_field(l.label), l.runs,
                                    l.mean, l.signal_to_noise_db, f.range, f.sum_of_squares,
                                    f.contribution_percent);
-        out += fmt::format("{},error,,{},{},,,{},{}\n", r, a.runs, a.mean,
+        out += fmt::format("{},error,,{},{},,,{},{}\n", csv_field(r), a.runs, a.mean,
                            a.total_sum_of_squares, a.error_percent);
     }
     return out;

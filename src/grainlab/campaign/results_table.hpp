@@ -15,6 +15,10 @@
 
 namespace grainlab::campaign {
 
+// A CSV field as RFC 4180 writes it: with a comma, a quote or a line break it is quoted, its
+// quotes doubled (a level written as an array, ["160 mm", "180 mm"]).
+std::string csv_field(const std::string& text);
+
 // Every scalar of a summary's stages, flattened as <stage>.<key>[.<key>...] in order.
 std::vector<std::pair<std::string, nlohmann::ordered_json>> flatten_stages(
     const nlohmann::ordered_json& summary);
