@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <algorithm>
+
 namespace grainlab::lab {
 
 SmoothedWallSeries::SmoothedWallSeries(const std::filesystem::path& path,
                                        const engine::Simulation& sim, long long half_width)
-    : file_(path), half_width_(half_width) {
+    : file_(path), half_width_(half_width), capacity_(2 * half_width + 1) {
     std::string header = "step,time,steps_averaged";
     const auto readings = sim.wall_readings();
     walls_ = readings.size();
@@ -15,15 +17,23 @@ SmoothedWallSeries::SmoothedWallSeries(const std::filesystem::path& path,
         for (const char* part : {"fx", "fy", "fz", "stress"})
             header += fmt::format(",wall_{}_{}", w.name, part);
     file_.stream() << header << '\n';
+    steps_.assign(capacity_, 0);
+    values_.assign(capacity_ * 4 * walls_, 0.0);
 }
 
 void SmoothedWallSeries::record(const engine::Simulation& sim) {
-    if (!window_.empty() && window_.back().step == sim.step_count()) return;  // once per step
-    Sample s{sim.step_count(), {}};
-    for (const auto& w : sim.wall_readings())
-        s.values.insert(s.values.end(), {w.force.x, w.force.y, w.force.z, w.stress});
-    window_.push_back(std::move(s));
-    while (static_cast<long long>(window_.size()) > 2 * half_width_ + 1) window_.pop_front();
+    const std::size_t last = (recorded_ + capacity_ - 1) % capacity_;
+    if (recorded_ > 0 && steps_[last] == sim.step_count()) return;  // once per step
+    const std::size_t slot = recorded_ % capacity_;
+    steps_[slot] = sim.step_count();
+    double* v = &values_[slot * 4 * walls_];
+    for (const auto& w : sim.wall_readings()) {
+        *v++ = w.force.x;
+        *v++ = w.force.y;
+        *v++ = w.force.z;
+        *v++ = w.stress;
+    }
+    ++recorded_;
     write_ready(false);
 }
 
@@ -42,22 +52,26 @@ void SmoothedWallSeries::finish(const engine::Simulation& sim,
 }
 
 void SmoothedWallSeries::write_ready(bool all) {
-    while (!pending_.empty() && !window_.empty()) {
+    const std::size_t filled = std::min(recorded_, capacity_);
+    while (!pending_.empty() && filled > 0) {
         const Row row = pending_.front();
         // The window after the row is complete, or the stage has ended.
-        if (!all && window_.back().step < row.step + half_width_) return;
-        std::vector<double> sum(4 * walls_, 0.0);
+        const long long newest = steps_[(recorded_ - 1) % capacity_];
+        if (!all && newest < row.step + half_width_) return;
+        sum_.assign(4 * walls_, 0.0);
         long long count = 0;
-        for (const Sample& s : window_) {
-            if (s.step < row.step - half_width_ || s.step > row.step + half_width_) continue;
-            for (std::size_t k = 0; k < sum.size(); ++k) sum[k] += s.values[k];
+        for (std::size_t n = recorded_ - filled; n < recorded_; ++n) {  // oldest first
+            const std::size_t slot = n % capacity_;
+            if (steps_[slot] < row.step - half_width_ || steps_[slot] > row.step + half_width_)
+                continue;
+            for (std::size_t k = 0; k < sum_.size(); ++k) sum_[k] += values_[slot * 4 * walls_ + k];
             ++count;
         }
         pending_.pop_front();
         if (count == 0) continue;
         auto out = fmt::memory_buffer();
         fmt::format_to(std::back_inserter(out), "{},{},{}", row.step, row.time, count);
-        for (const double v : sum) fmt::format_to(std::back_inserter(out), ",{}", v / count);
+        for (const double v : sum_) fmt::format_to(std::back_inserter(out), ",{}", v / count);
         file_.stream() << fmt::to_string(out) << '\n';
         file_.check();
     }

@@ -47,16 +47,17 @@ class SmoothedWallSeries {
     void finish(const engine::Simulation& sim, const std::vector<io::SeriesRow>& rows);
 
   private:
-    struct Sample {
-        long long step = 0;
-        std::vector<double> values;  // per wall: fx, fy, fz, stress
-    };
     void write_ready(bool all);
 
     io::AtomicFile file_;
     long long half_width_ = 0;
     std::size_t walls_ = 0;
-    std::deque<Sample> window_;  // the last 2 W + 1 steps recorded
+    // The last 2 W + 1 steps recorded, a ring: slot k holds a step and, per wall, fx, fy, fz
+    // and the stress (no allocation in the step loop).
+    std::size_t capacity_ = 0, recorded_ = 0;  // slots, steps recorded so far
+    std::vector<long long> steps_;
+    std::vector<double> values_;
+    std::vector<double> sum_;  // scratch of a row's means
     struct Row {
         long long step = 0;
         double time = 0.0;
