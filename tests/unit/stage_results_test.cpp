@@ -1,7 +1,8 @@
 // The results of a stage in summary.json, extracted from synthetic rows with known answers:
-// a triaxial test (E50, nu50, q_peak, phi_peak, psi, phi_cs, M_cs, strains counted from the
-// stage's first row), an oedometer (K0), a shear probe (G), an isotropic probe (kappa), the
-// stage's share of the energy ledger, and what is left out where it does not apply.
+// a triaxial test (E50, E_initial, nu50, q_peak, phi_peak, psi, the rates of dilation, phi_cs,
+// M_cs, strains counted from the stage's first row), an oedometer (K0), a shear probe (G), an
+// isotropic probe (kappa), the stage's share of the energy ledger, and what is left out where
+// it does not apply.
 #include "grainlab/lab/stage_results.hpp"
 
 #include <gtest/gtest.h>
@@ -56,6 +57,13 @@ TEST(StageResults, TriaxialParametersFromTheStageRows) {
     EXPECT_NEAR(r.at("axial_strain_at_peak").get<double>(), 0.01, 1e-12);
     EXPECT_NEAR(r.at("phi_peak_deg").get<double>(), 30.0, 1e-9);
     EXPECT_NEAR(r.at("psi_dilatancy_deg").get<double>(), degrees_of_asin(0.2), 1e-6);
+    // Over the first half of the strain to the peak (0.5 %): the linear branch's 20 MPa.
+    EXPECT_NEAR(r.at("E_initial_Pa").get<double>(), 2e7, 1e-9 * 2e7);
+    // Paper 003's rates of dilation, -d eps_v / d eps_a over five rows: 0 at the peak (the
+    // turn from +0.5 to -0.5 in the middle of the window), 0.5 at most, 0 at the end.
+    EXPECT_NEAR(r.at("dilation_rate_at_peak").get<double>(), 0.0, 1e-9);
+    EXPECT_NEAR(r.at("dilation_rate_max").get<double>(), 0.5, 1e-9);
+    EXPECT_NEAR(r.at("dilation_rate_end").get<double>(), 0.0, 1e-9);
     EXPECT_NEAR(r.at("M_cs").get<double>(), 1.2, 1e-9);
     EXPECT_NEAR(r.at("phi_cs_deg").get<double>(), 30.0, 1e-6);
     EXPECT_DOUBLE_EQ(r.at("void_ratio_initial").get<double>(), 0.6);
@@ -92,7 +100,9 @@ TEST(StageResults, ExtensionIsReadInTheSenseItIsDriven) {
     EXPECT_NEAR(r.at("M_cs").get<double>(), 0.6, 1e-9);
     EXPECT_NEAR(r.at("phi_cs_deg").get<double>(), degrees_of_asin(1.0 / 3.0), 1e-6);
     EXPECT_FALSE(r.contains("E50_Pa"));  // of compression
+    EXPECT_FALSE(r.contains("E_initial_Pa"));
     EXPECT_FALSE(r.contains("psi_dilatancy_deg"));
+    EXPECT_FALSE(r.contains("dilation_rate_max"));
 }
 
 // The stage's own steady-state criteria decide: still dilating at d eps_v / d eps_a = -0.5
@@ -109,7 +119,9 @@ TEST(StageResults, TheStagesSteadyStateCriteriaDecidePhiCs) {
 TEST(StageResults, UndrainedHasNoDilatancyAngle) {
     const json r = stage_results(Protocol::undrained_triaxial, triaxial_rows());
     EXPECT_TRUE(r.contains("phi_peak_deg"));
+    EXPECT_TRUE(r.contains("E_initial_Pa"));  // the undrained modulus
     EXPECT_FALSE(r.contains("psi_dilatancy_deg"));
+    EXPECT_FALSE(r.contains("dilation_rate_at_peak"));
 }
 
 TEST(StageResults, GenericStagesShearOnlyWhenTheyStrainDeviatorically) {

@@ -48,7 +48,7 @@ RemovalRun run_removal(LawKind law, double step_fraction, int settle_steps) {
     const std::size_t n = sim.particles().size();
     const double solid_before = sim.particles().solid_volume();
 
-    const auto ids = prep::random_particle_ids(sim.particles(), 0.2, 11);
+    const auto ids = prep::random_particle_ids(sim.particles(), prep::selection_count(sim.particles().size(), 0.2), 11);
     EXPECT_EQ(ids.size(), std::size_t(std::llround(0.2 * n)));
     double removed_volume = 0.0;
     for (std::size_t i = 0; i < n; ++i)
@@ -108,18 +108,20 @@ TEST(ParticleSelection, RandomIsDeterministicAndSmallestComeFirst) {
     spec.cells_per_side = 5;
     spec.radius_spread = 0.3;
     auto p = testing::lattice_sample(spec).particles;
-    const auto a = prep::random_particle_ids(p, 0.3, 5);
-    EXPECT_EQ(a.size(), 38u);  // round(0.3 x 125)
-    EXPECT_EQ(prep::random_particle_ids(p, 0.3, 5), a);
-    EXPECT_NE(prep::random_particle_ids(p, 0.3, 6), a);
+    const std::size_t count = prep::selection_count(p.size(), 0.3);
+    EXPECT_EQ(count, 38u);  // round(0.3 x 125)
+    const auto a = prep::random_particle_ids(p, count, 5);
+    EXPECT_EQ(a.size(), count);
+    EXPECT_EQ(prep::random_particle_ids(p, count, 5), a);
+    EXPECT_NE(prep::random_particle_ids(p, count, 6), a);
     // The choice follows the ids, not the storage order.
     std::vector<std::size_t> reversed(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) reversed[k] = p.size() - 1 - k;
     ParticleStore q = p;
     q.permute(reversed);
-    EXPECT_EQ(prep::random_particle_ids(q, 0.3, 5), a);
+    EXPECT_EQ(prep::random_particle_ids(q, count, 5), a);
 
-    const auto small = prep::smallest_particle_ids(p, 0.2);
+    const auto small = prep::smallest_particle_ids(p, 25);
     ASSERT_EQ(small.size(), 25u);
     double largest_removed = 0.0, smallest_kept = 1.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -128,7 +130,10 @@ TEST(ParticleSelection, RandomIsDeterministicAndSmallestComeFirst) {
         else smallest_kept = std::min(smallest_kept, p.radius[i]);
     }
     EXPECT_LE(largest_removed, smallest_kept);
-    EXPECT_THROW(prep::random_particle_ids(p, 1.5, 1), InputError);
+    EXPECT_THROW(prep::selection_count(p.size(), 1.5), InputError);
+    EXPECT_THROW(prep::random_particle_ids(p, p.size() + 1, 1), InputError);
+    EXPECT_THROW(prep::smallest_particle_ids(p, p.size() + 1), InputError);
+    EXPECT_TRUE(prep::random_particle_ids(p, 0, 1).empty());
 }
 
 TEST(Removal, UnknownOrRepeatedIdsAreRefused) {

@@ -5,10 +5,8 @@
 //     d eps_v / d eps_a = -2 sin psi / (1 - sin psi)   =>   sin psi = -r / (2 - r),
 //
 // r = d eps_v / d eps_a at the point where it is most negative (eps_v falls fastest; compression
-// positive). The rate at each sample is the central difference of the two neighbours (one-sided
-// at the ends), optionally smoothed with the centred moving average of moving_average.hpp,
-// since the raw DEM rate is noisy; with smoothing, only rates averaged over a full window (h
-// samples from either end) are searched. A sample that only contracts has r > 0 everywhere and gets
+// positive), from the rates of volumetric_strain_rate.hpp; with smoothing, only rates averaged
+// over a full window are searched. A sample that only contracts has r > 0 everywhere and gets
 // psi < 0 at its least contractive point.
 #include <cstddef>
 #include <optional>

@@ -189,6 +189,7 @@ struct Growth {
 // substitution of soluble grains), at random or the smallest first.
 struct Removal {
     double fraction = 0.0;
+    std::optional<std::size_t> count;  // instead of a fraction: this many particles
     bool smallest = false;
     std::uint64_t seed = 1;  // the scenario's seed plus the stage index
     // Instead of a fraction: the particles whose centres lie outside this box.

@@ -351,11 +351,12 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
     }
     if (auto g = t.optional_table("grow")) s.grow = read_growth(*g);
     if (auto r = t.optional_table("remove")) {
-        r->accept_only({"fraction", "smallest", "outside"});
-        if (r->has("fraction") == r->has("outside"))
+        r->accept_only({"fraction", "count", "smallest", "outside"});
+        const int ways = int(r->has("fraction")) + int(r->has("count")) + int(r->has("outside"));
+        if (ways != 1)
             r->fail("fraction",
-                    "exactly one of fraction and outside = { min = [...], max = [...] }",
-                    r->has("outside") ? "both" : "neither");
+                    "exactly one of fraction, count and outside = { min = [...], max = [...] }",
+                    ways == 0 ? "none" : "more than one");
         Removal removal;
         removal.seed = scenario.simulation.seed + scenario.stages.size() + 1;
         if (auto box = r->optional_table("outside")) {
@@ -367,7 +368,11 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                               fmt::format("{} m", hi[a]));
             removal.outside = std::pair{lo, hi};
         } else {
-            removal.fraction = r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0));
+            if (r->has("count"))
+                removal.count = static_cast<std::size_t>(
+                    *r->optional_integer("count", 0, 100'000'000));
+            else
+                removal.fraction = r->quantity("fraction", dim::none, Bounds::open(0.0, 1.0));
             removal.smallest = r->boolean_or("smallest", false);
         }
         s.remove = removal;

@@ -85,7 +85,8 @@ ResultValidity result_validity(const io::Stage& stage, const json& results,
     }
     const auto peak = missing_peak(stage, results, rows);
     for (const char* key : {"q_peak_Pa", "axial_strain_at_peak", "phi_peak_deg",
-                            "psi_dilatancy_deg", "E50_Pa", "nu50"}) {
+                            "psi_dilatancy_deg", "dilation_rate_at_peak", "dilation_rate_max",
+                            "E50_Pa", "nu50"}) {
         if (!results.contains(key)) continue;
         v.validity[key] = peak ? "not valid: " + *peak : "valid";
     }

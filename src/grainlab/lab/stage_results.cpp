@@ -6,9 +6,11 @@
 #include <vector>
 
 #include "grainlab/analysis/dilatancy_angle.hpp"
+#include "grainlab/analysis/dilation_rates.hpp"
 #include "grainlab/analysis/earth_pressure_at_rest.hpp"
 #include "grainlab/analysis/elastic_moduli.hpp"
 #include "grainlab/analysis/friction_angles.hpp"
+#include "grainlab/analysis/initial_modulus.hpp"
 #include "grainlab/analysis/peak_strength.hpp"
 #include "grainlab/analysis/secant_modulus.hpp"
 #include "grainlab/analysis/steady_state.hpp"
@@ -95,12 +97,20 @@ void add_shear_parameters(json& out, io::Protocol protocol, const ResultsReading
     out["q_peak_Pa"] = sign * peak.deviator_stress;
     out["axial_strain_at_peak"] = sign * peak.axial_strain;
     out["phi_peak_deg"] = analysis::degrees(peak.friction_angle);  // paper 001, eq 2
+    if (!extension)
+        if (const auto initial = analysis::initial_young_modulus(series, peak.axial_strain))
+            out["E_initial_Pa"] = initial->young_modulus;  // paper 003, Table 6.2
     // Undrained: the volume is held, so there is no dilation to measure.
     if (protocol != io::Protocol::undrained_triaxial && !extension) {
         // The raw DEM rate is noisy: a five-row centred average where there are rows for it.
         const std::size_t smoothing = series.size() >= 10 ? 2 : 0;
         if (const auto psi = analysis::steepest_dilatancy_angle(series, smoothing))
             out["psi_dilatancy_deg"] = analysis::degrees(psi->angle);  // paper 001, eq 3
+        if (const auto d = analysis::dilation_rates(series, peak.index, smoothing)) {
+            out["dilation_rate_at_peak"] = d->at_peak;  // paper 003, Table 6.4
+            out["dilation_rate_max"] = d->maximum;
+            out["dilation_rate_end"] = d->at_end;
+        }
     }
     if (const auto cs = analysis::critical_state_at_end(series, reading.steady_state)) {
         // M_cs = |q| / p' at steady state; in extension sin phi = 3 M / (6 - M).

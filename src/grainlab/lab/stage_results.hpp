@@ -7,8 +7,9 @@
 //
 //   every stage with a volume       void_ratio_initial, void_ratio_final
 //   drained_triaxial,               E50_Pa, nu50, q_peak_Pa, axial_strain_at_peak,
-//   undrained_triaxial, and a       phi_peak_deg, psi_dilatancy_deg (not undrained),
-//   generic stage that shears       phi_cs_deg and M_cs (only at steady state at the end,
+//   undrained_triaxial, and a       phi_peak_deg, E_initial_Pa, psi_dilatancy_deg and
+//   generic stage that shears       dilation_rate_at_peak, _max, _end (not undrained),
+//                                   phi_cs_deg and M_cs (only at steady state at the end,
 //                                   by the reading's criteria)
 //   oedometer                       K0, phi_K0_deg
 //   shear_probe                     G_Pa

@@ -81,11 +81,18 @@ std::size_t set_up_stage(engine::Simulation& sim, const io::Stage& stage, std::o
     std::size_t removed = 0;
     if (stage.remove) {
         const io::Removal& r = *stage.remove;
+        const std::size_t count =
+            r.count.value_or(prep::selection_count(sim.particles().size(), r.fraction));
+        if (count > sim.particles().size())
+            throw InputError(fmt::format(
+                "stage '{}': remove.count: expected at most the {} particles of the sample, "
+                "found {}",
+                stage.name, sim.particles().size(), count));
         const auto ids =
             r.outside
                 ? prep::particle_ids_outside(sim.particles(), r.outside->first, r.outside->second)
-            : r.smallest ? prep::smallest_particle_ids(sim.particles(), r.fraction)
-                         : prep::random_particle_ids(sim.particles(), r.fraction, r.seed);
+            : r.smallest ? prep::smallest_particle_ids(sim.particles(), count)
+                         : prep::random_particle_ids(sim.particles(), count, r.seed);
         sim.remove_particles(ids);
         removed = ids.size();
         fmt::print(progress, "stage '{}': removed {} particles ({})\n", stage.name, ids.size(),

@@ -19,9 +19,19 @@ std::size_t selection_count(std::size_t particles, double fraction) {
                     static_cast<std::size_t>(std::llround(fraction * double(particles))));
 }
 
-std::vector<ParticleId> random_particle_ids(const ParticleStore& p, double fraction,
+namespace {
+
+void check_count(const ParticleStore& p, std::size_t count) {
+    if (count > p.size())
+        throw InputError(fmt::format("cannot remove {} particles: the sample has {}", count,
+                                     p.size()));
+}
+
+}  // namespace
+
+std::vector<ParticleId> random_particle_ids(const ParticleStore& p, std::size_t count,
                                             std::uint64_t seed) {
-    const std::size_t count = selection_count(p.size(), fraction);
+    check_count(p, count);
     std::vector<ParticleId> ids = p.id;
     std::sort(ids.begin(), ids.end());
     RandomStream random(seed);
@@ -35,8 +45,8 @@ std::vector<ParticleId> random_particle_ids(const ParticleStore& p, double fract
     return ids;
 }
 
-std::vector<ParticleId> smallest_particle_ids(const ParticleStore& p, double fraction) {
-    const std::size_t count = selection_count(p.size(), fraction);
+std::vector<ParticleId> smallest_particle_ids(const ParticleStore& p, std::size_t count) {
+    check_count(p, count);
     std::vector<std::size_t> order(p.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     // By size: the radius, for ellipses the area's a b.

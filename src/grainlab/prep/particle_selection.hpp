@@ -9,17 +9,18 @@
 
 namespace grainlab::prep {
 
-// round(fraction x N) particles; throws InputError unless 0 <= fraction <= 1.
+// round(fraction x N) particles; throws InputError unless 0 <= fraction <= 1. The
+// selections below take a count and throw InputError if the sample has fewer particles.
 std::size_t selection_count(std::size_t particles, double fraction);
 
-// Ids of a random fraction of the particles: a partial Fisher-Yates shuffle of the ids in
+// Ids of `count` particles drawn at random: a partial Fisher-Yates shuffle of the ids in
 // ascending order driven by RandomStream(seed), so the choice depends only on the ids, the
-// fraction and the seed (not on the storage order).
-std::vector<ParticleId> random_particle_ids(const ParticleStore& particles, double fraction,
+// count and the seed (not on the storage order).
+std::vector<ParticleId> random_particle_ids(const ParticleStore& particles, std::size_t count,
                                             std::uint64_t seed);
 
-// Ids of the smallest fraction of the particles (ties by ascending id).
-std::vector<ParticleId> smallest_particle_ids(const ParticleStore& particles, double fraction);
+// Ids of the `count` smallest particles (ties by ascending id).
+std::vector<ParticleId> smallest_particle_ids(const ParticleStore& particles, std::size_t count);
 
 // Ids of the particles whose centres lie outside the box [lo, hi] (its faces inside; in 2D
 // its z range ignored): the grains a pluviation threw past the mold, ascending.
