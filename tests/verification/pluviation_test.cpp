@@ -285,6 +285,12 @@ axial_strain_rate = "0.2 /s"
 max_platen_speed = "10 mm/s"
 [stages.stop]
 axial_strain = 0.01
+[[stages]]
+name = "hold"
+steps = 200
+output_interval = 100
+damping = { viscous = "300 /s" }
+wall_servo = { mold_right = { stress = "100 Pa", max_speed = "1 mm/s" } }
 )";
     const json summary = run_scenario("cleared", scenario);
     const json& stages = summary["stages"];
@@ -302,6 +308,17 @@ axial_strain = 0.01
     EXPECT_GT(oedometer["K0"].get<double>(), 0.2);
     EXPECT_LT(oedometer["K0"].get<double>(), 1.2);
     EXPECT_EQ(compress.back("wall_mold_left_position"), compress.front("wall_mold_left_position"));
+    // A stage's servo of a mold wall without its own `area` loads the sample's face, as the
+    // mold wall's own: the plate's height over the unit thickness.
+    const auto wall = [&](const std::string& name) {
+        for (const json& w : stages[5]["walls"])
+            if (w["name"] == name) return w;
+        return json();
+    };
+    EXPECT_NEAR(
+        wall("mold_right")["area"].get<double>(),
+        wall("plate")["position"].get<double>() - wall("mold_floor")["position"].get<double>(),
+        1e-12);
     // A plate that would cut the deposit, or added twice, is refused.
     const auto replaced = [&](const std::string& from, const std::string& to) {
         std::string text = scenario;

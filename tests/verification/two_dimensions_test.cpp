@@ -138,8 +138,6 @@ TEST_F(TwoDimensions, ThreeDimensionalInputIsRefusedNamingTheKey) {
         std::string from, to, expected;
     };
     const std::vector<Case> cases{
-        {"law = \"linear\"", "law = \"hertz_mindlin\"",
-         "simulation.law: expected \"linear\" in 2D"},
         {"gravity = [0, \"-9.81 m/s2\", 0]", "gravity = [0, 0, \"-9.81 m/s2\"]",
          "simulation.gravity: expected a gravity in the x-y plane in 2D"},
         {"csv = \"discs.csv\"", "csv = \"tilted.csv\"", "tilted.csv:2: a 2D sample lies in the x-y plane: expected z = 0"},

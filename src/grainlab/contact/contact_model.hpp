@@ -8,6 +8,7 @@
 #include "grainlab/contact/hertz_mindlin_law.hpp"
 #include "grainlab/contact/linear_law.hpp"
 #include "grainlab/contact/material.hpp"
+#include "grainlab/contact/plane_hertz_law.hpp"
 
 namespace grainlab::contact {
 
@@ -36,12 +37,16 @@ private:
 enum class LawKind { linear, hertz_mindlin };
 
 using ContactModel = std::variant<PairTable<LinearLaw>, PairTable<HertzMindlinLaw>,
-                                  PairTable<HertzMindlinTotalLaw>>;
+                                  PairTable<HertzMindlinTotalLaw>, PairTable<PlaneHertzLaw>>;
 
-// The linear law has one tangential form (linear_law.hpp), the Hertz-Mindlin law both.
+// The linear law has one tangential form (linear_law.hpp), the Hertz-Mindlin law both; in
+// the plane (`dimension` 2) Hertz's law is that of discs, the line contact of cylinders
+// (plane_hertz_law.hpp), with the incremental spring.
 inline ContactModel make_contact_model(LawKind kind, const std::vector<Material>& materials,
-                                       TangentialForm form = TangentialForm::incremental) {
+                                       TangentialForm form = TangentialForm::incremental,
+                                       int dimension = 3) {
     if (kind == LawKind::linear) return PairTable<LinearLaw>(materials);
+    if (dimension == 2) return PairTable<PlaneHertzLaw>(materials);
     if (form == TangentialForm::total) return PairTable<HertzMindlinTotalLaw>(materials);
     return PairTable<HertzMindlinLaw>(materials);
 }

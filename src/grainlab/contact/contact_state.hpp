@@ -15,6 +15,9 @@ struct ContactKinematics {
     // The tangential velocity of the previous frame less this one's (start_frame.hpp); zero
     // where the caller does not reconstruct it (the spring then takes the new frame's).
     Vec3 start_frame_velocity_change{};
+    // The bodies' radii (a wall's is ri): the plane's Hertz law reads them separately
+    // (plane_hertz_law.hpp), so every engine site sets them; the others read R* alone.
+    double radius_i = 0.0, radius_j = 0.0;
 };
 
 // Only what the next step needs: the ledger sums the friction of each step (eq 29) as it is

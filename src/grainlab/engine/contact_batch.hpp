@@ -118,7 +118,8 @@ struct ContactBatch {
             const contact::ContactKinematics kin{
                 n, a, rs, mi * mj / (mi + mj), v_rel, time_step,
                 contact::start_frame_velocity_change(n, inverse_dist, centre_approach, spin_lever,
-                                                     wi + wj, v_rel, time_step)};
+                                                     wi + wj, v_rel, time_step),
+                ri, rj};
             contact::ContactHistory h{lane(spring, l), spring_energy[l]};
             const contact::ContactResponse r = Law::evaluate(law, kin, h);
             const Vec3 moment = cross(n, r.force_on_i);

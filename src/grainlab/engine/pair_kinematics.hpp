@@ -67,7 +67,7 @@ inline contact::ContactKinematics pair_kinematics(
                                                         g.normal, v_rel, time_step)
                             : Vec3{};
         return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step,
-                frame_change};
+                frame_change, ri, rj};
     }
     const Vec3 spin_lever = wi * g.arm_i + wj * g.arm_j;
     Vec3 centre_approach = p.velocity[i] - p.velocity[j];
@@ -81,7 +81,8 @@ inline contact::ContactKinematics pair_kinematics(
     return {g.normal, g.overlap, ri * rj / (ri + rj), mi * mj / (mi + mj), v_rel, time_step,
             contact::start_frame_velocity_change(g.normal, 1.0 / std::sqrt(norm2(g.branch)),
                                                  centre_approach, spin_lever, wi + wj, v_rel,
-                                                 time_step)};
+                                                 time_step),
+            ri, rj};
 }
 
 }  // namespace grainlab::engine

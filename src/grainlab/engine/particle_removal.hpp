@@ -37,13 +37,15 @@ void compact_contacts(neighbor::PairContacts& pairs, const RemovalPlan& plan);
 void compact_contacts(neighbor::WallContacts& contacts, const RemovalPlan& plan);
 
 // E_sn of a contact from its geometry (velocity-free: the law runs on a copy of the history).
+// At rest (kinematics without velocities): the law's E_sn of `kinematics`.
 template <class Law, class Params>
-double normal_strain_energy(const Params& params, const Vec3& normal, double overlap,
-                            double effective_radius, double effective_mass,
+double normal_strain_energy(const Params& params, contact::ContactKinematics kinematics,
                             const contact::ContactHistory& history) {
     contact::ContactHistory copy = history;
-    const contact::ContactKinematics k{normal, overlap, effective_radius, effective_mass, {}, 0.0};
-    return Law::evaluate(params, k, copy).normal_strain_energy;
+    kinematics.relative_velocity = {};
+    kinematics.start_frame_velocity_change = {};
+    kinematics.time_step = 0.0;
+    return Law::evaluate(params, kinematics, copy).normal_strain_energy;
 }
 
 // Strain energy of the touching pairs that involve a removed particle.
@@ -59,10 +61,8 @@ double removed_pair_strain_energy(const Table& table, const ParticleStore& p,
         if (!plan.removed[i] && !plan.removed[j]) return;
         const auto g = touching_pair(p, i, j, shifts[pairs.image(k)]);
         if (!g) return;
-        const contact::ContactKinematics kin = pair_kinematics(p, i, j, *g, nullptr, 0.0);
-        energy += normal_strain_energy<Law>(table(p.material[i], p.material[j]), g->normal,
-                                            g->overlap, kin.effective_radius, kin.effective_mass,
-                                            history) +
+        energy += normal_strain_energy<Law>(table(p.material[i], p.material[j]),
+                                            pair_kinematics(p, i, j, *g, nullptr, 0.0), history) +
                   history.tangential_strain_energy;
     });
     return energy;
@@ -78,9 +78,11 @@ double leaving_wall_strain_energy(const Table& table, const ParticleStore& p,
     double energy = 0.0;
     auto add = [&](std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                    const contact::ContactHistory& history) {
-        energy +=
-            normal_strain_energy<Law>(table(p.material[i], set.walls[w].material), point.normal,
-                                      point.overlap, p.radius[i], p.mass(i), history);
+        const double ri = p.radius[i];
+        const contact::ContactKinematics at_rest{
+            point.normal, point.overlap, ri, p.mass(i), {}, 0.0, {}, ri, ri};
+        energy += normal_strain_energy<Law>(table(p.material[i], set.walls[w].material), at_rest,
+                                            history);
     };
     if constexpr (boundary::MultiContactWall<Wall>) {
         std::vector<boundary::FeatureContact> resolved;

@@ -80,7 +80,8 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
     : particles_(std::move(particles)),
       materials_(std::move(materials)),
       law_(law),
-      model_(contact::make_contact_model(law, materials_, settings.tangential_form)),
+      model_(contact::make_contact_model(law, materials_, settings.tangential_form,
+                                         settings.dimension)),
       settings_(settings),
       box_(box),
       search_(settings.skin > 0.0 ? settings.skin : 0.1 * mean_diameter(particles_),
@@ -119,7 +120,8 @@ void Simulation::set_materials(std::vector<contact::Material> materials) {
         throw InputError(fmt::format("expected {} materials, found {}", materials_.size(),
                                      materials.size()));
     materials_ = std::move(materials);
-    model_ = contact::make_contact_model(law_, materials_, settings_.tangential_form);
+    model_ = contact::make_contact_model(law_, materials_, settings_.tangential_form,
+                                        settings_.dimension);
     contact_dashpots_ = any_dashpot(materials_);
 }
 

@@ -200,7 +200,8 @@ struct WallContactEvaluation {
                          : contact::wall_start_frame_velocity_change(
                                n_pw, point.curvature, point.curvature_axis,
                                p.velocity[i] - point.surface_velocity, p.angular_velocity[i],
-                               arm, v_rel, time_step)};
+                               arm, v_rel, time_step),
+            ri, ri};
         const contact::ContactResponse r =
             Law::evaluate(table(p.material[i], wall.material), kin, history);
         p.force[i] += r.force_on_i;

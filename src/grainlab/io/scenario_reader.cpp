@@ -85,11 +85,20 @@ SimulationSection read_simulation(TableReader t) {
         t.quantity_or("failure_overlap_ratio", dim::none, 0.5, Bounds::open_closed(0, 1));
     s.dimension = static_cast<int>(t.optional_integer("dimension", 2, 3).value_or(3));
     if (s.dimension == 2) {
-        if (s.law != contact::LawKind::linear)
-            t.fail("law",
-                   "\"linear\" in 2D (the Hertz law is that of spheres; discs in the "
-                   "plane have the linear law)",
-                   fmt::format("\"{}\"", law));
+        // Hertz's law of the plane is the discs' line contact (contact/plane_hertz_law.hpp):
+        // not a power of the overlap, so without the onset forces and the growth (whose
+        // forms assume one), and with the incremental spring.
+        if (s.law == contact::LawKind::hertz_mindlin && s.balanced_onsets)
+            t.fail("contact_onset",
+                   "\"law\" with law = \"hertz_mindlin\" in 2D (the balanced onset is written "
+                   "for laws that are powers of the overlap; the discs' line contact is not)",
+                   "\"balanced\"");
+        if (s.law == contact::LawKind::hertz_mindlin &&
+            s.tangential == contact::TangentialForm::total)
+            t.fail("tangential",
+                   "\"incremental\" with law = \"hertz_mindlin\" in 2D (the discs' line "
+                   "contact has the incremental spring)",
+                   "\"total\"");
         if (s.gravity.z != 0.0)
             t.fail("gravity", "a gravity in the x-y plane in 2D (its z component 0)",
                    fmt::format("{} m/s2 along z", s.gravity.z));
@@ -281,8 +290,16 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
             if (auto servo = servos->optional_table(scenario.cylinders[k].name))
                 s.cylinder_servos.emplace_back(k, read_servo(*servo));
         for (std::size_t k = 0; k < scenario.meshes.size(); ++k)
-            if (auto servo = servos->optional_table(scenario.meshes[k].name))
-                s.mesh_servos.emplace_back(k, read_servo(*servo));
+            if (auto servo = servos->optional_table(scenario.meshes[k].name)) {
+                boundary::WallServo stage_servo = read_servo(*servo);
+                // Without its own `area` the stage's servo loads the area the wall's does (a
+                // pluviation mold's walls: the sample's face).
+                if (!servo->has("area")) {
+                    stage_servo.whole_wall_area = scenario.meshes[k].servo.whole_wall_area;
+                    stage_servo.sample_face_area = scenario.meshes[k].servo.sample_face_area;
+                }
+                s.mesh_servos.emplace_back(k, stage_servo);
+            }
         servos->finish();
     }
     if (t.has("remove_walls")) s.removed_meshes = read_mesh_wall_names(t, "remove_walls", scenario);
@@ -349,7 +366,15 @@ Stage read_stage(TableReader t, long long default_interval, std::set<std::string
                            "(it loads the cell to its pressure on every axis)",
                            "an axis control");
     }
-    if (auto g = t.optional_table("grow")) s.grow = read_growth(*g);
+    if (auto g = t.optional_table("grow")) {
+        if (scenario.simulation.dimension == 2 &&
+            scenario.simulation.law == contact::LawKind::hertz_mindlin)
+            t.fail("grow",
+                   "no growth with law = \"hertz_mindlin\" in 2D (the growth's force is written "
+                   "for laws that are powers of the overlap; the discs' line contact is not)",
+                   "a grow table");
+        s.grow = read_growth(*g);
+    }
     if (auto r = t.optional_table("remove")) {
         r->accept_only({"fraction", "count", "smallest", "outside"});
         const int ways = int(r->has("fraction")) + int(r->has("count")) + int(r->has("outside"));
