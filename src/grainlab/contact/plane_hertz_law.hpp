@@ -1,6 +1,6 @@
 #pragma once
 // Hertz's contact of discs in the plane: the line contact of two parallel cylinders under a
-// load F per unit length (plane strain; Johnson 1985, Contact Mechanics, sections 4.2 and 5.6;
+// load F per unit length (plane strain; Johnson 1985, Contact Mechanics, chapters 4 and 5;
 // Puttock and Thwaite 1969). The contact's half-width and the approach of the two axes are
 //
 //     a^2 = 4 F R* / (pi E*),
