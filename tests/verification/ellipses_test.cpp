@@ -171,6 +171,36 @@ TEST_F(Ellipses, AnOffCentreCollisionKeepsMomentumAndAngularMomentum) {
     EXPECT_NEAR(kinetic / (0.5 * mass * speed * speed), 1.0, 1e-4);
 }
 
+// The same collision at the default step, with the law's force at the onset and with the
+// balanced onset (energy-ledger.md, "Contacts that start or end within a step"; the onset
+// force of an ellipse acts at the contact point, so it turns the bodies too): the kinetic
+// energy comes back to the onset's error, which the balanced onset takes away.
+TEST_F(Ellipses, TheBalancedOnsetReturnsAnOffCentreCollisionsEnergy) {
+    const double speed = 0.1;
+    const auto kinetic_after = [&](const std::string& name, bool balanced) {
+        std::string scenario = head(0.0, 0.0, false) + stage("time = \"0.1 s\"", 100);
+        if (balanced)
+            scenario.replace(scenario.find("law = \"linear\"\n"), 15,
+                             "law = \"linear\"\ncontact_onset = \"balanced\"\n");
+        run_bodies(name,
+                   columns + row(0.0, 0.0, a, b, 0.3, speed) + row(0.0085, 0.002, a, b, 1.2),
+                   scenario);
+        const SeriesCsv end(dir_ / name / "sample-run.csv");
+        const double inertia = 0.25 * mass * (a * a + b * b);
+        double kinetic = 0.0;
+        for (std::size_t k = 0; k < end.rows(); ++k) {
+            const double vx = end.at(k, "vx"), vy = end.at(k, "vy"), w = end.at(k, "wz");
+            kinetic += 0.5 * mass * (vx * vx + vy * vy) + 0.5 * inertia * w * w;
+        }
+        return kinetic / (0.5 * mass * speed * speed) - 1.0;
+    };
+    const double law = kinetic_after("law", false), balanced = kinetic_after("balanced", true);
+    // Measured: -6.4e-3 with the law's force, 3.4e-6 balanced (what is left is of higher
+    // order: the normal and the levers turn over the drifts the onset force is solved on).
+    EXPECT_GT(std::abs(law), 1e-3);
+    EXPECT_LT(std::abs(balanced), 1e-5);
+}
+
 // 100 ellipses of random orientations dropped in rows between two walls onto a floor.
 std::string pile_csv(double minor) {
     std::mt19937_64 random(5);

@@ -216,8 +216,17 @@ TEST_F(Pluviation, TheGrainsRainThroughTheSievesIntoTheMoldOnceThePlugIsRemoved)
     EXPECT_GT(results["deposit_solids_fraction"].get<double>(), 0.7);
     EXPECT_LT(results["deposit_solids_fraction"].get<double>(), 0.92);
     EXPECT_EQ(summary["stages"][0]["results"].value("deposit_particles", 0), 0);
-    // The balance: impacts without onset forces, of order (omega dt)^2 each.
+    // The balance: impacts without onset forces, of order (omega dt)^2 each (measured 8.1e-3
+    // of the filling's largest term, 1.3e-3 of the rain's); with the balanced onset, at the
+    // contact points of the ellipses, their walls and the wires, 1.1e-5 and 3.2e-6.
     EXPECT_LT(std::abs(rain.back("energy_error")) / rain.back("W_gravity"), 1e-2);
+    std::string balanced = apparatus;
+    balanced.replace(balanced.find("law = \"linear\"\n"), 15,
+                     "law = \"linear\"\ncontact_onset = \"balanced\"\n");
+    const json onset = run_scenario("balanced", balanced);
+    EXPECT_LT(std::abs(onset["stages"][0]["energy_error_rel"].get<double>()), 1e-4);
+    EXPECT_LT(std::abs(onset["stages"][1]["energy_error_rel"].get<double>()), 3e-5);
+    EXPECT_LT(std::abs(summary["stages"][0]["energy_error_rel"].get<double>()), 2e-2);
     // Same files on two threads; a state saved after the plug went keeps it away.
     write("msp2.toml", apparatus);
     ASSERT_EQ(grainlab::testing::run_grainlab(dir_, "run --no-report --threads 2 msp2.toml -o msp2",

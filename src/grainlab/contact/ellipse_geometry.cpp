@@ -187,6 +187,22 @@ Vec3 support_point(const Ellipse& e, const Vec3& n) {
             0.0};
 }
 
+double ellipse_overlap_near(const Ellipse& first, const Ellipse& second, double normal_angle) {
+    const double step = two_pi / cold_samples;
+    return refine(pair_overlap(first, second), normal_angle, normal_angle - step,
+                  normal_angle + step, true)
+        .g;
+}
+
+double ellipse_point_overlap_near(const Ellipse& ellipse, const Vec3& point, double normal_angle) {
+    const PairOverlap f{{Shape(ellipse), Shape(ellipse)},
+                        1,
+                        point.x - ellipse.center.x,
+                        point.y - ellipse.center.y};
+    const double step = two_pi / cold_samples;
+    return refine(f, normal_angle, normal_angle - step, normal_angle + step, true).g;
+}
+
 std::optional<PlanarContact> ellipse_contact(const Ellipse& first, const Ellipse& second,
                                              std::optional<double> normal_angle_guess) {
     const double dx = second.center.x - first.center.x, dy = second.center.y - first.center.y;

@@ -65,6 +65,15 @@ std::optional<PlanarContact> ellipse_contact(const Ellipse& first, const Ellipse
 std::optional<PlanarContact> ellipse_segment_contact(const Ellipse& ellipse,
                                                      const Segment& segment);
 
+// Signed overlaps near a known normal, for a contact followed over a drift (the onset forces,
+// engine/contact_onset.hpp): the minimum of g refined about `normal_angle` within a twelfth
+// of a turn, without a search and without the bounding discs' test, so that it runs on through
+// the contact's start and end: the overlap while the bodies overlap, minus their distance
+// along the separating axis once they are apart. Of two ellipses, and of an ellipse and a
+// point (a segment's end; a fixed disc of radius r is the point's value plus r).
+double ellipse_overlap_near(const Ellipse& first, const Ellipse& second, double normal_angle);
+double ellipse_point_overlap_near(const Ellipse& ellipse, const Vec3& point, double normal_angle);
+
 // The ellipse's support function h(n) and support point for a unit direction in the plane.
 double support_distance(const Ellipse& e, const Vec3& direction);
 Vec3 support_point(const Ellipse& e, const Vec3& direction);

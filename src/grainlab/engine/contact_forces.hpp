@@ -189,11 +189,13 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
                     continue;
                 }
                 book_batch();
-                if (slot == neighbor::PairContacts::no_slot) slot = pool.take();
+                const bool starts = slot == neighbor::PairContacts::no_slot;
+                if (starts) slot = pool.take();
                 book_ellipse_pair<Options.stress, Options.observe, Law>(
                     table(material_i, p.material[j]), p, i, j, *g, pool[slot],
                     Options.affine ? &velocity_gradient : nullptr, time_step, tally,
-                    friction_total ? &friction_total[k] : nullptr, dashpots, contact_count);
+                    friction_total ? &friction_total[k] : nullptr, dashpots, contact_count,
+                    onsets, starts);
                 continue;
             }
             if (norm2(branch) >= reach * reach) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "grainlab/contact/ellipse_geometry.hpp"
+
 namespace grainlab::engine {
 namespace {
 
@@ -16,6 +18,30 @@ boundary::WallContactPoint wall_point(const ContactOnset& c) {
     point.curvature = c.curvature;
     point.curvature_axis = c.curvature_axis;
     return point;
+}
+
+// An ellipse's pose moved at velocity v and spin w over dt (dt < 0: back).
+contact::Ellipse ellipse_moved(const ParticleStore& p, std::uint32_t i, const Vec3& centre,
+                               const Vec3& v, const Vec3& w, double dt) {
+    return {centre + v * dt, p.radius[i], p.semi_minor[i], p.orientation[i] + w.z * dt};
+}
+
+// The signed overlap of an ellipse's contact with the ellipse at `ei` and, for a pair, the
+// other at `ej`; a wall's feature held where it is (the ellipse moved relative to it).
+double ellipse_overlap(const ContactOnset& c, const contact::Ellipse& ei,
+                       const contact::Ellipse* ej) {
+    const EllipseOnset& e = c.ellipse;
+    switch (e.kind) {
+        case EllipseOnset::Kind::pair:
+            return contact::ellipse_overlap_near(ei, *ej, e.normal_angle);
+        case EllipseOnset::Kind::face:  // h(n) - n . (P - c), P on the line
+            return contact::support_distance(ei, c.normal) - dot(c.normal, e.feature - ei.center);
+        case EllipseOnset::Kind::point:
+            return contact::ellipse_point_overlap_near(ei, e.feature, e.normal_angle) +
+                   e.feature_radius;
+        case EllipseOnset::Kind::none: break;
+    }
+    return c.overlap;
 }
 
 // The overlap after the coming drift, when the contact's normal force is `f` instead of the
@@ -33,6 +59,19 @@ public:
     double operator()(double f) const {
         const Vec3 change = c_.normal * (f - c_.elastic_force);  // on j; i gets the opposite
         const Vec3 vi = velocity_after(c_.i, p_.force[c_.i] - change);
+        if (c_.ellipse.kind != EllipseOnset::Kind::none) {  // at the contact point: it turns them
+            const double dt = m_.time_step;
+            const Vec3 wi = spin_after(c_.i, p_.torque[c_.i] - cross(c_.ellipse.lever_i, change));
+            const Vec3& xi = p_.position[c_.i];
+            if (c_.j == ContactOnset::wall)
+                return ellipse_overlap(
+                    c_, ellipse_moved(p_, c_.i, xi, vi - c_.other_velocity, wi, dt), nullptr);
+            const Vec3 vj = velocity_after(c_.j, p_.force[c_.j] + change);
+            const Vec3 wj = spin_after(c_.j, p_.torque[c_.j] + cross(c_.ellipse.lever_j, change));
+            const contact::Ellipse ej =
+                ellipse_moved(p_, c_.j, xi + c_.branch, vj + c_.other_velocity, wj, dt);
+            return ellipse_overlap(c_, ellipse_moved(p_, c_.i, xi, vi, wi, dt), &ej);
+        }
         if (c_.j == ContactOnset::wall)
             return c_.overlap + wall_overlap_change(wall_point(c_), (vi - c_.other_velocity) *
                                                                        m_.time_step) +
@@ -53,6 +92,17 @@ private:
         return p_.velocity[i] + total * (m_.time_step / mass);
     }
 
+    Vec3 spin_after(std::uint32_t i, const Vec3& torque) const {
+        Vec3 total = torque;
+        if (m_.damping.local_coefficient > 0.0)
+            total += local_damping_force(torque, p_.angular_velocity[i],
+                                         m_.damping.local_coefficient);
+        const double inertia = p_.inertia(i);
+        if (m_.damping.viscous_rate > 0.0)
+            total += p_.angular_velocity[i] * (-m_.damping.viscous_rate * inertia);
+        return p_.angular_velocity[i] + total * (m_.time_step / inertia);
+    }
+
     const ContactOnset& c_;
     const OnsetMotion& m_;
     const ParticleStore& p_;
@@ -61,6 +111,19 @@ private:
 
 // The overlap at the last step: the drift that just ended taken back.
 double last_overlap(const ContactOnset& c, const OnsetMotion& m, const ParticleStore& p) {
+    if (c.ellipse.kind != EllipseOnset::Kind::none) {
+        const double back = -m.time_step;
+        const Vec3& xi = p.position[c.i];
+        const Vec3& wi = p.angular_velocity[c.i];
+        if (c.j == ContactOnset::wall)
+            return ellipse_overlap(
+                c, ellipse_moved(p, c.i, xi, p.velocity[c.i] - c.other_velocity, wi, back),
+                nullptr);
+        const contact::Ellipse ej =
+            ellipse_moved(p, c.j, xi + c.branch, p.velocity[c.j] + c.other_velocity,
+                          p.angular_velocity[c.j], back);
+        return ellipse_overlap(c, ellipse_moved(p, c.i, xi, p.velocity[c.i], wi, back), &ej);
+    }
     if (c.j == ContactOnset::wall)
         return c.overlap +
                wall_overlap_change(wall_point(c), (c.other_velocity - p.velocity[c.i]) *
@@ -152,6 +215,11 @@ void apply_onset_forces(const std::vector<ContactOnset>& onsets, ParticleStore& 
         const Vec3 on_j = c.normal * c.change;
         p.force[c.i] -= on_j;
         const bool wall = c.j == ContactOnset::wall;
+        const bool ellipse = c.ellipse.kind != EllipseOnset::Kind::none;
+        if (ellipse) {  // at the contact point
+            p.torque[c.i] -= cross(c.ellipse.lever_i, on_j);
+            if (!wall) p.torque[c.j] += cross(c.ellipse.lever_j, on_j);
+        }
         if (wall) {
             *c.wall_force += {-on_j, -dot(on_j, c.radial)};
         } else {
@@ -163,7 +231,9 @@ void apply_onset_forces(const std::vector<ContactOnset>& onsets, ParticleStore& 
             if (!wall) (*growth_force)[c.j] += c.change;
         }
         // Love's sum: a wall contact's branch runs from the centre to the contact point.
-        const Vec3 branch = wall ? c.normal * (p.radius[c.i] - 0.5 * c.overlap) : c.branch;
+        const Vec3 branch = !wall     ? c.branch
+                            : ellipse ? c.ellipse.lever_i
+                                      : c.normal * (p.radius[c.i] - 0.5 * c.overlap);
         if (stress)
             for (int a = 0; a < 3; ++a)
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += on_j[a] * branch[b];

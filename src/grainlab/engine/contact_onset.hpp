@@ -34,6 +34,23 @@
 
 namespace grainlab::engine {
 
+// A 2D ellipse's contact (contact/ellipse_geometry.hpp): its force acts at the contact point,
+// off the line of centres, so a change of it turns the bodies too, and its overlap at the
+// poses a drift back and ahead is found again from the shapes near the present normal.
+struct EllipseOnset {
+    enum class Kind : std::uint8_t {
+        none,  // a sphere or a disc: the formulas of the centres
+        pair,  // two ellipses
+        face,  // a plane wall or a segment's face: the normal stays, `feature` a point on it
+        point  // a segment's end or a fixed disc: `feature` its centre, `feature_radius` 0 or r
+    };
+    Kind kind = Kind::none;
+    Vec3 lever_i{}, lever_j{};  // from each centre to the contact point
+    double normal_angle = 0.0;  // of the present normal
+    Vec3 feature{};
+    double feature_radius = 0.0;
+};
+
 // A contact that starts this step, or may end within the coming drift: of a particle pair,
 // or of a particle and a wall (whose motion over the coming drift is its present one).
 struct ContactOnset {
@@ -56,6 +73,7 @@ struct ContactOnset {
     double curvature = 0.0;
     Vec3 curvature_axis{};
     double change = 0.0;  // solved: the onset force less the law's
+    EllipseOnset ellipse{};
 };
 
 // The wall contacts' onsets of a step: scratch, so that a copy of a simulation starts

@@ -9,6 +9,7 @@
 
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/core/particles.hpp"
+#include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/pair_kinematics.hpp"
@@ -30,10 +31,27 @@ void book_ellipse_pair(const typename Law::PairParams& params, ParticleStore& p,
                        std::uint32_t j, const PairGeometry& g, contact::ContactHistory& history,
                        const boundary::VelocityGradient* velocity_gradient, double time_step,
                        ContactTally& tally, double* friction_total, DashpotSums* dashpots,
-                       std::vector<std::uint8_t>* contact_count) {
+                       std::vector<std::uint8_t>* contact_count,
+                       std::vector<ContactOnset>* onsets = nullptr, bool starts = false) {
     const contact::ContactKinematics kin =
         pair_kinematics(p, i, j, g, velocity_gradient, time_step);
     const contact::ContactResponse r = Law::evaluate(params, kin, history);
+    // A contact that started this step or, at the contact points' present rate, would open
+    // within two steps: kept for its onset force (contact_onset.hpp), at the contact point.
+    if (onsets &&
+        (starts || g.overlap + 2.0 * time_step * dot(g.normal, kin.relative_velocity) < 0.0)) {
+        ContactOnset& c = onsets->emplace_back();
+        c.i = i;
+        c.j = j;
+        c.normal = g.normal;
+        c.branch = g.branch;
+        c.other_velocity = velocity_gradient ? velocity_gradient->velocity(g.branch) : Vec3{};
+        c.overlap = g.overlap;
+        c.elastic_force = Law::strain_overlap_exponent * r.normal_strain_energy / g.overlap;
+        c.starts = starts;
+        c.ellipse = {EllipseOnset::Kind::pair, g.lever_i, g.lever_j,
+                     std::atan2(g.normal.y, g.normal.x), {}, 0.0};
+    }
     const Vec3 force = r.force_on_i;
     p.force[i] += force;
     p.force[j] -= force;

@@ -50,7 +50,7 @@ void require_planar(const ParticleStore& p, const Vec3& gravity,
 }
 
 // 2D ellipses have the plane walls and the linear law's forces so far (two-dimensions.md).
-void require_ellipse_support(contact::LawKind law, const SimulationSettings& settings,
+void require_ellipse_support(contact::LawKind law,
                              const std::vector<boundary::CylinderWall>& cylinders,
                              const std::vector<boundary::MeshWall>& meshes) {
     if (law != contact::LawKind::linear)
@@ -64,9 +64,6 @@ void require_ellipse_support(contact::LawKind law, const SimulationSettings& set
             throw InputError(fmt::format("ellipses (the sample's column b) touch 2D mesh walls "
                                          "(polylines and discs): mesh wall '{}' is a 3D mesh",
                                          m.name));
-    if (settings.onset_forces)
-        throw InputError("ellipses (the sample's column b) take the law's onset forces: "
-                         "expected [simulation] contact_onset = \"law\" with them");
 }
 
 }  // namespace
@@ -91,7 +88,7 @@ Simulation::Simulation(ParticleStore particles, std::vector<contact::Material> m
         throw InputError(fmt::format("dimension must be 2 or 3, found {}", settings_.dimension));
     particles_.discs = settings_.dimension == 2;
     if (particles_.discs) require_planar(particles_, settings_.gravity, walls);
-    if (particles_.ellipses()) require_ellipse_support(law, settings_, cylinders, meshes);
+    if (particles_.ellipses()) require_ellipse_support(law, cylinders, meshes);
     if (!(settings_.time_step > 0.0))
         throw InputError(fmt::format("time step must be positive, found {}", settings_.time_step));
     if (box_) {
