@@ -224,6 +224,12 @@ TEST_F(Pluviation, TheGrainsRainThroughTheSievesIntoTheMoldOnceThePlugIsRemoved)
     balanced.replace(balanced.find("law = \"linear\"\n"), 15,
                      "law = \"linear\"\ncontact_onset = \"balanced\"\n");
     const json onset = run_scenario("balanced", balanced);
+    write("balanced2.toml", balanced);
+    ASSERT_EQ(grainlab::testing::run_grainlab(
+                  dir_, "run --no-report --threads 2 balanced2.toml -o balanced2", "b2.log"),
+              0);
+    for (const char* f : {"fill.csv", "rain.csv", "sample-rain.csv"})
+        EXPECT_EQ(slurp(dir_ / "balanced" / f), slurp(dir_ / "balanced2" / f)) << f;
     EXPECT_LT(std::abs(onset["stages"][0]["energy_error_rel"].get<double>()), 1e-4);
     EXPECT_LT(std::abs(onset["stages"][1]["energy_error_rel"].get<double>()), 3e-5);
     EXPECT_LT(std::abs(summary["stages"][0]["energy_error_rel"].get<double>()), 2e-2);
