@@ -90,11 +90,8 @@ TEST_F(GrowthAndRemovalStages, ACountRemovesThatManyAndNoMore) {
     write("too_many.toml", removal_scenario("count = 31"));
     write("both.toml", removal_scenario("count = 7\nfraction = 0.1"));
     const auto run = [&](const std::string& file) {
-        const std::string command = "cd \"" + dir_.string() +
-                                    "\" && \"" GRAINLAB_BINARY "\" run --no-report " + file +
-                                    " -o out-" + file + " 2>log.txt";
-        const int raw = std::system(command.c_str());
-        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        return grainlab::testing::run_grainlab(dir_, "run --no-report " + file + " -o out-" + file,
+                                               "log.txt");
     };
     ASSERT_EQ(run("count.toml"), 0) << slurp(dir_ / "log.txt");
     const json s = json::parse(slurp(dir_ / "out-count.toml/summary.json"));

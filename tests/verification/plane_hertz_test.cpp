@@ -5,7 +5,6 @@
 // ledger; a disc at rest on a floor of its material presses into it as Johnson's line
 // contact says for F = m g; and what the law does not have yet is refused naming the key.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <numbers>
@@ -13,6 +12,7 @@
 
 #include "grainlab/contact/plane_hertz_law.hpp"
 #include "grainlab/engine/simulation.hpp"
+#include "support/scenario_text.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace grainlab {
@@ -204,11 +204,8 @@ output_interval = 100
          "ellipses (the sample's column b) take the linear law"},
     };
     const auto run = [&](const std::string& file) {
-        const std::string command = "cd \"" + dir_.string() +
-                                    "\" && \"" GRAINLAB_BINARY "\" run --no-report " + file +
-                                    " -o out-" + file + " 2>log.txt";
-        const int raw = std::system(command.c_str());
-        return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        return grainlab::testing::run_grainlab(dir_, "run --no-report " + file + " -o out-" + file,
+                                               "log.txt");
     };
     ASSERT_EQ(run("ok.toml"), 0) << slurp(dir_ / "log.txt");
     for (const Case& c : cases) {
