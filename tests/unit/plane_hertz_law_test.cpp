@@ -71,6 +71,18 @@ TEST(PlaneHertzLaw, AgainstAWallTheDiscsOwnCompressionCounts) {
     EXPECT_NEAR(evaluate(like, r, r, disc, disc, true).normal_force / force, 1.0, 1e-12);
 }
 
+TEST(PlaneHertzLaw, NoOverlapNoForceAndBeyondItsRangeNoStiffness) {
+    const Material sand = material(3e8, 0.25);
+    const ContactResponse touching = evaluate(0.0, 1e-3, 1e-3, sand, sand);
+    EXPECT_EQ(touching.normal_force, 0.0);
+    EXPECT_EQ(touching.normal_strain_energy, 0.0);
+    // Beyond alpha_max (about 1.08 R for like discs) the force stays that of s_max.
+    const ContactResponse deep = evaluate(1.5e-3, 1e-3, 1e-3, sand, sand);
+    EXPECT_GT(deep.normal_force, 0.0);
+    EXPECT_EQ(deep.normal_stiffness, 0.0);
+    EXPECT_EQ(evaluate(2e-3, 1e-3, 1e-3, sand, sand).normal_force, deep.normal_force);
+}
+
 TEST(PlaneHertzLaw, StoresTheWorkOfItsForceAndStiffensSlowly) {
     const Material sand = material(3e8, 0.25);
     const double ri = 1e-3, rj = 2e-3;

@@ -56,6 +56,7 @@ struct CylinderWall {
     // Servo: compression shrinks the radius; the wall pushes inwards (F . e_r < 0).
     double compression_force(const GeneralizedForce& f) const { return -f.radial; }
     void set_compression_speed(double speed) { radial_velocity = -speed; }
+    double compression_speed() const { return -radial_velocity; }
 
     double area(double height) const { return 2.0 * std::numbers::pi * radius * height; }
 };

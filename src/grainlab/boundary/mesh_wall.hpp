@@ -83,6 +83,7 @@ class MeshWall {
     // exerts on the particles (positive in compression).
     double compression_force(const GeneralizedForce& f) const { return dot(f.force, servo_axis); }
     void set_compression_speed(double speed) { velocity = servo_axis * speed; }
+    double compression_speed() const { return dot(velocity, servo_axis); }
 
   private:
     void translate(const Vec3& displacement);

@@ -52,6 +52,7 @@ struct PlaneWall {
     // the force the wall exerts on the particles.
     double compression_force(const GeneralizedForce& f) const { return dot(f.force, normal); }
     void set_compression_speed(double speed) { velocity = normal * speed; }
+    double compression_speed() const { return dot(velocity, normal); }
 };
 
 }  // namespace grainlab::boundary

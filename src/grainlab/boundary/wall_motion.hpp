@@ -93,11 +93,17 @@ struct WallServo {
     // as for plane walls, rather than its facets' area (a coarse face overhangs the sample).
     bool sample_face_area = false;
 
-    // Compression speed (positive: towards the sample).
-    double speed(double measured_force, double target_force, double stiffness,
-                 double time_step) const {
+    // Compression speed (positive: towards the sample), from the contacts' summed normal
+    // stiffness k and their acting dashpots' c (docs/theory/boundaries.md, "Servo walls"):
+    // moving at v over a step changes the force by k v dt + c (v - v_last), so
+    //     v = (beta (F_target - F) + c v_last) / (k dt + c)
+    // takes the share beta of the error away each step, with or without dashpots (without
+    // them, v = beta (F_target - F) / (k dt)).
+    double speed(double measured_force, double target_force, double stiffness, double time_step,
+                 double damping = 0.0, double last_speed = 0.0) const {
         if (!(stiffness > 0.0)) return measured_force < target_force ? max_speed : 0.0;
-        const double s = relaxation * (target_force - measured_force) / (stiffness * time_step);
+        const double s = (relaxation * (target_force - measured_force) + damping * last_speed) /
+                         (stiffness * time_step + damping);
         return std::clamp(s, -max_speed, max_speed);
     }
 };

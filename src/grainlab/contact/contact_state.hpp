@@ -33,6 +33,7 @@ struct ContactResponse {
                                     // the integrator's kicks, see engine/integrator.hpp)
     double normal_force;            // |Fn| actually applied, >= 0 (no tension)
     double normal_stiffness;        // dFn/dalpha of the spring (for servo gains)
+    double normal_damping;          // c_n of the dashpot where it acts, else 0 (servo gains)
     double normal_strain_energy;    // E_sn of this contact now (closed form, eq 31)
     double tangential_energy_step;  // delta E_st this step (eq 33)
     double friction_step;           // delta E_f this step (eq 29)

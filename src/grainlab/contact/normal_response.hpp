@@ -30,6 +30,7 @@ template <TangentialForm Form = TangentialForm::incremental>
             t.dashpot - k.normal * (normal_force - spring.elastic_force),
             normal_force,
             spring.stiffness,
+            normal_force > 0.0 ? spring.damping : 0.0,
             spring.strain_energy,
             t.strain_step,
             t.friction_step,

@@ -64,6 +64,7 @@ struct PlaneHertzLaw {
     // s = F / (pi E*) at `overlap`: the root of s L(s) = alpha, clamped at s_max.
     static double load_length(double log_scale, double overlap) {
         const double s_max = std::exp(log_scale - 2.0);
+        if (!(overlap > 0.0)) return 0.0;
         if (!(overlap < s_max)) return s_max;
         // The start alpha / L(alpha) lies right of the root (the root is below alpha, where L
         // is larger); s L(s) is concave, so the first step lands left of the root and the
@@ -94,12 +95,13 @@ struct PlaneHertzLaw {
         const double s = load_length(scale, k.overlap);
         const double level = scale - std::log(s) - 1.0;
         const double fn = std::numbers::pi * p.effective_young * s;
-        const double kn = std::numbers::pi * p.effective_young / std::max(level - 1.0, 1e-12);
+        // At s_max and beyond the force stays: no stiffness (nor dashpots, nor a spring).
+        const double kn = level > 1.0 ? std::numbers::pi * p.effective_young / (level - 1.0) : 0.0;
         const double kt = p.stiffness_ratio * kn;
         const double root_mass = 2.0 * p.damping_ratio * std::sqrt(k.effective_mass);
         // E_sn to the overlap the force reached (alpha, or alpha_max beyond it), then the
         // force of s_max over the rest.
-        const double reached = s * level;
+        const double reached = s > 0.0 ? s * level : 0.0;
         const double energy = 0.5 * fn * (reached - 0.5 * s) + fn * (k.overlap - reached);
         const NormalSpring spring{fn, energy, root_mass * std::sqrt(kn), kn};
         return assemble_response(k, spring, history, kt, root_mass * std::sqrt(kt), p.friction);

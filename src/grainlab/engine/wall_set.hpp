@@ -54,6 +54,7 @@ struct WallSet {
     std::vector<boundary::GeneralizedForce> force, previous_force;      // on the particles
     std::vector<boundary::GeneralizedForce> dashpot, previous_dashpot;  // its dashpot part
     std::vector<double> stiffness;       // sum of contact normal stiffnesses (servo gain)
+    std::vector<double> damping;         // sum of their acting dashpots' c_n (servo gain)
     std::vector<std::size_t> contact_count;
     std::vector<double> contact_area;    // walls of features: area of the touched ones
     std::vector<boundary::WallMotion> displacement;  // of the last step
@@ -205,8 +206,9 @@ struct WallContactEvaluation {
             } else {
                 const contact::Segment s = outline.segment(feature);
                 e.feature = s.p;
-                if (std::abs(dot(n, outline.face_normal(feature))) < 1.0 - 1e-12) {
-                    // An end: the one deeper along the normal.
+                // An end unless both ends lie equally deep along the normal, by the test of
+                // contact::ellipse_segment_contact; then the one deeper along it.
+                if (std::abs(dot(s.p - s.q, n)) > 0.5e-12 * norm(s.q - s.p)) {
                     e.kind = EllipseOnset::Kind::point;
                     e.feature = dot(s.p, n) < dot(s.q, n) ? s.p : s.q;
                 }
@@ -244,6 +246,7 @@ struct WallContactEvaluation {
         p.torque[i] += moment(r.force_on_i);
         set.force[w] += {r.force_on_i, dot(r.force_on_i, point.radial)};
         set.stiffness[w] += r.normal_stiffness;
+        set.damping[w] += r.normal_damping;
         ++set.contact_count[w];
         if (dashpots) {
             dashpots->force[i] += r.dashpot_on_i;
@@ -444,6 +447,7 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
     set.force.assign(n, {});
     set.dashpot.assign(n, {});
     set.stiffness.assign(n, 0.0);
+    set.damping.assign(n, 0.0);
     set.contact_count.assign(n, 0);
     auto& contacts = set.contacts;
     const WallContactEvaluation<Table, Wall> evaluate{table,  p,
@@ -500,7 +504,8 @@ void update_servos(WallSet<Wall>& set, double time_step, AreaOf&& area_of, Reach
         if (!wall.servo.active) continue;
         const double target = wall.servo.target_stress * area_of(w);
         const double measured = wall.compression_force(set.force[w]);
-        const double speed = wall.servo.speed(measured, target, set.stiffness[w], time_step);
+        const double speed = wall.servo.speed(measured, target, set.stiffness[w], time_step,
+                                              set.damping[w], wall.compression_speed());
         wall.set_compression_speed(speed);
         if (set.contact_count[w] > 0) {
             set.idle_travel[w] = 0.0;
