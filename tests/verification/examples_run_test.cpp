@@ -207,6 +207,24 @@ TEST_F(ExamplesRun, Paper003MspOedometer) {
                        {}});
 }
 
+// Paper 003's chapter 6 on a pluviated sample: 100 ellipses pluviated, the apparatus cleared,
+// 5 of them removed, the plate (put in lower, above the shallower deposit) seated and loaded,
+// the side walls servoed, to 1 % strain.
+TEST_F(ExamplesRun, Paper003MspBiaxial) {
+    run_to_completion({"paper003_msp_biaxial.toml",
+                       {"sample.gas.count=100", "stages[0].time=\"0.3 s\"",
+                        "stages[1].time=\"0.8 s\"", "stages[3].remove.count=5",
+                        "meshes[0].polylines=[[[\"100 mm\", \"30 mm\"], [0, \"30 mm\"]]]",
+                        "stages[6].stop.axial_strain=0.01"},
+                       {}});
+    const json summary = json::parse(slurp(dir_ / "out/summary.json"));
+    EXPECT_EQ(summary.at("stages").at(3).at("results").at("removed_particles"), 5);
+    const json& biaxial = summary.at("stages").at(6).at("results");
+    for (const char* key : {"E_initial_Pa", "dilation_rate_at_peak", "dilation_rate_max",
+                            "dilation_rate_end", "phi_peak_deg"})
+        EXPECT_TRUE(biaxial.contains(key)) << key;
+}
+
 // As written: 400 spheres, 300 spheres and two spheres.
 TEST_F(ExamplesRun, CubeMeshWalls) { run_to_completion({"cube_mesh_walls.toml", {}, {}}); }
 TEST_F(ExamplesRun, PeriodicGas) { run_to_completion({"periodic_gas.toml", {}, {}}); }
