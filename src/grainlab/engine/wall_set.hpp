@@ -25,6 +25,7 @@
 #include "grainlab/engine/contact_record.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/ellipse_wall_onset.hpp"
 #include "grainlab/engine/growth_force.hpp"
 #include "grainlab/engine/pair_kinematics.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
@@ -180,43 +181,6 @@ struct WallContactEvaluation {
         return {};
     }
 
-    // An ellipse's wall contact that may have started at this step or end within the next
-    // two, at the contact point's present rate relative to the surface.
-    bool ellipse_onset_candidate(const boundary::WallContactPoint& point,
-                                 const Vec3& v_rel) const {
-        const double closing = dot(point.normal, v_rel) * 2.0 * motion->time_step;
-        return point.overlap - closing <= 0.0 || point.overlap + closing < 0.0;
-    }
-
-    // The shape of an ellipse's wall contact for its onset force: a plane's or a segment's
-    // face (the normal stays), a segment's end or a fixed disc (found again near the normal).
-    EllipseOnset ellipse_onset(const Wall& wall, std::uint32_t feature,
-                               const boundary::WallContactPoint& point) const {
-        const Vec3& n = point.normal;
-        EllipseOnset e{EllipseOnset::Kind::face, point.lever, {}, std::atan2(n.y, n.x), {}, 0.0};
-        if constexpr (std::is_same_v<Wall, boundary::PlaneWall>) {
-            e.feature = wall.point;
-        } else if constexpr (std::is_same_v<Wall, boundary::MeshWall>) {
-            const boundary::PlanarOutline& outline = *wall.outline();
-            if (!outline.is_segment(feature)) {
-                const boundary::OutlineDisc d = outline.disc(feature);
-                e.kind = EllipseOnset::Kind::point;
-                e.feature = d.center;
-                e.feature_radius = d.radius;
-            } else {
-                const contact::Segment s = outline.segment(feature);
-                e.feature = s.p;
-                // An end unless both ends lie equally deep along the normal, by the test of
-                // contact::ellipse_segment_contact; then the one deeper along it.
-                if (std::abs(dot(s.p - s.q, n)) > 0.5e-12 * norm(s.q - s.p)) {
-                    e.kind = EllipseOnset::Kind::point;
-                    e.feature = dot(s.p, n) < dot(s.q, n) ? s.p : s.q;
-                }
-            }
-        }
-        return e;
-    }
-
     void operator()(std::uint32_t i, std::uint16_t w, const boundary::WallContactPoint& point,
                     contact::ContactHistory& history, std::uint32_t feature = 0) const {
         using Law = typename Table::Law_t;
@@ -270,8 +234,9 @@ struct WallContactEvaluation {
                 for (int b = 0; b < 3; ++b) tally.stress_sum[3 * a + b] += f_on_wall[a] * branch[b];
             tally.growth_stiffness_sum += r.normal_stiffness * ri * arm;
         }
-        if (onsets && (point.offset ? ellipse_onset_candidate(point, v_rel)
-                                    : wall_onset_candidate(point, p.velocity[i], i, *motion))) {
+        if (onsets &&
+            (point.offset ? ellipse_wall_onset_candidate(point, v_rel, motion->time_step)
+                          : wall_onset_candidate(point, p.velocity[i], i, *motion))) {
             ContactOnset& c = onsets->emplace_back();
             c.i = i;
             c.j = ContactOnset::wall;
@@ -285,7 +250,7 @@ struct WallContactEvaluation {
             c.radial = point.radial;
             c.curvature = point.curvature;
             c.curvature_axis = point.curvature_axis;
-            if (point.offset) c.ellipse = ellipse_onset(wall, feature, point);
+            if (point.offset) c.ellipse = ellipse_wall_onset(wall, feature, point);
         }
         if (record) {
             const std::uint32_t number = wall_number_offset + w;
