@@ -111,6 +111,9 @@ public:
     // Every wall (planes, cylinders, meshes, in that order) as its servo sees it after the
     // last step: force, compressive stress over the servo's area, position, contacts.
     std::vector<WallReading> wall_readings() const;
+    // The same into `out`, whose elements (and their names' storage) are reused: for a
+    // reading every step without allocating (lab/boundary_smoothing.hpp).
+    void wall_readings(std::vector<WallReading>& out) const;
     const WallSet<boundary::PlaneWall>& plane_walls() const { return planes_; }
     const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
     // Mesh walls; contact_area holds each mesh's area in contact in the last step.

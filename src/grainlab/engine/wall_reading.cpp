@@ -6,12 +6,21 @@
 namespace grainlab::engine {
 
 std::vector<WallReading> Simulation::wall_readings() const {
-    const SampleGeometry g = geometry();
     std::vector<WallReading> out;
+    wall_readings(out);
+    return out;
+}
+
+void Simulation::wall_readings(std::vector<WallReading>& out) const {
+    const SampleGeometry g = geometry();
+    std::size_t n = 0;
     auto read = [&](const auto& set, auto&& position_of) {
         for (std::size_t w = 0; w < set.walls.size(); ++w) {
-            WallReading r;
-            r.name = set.walls[w].name;
+            if (n == out.size()) out.emplace_back();
+            WallReading& r = out[n++];
+            r.name = set.walls[w].name;  // assigned into the element's storage
+            r.force = {};
+            r.normal_force = 0.0;
             if (w < set.force.size()) {
                 r.force = set.force[w].force;
                 r.normal_force = set.walls[w].compression_force(set.force[w]);
@@ -20,7 +29,6 @@ std::vector<WallReading> Simulation::wall_readings() const {
             r.stress = r.area > 0.0 ? r.normal_force / r.area : 0.0;
             r.position = position_of(set.walls[w]);
             r.contacts = w < set.contact_count.size() ? set.contact_count[w] : 0;
-            out.push_back(r);
         }
     };
     read(planes_, [](const boundary::PlaneWall& p) { return dot(p.normal, p.point); });
@@ -29,7 +37,7 @@ std::vector<WallReading> Simulation::wall_readings() const {
         if (const auto face = m.aligned_face()) return face->position;
         return dot(m.reference_point(), m.servo_axis);
     });
-    return out;
+    out.resize(n);
 }
 
 }  // namespace grainlab::engine

@@ -27,7 +27,8 @@ void SmoothedWallSeries::record(const engine::Simulation& sim) {
     const std::size_t slot = recorded_ % capacity_;
     steps_[slot] = sim.step_count();
     double* v = &values_[slot * 4 * walls_];
-    for (const auto& w : sim.wall_readings()) {
+    sim.wall_readings(readings_);
+    for (const auto& w : readings_) {
         *v++ = w.force.x;
         *v++ = w.force.y;
         *v++ = w.force.z;

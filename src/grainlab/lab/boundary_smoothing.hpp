@@ -58,6 +58,7 @@ class SmoothedWallSeries {
     std::vector<long long> steps_;
     std::vector<double> values_;
     std::vector<double> sum_;  // scratch of a row's means
+    std::vector<engine::WallReading> readings_;  // scratch of a step's readings
     struct Row {
         long long step = 0;
         double time = 0.0;
