@@ -65,6 +65,13 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 # grainlab calibrate: NLopt's derivative-free local optimisers (Debian libnlopt-cxx-dev).
 find_package(NLopt REQUIRED)
+# `mpirun -np R grainlab run`: the pair loop split over ranks (docs/parallel-runs.md), with
+# Debian's OpenMPI (libopenmpi-dev) when it is there; without it the build is the same but
+# for that.
+option(GRAINLAB_MPI "Build with MPI when it is found" ON)
+if(GRAINLAB_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 file(GLOB_RECURSE GRAINLAB_SOURCES CONFIGURE_DEPENDS src/grainlab/*.cpp)
 add_library(grainlab_core STATIC ${GRAINLAB_SOURCES})
@@ -74,6 +81,11 @@ target_link_libraries(grainlab_core PUBLIC fmt::fmt tomlplusplus::tomlplusplus n
                       NLopt::nlopt)
 if(GRAINLAB_OPENMP)
   target_link_libraries(grainlab_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_link_libraries(grainlab_core PUBLIC MPI::MPI_CXX)
+  set_property(SOURCE src/grainlab/parallel/rank_team.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+               GRAINLAB_WITH_MPI)
 endif()
 
 add_executable(grainlab apps/grainlab/main.cpp)

@@ -18,6 +18,8 @@
 //                                          report.html unless --no-report)
 //   grainlab --version
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -29,6 +31,8 @@
 #include "grainlab/core/errors.hpp"
 #include "grainlab/engine/threads.hpp"
 #include "grainlab/lab/commands.hpp"
+#include "grainlab/lab/rank_outputs.hpp"
+#include "grainlab/parallel/rank_team.hpp"
 #include "grainlab/report/report_command.hpp"
 
 namespace {
@@ -60,10 +64,24 @@ CLI::App* add_runner_command(CLI::App& app, const char* name, const char* descri
     return command;
 }
 
-}  // namespace
+// A run that ends well leaves the MPI job in order. A failure may be one rank's alone (a full
+// disk is the first rank's, which alone writes): that rank then leaves at once, without the
+// collective finish the others would never reach, and the launcher ends them (mpirun stops a
+// job one of whose processes exits with a status other than 0).
+int end_ranks(int status) {
+    const auto& team = grainlab::parallel::RankTeam::world();
+    if (status == 0 || team.alone()) {
+        grainlab::parallel::RankTeam::finish();
+        return status;
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(status);
+}
 
-int main(int argc, char** argv) {
-    grainlab::engine::run_with_grainlab_wait_policy(argv);
+int command_line(int argc, char** argv) {
+    const grainlab::parallel::RankTeam& team = grainlab::parallel::RankTeam::world();
     CLI::App app{"grainlab: a virtual soil laboratory (discrete element method)", "grainlab"};
     app.set_version_flag("--version", std::string("grainlab ") + GRAINLAB_VERSION);
     app.require_subcommand(1);
@@ -167,11 +185,24 @@ int main(int argc, char** argv) {
         grainlab::engine::set_thread_count(grainlab::engine::choose_thread_count(run_threads));
         const bool resuming = !resume_outdir.empty();
         const std::string outdir = resuming ? resume_outdir : run_outdir;
-        const int status =
-            resuming ? grainlab::lab::resume_command(outdir, std::cerr)
-                     : grainlab::lab::run_command(run_scenario, outdir, std::cerr, overrides);
-        if (status == 0 && !no_report) grainlab::report::report_after_run(outdir, std::cerr);
+        int status = 0;
+        {
+            const grainlab::lab::RankOutputs outputs(team, outdir, resuming);
+            std::ostream& log = outputs.log(std::cerr);
+            status = resuming ? grainlab::lab::resume_command(outputs.folder(), log)
+                              : grainlab::lab::run_command(run_scenario, outputs.folder(), log,
+                                                           overrides);
+            if (status == 0 && !no_report && outputs.writes())
+                grainlab::report::report_after_run(outdir, std::cerr);
+        }
         return status;
+    }
+    if (!team.alone()) {
+        if (team.root())
+            std::cerr << "grainlab: error: only `grainlab run` splits its work over MPI ranks; "
+                         "run this command without mpirun (found "
+                      << team.size() << " ranks)\n";
+        return grainlab::exit_input_error;
     }
     if (*campaign) {
         campaign_options.file = campaign_file;
@@ -200,4 +231,12 @@ int main(int argc, char** argv) {
         return grainlab::report::report_command(folders, report_outdir, std::cerr);
     }
     return grainlab::lab::check_command(check_scenario, std::cout, std::cerr, overrides);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    grainlab::engine::run_with_grainlab_wait_policy(argv);
+    grainlab::parallel::RankTeam::start(argc, argv);
+    return end_ranks(command_line(argc, argv));
 }

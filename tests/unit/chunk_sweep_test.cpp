@@ -90,7 +90,7 @@ TEST(ChunkSweep, ThreadsOwnWholeColourGroupsCoveringEveryChunkOnce) {
             std::size_t expected_first = 0;
             for (int t = 0; t < threads; ++t) {
                 std::size_t first = 0, last = 0;
-                sweep.owned_run(t, threads, first, last);
+                sweep.owned_run(t, threads, grainlab::engine::ChunkShare{}, first, last);
                 EXPECT_EQ(first, expected_first);
                 EXPECT_LE(first, last);
                 EXPECT_EQ(first % k.colours, 0u);

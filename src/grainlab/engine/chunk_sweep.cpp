@@ -48,7 +48,14 @@ void ChunkSweep::prepare(std::size_t count, std::size_t colours) {
     sweep_ = 0;
 }
 
-void ChunkSweep::owned_run(int thread, int threads, std::size_t& first, std::size_t& last) const {
+void ChunkSweep::owned_run(int thread, int threads, const ChunkShare& share, std::size_t& first,
+                           std::size_t& last) const {
+    if (!share.whole()) {
+        const std::size_t swept = share.swept();
+        first = swept * static_cast<std::size_t>(thread) / static_cast<std::size_t>(threads);
+        last = swept * static_cast<std::size_t>(thread + 1) / static_cast<std::size_t>(threads);
+        return;
+    }
     const std::size_t groups = order_.size() / colours_;
     const auto bound = [&](int t) {
         return groups * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads) * colours_;

@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "grainlab/engine/chunk_share.hpp"
 #include "grainlab/engine/contact_onset.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 
@@ -57,8 +58,15 @@ class ChunkSweep {
     const std::uint32_t* predecessors_end(std::size_t c) const {
         return predecessors_.data() + first_predecessor_[c + 1];
     }
-    // The run of chunks [first, last) that thread `thread` of `threads` owns.
-    void owned_run(int thread, int threads, std::size_t& first, std::size_t& last) const;
+    // The run of chunks that thread `thread` of `threads` owns, as offsets [first, last) from
+    // the share's base (chunk_share.hpp): whole colour groups of a whole share, equal parts
+    // of the chunks a rank sweeps otherwise.
+    void owned_run(int thread, int threads, const ChunkShare& share, std::size_t& first,
+                   std::size_t& last) const;
+    // Adds the chunks' tallies to `tally` in chunk order.
+    void add_tallies(ContactTally& tally) const {
+        for (const ContactTally& t : tallies) tally.add(t);
+    }
 
     // A new sweep: no chunk is done.
     void start_sweep();

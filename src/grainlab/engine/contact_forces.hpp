@@ -9,6 +9,7 @@
 #include "grainlab/boundary/velocity_gradient.hpp"
 #include "grainlab/contact/contact_model.hpp"
 #include "grainlab/core/particles.hpp"
+#include "grainlab/engine/chunk_share.hpp"
 #include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/contact_batch.hpp"
 #include "grainlab/engine/contact_onset.hpp"
@@ -240,18 +241,19 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
     out.add(tally);
 }
 
-// All pairs, chunk by chunk in the order of chunk_sweep.hpp: conflicting chunks in colour
-// order, each chunk into its own tally, then the tallies summed in chunk order. Forces,
-// torques and ledger terms are the same for any number of threads (and the same as
-// sweeping the colours one after the other).
+// All pairs, or the chunks `share` gives this rank (chunk_share.hpp), chunk by chunk in the
+// order of chunk_sweep.hpp: conflicting chunks in colour order, each chunk into its own tally
+// in `sweep.tallies`, which the caller sums in chunk order (ChunkSweep::add_tallies), once
+// the ranks have shared theirs. Forces, torques and ledger terms are the same for any number
+// of threads and ranks (and the same as sweeping the colours one after the other).
 // `sweep` is scratch, kept by the caller so that a step allocates nothing.
 template <SweepOptions Options, class Table>
 void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                  const std::array<Vec3, 27>& shifts,
                  const boundary::VelocityGradient& velocity_gradient, double time_step,
-                 ContactTally& tally, DashpotSums* dashpots,
-                 std::vector<std::uint8_t>* contact_count, ChunkSweep& sweep,
-                 std::vector<double>* growth_force = nullptr, bool keep_onsets = false) {
+                 DashpotSums* dashpots, std::vector<std::uint8_t>* contact_count,
+                 ChunkSweep& sweep,
+                 std::vector<double>* growth_force, bool keep_onsets, const ChunkShare& share) {
     const std::size_t count = pairs.chunks.count();
     sweep.prepare(count, pairs.chunks.colours);
     sweep.tallies.assign(count, ContactTally{});
@@ -270,24 +272,28 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
     };
     const int threads = count > 1 ? max_threads() : 1;
     if (threads == 1) {
-        for (const std::uint32_t c : sweep.order()) run(c);
+        for (const std::uint32_t c : sweep.order())
+            if (share.sweeps(c)) run(c);
     } else {
         sweep.start_sweep();
 #pragma omp parallel num_threads(threads)
         {
             std::size_t first = 0, last = 0;  // the team may be smaller than asked for
-            sweep.owned_run(thread_number(), team_size(), first, last);
+            sweep.owned_run(thread_number(), team_size(), share, first, last);
+            const auto owns = [&](std::size_t c) {
+                const std::size_t at = share.offset(c);
+                return at >= first && at < last;
+            };
             for (const std::uint32_t c : sweep.order()) {
-                if (c < first || c >= last) continue;
+                if (!share.sweeps(c) || !owns(c)) continue;
                 for (const std::uint32_t* q = sweep.predecessors_begin(c);
                      q != sweep.predecessors_end(c); ++q)
-                    if (*q < first || *q >= last) sweep.wait_for(*q);
+                    if (share.sweeps(*q) && !owns(*q)) sweep.wait_for(*q);
                 run(c);
                 sweep.mark_done(c);
             }
         }
     }
-    for (const ContactTally& t : sweep.tallies) tally.add(t);
 }
 
 }  // namespace grainlab::engine

@@ -215,6 +215,7 @@ void Simulation::set_growth_factor(double factor, double rate) {
 void Simulation::remove_particles(std::span<const ParticleId> ids) {
     const RemovalPlan plan = plan_removal(particles_, ids);
     if (plan.kept.size() == particles_.size()) return;
+    share_pair_histories();
     double leaving = removed_kinetic_energy(particles_, plan);
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     std::visit(
@@ -267,13 +268,15 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     // A step that moves the bodies sets the onset forces (contact_onset.hpp): the pairs'
     // first, chunk by chunk, then the walls'.
     const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    if (!team.alone()) chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
                 pair_forces<Options>(table, particles_, pairs_, shifts, contact_gradient,
-                                     kinematic_step, tally_, dashpots,
+                                     kinematic_step, dashpots,
                                      Options.observe ? &contact_count_ : nullptr, chunk_sweep_,
-                                     growth_force, onsets);
+                                     growth_force, onsets, chunk_share_);
             };
             // The shear product only where the cell shears: the diagonal and rigid cells
             // keep their kernels.
@@ -292,6 +295,12 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
+            rank_exchange_.share_sweep(team, chunk_share_, pairs_, particles_,
+                                       {dashpots, growth_force, observe ? &contact_count_ : nullptr,
+                                        onsets},
+                                       chunk_sweep_);
+            if (!team.alone()) histories_shared_ = false;
+            chunk_sweep_.add_tallies(tally_);
             std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_.items : nullptr;
             wall_onsets_.items.clear();
             if (onsets)
@@ -373,7 +382,14 @@ void Simulation::step(bool observe) {
     if (observe) finish_observation();
 }
 
+void Simulation::share_pair_histories() const {
+    if (histories_shared_) return;
+    rank_exchange_.share_histories(parallel::RankTeam::world(), chunk_share_, pairs_);
+    histories_shared_ = true;
+}
+
 void Simulation::rebuild_lists() {
+    share_pair_histories();  // the build carries every pair's history over
     neighbor::SavedWallHistory saved_planes, saved_cylinders, saved_meshes;
     saved_planes.save(particles_, planes_.contacts);
     saved_cylinders.save(particles_, cylinders_.contacts);

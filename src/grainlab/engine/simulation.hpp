@@ -27,11 +27,13 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/energy/work_split.hpp"
+#include "grainlab/engine/chunk_share.hpp"
 #include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/radius_growth.hpp"
+#include "grainlab/engine/rank_exchange.hpp"
 #include "grainlab/engine/sample_geometry.hpp"
 #include "grainlab/engine/wall_reading.hpp"
 #include "grainlab/engine/wall_set.hpp"
@@ -131,7 +133,11 @@ public:
         return particles_.discs ? box_->volume() / box_->length.z : box_->volume();
     }
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
-    const neighbor::PairContacts& pair_contacts() const { return pairs_; }
+    // Every pair's history, those of chunks other ranks sweep included (rank_exchange.hpp).
+    const neighbor::PairContacts& pair_contacts() const {
+        share_pair_histories();
+        return pairs_;
+    }
     // The contacts whose normal force the last step set at their onset (contact_onset.hpp):
     // the pairs' chunk by chunk, then the walls' (`change` zero where the law's force stayed);
     // none after a re-evaluation in place.
@@ -271,6 +277,8 @@ private:
     void update_wall_servos();
 
     void check_health() const;
+    // Brings in the histories of the chunks other ranks own, if a sweep changed them since.
+    void share_pair_histories() const;
     const std::string& wall_name(std::uint32_t wall_number) const;
 
     ParticleStore particles_;
@@ -284,10 +292,17 @@ private:
     WallSet<boundary::MeshWall> meshes_;
     SampleGeometry initial_geometry_;
     neighbor::NeighborSearch search_;
-    neighbor::PairContacts pairs_;
+    // Mutable for the histories of chunks other ranks sweep, brought in when first read
+    // (share_pair_histories): a cache of state every rank holds the same, not a change of it.
+    mutable neighbor::PairContacts pairs_;
     energy::EnergyLedger ledger_;
     ContactTally tally_;
     ChunkSweep chunk_sweep_;  // order and scratch of the pair loop
+    // The ranks' split of the pair loop (chunk_share.hpp; the whole loop on one rank), what
+    // they exchange, and whether every rank has every chunk's histories since the last sweep.
+    ChunkShare chunk_share_;
+    mutable RankExchange rank_exchange_;
+    mutable bool histories_shared_ = true;
     Observation observation_;
     std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)
     DissipativeForces dissipative_;

@@ -9,8 +9,28 @@
 
 namespace grainlab::io {
 
+namespace {
+bool discard_outputs = false;
+
+// Takes every character and keeps none.
+class DiscardingBuffer : public std::streambuf {
+  protected:
+    int overflow(int c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+}  // namespace
+
+void AtomicFile::discard_all() { discard_outputs = true; }
+
+std::ostream& AtomicFile::discarded() {
+    static DiscardingBuffer buffer;
+    static std::ostream stream(&buffer);
+    return stream;
+}
+
 AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), partial_(path_.string() + ".partial") {
+    : path_(std::move(path)), partial_(path_.string() + ".partial"), discarding_(discard_outputs) {
+    if (discarding_) return;
     errno = 0;
     out_.open(partial_, std::ios::binary | std::ios::trunc);
     if (!out_) fail("cannot create", errno);
@@ -27,10 +47,12 @@ void AtomicFile::fail(const char* what, int error_number) {
 }
 
 void AtomicFile::check() {
+    if (discarding_) return;
     if (!out_) fail("writing", errno);
 }
 
 void AtomicFile::commit() {
+    if (discarding_) return;
     out_.flush();
     if (!out_) fail("writing", errno);
     out_.close();

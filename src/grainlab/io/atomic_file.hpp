@@ -14,7 +14,11 @@ class AtomicFile {
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
 
-    std::ostream& stream() { return out_; }
+    // From now on every AtomicFile of this process writes nothing: the ranks of a run but
+    // the first compute what it writes (lab/rank_outputs.hpp).
+    static void discard_all();
+
+    std::ostream& stream() { return discarding_ ? discarded() : out_; }
     const std::filesystem::path& path() const { return path_; }
 
     // Throws OutputError once a write to the stream has failed (a file written for a long
@@ -25,9 +29,11 @@ class AtomicFile {
 
   private:
     [[noreturn]] void fail(const char* what, int error_number);
+    static std::ostream& discarded();
 
     std::filesystem::path path_, partial_;
     std::ofstream out_;
+    bool discarding_;
 };
 
 // Writes `text` to `path` through an AtomicFile.

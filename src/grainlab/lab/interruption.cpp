@@ -2,6 +2,8 @@
 
 #include <csignal>
 
+#include "grainlab/parallel/rank_team.hpp"
+
 namespace grainlab::lab {
 namespace {
 
@@ -17,8 +19,11 @@ void watch_for_interruption() {
     std::signal(SIGTERM, note_signal);
 }
 
+// The ranks of a run (parallel/rank_team.hpp) may see a signal at different steps: they stop
+// together, at the first step after which any of them has seen one.
 void stop_if_interrupted(long long stage_steps) {
-    if (received_signal != 0) throw Interrupted(received_signal, stage_steps);
+    const int signal_number = parallel::RankTeam::world().max_of(received_signal);
+    if (signal_number != 0) throw Interrupted(signal_number, stage_steps);
 }
 
 }  // namespace grainlab::lab

@@ -1,0 +1,111 @@
+#include "grainlab/engine/rank_exchange.hpp"
+
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "grainlab/engine/state_archive.hpp"
+
+namespace grainlab::engine {
+
+namespace {
+// Rank r's first own chunk, particle (a body of that chunk) and pair (of its rows).
+std::size_t first_chunk(const ChunkShare& share, int r) { return share.first_chunk[r]; }
+std::size_t first_particle(const ChunkShare& share, const neighbor::PairContacts& pairs, int r) {
+    return pairs.chunks.first_body[first_chunk(share, r)];
+}
+std::size_t first_pair(const ChunkShare& share, const neighbor::PairContacts& pairs, int r) {
+    return pairs.row_start[first_particle(share, pairs, r)];
+}
+
+template <class T>
+void put(std::vector<std::byte>& out, const T* values, std::size_t n) {
+    const auto* bytes = reinterpret_cast<const std::byte*>(values);
+    out.insert(out.end(), bytes, bytes + n * sizeof(T));
+}
+}  // namespace
+
+const std::vector<std::size_t>& RankExchange::particle_bytes(const ChunkShare& share,
+                                                             const neighbor::PairContacts& pairs,
+                                                             std::size_t unit) {
+    ranges_.resize(share.first_chunk.size());
+    for (std::size_t r = 0; r < ranges_.size(); ++r)
+        ranges_[r] = first_particle(share, pairs, static_cast<int>(r)) * unit;
+    return ranges_;
+}
+
+void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare& share,
+                               const neighbor::PairContacts& pairs, ParticleStore& p,
+                               const SweptSums& sums, ChunkSweep& sweep) {
+    if (team.alone() || share.count == 0) return;
+    team.share_ranges(p.force.data(), particle_bytes(share, pairs, sizeof(Vec3)));
+    team.share_ranges(p.torque.data(), ranges_);
+    if (sums.dashpots) {
+        team.share_ranges(sums.dashpots->force.data(), particle_bytes(share, pairs, sizeof(Vec3f)));
+        team.share_ranges(sums.dashpots->torque.data(), ranges_);
+    }
+    if (sums.growth_force)
+        team.share_ranges(sums.growth_force->data(), particle_bytes(share, pairs, sizeof(double)));
+    if (sums.contact_count)
+        team.share_ranges(sums.contact_count->data(), particle_bytes(share, pairs, 1));
+    ranges_.resize(share.first_chunk.size());
+    for (std::size_t r = 0; r < ranges_.size(); ++r)
+        ranges_[r] = first_chunk(share, static_cast<int>(r)) * sizeof(ContactTally);
+    team.share_ranges(sweep.tallies.data(), ranges_);
+    if (!sums.onsets) return;
+    // Each own chunk's onsets: their number, then the records (a pair's hold no pointer).
+    mine_.clear();
+    for (std::size_t c = share.own_begin(); c < share.own_end(); ++c) {
+        const std::uint64_t n = sweep.onsets[c].size();
+        put(mine_, &n, 1);
+        put(mine_, sweep.onsets[c].data(), n);
+    }
+    team.gather_all(mine_, all_, offsets_);
+    for (int r = 0; r < team.size(); ++r) {
+        if (r == team.rank()) continue;
+        const std::byte* at = all_.data() + offsets_[r];
+        for (std::size_t c = first_chunk(share, r); c < first_chunk(share, r + 1); ++c) {
+            std::uint64_t n = 0;
+            std::memcpy(&n, at, sizeof n);
+            at += sizeof n;
+            sweep.onsets[c].resize(n);
+            std::memcpy(static_cast<void*>(sweep.onsets[c].data()), at, n * sizeof(ContactOnset));
+            at += n * sizeof(ContactOnset);
+        }
+    }
+}
+
+void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,
+                                   neighbor::PairContacts& pairs) {
+    if (team.alone() || share.count == 0) return;
+    ranges_.resize(share.first_chunk.size());
+    for (std::size_t r = 0; r < ranges_.size(); ++r)
+        ranges_[r] = first_pair(share, pairs, static_cast<int>(r)) * sizeof(neighbor::HistoryPool::Slot);
+    team.share_ranges(pairs.history_slot.data(), ranges_);
+    if (pairs.tracking_friction) {
+        for (std::size_t r = 0; r < ranges_.size(); ++r)
+            ranges_[r] = first_pair(share, pairs, static_cast<int>(r)) * sizeof(double);
+        team.share_ranges(pairs.friction_total.data(), ranges_);
+    }
+    // The pools of the own chunks' blocks, exactly (slots and free lists: a saved state
+    // holds them as they are).
+    std::ostringstream packed;
+    StateWriter writer(packed);
+    const auto& first_block = pairs.chunks.first_block;
+    for (std::size_t b = first_block[share.own_begin()]; b < first_block[share.own_end()]; ++b)
+        pairs.history_pools[b].transfer_state(writer);
+    const std::string text = std::move(packed).str();
+    team.gather_all(std::as_bytes(std::span(text.data(), text.size())), all_, offsets_);
+    for (int r = 0; r < team.size(); ++r) {
+        if (r == team.rank()) continue;
+        const std::size_t length = offsets_[r + 1] - offsets_[r];
+        std::istringstream in(std::string(reinterpret_cast<const char*>(all_.data() + offsets_[r]),
+                                          length));
+        StateReader reader(in, "the contact histories of rank " + std::to_string(r), length);
+        for (std::size_t b = first_block[first_chunk(share, r)];
+             b < first_block[first_chunk(share, r + 1)]; ++b)
+            pairs.history_pools[b].transfer_state(reader);
+    }
+}
+
+}  // namespace grainlab::engine

@@ -1,0 +1,58 @@
+#include "grainlab/lab/rank_outputs.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "grainlab/io/atomic_file.hpp"
+
+namespace grainlab::lab {
+
+namespace {
+// A resumed run reads its summary, saved states and stage progress; the VTK files and the
+// report it never reads.
+void copy_readable_files(const std::filesystem::path& from, const std::filesystem::path& to) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(from, ec))
+        if (entry.is_regular_file(ec))
+            std::filesystem::copy_file(entry.path(), to / entry.path().filename(),
+                                       std::filesystem::copy_options::overwrite_existing, ec);
+}
+}  // namespace
+
+RankOutputs::RankOutputs(const parallel::RankTeam& team, std::filesystem::path outdir,
+                         bool resuming)
+    : folder_(std::move(outdir)) {
+    if (team.root()) {
+        team.barrier();  // the others have copied what a resumed run reads
+        return;
+    }
+    scratch_ = true;
+    const std::filesystem::path real = folder_;
+    folder_ = std::filesystem::temp_directory_path() /
+              ("grainlab-rank" + std::to_string(team.rank()) + "-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder_);
+    if (resuming) copy_readable_files(real, folder_);
+    io::AtomicFile::discard_all();
+    std::fflush(stdout);
+    std::fflush(stderr);
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
+        std::clearerr(stdout);  // nothing to do: the messages are the first rank's anyway
+    team.barrier();
+}
+
+RankOutputs::~RankOutputs() {
+    if (!scratch_) return;
+    std::error_code ec;
+    std::filesystem::remove_all(folder_, ec);
+}
+
+std::ostream& RankOutputs::log(std::ostream& log) const {
+    if (!scratch_) return log;
+    static std::ofstream nowhere("/dev/null");
+    return nowhere;
+}
+
+}  // namespace grainlab::lab

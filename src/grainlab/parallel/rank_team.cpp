@@ -1,0 +1,128 @@
+#include "grainlab/parallel/rank_team.hpp"
+
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+#ifdef GRAINLAB_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace grainlab::parallel {
+
+namespace {
+RankTeam team;
+[[maybe_unused]] bool joined = false;
+
+bool started_by_launcher() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "PMI_RANK"})
+        if (std::getenv(name)) return true;
+    return false;
+}
+
+#ifdef GRAINLAB_WITH_MPI
+int as_count(std::size_t bytes) {
+    if (bytes > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+        throw std::runtime_error("a message between ranks beyond 2 GiB");
+    return static_cast<int>(bytes);
+}
+#endif
+}  // namespace
+
+RankTeam& RankTeam::world() { return team; }
+
+bool RankTeam::built_with_mpi() {
+#ifdef GRAINLAB_WITH_MPI
+    return true;
+#else
+    return false;
+#endif
+}
+
+// The engine's threads call no MPI function: the team's collectives run between the
+// parallel loops, on the main thread (MPI_THREAD_FUNNELED).
+void RankTeam::start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
+#ifdef GRAINLAB_WITH_MPI
+    if (!started_by_launcher()) return;
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    joined = true;
+    MPI_Comm_rank(MPI_COMM_WORLD, &team.rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &team.size_);
+    MPI_Comm node;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, team.rank_, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &team.node_size_);
+    MPI_Comm_free(&node);
+#else
+    (void)started_by_launcher;
+#endif
+}
+
+void RankTeam::finish() {
+#ifdef GRAINLAB_WITH_MPI
+    if (joined) MPI_Finalize();
+    joined = false;
+#endif
+}
+
+void RankTeam::abort_all(int status) {
+#ifdef GRAINLAB_WITH_MPI
+    if (joined) MPI_Abort(MPI_COMM_WORLD, status);
+#endif
+    std::exit(status);
+}
+
+void RankTeam::share_ranges([[maybe_unused]] void* data,
+                            [[maybe_unused]] std::span<const std::size_t> first) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ == 1) return;
+    std::vector<int> counts(size_), displacements(size_);
+    for (int r = 0; r < size_; ++r) {
+        counts[r] = as_count(first[r + 1] - first[r]);
+        displacements[r] = as_count(first[r]);
+    }
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts.data(), displacements.data(),
+                   MPI_BYTE, MPI_COMM_WORLD);
+#endif
+}
+
+void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte>& all,
+                          std::vector<std::size_t>& offsets) const {
+    offsets.assign(static_cast<std::size_t>(size_) + 1, 0);
+    if (size_ == 1) {
+        all.assign(mine.begin(), mine.end());
+        offsets[1] = mine.size();
+        return;
+    }
+#ifdef GRAINLAB_WITH_MPI
+    const int count = as_count(mine.size());
+    std::vector<int> counts(size_), displacements(size_);
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (int r = 0; r < size_; ++r) {
+        offsets[r + 1] = offsets[r] + static_cast<std::size_t>(counts[r]);
+        displacements[r] = as_count(offsets[r]);
+    }
+    all.resize(offsets.back());
+    MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(),
+                   displacements.data(), MPI_BYTE, MPI_COMM_WORLD);
+#endif
+}
+
+int RankTeam::max_of(int value) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ > 1) {
+        int largest = value;
+        MPI_Allreduce(&value, &largest, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        return largest;
+    }
+#endif
+    return value;
+}
+
+void RankTeam::barrier() const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+}  // namespace grainlab::parallel

@@ -1,0 +1,56 @@
+#pragma once
+// The ranks of one `grainlab run` started by an MPI launcher (`mpirun -np R grainlab run ...`,
+// docs/parallel-runs.md), and the few collectives the engine needs. A build without MPI, or a
+// process not started by a launcher, is a team of one rank whose collectives do nothing.
+//
+// Every rank runs the same program on the same replicated state, so every rank calls the
+// same collectives in the same order; only the pair loop's chunks are split between them
+// (engine/chunk_share.hpp).
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace grainlab::parallel {
+
+class RankTeam {
+  public:
+    // The team of this process: started by start(), one rank before that.
+    static RankTeam& world();
+
+    // Joins the launcher's job when the process was started by one (its environment says so:
+    // OMPI_COMM_WORLD_SIZE, PMIX_RANK or PMI_SIZE); otherwise, or without MPI built in, the
+    // team stays one rank. Call first thing in main.
+    static void start(int& argc, char**& argv);
+    // Leaves the job (MPI_Finalize) after a normal end.
+    static void finish();
+    // Ends every rank of the job now with `status` (MPI_Abort): for a failure one rank met
+    // alone, so that the others never wait for it.
+    [[noreturn]] static void abort_all(int status);
+
+    static bool built_with_mpi();
+
+    int rank() const { return rank_; }
+    int size() const { return size_; }
+    bool root() const { return rank_ == 0; }
+    bool alone() const { return size_ == 1; }
+    // Ranks of this job on this machine (the share of its cores each may take).
+    int ranks_on_this_node() const { return node_size_; }
+
+    // In place: rank r's bytes [first[r], first[r + 1]) of `data` (first has size() + 1
+    // entries, the same on every rank) become every rank's.
+    void share_ranges(void* data, std::span<const std::size_t> first) const;
+    // Every rank's `mine`, concatenated in rank order into `all`; `offsets` (size() + 1) where
+    // each begins.
+    void gather_all(std::span<const std::byte> mine, std::vector<std::byte>& all,
+                    std::vector<std::size_t>& offsets) const;
+    // The largest of every rank's `value`.
+    int max_of(int value) const;
+    // Waits until every rank is here.
+    void barrier() const;
+
+  private:
+    int rank_ = 0, size_ = 1, node_size_ = 1;
+};
+
+}  // namespace grainlab::parallel
