@@ -126,6 +126,14 @@ set_tests_properties(tools.setup_packages PROPERTIES LABELS tools)
 add_test(NAME tools.slurm_campaign
          COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/slurm_campaign_test.sh $<TARGET_FILE:grainlab>)
 set_tests_properties(tools.slurm_campaign PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 300)
+# mpirun -np 1, 2, 3 give the same files as one process (docs/parallel-runs.md).
+if(MPI_CXX_FOUND)
+  add_test(NAME tools.mpi_runs
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/tools/mpi_runs_test.sh $<TARGET_FILE:grainlab>
+                   ${CMAKE_SOURCE_DIR})
+  set_tests_properties(tools.mpi_runs PROPERTIES LABELS tools SKIP_RETURN_CODE 77 TIMEOUT 600
+                       RUN_SERIAL TRUE)
+endif()
 
 if(GRAINLAB_BUILD_BENCH)
   # bench/*_bench.cpp are the benchmark programs; the other sources (packing readers, tiling,

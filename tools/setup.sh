@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Shared set-up for the quick-start scripts: installs the Debian packages grainlab needs
 # (only those missing), then configures and builds in Release. Source it, do not run it.
-# procps: the tests signal a process group with its /bin/kill.
+# procps: the tests signal a process group with its /bin/kill. OpenMPI: `mpirun -np R
+# grainlab run` (docs/parallel-runs.md) and its tests.
 set -euo pipefail
 
 GRAINLAB_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GRAINLAB_BUILD="${GRAINLAB_BUILD:-$GRAINLAB_ROOT/build}"
 GRAINLAB_PACKAGES=(g++ cmake ninja-build libtomlplusplus-dev libcli11-dev libfmt-dev
                    nlohmann-json3-dev libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-                   libomp-dev libnlopt-cxx-dev python3 python3-numpy python3-matplotlib procps)
+                   libomp-dev libnlopt-cxx-dev python3 python3-numpy python3-matplotlib procps
+                   libopenmpi-dev openmpi-bin)
 # tools/fuzz.sh (the readers' fuzz targets) also needs clang and libFuzzer, which Debian ships
 # in compiler-rt (libclang-rt-dev: libclang_rt.fuzzer-x86_64.a, only recommended by clang).
 GRAINLAB_FUZZ_PACKAGES=(clang libclang-rt-dev)

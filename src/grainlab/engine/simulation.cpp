@@ -269,7 +269,10 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     // first, chunk by chunk, then the walls'.
     const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
     const parallel::RankTeam& team = parallel::RankTeam::world();
-    if (!team.alone()) chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
+    if (!team.alone()) {
+        chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
+        report_rank_split();
+    }
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
@@ -380,6 +383,20 @@ void Simulation::step(bool observe) {
     time_ += dt;
     check_health();
     if (observe) finish_observation();
+}
+
+// Said on the first rank's standard error whenever the number of ranks that share the
+// pair loop changes: a list of few chunks (a small sample) leaves some ranks without chunks.
+void Simulation::report_rank_split() {
+    if (chunk_share_.owners == reported_owners_) return;
+    reported_owners_ = chunk_share_.owners;
+    const int ranks = static_cast<int>(chunk_share_.first_chunk.size()) - 1;
+    if (parallel::RankTeam::world().root())
+        fmt::print(stderr,
+                   "grainlab: the pair loop is split over {} of {} ranks ({} chunks, slabs of "
+                   "the cell grid, at most one rank per three){}\n",
+                   chunk_share_.owners, ranks, chunk_share_.count,
+                   chunk_share_.owners < ranks ? "; the other ranks take their results" : "");
 }
 
 void Simulation::share_pair_histories() const {

@@ -279,6 +279,7 @@ private:
     void check_health() const;
     // Brings in the histories of the chunks other ranks own, if a sweep changed them since.
     void share_pair_histories() const;
+    void report_rank_split();
     const std::string& wall_name(std::uint32_t wall_number) const;
 
     ParticleStore particles_;
@@ -303,6 +304,7 @@ private:
     ChunkShare chunk_share_;
     mutable RankExchange rank_exchange_;
     mutable bool histories_shared_ = true;
+    int reported_owners_ = 0;  // the ranks sharing the pair loop, as last said on stderr
     Observation observation_;
     std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)
     DissipativeForces dissipative_;

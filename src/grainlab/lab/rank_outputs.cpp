@@ -20,6 +20,23 @@ void copy_readable_files(const std::filesystem::path& from, const std::filesyste
             std::filesystem::copy_file(entry.path(), to / entry.path().filename(),
                                        std::filesystem::copy_options::overwrite_existing, ec);
 }
+constexpr const char* scratch_prefix = "grainlab-rank";
+
+// A rank the launcher killed (when another failed) leaves its scratch folder behind: those of
+// processes that are gone are removed as the next run starts.
+void remove_abandoned_scratch(const std::filesystem::path& temp) {
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(temp, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(scratch_prefix, 0) != 0) continue;
+        const std::size_t dash = name.rfind('-');
+        if (dash == std::string::npos) continue;
+        const std::string pid = name.substr(dash + 1);
+        if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+        if (!std::filesystem::exists("/proc/" + pid, ec))
+            std::filesystem::remove_all(entry.path(), ec);
+    }
+}
 }  // namespace
 
 RankOutputs::RankOutputs(const parallel::RankTeam& team, std::filesystem::path outdir,
@@ -31,8 +48,9 @@ RankOutputs::RankOutputs(const parallel::RankTeam& team, std::filesystem::path o
     }
     scratch_ = true;
     const std::filesystem::path real = folder_;
-    folder_ = std::filesystem::temp_directory_path() /
-              ("grainlab-rank" + std::to_string(team.rank()) + "-" + std::to_string(::getpid()));
+    const std::filesystem::path temp = std::filesystem::temp_directory_path();
+    remove_abandoned_scratch(temp);
+    folder_ = temp / (scratch_prefix + std::to_string(team.rank()) + "-" + std::to_string(::getpid()));
     std::filesystem::create_directories(folder_);
     if (resuming) copy_readable_files(real, folder_);
     io::AtomicFile::discard_all();

@@ -1,0 +1,159 @@
+#!/usr/bin/env bash
+# `mpirun -np R grainlab run` writes the same files, byte for byte, as one process
+# (docs/parallel-runs.md): a periodic cell under a stress servo, a cube in six mesh walls three
+# of which are servo-controlled, and paper 001's cylinder (radius growth under a servo, a
+# cylinder wall, a drained triaxial shear), each on 1, 2 and 3 ranks (3 oversubscribed on a
+# 2-core machine) with 1 and 2 threads per rank. Then: a run interrupted on 2 ranks resumes on
+# 1 (and one interrupted on 1 resumes on 2) to the files of an uninterrupted run; a sample too
+# small to split says so and still runs; a rank killed stops the whole run within seconds.
+# Usage: mpi_runs_test.sh GRAINLAB_BINARY SOURCE_DIR; exit 77 (skipped) without mpirun.
+set -euo pipefail
+BIN="$1"
+EXAMPLES="$2/examples"
+command -v mpirun >/dev/null || { echo "no mpirun: skipped"; exit 77; }
+if [ "$(id -u)" -eq 0 ]; then  # OpenMPI refuses root unless told
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+fi
+export OMPI_MCA_rmaps_base_oversubscribe=1  # 3 ranks on 2 cores
+WORK="$(mktemp -d)"
+trap 'rm -rf "$WORK"' EXIT
+cd "$WORK"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# Every file of folder $1 (the report left out: its figures carry the plotting library's
+# metadata) is in folder $2 with the same bytes, and no more.
+same_files() {
+    local a="$1" b="$2" f
+    if [ "$(cd "$a" && find . -type f | sort)" != "$(cd "$b" && find . -type f | sort)" ]; then
+        fail "$b holds other files than $a"; return
+    fi
+    while IFS= read -r f; do
+        cmp -s "$a/$f" "$b/$f" || fail "$b/$f differs from $a/$f"
+    done < <(cd "$a" && find . -type f | sort)
+}
+
+# Runs scenario $1 into $2-* with the overrides that follow, on one process, then on ranks x
+# threads 2x1, 2x2 and 3x1, and compares every folder with the first; the split must be real.
+check_ranks() {
+    local scenario="$1" name="$2"; shift 2
+    "$BIN" run "$scenario" --no-report -o "$name-1" "$@" 2>"$name-1.log" ||
+        { fail "$name on one process: $(tail -2 "$name-1.log")"; return; }
+    for layout in 2x1 2x2 3x1; do
+        local ranks="${layout%x*}" threads="${layout#*x}" out="$name-$layout"
+        mpirun -np "$ranks" "$BIN" run "$scenario" --no-report -o "$out" \
+            --threads "$threads" "$@" 2>"$out.log" ||
+            { fail "$name on $layout: $(tail -2 "$out.log")"; continue; }
+        grep -q "pair loop is split over $ranks of $ranks ranks" "$out.log" ||
+            fail "$name on $layout: the pair loop was not split ($(grep split "$out.log"))"
+        same_files "$name-1" "$out"
+    done
+    echo "$name: 1, 2x1, 2x2 and 3x1 compared; contacts per particle at the end:" \
+         "$(tail -c 2000 "$name-1.log" | grep -o 'Z = [0-9.]*' | tail -1)"
+}
+
+small_grains=(--set sample.gas.count=2500 --set 'sample.gas.radius_min="0.25 mm"'
+              --set 'sample.gas.radius_max="0.35 mm"')
+dense_cell=("${small_grains[@]}" --set 'box.max=["10.5 mm", "10.5 mm", "10.5 mm"]'
+            --set stages[0].steps=4000 --set stages[0].output_interval=500
+            --set 'stages[0].cell.max_strain_rate="1000 /s"')
+check_ranks "$EXAMPLES/periodic_triaxial.toml" cell "${dense_cell[@]}" \
+    --set stages[1].steps=1500 --set stages[1].output_interval=250 \
+    --set 'stages[1].cell.z.strain_rate="40 /s"'
+# The cube and the cylinder with VTK snapshots (particles and contacts) as well.
+{ cat "$EXAMPLES/cube_mesh_walls.toml"; printf '[output]\nvtk_interval = 1500\n'; } > cube.toml
+check_ranks cube.toml cube "${small_grains[@]}" \
+    --set 'meshes[1].servo.max_speed="4 m/s"' --set 'meshes[3].servo.max_speed="4 m/s"' \
+    --set 'meshes[5].servo.max_speed="4 m/s"' --set stages[0].steps=3000 \
+    --set stages[0].output_interval=500
+# Paper 001's cylinder, its stages shortened: growth (onset forces balanced), the servos of
+# the top wall and the cylinder, a drained triaxial shear.
+sed '/^\[\[stages\]\]/,$d' "$EXAMPLES/paper001_cylinder_linear.toml" > cylinder.toml
+cat >> cylinder.toml <<'SCENARIO'
+[output]
+vtk_interval = 1000
+
+[[stages]]
+name = "grow"
+steps = 2000
+output_interval = 250
+wall_servo = { top = { stress = "100 kPa", active = false }, cell = { stress = "100 kPa", active = false } }
+[stages.grow]
+factor = 1.25
+rate = "600 /s"
+
+[[stages]]
+name = "squeeze"
+steps = 1000
+output_interval = 250
+wall_servo = { top = { stress = "100 kPa", max_speed = "0.5 m/s" }, cell = { stress = "100 kPa", max_speed = "0.5 m/s" } }
+
+[[stages]]
+name = "shear"
+protocol = "drained_triaxial"
+steps = 1000
+output_interval = 250
+[stages.loading]
+confining = "100 kPa"
+axial_strain_rate = "20 /s"
+[stages.stop]
+axial_strain = 0.15
+SCENARIO
+check_ranks cylinder.toml cylinder
+
+# Interrupted in its second stage (after the first stage's state is saved), resumed with
+# another number of ranks: the files of the uninterrupted run.
+long_second=("${dense_cell[@]}" --set stages[1].steps=4000 --set stages[1].output_interval=500)
+"$BIN" run "$EXAMPLES/periodic_triaxial.toml" --no-report -o whole "${long_second[@]}" 2>whole.log
+interrupt_and_resume() {
+    local out="$1" launch="$2" resume="$3"
+    $launch "$BIN" run "$EXAMPLES/periodic_triaxial.toml" --no-report -o "$out" \
+        "${long_second[@]}" 2>"$out.log" &
+    local pid=$!
+    for _ in $(seq 600); do [ -f "$out/sample-consolidate.state" ] && break; sleep 0.05; done
+    kill -INT "$pid"
+    wait "$pid" || true
+    grep -q '"status": "interrupted"' "$out/summary.json" ||
+        { fail "$out: not interrupted ($(tail -2 "$out.log"))"; return; }
+    $resume "$BIN" run --resume "$out" --no-report 2>"$out-resume.log" ||
+        { fail "$out resumed: $(tail -2 "$out-resume.log")"; return; }
+    same_files whole "$out"
+    echo "$out: interrupted with '$launch', resumed with '$resume', compared"
+}
+interrupt_and_resume two-then-one "mpirun -np 2" ""
+interrupt_and_resume one-then-two "" "mpirun -np 2"
+
+# Too small to split: said, and the same files all the same.
+"$BIN" run "$EXAMPLES/cube_mesh_walls.toml" --no-report -o tiny-1 --set stages[0].steps=300 2>tiny-1.log
+mpirun -np 4 "$BIN" run "$EXAMPLES/cube_mesh_walls.toml" --no-report -o tiny-4 \
+    --set stages[0].steps=300 2>tiny-4.log || fail "a small sample on 4 ranks: $(tail -2 tiny-4.log)"
+grep -q "split over 1 of 4 ranks" tiny-4.log || fail "4 ranks on a small sample: no word of it"
+same_files tiny-1 tiny-4
+
+# A rank killed: the launcher ends the run within seconds, with a failure status.
+mpirun -np 2 "$BIN" run "$EXAMPLES/periodic_triaxial.toml" --no-report -o killed \
+    "${small_grains[@]}" --set stages[0].steps=1000000 2>killed.log &
+launcher=$!
+sleep 2
+victim=""
+for p in $(pgrep -f "grainlab run .*-o killed" || true); do
+    grep -qz '^OMPI_COMM_WORLD_RANK=1$' "/proc/$p/environ" 2>/dev/null && victim="$p"
+done
+if [ -z "$victim" ]; then
+    fail "no rank 1 to kill"
+    kill "$launcher" || true
+else
+    kill -KILL "$victim"
+    start=$(date +%s)
+    status=0
+    for _ in $(seq 200); do kill -0 "$launcher" 2>/dev/null || break; sleep 0.1; done
+    if kill -0 "$launcher" 2>/dev/null; then
+        fail "rank 1 killed: the run still goes on after 20 s"
+        kill -KILL "$launcher" || true
+    fi
+    wait "$launcher" || status=$?
+    [ "$status" -ne 0 ] || fail "rank 1 killed: the launcher ended with status 0"
+    echo "rank 1 killed: the run ended after $(( $(date +%s) - start )) s, status $status"
+fi
+
+[ "$failures" -eq 0 ] && echo "all MPI checks passed" || { echo "$failures MPI checks failed"; exit 1; }
