@@ -37,6 +37,7 @@
 #include "grainlab/energy/stage_balance.hpp"
 #include "grainlab/engine/simulation.hpp"
 #include "grainlab/engine/threads.hpp"
+#include "grainlab/parallel/rank_team.hpp"
 #include "grainlab/engine/time_step.hpp"
 
 namespace fs = std::filesystem;
@@ -286,12 +287,14 @@ void run_once(const bench::DensePacking& packing, const std::string& source, con
     const RunFigures f = measure(packing, untimed, timed);
     const double n = static_cast<double>(packing.size());
     fmt::print(
-        "RESULT N={} source={} replicate={} threads={} untimed_steps={} steps={} wall_s={:.4f} "
+        "RESULT N={} source={} replicate={} ranks={} threads={} untimed_steps={} steps={} "
+        "wall_s={:.4f} "
         "particle_steps_per_s={:.4e} bytes_per_particle={:.1f} "
         "pair_list_bytes_per_particle={:.1f} Z={:.4f} pairs_per_particle={:.3f} "
         "pressure_Pa={:.4e} neighbor_builds={} timed_builds={} energy_error_rel={:.3e} "
         "energy_error_rel_max={:.3e} solid_fraction={:.4f}\n",
-        packing.size(), source, copies_text(o.copies), threads, untimed, timed, f.wall,
+        packing.size(), source, copies_text(o.copies), parallel::RankTeam::world().size(),
+        threads, untimed, timed, f.wall,
         n * static_cast<double>(timed) / f.wall, static_cast<double>(f.bytes) / n,
         static_cast<double>(f.pair_bytes) / n, f.observation.coordination,
         static_cast<double>(f.pairs) / n, f.pressure, f.builds, f.timed_builds, f.final_error,
@@ -342,6 +345,10 @@ void run_grading(const bench::DensePacking& reference, const Options& o, long un
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Under mpirun the ranks split the pair loop (parallel/rank_team.hpp); the first prints.
+    parallel::RankTeam::start(argc, argv);
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    if (!team.root() && !std::freopen("/dev/null", "w", stdout)) return 1;
     try {
         const Options o = parse_options(argc, argv);
         // The peers' reference packing: the one run, or the one whose kind --prepare makes.
@@ -394,5 +401,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "grainlab_bench: %s\n", e.what());
         return exit_numerical_error;
     }
+    parallel::RankTeam::finish();
     return 0;
 }

@@ -20,8 +20,11 @@
 #      prepared:N:KXxKYxKZ its tiling), FLAT_STEPS=40 (timed steps of each point, at least
 #      FLAT_WORK/N), FLAT_WORK=4000000 (particle-steps), PEERS_DIR=../shared/bench/peers,
 #      GRAINLAB_TARGETS=grainlab_bench (what is built)
+#      RANKS_SIZES (the sizes of the MPI lines; default SIZES; "" leaves them out)
 # prints: MEDIAN <code> N=<n> threads=<t> <particle-steps/s>
 #         RATIO <peer> N=<n> threads=<t> <grainlab / peer>
+#         MEDIAN <code> N=<n> ranks=<r> <particle-steps/s>, RATIO <peer> N=<n> ranks=2 <ratio>
+#         EFFICIENCY grainlab N=<n> ranks=1to2 <rate at 2 ranks / twice the rate at 1>
 #         FLAT N=<n> threads=<t> ns_per_particle_step=<x> vs_smallest=<y> Z=<z>
 #              pairs_per_particle=<p> source=<packing>
 #         FLAT_SPREAD threads=<t> points=<k> max_over_min=<r>
@@ -81,6 +84,37 @@ for n in $SIZES; do
         done
     done
 done
+
+# MPI: grainlab at 2 ranks (one thread each, the pair loop split between them,
+# docs/parallel-runs.md) against itself at 1 rank and against the peers at 2 ranks (LAMMPS and
+# LIGGGHTS are MPI codes: run_peers.sh starts them with mpirun -np 2), side by side in rounds.
+grainlab_ranks_rate() {  # N ranks -> particle-steps/s of one run
+    mpirun --allow-run-as-root --bind-to core -np "$2" "$bench" "$1" \
+        --packings "$PEERS_DIR/packings" --threads 1 \
+        | grep '^RESULT' | tee -a "$OUT/grainlab.log" | field particle_steps_per_s
+}
+if [ -n "${RANKS_SIZES=$SIZES}" ] && command -v mpirun >/dev/null; then
+    for n in $RANKS_SIZES; do
+        declare -A ranked=()
+        for r in $(seq 1 "$REPS"); do
+            ranked[1]+="$(grainlab_rate "$n" 1) "
+            ranked[2]+="$(grainlab_ranks_rate "$n" 2) "
+            for peer in $PEERS; do ranked[$peer]+="$(peer_rate "$peer" "$n" 2) "; done
+        done
+        one=$(echo "${ranked[1]}" | tr ' ' '\n' | grep . | median)
+        two=$(echo "${ranked[2]}" | tr ' ' '\n' | grep . | median)
+        echo "MEDIAN grainlab N=$n ranks=1 $one"
+        echo "MEDIAN grainlab N=$n ranks=2 $two"
+        awk -v a="$one" -v b="$two" -v n="$n" \
+            'BEGIN{printf "EFFICIENCY grainlab N=%s ranks=1to2 %.3f\n", n, b / (2 * a)}'
+        for peer in $PEERS; do
+            p=$(echo "${ranked[$peer]}" | tr ' ' '\n' | grep . | median)
+            echo "MEDIAN $peer N=$n ranks=2 $p"
+            awk -v g="$two" -v p="$p" -v peer="$peer" -v n="$n" \
+                'BEGIN{printf "RATIO %s N=%s ranks=2 %.3f\n", peer, n, g / p}'
+        done
+    done
+fi
 
 # Cost per particle-step against size: the 10k packing tiled (the same contact network per
 # particle at every size) and a prepared packing of the same kind below 10k; at least
