@@ -5,17 +5,29 @@
 // build (a settling or a shortening sample moves it).
 //
 // A pair of chunk c writes the particles of chunks c - 1, c and c + 1; a rank therefore
-// sweeps its own chunks and one more on each side (cyclically), in the global sweep order
-// (engine/chunk_sweep.hpp) restricted to them. The particles of its own chunks then receive
-// every contribution in the order one process gives them, bit for bit; the others' values on
-// this rank are partial, and replaced by their owners' (engine/rank_exchange.hpp).
+// sweeps its own chunks and, of the chunk on each side (cyclically), the pairs with a body
+// among its own particles, in the global sweep order (engine/chunk_sweep.hpp) restricted to
+// them and in list order within a chunk. The particles of its own chunks then receive every
+// contribution in the order one process gives them, bit for bit; the others' values on this
+// rank are partial, and replaced by their owners' (engine/rank_exchange.hpp). The histories
+// of the pairs a rank sweeps beside its own chunks take slots of its own in their blocks'
+// pools: that rank's copy of those pools is its scratch until their owner's replaces it.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "grainlab/neighbor/contact_lists.hpp"
 
 namespace grainlab::engine {
+
+// The pairs a rank sweeps in a chunk: all of them in its own chunks; in the chunks beside
+// them only those with a body among its own particles [first, first + span), the others' sums
+// being the neighbour's to make.
+struct SweptPairs {
+    std::uint32_t first = 0, span = ~std::uint32_t{0};
+    bool keeps(std::uint32_t i, std::uint32_t j) const { return i - first < span || j - first < span; }
+};
 
 struct ChunkShare {
     int rank = 0;
@@ -45,6 +57,13 @@ struct ChunkShare {
         return whole() ? c : (c + count - sweep_base()) % count;
     }
     bool sweeps(std::size_t c) const { return whole() || offset(c) < swept(); }
+    bool owns(std::size_t c) const { return whole() || (c >= own_begin() && c < own_end()); }
+    // Which pairs of chunk c this rank sweeps (c one it sweeps; `first_body` the list's).
+    SweptPairs swept_pairs(std::size_t c, const std::vector<std::uint32_t>& first_body) const {
+        if (owns(c)) return {};
+        const std::uint32_t first = first_body[own_begin()];
+        return {first, first_body[own_end()] - first};
+    }
 };
 
 // The share of rank `rank` of `ranks` for the list `pairs` (every rank computes the same

@@ -117,13 +117,16 @@ void evaluate_batch(Batch& batch, bool dashpots, double time_step) {
 // added in list order.
 // `velocity_gradient` is the cell's velocity gradient (1/s), read only with Options.affine;
 // `growth_force`, when given (radii growing), receives each particle's dE_sn/dr.
-template <SweepOptions Options, class Table>
+// `Beside`: a chunk beside a rank's own, of whose pairs it sweeps those `swept` keeps (a
+// compile-time choice, so that the loop over its own chunks has no test more).
+template <SweepOptions Options, bool Beside, class Table>
 void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairContacts& pairs,
                           std::size_t chunk, const std::array<Vec3, 27>& shifts,
                           const boundary::VelocityGradient& velocity_gradient, double time_step,
                           ContactTally& out, DashpotSums* dashpots,
                           std::vector<std::uint8_t>* contact_count,
-                          std::vector<double>* growth_force, std::vector<ContactOnset>* onsets) {
+                          std::vector<double>* growth_force, std::vector<ContactOnset>* onsets,
+                          SweptPairs swept) {
     using Law = typename Table::Law_t;
     ContactTally tally;  // a local, so that its sums can stay in registers
     ContactBatch<Law> batch;
@@ -153,6 +156,8 @@ void pair_forces_in_chunk(const Table& table, ParticleStore& p, neighbor::PairCo
             const std::uint32_t partner = pairs.partner[k];
             const std::uint32_t j = neighbor::partner_index(partner);
             neighbor::HistoryPool& pool = pools.at(k);
+            if constexpr (Beside)
+                if (!swept.keeps(i, j)) continue;
             neighbor::PairContacts::Slot& slot = pairs.history_slot[k];
             const Vec3& shift = shifts[neighbor::partner_image(partner)];
             const Vec3 branch = p.position[j] + shift - position_i;
@@ -266,9 +271,15 @@ void pair_forces(const Table& table, ParticleStore& p, neighbor::PairContacts& p
             onsets = &sweep.onsets[c];
             onsets->clear();
         }
-        pair_forces_in_chunk<Options>(table, p, pairs, c, shifts, velocity_gradient, time_step,
-                                      sweep.tallies[c], dashpots, contact_count, growth_force,
-                                      onsets);
+        const SweptPairs swept = share.swept_pairs(c, pairs.chunks.first_body);
+        if (share.owns(c))
+            pair_forces_in_chunk<Options, false>(table, p, pairs, c, shifts, velocity_gradient,
+                                                 time_step, sweep.tallies[c], dashpots,
+                                                 contact_count, growth_force, onsets, swept);
+        else
+            pair_forces_in_chunk<Options, true>(table, p, pairs, c, shifts, velocity_gradient,
+                                                time_step, sweep.tallies[c], dashpots,
+                                                contact_count, growth_force, onsets, swept);
     };
     const int threads = count > 1 ? max_threads() : 1;
     if (threads == 1) {
