@@ -26,7 +26,9 @@ namespace grainlab::engine {
 // being the neighbour's to make.
 struct SweptPairs {
     std::uint32_t first = 0, span = ~std::uint32_t{0};
-    bool keeps(std::uint32_t i, std::uint32_t j) const { return i - first < span || j - first < span; }
+    bool keeps(std::uint32_t i, std::uint32_t j) const {
+        return i - first < span || j - first < span;
+    }
 };
 
 struct ChunkShare {

@@ -80,7 +80,8 @@ void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkSh
     if (team.alone() || share.count == 0) return;
     ranges_.resize(share.first_chunk.size());
     for (std::size_t r = 0; r < ranges_.size(); ++r)
-        ranges_[r] = first_pair(share, pairs, static_cast<int>(r)) * sizeof(neighbor::HistoryPool::Slot);
+        ranges_[r] =
+            first_pair(share, pairs, static_cast<int>(r)) * sizeof(neighbor::HistoryPool::Slot);
     team.share_ranges(pairs.history_slot.data(), ranges_);
     if (pairs.tracking_friction) {
         for (std::size_t r = 0; r < ranges_.size(); ++r)
@@ -99,8 +100,8 @@ void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkSh
     for (int r = 0; r < team.size(); ++r) {
         if (r == team.rank()) continue;
         const std::size_t length = offsets_[r + 1] - offsets_[r];
-        std::istringstream in(std::string(reinterpret_cast<const char*>(all_.data() + offsets_[r]),
-                                          length));
+        std::istringstream in(
+            std::string(reinterpret_cast<const char*>(all_.data() + offsets_[r]), length));
         StateReader reader(in, "the contact histories of rank " + std::to_string(r), length);
         for (std::size_t b = first_block[first_chunk(share, r)];
              b < first_block[first_chunk(share, r + 1)]; ++b)

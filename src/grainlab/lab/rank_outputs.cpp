@@ -50,7 +50,8 @@ RankOutputs::RankOutputs(const parallel::RankTeam& team, std::filesystem::path o
     const std::filesystem::path real = folder_;
     const std::filesystem::path temp = std::filesystem::temp_directory_path();
     remove_abandoned_scratch(temp);
-    folder_ = temp / (scratch_prefix + std::to_string(team.rank()) + "-" + std::to_string(::getpid()));
+    folder_ =
+        temp / (scratch_prefix + std::to_string(team.rank()) + "-" + std::to_string(::getpid()));
     std::filesystem::create_directories(folder_);
     if (resuming) copy_readable_files(real, folder_);
     io::AtomicFile::discard_all();

@@ -81,8 +81,8 @@ void RankTeam::share_ranges([[maybe_unused]] void* data,
         counts[r] = as_count(first[r + 1] - first[r]);
         displacements[r] = as_count(first[r]);
     }
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts.data(), displacements.data(),
-                   MPI_BYTE, MPI_COMM_WORLD);
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts.data(), displacements.data(), MPI_BYTE,
+                   MPI_COMM_WORLD);
 #endif
 }
 
@@ -103,8 +103,8 @@ void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte
         displacements[r] = as_count(offsets[r]);
     }
     all.resize(offsets.back());
-    MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(),
-                   displacements.data(), MPI_BYTE, MPI_COMM_WORLD);
+    MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), displacements.data(),
+                   MPI_BYTE, MPI_COMM_WORLD);
 #endif
 }
 
