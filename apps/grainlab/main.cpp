@@ -238,5 +238,8 @@ int command_line(int argc, char** argv) {
 int main(int argc, char** argv) {
     grainlab::engine::run_with_grainlab_wait_policy(argv);
     grainlab::parallel::RankTeam::start(argc, argv);
+    // Help and version once, from the first rank.
+    if (!grainlab::parallel::RankTeam::world().root() && !std::freopen("/dev/null", "w", stdout))
+        return end_ranks(1);
     return end_ranks(command_line(argc, argv));
 }

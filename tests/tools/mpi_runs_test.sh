@@ -18,6 +18,7 @@ export OMPI_MCA_rmaps_base_oversubscribe=1  # 3 ranks on 2 cores
 WORK="$(mktemp -d)"
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
+export TMPDIR="$WORK"  # the ranks' scratch folders (a killed rank's stays behind) go with it
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
@@ -100,6 +101,42 @@ axial_strain_rate = "20 /s"
 axial_strain = 0.15
 SCENARIO
 check_ranks cylinder.toml cylinder
+
+# A drained triaxial test in the periodic cell saves checkpoints by the wall clock (every
+# 0.05 s here), which shares the contact histories between the ranks: the first rank's clock
+# decides for all, at the same step, and the files stay the same.
+{ sed '/^\[\[stages\]\]/,$d' "$EXAMPLES/periodic_triaxial.toml"; cat <<'SCENARIO'
+[output]
+checkpoint_interval = "0.05 s"
+
+[[stages]]
+name = "consolidate"
+steps = 4000
+output_interval = 500
+[stages.cell]
+x = { stress = "500 kPa" }
+y = { stress = "500 kPa" }
+z = { stress = "500 kPa" }
+max_strain_rate = "1000 /s"
+
+[[stages]]
+name = "shear"
+protocol = "drained_triaxial"
+steps = 2000
+output_interval = 250
+[stages.loading]
+confining = "500 kPa"
+axial_strain_rate = "20 /s"
+[stages.stop]
+axial_strain = 0.3
+SCENARIO
+} > axial.toml
+axial_grains=("${small_grains[@]}" --set 'box.max=["10.5 mm", "10.5 mm", "10.5 mm"]')
+"$BIN" run axial.toml --no-report -o axial-1 "${axial_grains[@]}" 2>axial-1.log
+mpirun -np 2 "$BIN" run axial.toml --no-report -o axial-2 "${axial_grains[@]}" 2>axial-2.log ||
+    fail "the axial test on 2 ranks: $(tail -2 axial-2.log)"
+same_files axial-1 axial-2
+echo "axial: checkpoints by the clock on 2 ranks compared"
 
 # Interrupted in its second stage (after the first stage's state is saved), resumed with
 # another number of ranks: the files of the uninterrupted run.

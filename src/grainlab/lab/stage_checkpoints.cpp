@@ -7,6 +7,7 @@
 #include "grainlab/core/checked_record.hpp"
 #include "grainlab/core/errors.hpp"
 #include "grainlab/io/atomic_file.hpp"
+#include "grainlab/parallel/rank_team.hpp"
 
 namespace grainlab::lab {
 namespace {
@@ -76,11 +77,16 @@ void StageCheckpoints::remove_all() const {
 CheckpointSchedule::CheckpointSchedule(const io::CheckpointInterval& interval)
     : interval_(interval), last_(std::chrono::steady_clock::now()) {}
 
+// By the clock, the first rank's decides for all (parallel/rank_team.hpp): a checkpoint shares
+// the contact histories between the ranks, which they must all do at the same step.
 bool CheckpointSchedule::due(long long stage_steps) {
     if (interval_.steps > 0) return stage_steps % interval_.steps == 0;
     if (!(interval_.wall_seconds > 0.0)) return false;
     const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last_).count() < interval_.wall_seconds) return false;
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    const bool elapsed =
+        std::chrono::duration<double>(now - last_).count() >= interval_.wall_seconds;
+    if (!team.max_of(team.root() && elapsed ? 1 : 0)) return false;
     last_ = now;
     return true;
 }

@@ -1,5 +1,6 @@
 #include "grainlab/parallel/rank_team.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
@@ -47,6 +48,11 @@ void RankTeam::start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) 
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
     joined = true;
+    if (provided < MPI_THREAD_FUNNELED) {
+        std::fprintf(stderr, "grainlab: error: the MPI library offers no thread support "
+                             "(MPI_THREAD_FUNNELED), which the engine's threads need\n");
+        abort_all(2);
+    }
     MPI_Comm_rank(MPI_COMM_WORLD, &team.rank_);
     MPI_Comm_size(MPI_COMM_WORLD, &team.size_);
     MPI_Comm node;
@@ -54,7 +60,15 @@ void RankTeam::start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) 
     MPI_Comm_size(node, &team.node_size_);
     MPI_Comm_free(&node);
 #else
-    (void)started_by_launcher;
+    // Without MPI a launcher's processes would each run alone, into the same folder.
+    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+    if (!size) size = std::getenv("PMI_SIZE");
+    if (started_by_launcher() && size && std::atoi(size) > 1) {
+        std::fprintf(stderr, "grainlab: error: started by an MPI launcher with %s ranks, but "
+                             "this grainlab is built without MPI (install libopenmpi-dev and "
+                             "build again)\n", size);
+        std::exit(2);
+    }
 #endif
 }
 
