@@ -3,9 +3,11 @@
 # (docs/parallel-runs.md): a periodic cell under a stress servo, a cube in six mesh walls three
 # of which are servo-controlled, and paper 001's cylinder (radius growth under a servo, a
 # cylinder wall, a drained triaxial shear), each on 1, 2 and 3 ranks (3 oversubscribed on a
-# 2-core machine) with 1 and 2 threads per rank. Then: a run interrupted on 2 ranks resumes on
-# 1 (and one interrupted on 1 resumes on 2) to the files of an uninterrupted run; a sample too
-# small to split says so and still runs; a rank killed stops the whole run within seconds.
+# 2-core machine) with 1 and 2 threads per rank; paper 003's 2D ellipses and a periodic
+# drained triaxial test with checkpoints by the clock on 2 ranks. Then: a run interrupted on
+# 2 ranks resumes on 1 (and one interrupted on 1 resumes on 2) to the files of an
+# uninterrupted run; a sample too small to split says so and still runs; a rank killed stops
+# the whole run within seconds.
 # Usage: mpi_runs_test.sh GRAINLAB_BINARY SOURCE_DIR; exit 77 (skipped) without mpirun.
 set -euo pipefail
 BIN="$1"
@@ -101,6 +103,16 @@ axial_strain_rate = "20 /s"
 axial_strain = 0.15
 SCENARIO
 check_ranks cylinder.toml cylinder
+
+# Paper 003's 2D pluviation of ellipses (their own pair path, balanced onset forces), shortened.
+"$BIN" run "$EXAMPLES/paper003_pluviation.toml" --no-report -o ellipses-1 \
+    --set 'stages[0].time="0.1 s"' --set 'stages[1].time="0.05 s"' 2>ellipses-1.log
+mpirun -np 2 "$BIN" run "$EXAMPLES/paper003_pluviation.toml" --no-report -o ellipses-2 \
+    --set 'stages[0].time="0.1 s"' --set 'stages[1].time="0.05 s"' 2>ellipses-2.log ||
+    fail "the ellipses on 2 ranks: $(tail -2 ellipses-2.log)"
+grep -q "split over 2 of 2 ranks" ellipses-2.log || fail "the ellipses' pair loop was not split"
+same_files ellipses-1 ellipses-2
+echo "ellipses: 2D pluviation on 2 ranks compared"
 
 # A drained triaxial test in the periodic cell saves checkpoints by the wall clock (every
 # 0.05 s here), which shares the contact histories between the ranks: the first rank's clock
