@@ -18,6 +18,15 @@ std::size_t first_pair(const ChunkShare& share, const neighbor::PairContacts& pa
     return pairs.row_start[first_particle(share, pairs, r)];
 }
 
+// Rank r's bytes begin at first(r) * unit, for r = 0 .. ranks (the last: where they end).
+template <class First>
+const std::vector<std::size_t>& byte_ranges(std::vector<std::size_t>& out, const ChunkShare& share,
+                                            std::size_t unit, First first) {
+    out.resize(share.first_chunk.size());
+    for (std::size_t r = 0; r < out.size(); ++r) out[r] = first(static_cast<int>(r)) * unit;
+    return out;
+}
+
 template <class T>
 void put(std::vector<std::byte>& out, const T* values, std::size_t n) {
     const auto* bytes = reinterpret_cast<const std::byte*>(values);
@@ -25,33 +34,25 @@ void put(std::vector<std::byte>& out, const T* values, std::size_t n) {
 }
 }  // namespace
 
-const std::vector<std::size_t>& RankExchange::particle_bytes(const ChunkShare& share,
-                                                             const neighbor::PairContacts& pairs,
-                                                             std::size_t unit) {
-    ranges_.resize(share.first_chunk.size());
-    for (std::size_t r = 0; r < ranges_.size(); ++r)
-        ranges_[r] = first_particle(share, pairs, static_cast<int>(r)) * unit;
-    return ranges_;
-}
-
 void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare& share,
                                const neighbor::PairContacts& pairs, ParticleStore& p,
                                const SweptSums& sums, ChunkSweep& sweep) {
     if (team.alone() || share.count == 0) return;
-    team.share_ranges(p.force.data(), particle_bytes(share, pairs, sizeof(Vec3)));
+    const auto particles = [&](std::size_t unit) -> const std::vector<std::size_t>& {
+        return byte_ranges(ranges_, share, unit,
+                           [&](int r) { return first_particle(share, pairs, r); });
+    };
+    team.share_ranges(p.force.data(), particles(sizeof(Vec3)));
     team.share_ranges(p.torque.data(), ranges_);
     if (sums.dashpots) {
-        team.share_ranges(sums.dashpots->force.data(), particle_bytes(share, pairs, sizeof(Vec3f)));
+        team.share_ranges(sums.dashpots->force.data(), particles(sizeof(Vec3f)));
         team.share_ranges(sums.dashpots->torque.data(), ranges_);
     }
-    if (sums.growth_force)
-        team.share_ranges(sums.growth_force->data(), particle_bytes(share, pairs, sizeof(double)));
-    if (sums.contact_count)
-        team.share_ranges(sums.contact_count->data(), particle_bytes(share, pairs, 1));
-    ranges_.resize(share.first_chunk.size());
-    for (std::size_t r = 0; r < ranges_.size(); ++r)
-        ranges_[r] = first_chunk(share, static_cast<int>(r)) * sizeof(ContactTally);
-    team.share_ranges(sweep.tallies.data(), ranges_);
+    if (sums.growth_force) team.share_ranges(sums.growth_force->data(), particles(sizeof(double)));
+    if (sums.contact_count) team.share_ranges(sums.contact_count->data(), particles(1));
+    team.share_ranges(sweep.tallies.data(),
+                      byte_ranges(ranges_, share, sizeof(ContactTally),
+                                  [&](int r) { return first_chunk(share, r); }));
     if (!sums.onsets) return;
     // Each own chunk's onsets: their number, then the records (a pair's hold no pointer).
     mine_.clear();
@@ -78,16 +79,13 @@ void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare&
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                                    neighbor::PairContacts& pairs) {
     if (team.alone() || share.count == 0) return;
-    ranges_.resize(share.first_chunk.size());
-    for (std::size_t r = 0; r < ranges_.size(); ++r)
-        ranges_[r] =
-            first_pair(share, pairs, static_cast<int>(r)) * sizeof(neighbor::HistoryPool::Slot);
-    team.share_ranges(pairs.history_slot.data(), ranges_);
-    if (pairs.tracking_friction) {
-        for (std::size_t r = 0; r < ranges_.size(); ++r)
-            ranges_[r] = first_pair(share, pairs, static_cast<int>(r)) * sizeof(double);
-        team.share_ranges(pairs.friction_total.data(), ranges_);
-    }
+    const auto own_pairs = [&](std::size_t unit) -> const std::vector<std::size_t>& {
+        return byte_ranges(ranges_, share, unit,
+                           [&](int r) { return first_pair(share, pairs, r); });
+    };
+    team.share_ranges(pairs.history_slot.data(), own_pairs(sizeof(neighbor::HistoryPool::Slot)));
+    if (pairs.tracking_friction)
+        team.share_ranges(pairs.friction_total.data(), own_pairs(sizeof(double)));
     // The pools of the own chunks' blocks, exactly (slots and free lists: a saved state
     // holds them as they are).
     std::ostringstream packed;

@@ -37,10 +37,7 @@ class RankExchange {
                          neighbor::PairContacts& pairs);
 
   private:
-    // Byte ranges of each rank's own particles (or chunks, or pairs) for `unit` bytes each.
-    const std::vector<std::size_t>& particle_bytes(const ChunkShare& share,
-                                                   const neighbor::PairContacts& pairs,
-                                                   std::size_t unit);
+    // Scratch: each rank's byte range of an array, the bytes sent and received.
     std::vector<std::size_t> ranges_;
     std::vector<std::byte> mine_, all_;
     std::vector<std::size_t> offsets_;
