@@ -269,10 +269,6 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
     // first, chunk by chunk, then the walls'.
     const bool onsets = kinematic_step > 0.0 && settings_.onset_forces;
     const parallel::RankTeam& team = parallel::RankTeam::world();
-    if (!team.alone()) {
-        chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
-        report_rank_split();
-    }
     std::visit(
         [&](const auto& table) {
             auto sweep = [&]<SweepOptions Options>() {
@@ -385,9 +381,13 @@ void Simulation::step(bool observe) {
     if (observe) finish_observation();
 }
 
-// Said on the first rank's standard error whenever the number of ranks that share the
-// pair loop changes: a list of few chunks (a small sample) leaves some ranks without chunks.
-void Simulation::report_rank_split() {
+// The ranks' cuts follow the list's chunks, which change only when the list is built or a
+// state restored. Said on the first rank's standard error whenever the number of ranks that
+// share the pair loop changes: a list of few chunks (a small sample) leaves some without.
+void Simulation::split_pair_loop() {
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    if (team.alone()) return;
+    chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
     if (chunk_share_.owners == reported_owners_) return;
     reported_owners_ = chunk_share_.owners;
     const int ranks = static_cast<int>(chunk_share_.first_chunk.size()) - 1;
@@ -412,6 +412,7 @@ void Simulation::rebuild_lists() {
     saved_cylinders.save(particles_, cylinders_.contacts);
     saved_meshes.save(particles_, meshes_.contacts);
     search_.rebuild(particles_, box_, pairs_);
+    split_pair_loop();
     neighbor::build_wall_candidates(particles_, planes_.walls, search_.skin(), saved_planes,
                                     planes_.contacts);
     neighbor::build_wall_candidates(particles_, cylinders_.walls, search_.skin(), saved_cylinders,

@@ -279,7 +279,7 @@ private:
     void check_health() const;
     // Brings in the histories of the chunks other ranks own, if a sweep changed them since.
     void share_pair_histories() const;
-    void report_rank_split();
+    void split_pair_loop();
     const std::string& wall_name(std::uint32_t wall_number) const;
 
     ParticleStore particles_;

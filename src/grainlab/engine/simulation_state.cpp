@@ -369,6 +369,7 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     StateReader reader(content.stream(), source, content.size());
     transfer_state(reader);
     histories_shared_ = true;  // every rank read them all
+    split_pair_loop();         // the restored list's chunks
     check_restored_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
 }

@@ -49,8 +49,9 @@ void RankTeam::start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) 
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
     joined = true;
     if (provided < MPI_THREAD_FUNNELED) {
-        std::fprintf(stderr, "grainlab: error: the MPI library offers no thread support "
-                             "(MPI_THREAD_FUNNELED), which the engine's threads need\n");
+        std::fprintf(stderr,
+                     "grainlab: error: the MPI library offers no thread support "
+                     "(MPI_THREAD_FUNNELED), which the engine's threads need\n");
         abort_all(2);
     }
     MPI_Comm_rank(MPI_COMM_WORLD, &team.rank_);
@@ -64,9 +65,11 @@ void RankTeam::start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) 
     const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
     if (!size) size = std::getenv("PMI_SIZE");
     if (started_by_launcher() && size && std::atoi(size) > 1) {
-        std::fprintf(stderr, "grainlab: error: started by an MPI launcher with %s ranks, but "
-                             "this grainlab is built without MPI (install libopenmpi-dev and "
-                             "build again)\n", size);
+        std::fprintf(stderr,
+                     "grainlab: error: started by an MPI launcher with %s ranks, but "
+                     "this grainlab is built without MPI (install libopenmpi-dev and "
+                     "build again)\n",
+                     size);
         std::exit(2);
     }
 #endif
@@ -90,12 +93,13 @@ void RankTeam::share_ranges([[maybe_unused]] void* data,
                             [[maybe_unused]] std::span<const std::size_t> first) const {
 #ifdef GRAINLAB_WITH_MPI
     if (size_ == 1) return;
-    std::vector<int> counts(size_), displacements(size_);
+    counts_.resize(size_);
+    displacements_.resize(size_);
     for (int r = 0; r < size_; ++r) {
-        counts[r] = as_count(first[r + 1] - first[r]);
-        displacements[r] = as_count(first[r]);
+        counts_[r] = as_count(first[r + 1] - first[r]);
+        displacements_[r] = as_count(first[r]);
     }
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts.data(), displacements.data(), MPI_BYTE,
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts_.data(), displacements_.data(), MPI_BYTE,
                    MPI_COMM_WORLD);
 #endif
 }
@@ -110,14 +114,15 @@ void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte
     }
 #ifdef GRAINLAB_WITH_MPI
     const int count = as_count(mine.size());
-    std::vector<int> counts(size_), displacements(size_);
-    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    counts_.resize(size_);
+    displacements_.resize(size_);
+    MPI_Allgather(&count, 1, MPI_INT, counts_.data(), 1, MPI_INT, MPI_COMM_WORLD);
     for (int r = 0; r < size_; ++r) {
-        offsets[r + 1] = offsets[r] + static_cast<std::size_t>(counts[r]);
-        displacements[r] = as_count(offsets[r]);
+        offsets[r + 1] = offsets[r] + static_cast<std::size_t>(counts_[r]);
+        displacements_[r] = as_count(offsets[r]);
     }
     all.resize(offsets.back());
-    MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), displacements.data(),
+    MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts_.data(), displacements_.data(),
                    MPI_BYTE, MPI_COMM_WORLD);
 #endif
 }

@@ -51,6 +51,8 @@ class RankTeam {
 
   private:
     int rank_ = 0, size_ = 1, node_size_ = 1;
+    // Scratch of the collectives, kept so that a step allocates nothing.
+    mutable std::vector<int> counts_, displacements_;
 };
 
 }  // namespace grainlab::parallel
