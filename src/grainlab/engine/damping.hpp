@@ -3,6 +3,7 @@
 // mass-proportional viscous damping. Contact dashpots belong to the contact laws. Both are
 // evaluated once per step, with the forces of the step and the velocities the drift used,
 // and act in the two half kicks around it (see integrator.hpp for why).
+#include <algorithm>
 #include <cmath>
 
 #include "grainlab/core/particles.hpp"
@@ -26,9 +27,11 @@ inline Vec3 local_damping_force(const Vec3& unbalanced, const Vec3& velocity, do
 }
 
 // Computes the body damping of this step from the undamped forces in `p`, stores it in
-// `dissipative` and adds it to the particles' forces and torques.
+// `dissipative` and adds it to the particles' forces and torques: of the particles
+// [begin, end) (a rank's own, engine/kick_pieces.hpp; the others' damping left zero).
 inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
-                               DissipativeForces& dissipative) {
+                               DissipativeForces& dissipative, std::size_t begin = 0,
+                               std::size_t end = std::size_t(-1)) {
     const bool local = s.local_coefficient > 0.0, viscous = s.viscous_rate > 0.0;
     // A mechanism switched off since the last step (a stage without damping after one with
     // it) must not leave its last forces for the kicks to book.
@@ -37,8 +40,9 @@ inline void apply_body_damping(ParticleStore& p, const DampingSettings& s,
     if (viscous) dissipative.viscous.reset(p.size());
     else dissipative.viscous.disable();
     if (!local && !viscous) return;
-#pragma omp parallel for schedule(static) if (p.size() > 4096)
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    end = std::min(end, p.size());
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
+    for (std::size_t i = begin; i < end; ++i) {
         Vec3 f{}, t{};
         if (local) {
             dissipative.local.force[i] = local_damping_force(p.force[i], p.velocity[i], s.local_coefficient);

@@ -9,12 +9,20 @@
 
 namespace grainlab::engine {
 
+inline constexpr std::size_t max_fixed_chunks = 256;
+
+// The particles of one chunk for n particles (the last chunk shorter).
+inline std::size_t fixed_chunk_length(std::size_t n) {
+    constexpr std::size_t min_chunk = 1024;
+    return std::max(min_chunk, (n + max_fixed_chunks - 1) / max_fixed_chunks);
+}
+
 // `term(i, sum)` adds particle i's terms to `sum`; Sum is a value type with += and a zero
 // default.
 template <class Sum, class Term>
 Sum fixed_chunk_sum(std::size_t n, const Term& term) {
-    constexpr std::size_t max_chunks = 256, min_chunk = 1024;
-    const std::size_t chunk = std::max(min_chunk, (n + max_chunks - 1) / max_chunks);
+    constexpr std::size_t max_chunks = max_fixed_chunks;
+    const std::size_t chunk = fixed_chunk_length(n);
     const std::size_t count = (n + chunk - 1) / chunk;
     std::array<Sum, max_chunks> partial{};
     // Static, as every particle and pair loop of the step: each thread keeps the same run of

@@ -60,11 +60,11 @@ struct KickSums {
 // as separate loops, each sum in the same fixed chunks: the same bits).
 template <bool Local, bool Viscous, bool Dashpot, AfterKick After>
 void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeForces& dissipative,
-          energy::EnergyLedger& ledger) {
+          energy::EnergyLedger& ledger, const KickPieces& pieces, const parallel::RankTeam& team) {
     DashpotSums& dashpot = dissipative.dashpot;
     const double h = 0.5 * time_step;
     const bool ellipses = p.ellipses();
-    const KickSums sums = fixed_chunk_sum<KickSums>(p.size(), [&](std::size_t i, KickSums& s) {
+    const KickSums sums = piece_sum<KickSums>(pieces, team, [&](std::size_t i, KickSums& s) {
         KickWork& w = s.work;
         const double m = p.mass(i);
         const double step_per_mass = h / m;
@@ -101,31 +101,36 @@ void kick(ParticleStore& p, double time_step, const Vec3& gravity, DissipativeFo
 
 template <AfterKick After>
 void kick_with(ParticleStore& p, double time_step, const Vec3& gravity,
-               DissipativeForces& dissipative, energy::EnergyLedger& ledger) {
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger,
+               const KickPieces& pieces, const parallel::RankTeam& team) {
     const int active = (dissipative.local.enabled() ? 1 : 0) |
                        (dissipative.viscous.enabled() ? 2 : 0) |
                        (dissipative.dashpot.enabled() ? 4 : 0);
-    using Kick =
-        void (*)(ParticleStore&, double, const Vec3&, DissipativeForces&, energy::EnergyLedger&);
+    using Kick = void (*)(ParticleStore&, double, const Vec3&, DissipativeForces&,
+                          energy::EnergyLedger&, const KickPieces&, const parallel::RankTeam&);
     static constexpr std::array<Kick, 8> kicks{
         kick<false, false, false, After>, kick<true, false, false, After>,
         kick<false, true, false, After>,  kick<true, true, false, After>,
         kick<false, false, true, After>,  kick<true, false, true, After>,
         kick<false, true, true, After>,   kick<true, true, true, After>};
-    kicks[active](p, time_step, gravity, dissipative, ledger);
+    kicks[active](p, time_step, gravity, dissipative, ledger, pieces, team);
 }
 }  // namespace
 
 void half_kick(ParticleStore& p, double time_step, const Vec3& gravity,
-               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after) {
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after,
+               const KickPieces& pieces, const parallel::RankTeam& team) {
     switch (after) {
         case AfterKick::drift:
-            return kick_with<AfterKick::drift>(p, time_step, gravity, dissipative, ledger);
+            return kick_with<AfterKick::drift>(p, time_step, gravity, dissipative, ledger,
+                                               pieces, team);
         case AfterKick::drift_and_restart_forces:
             return kick_with<AfterKick::drift_and_restart_forces>(p, time_step, gravity,
-                                                                  dissipative, ledger);
+                                                                  dissipative, ledger, pieces,
+                                                                  team);
         case AfterKick::kinetic_energy:
-            return kick_with<AfterKick::kinetic_energy>(p, time_step, gravity, dissipative, ledger);
+            return kick_with<AfterKick::kinetic_energy>(p, time_step, gravity, dissipative,
+                                                        ledger, pieces, team);
     }
 }
 

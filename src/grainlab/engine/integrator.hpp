@@ -14,12 +14,13 @@
 #include "grainlab/core/particles.hpp"
 #include "grainlab/energy/energy_ledger.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/kick_pieces.hpp"
 
 namespace grainlab::engine {
 
 // What a half kick also does to each particle right after kicking it, in the same pass over
 // the arrays: the drift x += v dt that follows the first half kick, or the kinetic energy
-// after the second (the same sums as update_kinetic_energy).
+// after the second (the terms of update_kinetic_energy, summed in the kick's pieces).
 // drift_and_restart_forces also starts the particle's next force sums where the force
 // evaluation would (weight m g, no torque, no dashpot sums): the first half kick is the last
 // reader of the step's forces, so the evaluation then needs no pass of its own over them.
@@ -36,9 +37,12 @@ inline void start_force_sums(ParticleStore& p, std::size_t i, double mass, const
     if (dashpots) dashpots->force[i] = dashpots->torque[i] = {};
 }
 
-// Counts itself in dissipative.dashpot.kicks_since_forces.
+// Kicks this rank's particles of `pieces` (kick_pieces.hpp), the others' left as they are;
+// the sums booked in the ledger are every rank's. Counts itself in
+// dissipative.dashpot.kicks_since_forces.
 void half_kick(ParticleStore& particles, double time_step, const Vec3& gravity,
-               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after);
+               DissipativeForces& dissipative, energy::EnergyLedger& ledger, AfterKick after,
+               const KickPieces& pieces, const parallel::RankTeam& team);
 
 void update_kinetic_energy(const ParticleStore& particles, energy::EnergyLedger& ledger);
 

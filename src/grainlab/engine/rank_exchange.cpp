@@ -42,11 +42,9 @@ void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare&
         return byte_ranges(ranges_, share, unit,
                            [&](int r) { return first_particle(share, pairs, r); });
     };
-    team.share_ranges(p.force.data(), particles(sizeof(Vec3)));
-    team.share_ranges(p.torque.data(), ranges_);
-    if (sums.dashpots) {
-        team.share_ranges(sums.dashpots->force.data(), particles(sizeof(Vec3f)));
-        team.share_ranges(sums.dashpots->torque.data(), ranges_);
+    if (sums.onsets) {  // an onset's solution reads both bodies' sums (contact_onset.hpp)
+        team.share_ranges(p.force.data(), particles(sizeof(Vec3)));
+        team.share_ranges(p.torque.data(), ranges_);
     }
     if (sums.growth_force) team.share_ranges(sums.growth_force->data(), particles(sizeof(double)));
     if (sums.contact_count) team.share_ranges(sums.contact_count->data(), particles(1));
@@ -73,6 +71,45 @@ void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare&
             std::memcpy(static_cast<void*>(sweep.onsets[c].data()), at, n * sizeof(ContactOnset));
             at += n * sizeof(ContactOnset);
         }
+    }
+}
+
+namespace {
+// Rank r's bytes of a per-particle array of `unit` bytes: its kicked particles'.
+const std::vector<std::size_t>& particle_bytes(std::vector<std::size_t>& out,
+                                               const KickPieces& pieces, std::size_t unit) {
+    out.resize(pieces.first_piece.size());
+    for (std::size_t r = 0; r < out.size(); ++r)
+        out[r] = pieces.particle_bound(static_cast<int>(r)) * unit;
+    return out;
+}
+}  // namespace
+
+void RankExchange::share_motion(const parallel::RankTeam& team, const KickPieces& pieces,
+                                ParticleStore& p) {
+    if (team.alone() || !pieces.split()) return;
+    const auto& vectors = particle_bytes(ranges_, pieces, sizeof(Vec3));
+    for (auto* v : {&p.position, &p.velocity, &p.angular_velocity})
+        team.share_ranges(v->data(), vectors);
+    if (p.ellipses())
+        team.share_ranges(p.orientation.data(), particle_bytes(ranges_, pieces, sizeof(double)));
+}
+
+void RankExchange::share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces,
+                                  ParticleStore& p, DissipativeForces& dissipative) {
+    if (team.alone() || !pieces.split()) return;
+    const auto& vectors = particle_bytes(ranges_, pieces, sizeof(Vec3));
+    for (auto* v : {&p.velocity, &p.angular_velocity, &p.force, &p.torque})
+        team.share_ranges(v->data(), vectors);
+    for (ForceTorque* part : {&dissipative.local, &dissipative.viscous}) {
+        if (!part->enabled()) continue;
+        team.share_ranges(part->force.data(), vectors);
+        team.share_ranges(part->torque.data(), vectors);
+    }
+    if (dissipative.dashpot.enabled()) {
+        const auto& floats = particle_bytes(ranges_, pieces, sizeof(Vec3f));
+        team.share_ranges(dissipative.dashpot.force.data(), floats);
+        team.share_ranges(dissipative.dashpot.torque.data(), floats);
     }
 }
 

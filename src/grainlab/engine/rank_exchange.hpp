@@ -2,10 +2,13 @@
 // What the ranks of a run exchange around the pair loop they split (chunk_share.hpp). Every
 // rank holds the whole state; after a sweep each rank's own particles (the bodies of its own
 // chunks) have their sums complete, and its own chunks their tallies, onsets and contact
-// histories. The sweep's results are shared at once, in place, so every rank goes on with
-// the values one process would have; the histories only when something reads them outside
-// the sweep (a list build, an observation, a saved state), since the sweep itself reads a
-// chunk's histories only on the ranks that sweep it.
+// histories. Each rank kicks its own particles (kick_pieces.hpp) and shares their motion
+// after the drift, so that every rank has every position and velocity the rest of the step
+// reads (walls, cell, growth, list). What every rank reads of the sweep (tallies, onsets,
+// growth forces, contact numbers) is shared at once, in place; the rest only when something
+// reads it outside the step: the forces, the kicked velocities and the damping forces (an
+// observation, a saved state, a stage's change) and the histories (also a list build),
+// since within the step a rank reads those of its own particles and chunks alone.
 #include <cstdint>
 #include <vector>
 
@@ -13,6 +16,7 @@
 #include "grainlab/engine/chunk_share.hpp"
 #include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/kick_pieces.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 #include "grainlab/parallel/rank_team.hpp"
 
@@ -28,10 +32,16 @@ struct SweptSums {
 
 class RankExchange {
   public:
-    // Forces, torques, the sums in `sums`, each chunk's tally and onsets: every rank's own.
+    // The sums in `sums`, each chunk's tally and onsets, and with onsets (which read them)
+    // the forces and torques: every rank's own.
     void share_sweep(const parallel::RankTeam& team, const ChunkShare& share,
                      const neighbor::PairContacts& pairs, ParticleStore& p, const SweptSums& sums,
                      ChunkSweep& sweep);
+    // Positions, velocities, spins (and ellipses' orientations) of every rank's particles.
+    void share_motion(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p);
+    // Velocities, spins, forces, torques and the damping forces of every rank's particles.
+    void share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p,
+                        DissipativeForces& dissipative);
     // The histories (slots, pools, friction totals) of every chunk: every rank's own.
     void share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                          neighbor::PairContacts& pairs);

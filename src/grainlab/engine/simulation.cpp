@@ -132,6 +132,7 @@ void Simulation::set_damping(const DampingSettings& damping) {
 // the damping forces differ from a regular step's by O(dt), and the kicks book whatever
 // they apply, so the ledger stays closed.
 void Simulation::redamp_present_forces() {
+    share_dynamics();
     remove_body_damping(particles_, dissipative_);
     apply_body_damping(particles_, settings_.damping, dissipative_);
 }
@@ -141,6 +142,7 @@ void Simulation::set_gravity(const Vec3& gravity) {
     if (particles_.discs && gravity.z != 0.0)
         throw InputError(fmt::format("gravity of a 2D sample lies in the x-y plane, found "
                                      "{} m/s2 along z", gravity.z));
+    share_dynamics();
     remove_body_damping(particles_, dissipative_);
     const Vec3 change = gravity - settings_.gravity;
     for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -166,6 +168,7 @@ void Simulation::reset_ledger() {
 // above a Coulomb limit that changed (the dashpot now sees the full-step velocities), whose
 // slip is booked as friction.
 void Simulation::refresh_forces() {
+    share_dynamics();
     rebuild_lists();
     compute_forces(0.0, true);
     planes_.keep_as_previous();
@@ -216,6 +219,7 @@ void Simulation::remove_particles(std::span<const ParticleId> ids) {
     const RemovalPlan plan = plan_removal(particles_, ids);
     if (plan.kept.size() == particles_.size()) return;
     share_pair_histories();
+    share_dynamics();
     double leaving = removed_kinetic_energy(particles_, plan);
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
     std::visit(
@@ -299,6 +303,7 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                                         onsets},
                                        chunk_sweep_);
             if (!team.alone()) histories_shared_ = false;
+            if (kick_pieces_.split()) dynamics_shared_ = false;  // the others' sums partial
             chunk_sweep_.add_tallies(tally_);
             std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_.items : nullptr;
             wall_onsets_.items.clear();
@@ -334,7 +339,9 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
         dashpots->power = tally_.dashpot_power;
         dashpots->kicks_since_forces = 0;
     }
-    apply_body_damping(particles_, settings_.damping, dissipative_);
+    // Of this rank's particles: the others' forces are partial here (rank_exchange.hpp).
+    apply_body_damping(particles_, settings_.damping, dissipative_, kick_pieces_.begin(),
+                       kick_pieces_.end());
 }
 
 void Simulation::step(bool observe) {
@@ -345,8 +352,13 @@ void Simulation::step(bool observe) {
                                                     tally_.axis_stiffness_sum, cell_volume(), dt);
     // A step that keeps every radius starts the next force sums in the first kick's pass.
     const bool start_forces_in_kick = !growth_.growing();
+    const parallel::RankTeam& team = parallel::RankTeam::world();
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
-              start_forces_in_kick ? AfterKick::drift_and_restart_forces : AfterKick::drift);
+              start_forces_in_kick ? AfterKick::drift_and_restart_forces : AfterKick::drift,
+              kick_pieces_, team);
+    // Every rank moves on from every particle's drifted state (rank_exchange.hpp).
+    rank_exchange_.share_motion(team, kick_pieces_, particles_);
+    if (kick_pieces_.split()) dynamics_shared_ = false;
     growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
     bool cell_flipped = false;
@@ -361,8 +373,12 @@ void Simulation::step(bool observe) {
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
     if (cell_flipped ||
-        search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build()))
+        search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build())) {
         rebuild_lists();
+        // The kick started the sums of its own particles only: the new cut may give this
+        // rank others.
+        if (start_forces_in_kick && kick_pieces_.split()) restart_force_sums();
+    }
     compute_forces(dt, observe, start_forces_in_kick);
     growth_.book_strain_work(particles_, growth_force_, ledger_);
     planes_.book_work(ledger_);
@@ -373,8 +389,8 @@ void Simulation::step(bool observe) {
     ledger_.E_strain_t = tally_.strain_tangential;
     ledger_.E_friction += tally_.friction_step;
     ledger_.W_tangential_stiffness += tally_.stiffness_work;
-    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
-              AfterKick::kinetic_energy);
+    half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_, AfterKick::kinetic_energy,
+              kick_pieces_, team);
     ++step_count_;
     time_ += dt;
     check_health();
@@ -386,9 +402,10 @@ void Simulation::step(bool observe) {
 // share the pair loop changes: a list of few chunks (a small sample) leaves some without.
 void Simulation::split_pair_loop() {
     const parallel::RankTeam& team = parallel::RankTeam::world();
-    if (team.alone()) return;
-    chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
-    if (chunk_share_.owners == reported_owners_) return;
+    if (!team.alone()) chunk_share_ = share_chunks(pairs_, team.rank(), team.size());
+    kick_pieces_ = kick_pieces(particles_.size(), pairs_.chunks.first_body, chunk_share_,
+                               team.size());
+    if (team.alone() || chunk_share_.owners == reported_owners_) return;
     reported_owners_ = chunk_share_.owners;
     const int ranks = static_cast<int>(chunk_share_.first_chunk.size()) - 1;
     if (parallel::RankTeam::world().root())
@@ -397,6 +414,19 @@ void Simulation::split_pair_loop() {
                    "the cell grid, at most one rank per three){}\n",
                    chunk_share_.owners, ranks, chunk_share_.count,
                    chunk_share_.owners < ranks ? "; the other ranks take their results" : "");
+}
+
+void Simulation::share_dynamics() const {
+    if (dynamics_shared_) return;
+    rank_exchange_.share_dynamics(parallel::RankTeam::world(), kick_pieces_, particles_,
+                                  dissipative_);
+    dynamics_shared_ = true;
+}
+
+void Simulation::restart_force_sums() {
+    DashpotSums* dashpots = dissipative_.dashpot.enabled() ? &dissipative_.dashpot : nullptr;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+        start_force_sums(particles_, i, particles_.mass(i), settings_.gravity, dashpots);
 }
 
 void Simulation::share_pair_histories() const {

@@ -32,6 +32,7 @@
 #include "grainlab/engine/contact_tally.hpp"
 #include "grainlab/engine/damping.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
+#include "grainlab/engine/kick_pieces.hpp"
 #include "grainlab/engine/radius_growth.hpp"
 #include "grainlab/engine/rank_exchange.hpp"
 #include "grainlab/engine/sample_geometry.hpp"
@@ -98,8 +99,15 @@ public:
     // Advances one step; when `observe` is set the step also gathers an Observation.
     void step(bool observe = false);
 
-    const ParticleStore& particles() const { return particles_; }
-    ParticleStore& particles() { return particles_; }
+    // With the other ranks' velocities, forces and damping forces brought in first.
+    const ParticleStore& particles() const {
+        share_dynamics();
+        return particles_;
+    }
+    ParticleStore& particles() {
+        share_dynamics();
+        return particles_;
+    }
     const energy::EnergyLedger& ledger() const { return ledger_; }
     const Observation& observation() const { return observation_; }
     const std::vector<boundary::PlaneWall>& walls() const { return planes_.walls; }
@@ -279,10 +287,16 @@ private:
     void check_health() const;
     // Brings in the histories of the chunks other ranks own, if a sweep changed them since.
     void share_pair_histories() const;
+    // Brings in the velocities, forces and damping forces of the particles other ranks kick,
+    // if a step changed them since.
+    void share_dynamics() const;
+    // Every particle's force sums back at their start (integrator.hpp: start_force_sums).
+    void restart_force_sums();
     void split_pair_loop();
     const std::string& wall_name(std::uint32_t wall_number) const;
 
-    ParticleStore particles_;
+    // Mutable for the other ranks' particles' dynamics (share_dynamics), as pairs_ below.
+    mutable ParticleStore particles_;
     std::vector<contact::Material> materials_;
     contact::LawKind law_;
     contact::ContactModel model_;
@@ -301,13 +315,17 @@ private:
     ChunkSweep chunk_sweep_;  // order and scratch of the pair loop
     // The ranks' split of the pair loop (chunk_share.hpp; the whole loop on one rank), what
     // they exchange, and whether every rank has every chunk's histories since the last sweep.
+    // Which particles each rank kicks (kick_pieces.hpp), and whether every rank has every
+    // particle's velocities, forces and damping forces since the last kick or sweep.
     ChunkShare chunk_share_;
+    KickPieces kick_pieces_;
     mutable RankExchange rank_exchange_;
     mutable bool histories_shared_ = true;
+    mutable bool dynamics_shared_ = true;
     int reported_owners_ = 0;  // the ranks sharing the pair loop, as last said on stderr
     Observation observation_;
     std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)
-    DissipativeForces dissipative_;
+    mutable DissipativeForces dissipative_;
     bool contact_dashpots_ = false;
     boundary::CellLoading cell_loading_;
     boundary::VelocityGradient velocity_gradient_;

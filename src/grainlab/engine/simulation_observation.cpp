@@ -23,6 +23,7 @@ std::optional<Simulation::GrowthResponse> Simulation::growth_response() const {
 }
 
 void Simulation::finish_observation() {
+    share_dynamics();  // the velocities and unbalanced forces of every particle
     Observation o;
     const std::size_t n = particles_.size();
     o.contacts = tally_.contacts;

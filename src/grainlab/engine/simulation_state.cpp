@@ -357,6 +357,7 @@ void Simulation::transfer_state(Io& io) {
 
 void Simulation::save_state(std::ostream& out) const {
     share_pair_histories();  // a state holds every chunk's histories
+    share_dynamics();        // and every particle's forces and velocities
     std::ostringstream content;
     StateWriter writer(content);
     // The writer only reads the fields; transfer_state is shared with the reader.
@@ -368,8 +369,8 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     CheckedRecordInput content(in, source, "state");
     StateReader reader(content.stream(), source, content.size());
     transfer_state(reader);
-    histories_shared_ = true;  // every rank read them all
-    split_pair_loop();         // the restored list's chunks
+    histories_shared_ = dynamics_shared_ = true;  // every rank read them all
+    split_pair_loop();                            // the restored list's chunks
     check_restored_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario
 }
