@@ -61,12 +61,17 @@ TEST(ChunkShare, TwoRanksSweepTheirHalvesAndTheChunksBeside) {
     EXPECT_TRUE(own.keeps(31, 45));
 }
 
-TEST(ChunkShare, CutsFollowThePairs) {
-    // The first three chunks hold as many pairs as the nine others: the cut after them.
+TEST(ChunkShare, CutsFollowThePairsAndBodies) {
+    // The first three chunks hold as many pairs and bodies (3 x (50 + 10)) as the nine others
+    // (9 x (10 + 10)): the cut after them.
     std::vector<std::uint32_t> counts(12, 10);
-    counts[0] = counts[1] = counts[2] = 30;
-    const auto pairs = list_of(counts);
-    EXPECT_EQ(share_chunks(pairs, 0, 2).own_end(), 3u);
+    counts[0] = counts[1] = counts[2] = 50;
+    EXPECT_EQ(share_chunks(list_of(counts), 0, 2).own_end(), 3u);
+    // Ten equal chunks on three ranks: shares end at 3.33 and 6.67 chunks, cut at the nearest
+    // bounds.
+    const auto equal = list_of(std::vector<std::uint32_t>(10, 20));
+    EXPECT_EQ(share_chunks(equal, 1, 3).own_begin(), 3u);
+    EXPECT_EQ(share_chunks(equal, 2, 3).own_begin(), 7u);
 }
 
 TEST(ChunkShare, AShortListIsSweptByFewerRanks) {

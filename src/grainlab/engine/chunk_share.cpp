@@ -18,16 +18,24 @@ ChunkShare share_chunks(const neighbor::PairContacts& pairs, int rank, int ranks
         for (int r = 1; r <= ranks; ++r) share.first_chunk[r] = share.count;
         return share;
     }
-    // Cuts at equal shares of the pairs, at least one chunk per owner.
-    const double total = static_cast<double>(pairs.size());
+    // Cuts at equal shares of the work: a chunk's pairs for the sweep and its bodies for the
+    // kicks (a body costs about as much as a listed pair, docs/parallel-runs.md), each cut at
+    // the chunk bound nearest its share.
+    const auto work_through = [&](std::size_t c) {  // chunks [0, c]
+        return static_cast<double>(pairs.chunk_end(c)) + pairs.chunks.first_body[c + 1];
+    };
+    const double total = work_through(share.count - 1);
     std::size_t c = 0;
     for (int r = 1; r < share.owners; ++r) {
         const double wanted = total * r / share.owners;
-        while (c < share.count && static_cast<double>(pairs.chunk_end(c)) <= wanted) ++c;
+        while (c < share.count && work_through(c) <= wanted) ++c;
+        // Chunk c holds the share's end: after it if that end is nearer.
+        const double before = c > 0 ? work_through(c - 1) : 0.0;
+        std::size_t cut = c;
+        if (c < share.count && work_through(c) - wanted < wanted - before) cut = c + 1;
         const std::size_t lowest = share.first_chunk[r - 1] + 1;
         const std::size_t highest = share.count - static_cast<std::size_t>(share.owners - r);
-        c = std::clamp(std::max(c, lowest), lowest, highest);
-        share.first_chunk[r] = c;
+        share.first_chunk[r] = std::clamp(std::max(cut, lowest), lowest, highest);
     }
     return share;
 }

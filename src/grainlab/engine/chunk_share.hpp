@@ -1,7 +1,7 @@
 #pragma once
 // How the ranks of a run (parallel/rank_team.hpp) split the pair loop: each owns a run of
 // consecutive chunks of the pair list (neighbor/pair_chunks.hpp), slabs of the cell grid,
-// cut where the pair counts are balanced, so the cut follows the particles at every list
+// cut where the work (pairs and bodies) is balanced, so the cut follows the particles at every list
 // build (a settling or a shortening sample moves it).
 //
 // A pair of chunk c writes the particles of chunks c - 1, c and c + 1; a rank therefore

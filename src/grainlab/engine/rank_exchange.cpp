@@ -95,9 +95,43 @@ void RankExchange::share_motion(const parallel::RankTeam& team, const KickPieces
         team.share_ranges(p.orientation.data(), particle_bytes(ranges_, pieces, sizeof(double)));
 }
 
+void RankExchange::share_boundary_motion(const parallel::RankTeam& team, const ChunkShare& share,
+                                         const neighbor::PairContacts& pairs, ParticleStore& p) {
+    if (team.alone() || share.count == 0) return;
+    const auto& first_body = pairs.chunks.first_body;
+    const auto share_ends = [&](bool last) {
+        // Rank r's first (or last) chunk, empty for a rank without chunks.
+        const auto chunk_bytes = [&](std::size_t unit) {
+            piece_begin_.resize(static_cast<std::size_t>(team.size()));
+            piece_end_.resize(piece_begin_.size());
+            for (int r = 0; r < team.size(); ++r) {
+                const std::size_t begin = share.first_chunk[r], end = share.first_chunk[r + 1];
+                const std::size_t c = last && end > begin ? end - 1 : begin;
+                piece_begin_[r] = first_body[c] * unit;
+                piece_end_[r] = (end > begin ? first_body[c + 1] : first_body[c]) * unit;
+            }
+        };
+        chunk_bytes(sizeof(Vec3));
+        for (auto* v : {&p.position, &p.velocity, &p.angular_velocity})
+            team.share_pieces(v->data(), piece_begin_, piece_end_);
+        if (p.ellipses()) {
+            chunk_bytes(sizeof(double));
+            team.share_pieces(p.orientation.data(), piece_begin_, piece_end_);
+        }
+    };
+    share_ends(false);
+    share_ends(true);
+}
+
 void RankExchange::share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces,
-                                  ParticleStore& p, DissipativeForces& dissipative) {
+                                  ParticleStore& p, DissipativeForces& dissipative,
+                                  bool with_positions) {
     if (team.alone() || !pieces.split()) return;
+    if (with_positions) {
+        team.share_ranges(p.position.data(), particle_bytes(ranges_, pieces, sizeof(Vec3)));
+        if (p.ellipses())
+            team.share_ranges(p.orientation.data(), particle_bytes(ranges_, pieces, sizeof(double)));
+    }
     const auto& vectors = particle_bytes(ranges_, pieces, sizeof(Vec3));
     for (auto* v : {&p.velocity, &p.angular_velocity, &p.force, &p.torque})
         team.share_ranges(v->data(), vectors);

@@ -39,9 +39,14 @@ class RankExchange {
                      ChunkSweep& sweep);
     // Positions, velocities, spins (and ellipses' orientations) of every rank's particles.
     void share_motion(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p);
-    // Velocities, spins, forces, torques and the damping forces of every rank's particles.
+    // The same of the particles of every rank's first and last chunks only: the chunks beside
+    // each rank's own, all a sweep reads of the others' particles.
+    void share_boundary_motion(const parallel::RankTeam& team, const ChunkShare& share,
+                               const neighbor::PairContacts& pairs, ParticleStore& p);
+    // Velocities, spins, forces, torques and the damping forces of every rank's particles,
+    // and their positions (and orientations) too `with_positions`.
     void share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p,
-                        DissipativeForces& dissipative);
+                        DissipativeForces& dissipative, bool with_positions);
     // The histories (slots, pools, friction totals) of every chunk: every rank's own.
     void share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                          neighbor::PairContacts& pairs);
@@ -51,6 +56,7 @@ class RankExchange {
     std::vector<std::size_t> ranges_;
     std::vector<std::byte> mine_, all_;
     std::vector<std::size_t> offsets_;
+    std::vector<std::size_t> piece_begin_, piece_end_;
 };
 
 }  // namespace grainlab::engine

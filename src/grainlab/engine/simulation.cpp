@@ -356,9 +356,7 @@ void Simulation::step(bool observe) {
     half_kick(particles_, dt, settings_.gravity, dissipative_, ledger_,
               start_forces_in_kick ? AfterKick::drift_and_restart_forces : AfterKick::drift,
               kick_pieces_, team);
-    // Every rank moves on from every particle's drifted state (rank_exchange.hpp).
-    rank_exchange_.share_motion(team, kick_pieces_, particles_);
-    if (kick_pieces_.split()) dynamics_shared_ = false;
+    share_drifted_motion();
     growth_.grow(particles_, dt, growth_force_, ledger_);
     Vec3 stretch{1.0, 1.0, 1.0};
     bool cell_flipped = false;
@@ -372,8 +370,7 @@ void Simulation::step(bool observe) {
     update_wall_servos();
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
-    if (cell_flipped ||
-        search_.needs_rebuild(particles_, box_, wall_move, growth_.growth_since_build())) {
+    if (cell_flipped || lists_outdated(wall_move)) {
         rebuild_lists();
         // The kick started the sums of its own particles only: the new cut may give this
         // rank others.
@@ -416,11 +413,36 @@ void Simulation::split_pair_loop() {
                    chunk_share_.owners < ranks ? "; the other ranks take their results" : "");
 }
 
+// What the rest of the step reads of the particles other ranks kicked: the motion of those
+// beside its own chunks for the sweep, every particle's where walls, a growth or onset forces
+// read them (rank_exchange.hpp).
+void Simulation::share_drifted_motion() {
+    if (!kick_pieces_.split()) return;
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    const bool sweep_alone_reads = planes_.size() + cylinders_.size() + meshes_.size() == 0 &&
+                                   !growth_.growing() && !settings_.onset_forces;
+    if (sweep_alone_reads)
+        rank_exchange_.share_boundary_motion(team, chunk_share_, pairs_, particles_);
+    else
+        rank_exchange_.share_motion(team, kick_pieces_, particles_);
+    motion_shared_ = !sweep_alone_reads;
+    dynamics_shared_ = false;
+}
+
 void Simulation::share_dynamics() const {
     if (dynamics_shared_) return;
     rank_exchange_.share_dynamics(parallel::RankTeam::world(), kick_pieces_, particles_,
-                                  dissipative_);
-    dynamics_shared_ = true;
+                                  dissipative_, !motion_shared_);
+    dynamics_shared_ = motion_shared_ = true;
+}
+
+// The largest displacement over every rank's own particles: a maximum, exact in any split.
+bool Simulation::lists_outdated(double wall_move) const {
+    const double growth = growth_.growth_since_build();
+    if (!kick_pieces_.split()) return search_.needs_rebuild(particles_, box_, wall_move, growth);
+    const double move2 = parallel::RankTeam::world().max_of(
+        search_.largest_move2(particles_, box_, kick_pieces_.begin(), kick_pieces_.end()));
+    return search_.needs_rebuild_after(move2, box_, wall_move, growth);
 }
 
 void Simulation::restart_force_sums() {
@@ -437,6 +459,10 @@ void Simulation::share_pair_histories() const {
 
 void Simulation::rebuild_lists() {
     share_pair_histories();  // the build carries every pair's history over
+    if (!motion_shared_) {   // and sorts every particle (the new cut may give this rank any)
+        rank_exchange_.share_motion(parallel::RankTeam::world(), kick_pieces_, particles_);
+        motion_shared_ = true;
+    }
     neighbor::SavedWallHistory saved_planes, saved_cylinders, saved_meshes;
     saved_planes.save(particles_, planes_.contacts);
     saved_cylinders.save(particles_, cylinders_.contacts);

@@ -290,6 +290,8 @@ private:
     // Brings in the velocities, forces and damping forces of the particles other ranks kick,
     // if a step changed them since.
     void share_dynamics() const;
+    void share_drifted_motion();
+    bool lists_outdated(double wall_move) const;
     // Every particle's force sums back at their start (integrator.hpp: start_force_sums).
     void restart_force_sums();
     void split_pair_loop();
@@ -322,6 +324,9 @@ private:
     mutable RankExchange rank_exchange_;
     mutable bool histories_shared_ = true;
     mutable bool dynamics_shared_ = true;
+    // Whether every rank has every particle's position and velocity since the last drift (the
+    // sweep alone reads the others': those beside its own chunks are shared then).
+    mutable bool motion_shared_ = true;
     int reported_owners_ = 0;  // the ranks sharing the pair loop, as last said on stderr
     Observation observation_;
     std::vector<std::uint8_t> contact_count_;  // saturating at 255 (contact_forces.hpp)

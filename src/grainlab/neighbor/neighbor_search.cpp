@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <utility>
 
@@ -88,36 +89,49 @@ NeighborSearch::NeighborSearch(double skin, std::uint32_t block_pairs)
 bool NeighborSearch::needs_rebuild(const ParticleStore& particles,
                                    const std::optional<boundary::PeriodicBox>& box,
                                    double wall_move, double radius_growth) const {
-    if (reference_positions_.size() != particles.size()) return true;
+    return needs_rebuild_after(largest_move2(particles, box, 0, particles.size()), box, wall_move,
+                               radius_growth);
+}
+
+double NeighborSearch::largest_move2(const ParticleStore& particles,
+                                     const std::optional<boundary::PeriodicBox>& box,
+                                     std::size_t begin, std::size_t end) const {
+    if (reference_positions_.size() != particles.size())
+        return std::numeric_limits<double>::infinity();
     CellMap map;
-    double stretch_change = 0.0;
-    if (box) {
-        map = cell_map(*box, reference_lengths_, reference_tilt_);
-        stretch_change = map.change();
-    }
+    if (box) map = cell_map(*box, reference_lengths_, reference_tilt_);
     double particle_move2 = 0.0;
     // A maximum is exact in any order, so these loops are parallel as they stand.
-    if (stretch_change == 0.0) {
+    if (!box || map.change() == 0.0) {
 #pragma omp parallel for schedule(static) \
     reduction(max                                \
-              : particle_move2) if (particles.size() > 4096)
-        for (std::size_t i = 0; i < particles.size(); ++i)
+              : particle_move2) if (end - begin > 4096)
+        for (std::size_t i = begin; i < end; ++i)
             particle_move2 =
                 std::max(particle_move2, norm2(particles.position[i] - reference_positions_[i]));
     } else {
         const Vec3 o = box->origin;
 #pragma omp parallel for schedule(static) \
     reduction(max                                \
-              : particle_move2) if (particles.size() > 4096)
-        for (std::size_t i = 0; i < particles.size(); ++i) {
+              : particle_move2) if (end - begin > 4096)
+        for (std::size_t i = begin; i < end; ++i) {
             const Vec3 mapped = o + map.apply(reference_positions_[i] - o);
             particle_move2 = std::max(particle_move2, norm2(particles.position[i] - mapped));
         }
     }
+    return particle_move2;
+}
+
+bool NeighborSearch::needs_rebuild_after(double largest_move2,
+                                         const std::optional<boundary::PeriodicBox>& box,
+                                         double wall_move, double radius_growth) const {
+    if (!std::isfinite(largest_move2)) return true;
+    const double stretch_change =
+        box ? cell_map(*box, reference_lengths_, reference_tilt_).change() : 0.0;
     // The reference positions are rounded by at most error(), and F stretches that rounding
     // by at most 1 + |F - I|.
     const double rounding = reference_positions_.error() * (1.0 + stretch_change);
-    const double particle_move = std::sqrt(particle_move2) + rounding + radius_growth;
+    const double particle_move = std::sqrt(largest_move2) + rounding + radius_growth;
     if (2.0 * particle_move + (cutoff_ + 2.0 * radius_growth) * stretch_change > skin_) return true;
     return particle_move + wall_move > skin_;
 }

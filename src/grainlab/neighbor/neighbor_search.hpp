@@ -35,6 +35,14 @@ class NeighborSearch {
     bool needs_rebuild(const ParticleStore& particles,
                        const std::optional<boundary::PeriodicBox>& box, double wall_move,
                        double radius_growth = 0.0) const;
+    // The same in two parts, for particles spread over ranks: the largest squared
+    // displacement of the particles [begin, end) (infinite when the list was built for
+    // another count), and the decision from the largest of all of them.
+    double largest_move2(const ParticleStore& particles,
+                         const std::optional<boundary::PeriodicBox>& box, std::size_t begin,
+                         std::size_t end) const;
+    bool needs_rebuild_after(double largest_move2, const std::optional<boundary::PeriodicBox>& box,
+                             double wall_move, double radius_growth) const;
 
     // Wraps positions into the periodic box, sorts particles by cell, rebuilds the pair
     // list and migrates the contact history of pairs that persist. Wall candidates are

@@ -104,6 +104,22 @@ void RankTeam::share_ranges([[maybe_unused]] void* data,
 #endif
 }
 
+void RankTeam::share_pieces([[maybe_unused]] void* data,
+                            [[maybe_unused]] std::span<const std::size_t> begin,
+                            [[maybe_unused]] std::span<const std::size_t> end) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ == 1) return;
+    counts_.resize(size_);
+    displacements_.resize(size_);
+    for (int r = 0; r < size_; ++r) {
+        counts_[r] = as_count(end[r] - begin[r]);
+        displacements_[r] = as_count(begin[r]);
+    }
+    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts_.data(), displacements_.data(), MPI_BYTE,
+                   MPI_COMM_WORLD);
+#endif
+}
+
 void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte>& all,
                           std::vector<std::size_t>& offsets) const {
     offsets.assign(static_cast<std::size_t>(size_) + 1, 0);
@@ -132,6 +148,17 @@ int RankTeam::max_of(int value) const {
     if (size_ > 1) {
         int largest = value;
         MPI_Allreduce(&value, &largest, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        return largest;
+    }
+#endif
+    return value;
+}
+
+double RankTeam::max_of(double value) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ > 1) {
+        double largest = value;
+        MPI_Allreduce(&value, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
         return largest;
     }
 #endif

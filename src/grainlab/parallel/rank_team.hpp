@@ -40,12 +40,17 @@ class RankTeam {
     // In place: rank r's bytes [first[r], first[r + 1]) of `data` (first has size() + 1
     // entries, the same on every rank) become every rank's.
     void share_ranges(void* data, std::span<const std::size_t> first) const;
+    // In place: rank r's bytes [begin[r], end[r]) of `data` (ranges that do not overlap, the
+    // same on every rank) become every rank's.
+    void share_pieces(void* data, std::span<const std::size_t> begin,
+                      std::span<const std::size_t> end) const;
     // Every rank's `mine`, concatenated in rank order into `all`; `offsets` (size() + 1) where
     // each begins.
     void gather_all(std::span<const std::byte> mine, std::vector<std::byte>& all,
                     std::vector<std::size_t>& offsets) const;
     // The largest of every rank's `value`.
     int max_of(int value) const;
+    double max_of(double value) const;
     // Waits until every rank is here.
     void barrier() const;
 
