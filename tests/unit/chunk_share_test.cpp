@@ -62,10 +62,10 @@ TEST(ChunkShare, TwoRanksSweepTheirHalvesAndTheChunksBeside) {
 }
 
 TEST(ChunkShare, CutsFollowThePairsAndBodies) {
-    // The first three chunks hold as many pairs and bodies (3 x (50 + 10)) as the nine others
-    // (9 x (10 + 10)): the cut after them.
+    // The first three chunks hold as much work, pairs and half their bodies (3 x (40 + 5)), as
+    // the nine others (9 x (10 + 5)): the cut after them.
     std::vector<std::uint32_t> counts(12, 10);
-    counts[0] = counts[1] = counts[2] = 50;
+    counts[0] = counts[1] = counts[2] = 40;
     EXPECT_EQ(share_chunks(list_of(counts), 0, 2).own_end(), 3u);
     // Ten equal chunks on three ranks: shares end at 3.33 and 6.67 chunks, cut at the nearest
     // bounds.

@@ -490,6 +490,14 @@ TEST(NeighborSearch, NeedsRebuildFollowsHalfSkinRule) {
     // One particle beyond half the skin: rebuild.
     c.particles.position[7] = built[7] + rng.direction() * (0.51 * c.skin);
     EXPECT_TRUE(lists.needs_rebuild(c));
+    // Split over ranks (particles [0, 10) and the rest): the decision from the largest of both
+    // parts, which the part without particle 7 alone does not reach.
+    const std::size_t n = c.particles.size();
+    const double first = lists.search.largest_move2(c.particles, c.box, 0, 10);
+    const double rest = lists.search.largest_move2(c.particles, c.box, 10, n);
+    EXPECT_FALSE(lists.search.needs_rebuild_after(rest, c.box, 0.0, 0.0));
+    EXPECT_TRUE(lists.search.needs_rebuild_after(std::max(first, rest), c.box, 0.0, 0.0));
+    EXPECT_EQ(std::max(first, rest), lists.search.largest_move2(c.particles, c.box, 0, n));
 
     // A wall and a particle together: 0.3 + 0.6 < 1 skin is fine, 0.45 + 0.6 > 1 is not.
     c.particles.position = built;

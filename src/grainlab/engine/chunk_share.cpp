@@ -19,10 +19,12 @@ ChunkShare share_chunks(const neighbor::PairContacts& pairs, int rank, int ranks
         return share;
     }
     // Cuts at equal shares of the work: a chunk's pairs for the sweep and its bodies for the
-    // kicks (a body costs about as much as a listed pair, docs/parallel-runs.md), each cut at
-    // the chunk bound nearest its share.
+    // kicks (a body's two half kicks cost about half a listed pair's force,
+    // docs/parallel-runs.md), each cut at the chunk bound nearest its share.
+    constexpr double body_per_pair = 0.5;
     const auto work_through = [&](std::size_t c) {  // chunks [0, c]
-        return static_cast<double>(pairs.chunk_end(c)) + pairs.chunks.first_body[c + 1];
+        return static_cast<double>(pairs.chunk_end(c)) +
+               body_per_pair * pairs.chunks.first_body[c + 1];
     };
     const double total = work_through(share.count - 1);
     std::size_t c = 0;
