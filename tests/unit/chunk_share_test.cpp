@@ -37,7 +37,7 @@ TEST(ChunkShare, EveryChunkHasOneOwnerWhateverTheRanks) {
         std::vector<int> owners(24, 0);
         for (int r = 0; r < ranks; ++r) {
             const ChunkShare share = share_chunks(pairs, r, ranks);
-            for (std::size_t c = share.own_begin(); c < share.own_end(); ++c) ++owners[c];
+            for (std::size_t c = 0; c < 24; ++c) owners[c] += share.owns(c);
         }
         for (int c = 0; c < 24; ++c) EXPECT_EQ(owners[c], 1) << ranks << " ranks, chunk " << c;
     }
@@ -81,8 +81,13 @@ TEST(ChunkShare, AShortListIsSweptByFewerRanks) {
     EXPECT_EQ(last.own_begin(), last.own_end());
     for (std::size_t c = 0; c < 9; ++c) EXPECT_FALSE(last.sweeps(c));
     const auto one = list_of({40});  // a small sample: a single chunk
-    EXPECT_TRUE(share_chunks(one, 0, 2).whole());
-    EXPECT_FALSE(share_chunks(one, 1, 2).sweeps(0));
+    // Not cut: every rank sweeps it whole (nothing to exchange).
+    for (int r = 0; r < 2; ++r) {
+        const ChunkShare share = share_chunks(one, r, 2);
+        EXPECT_TRUE(share.whole());
+        EXPECT_TRUE(share.sweeps(0));
+        EXPECT_EQ(share.count, 0u);
+    }
 }
 
 TEST(ChunkShare, OneProcessSweepsEverything) {

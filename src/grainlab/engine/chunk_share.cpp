@@ -14,8 +14,10 @@ ChunkShare share_chunks(const neighbor::PairContacts& pairs, int rank, int ranks
     share.first_chunk.assign(static_cast<std::size_t>(ranks) + 1, share.count);
     share.first_chunk[0] = 0;
     if (share.owners == 1) {
-        // Rank 0 sweeps everything; the others own nothing and take its results.
-        for (int r = 1; r <= ranks; ++r) share.first_chunk[r] = share.count;
+        // Not cut: every rank sweeps and kicks everything, the same as one process, and
+        // nothing is exchanged (cheaper than sending one rank's results to the others).
+        share.count = 0;
+        share.first_chunk.assign(share.first_chunk.size(), 0);
         return share;
     }
     // Cuts at equal shares of the work: a chunk's pairs for the sweep and its bodies for the

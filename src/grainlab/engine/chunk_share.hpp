@@ -35,12 +35,13 @@ struct ChunkShare {
     int rank = 0;
     // The ranks that own chunks (at most one per three chunks; the others own none).
     int owners = 1;
-    std::size_t count = 0;  // chunks of the list
+    std::size_t count = 0;  // chunks of the list when cut (owners > 1), else 0
     // Rank r owns chunks [first_chunk[r], first_chunk[r + 1]) (size: ranks + 1).
     std::vector<std::size_t> first_chunk{0, 0};
 
-    // One rank sweeps every chunk (a single process, or a list too short to split).
-    bool whole() const { return owners == 1 && rank == 0; }
+    // Every chunk is swept here: a single process, or a list too short to split (then every
+    // rank sweeps it all).
+    bool whole() const { return owners == 1; }
     std::size_t own_begin() const { return first_chunk[rank]; }
     std::size_t own_end() const { return first_chunk[rank + 1]; }
 

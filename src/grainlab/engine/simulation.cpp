@@ -371,10 +371,11 @@ void Simulation::step(bool observe) {
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
     if (cell_flipped || lists_outdated(wall_move)) {
-        rebuild_lists();
         // The kick started the sums of its own particles only: the new cut may give this
-        // rank others.
-        if (start_forces_in_kick && kick_pieces_.split()) restart_force_sums();
+        // rank others, or every particle (a list no longer split).
+        const bool kicked_own_only = kick_pieces_.split();
+        rebuild_lists();
+        if (start_forces_in_kick && kicked_own_only) restart_force_sums();
     }
     compute_forces(dt, observe, start_forces_in_kick);
     growth_.book_strain_work(particles_, growth_force_, ledger_);
@@ -409,8 +410,10 @@ void Simulation::split_pair_loop() {
         fmt::print(stderr,
                    "grainlab: the pair loop is split over {} of {} ranks ({} chunks, slabs of "
                    "the cell grid, at most one rank per three){}\n",
-                   chunk_share_.owners, ranks, chunk_share_.count,
-                   chunk_share_.owners < ranks ? "; the other ranks take their results" : "");
+                   chunk_share_.owners, ranks, pairs_.chunks.count(),
+                   chunk_share_.whole()           ? "; every rank runs it whole, nothing exchanged"
+                   : chunk_share_.owners < ranks ? "; the other ranks take their results"
+                                                  : "");
 }
 
 // What the rest of the step reads of the particles other ranks kicked: the motion of those
@@ -459,10 +462,7 @@ void Simulation::share_pair_histories() const {
 
 void Simulation::rebuild_lists() {
     share_pair_histories();  // the build carries every pair's history over
-    if (!motion_shared_) {   // and sorts every particle (the new cut may give this rank any)
-        rank_exchange_.share_motion(parallel::RankTeam::world(), kick_pieces_, particles_);
-        motion_shared_ = true;
-    }
+    share_dynamics();        // and sorts every particle (the new cut may give this rank any)
     neighbor::SavedWallHistory saved_planes, saved_cylinders, saved_meshes;
     saved_planes.save(particles_, planes_.contacts);
     saved_cylinders.save(particles_, cylinders_.contacts);

@@ -108,6 +108,8 @@ public:
         share_dynamics();
         return particles_;
     }
+    // The particles' solid volume, from the radii every rank holds (nothing brought in).
+    double solid_volume() const { return particles_.solid_volume(); }
     const energy::EnergyLedger& ledger() const { return ledger_; }
     const Observation& observation() const { return observation_; }
     const std::vector<boundary::PlaneWall>& walls() const { return planes_.walls; }

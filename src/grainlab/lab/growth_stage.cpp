@@ -24,14 +24,14 @@ using json = nlohmann::ordered_json;
 using Target = io::Growth::Target;
 
 double porosity_of(const engine::Simulation& sim) {
-    return 1.0 - sim.particles().solid_volume() / *sim.geometry().volume();
+    return 1.0 - sim.solid_volume() / *sim.geometry().volume();
 }
 
 // The growth rate for the next step (the header's rules).
 double servo_growth_rate(const engine::Simulation& sim, const io::Growth& g) {
     const double dt = sim.settings().time_step;
     if (g.target == Target::porosity) {
-        const double solids = sim.particles().solid_volume();
+        const double solids = sim.solid_volume();
         const double factor = std::cbrt((1.0 - g.porosity) * *sim.geometry().volume() / solids);
         return std::clamp((factor - 1.0) / dt, -g.rate, g.rate);
     }
