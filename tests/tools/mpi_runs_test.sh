@@ -2,8 +2,8 @@
 # `mpirun -np R grainlab run` writes the same files, byte for byte, as one process
 # (docs/parallel-runs.md): a periodic cell under a stress servo, a cube in six mesh walls three
 # of which are servo-controlled, and paper 001's cylinder (radius growth under a servo, a
-# cylinder wall, a drained triaxial shear), each on 1, 2 and 3 ranks (3 oversubscribed on a
-# 2-core machine) with 1 and 2 threads per rank; paper 003's 2D ellipses and a periodic
+# cylinder wall, a drained triaxial shear) and the demo (too small to split), each on 1, 2
+# and 3 ranks (3 oversubscribed on a 2-core machine) with 1 and 2 threads per rank; paper 003's 2D ellipses and a periodic
 # drained triaxial test with checkpoints by the clock on 2 ranks. Then: a run interrupted on
 # 2 ranks resumes on 1 (and one interrupted on 1 resumes on 2) to the files of an
 # uninterrupted run; a sample too small to split says so and still runs; a rank killed stops
@@ -37,7 +37,8 @@ same_files() {
 }
 
 # Runs scenario $1 into $2-* with the overrides that follow, on one process, then on ranks x
-# threads 2x1, 2x2 and 3x1, and compares every folder with the first; the split must be real.
+# threads 2x1, 2x2 and 3x1, and compares every folder with the first; the split must be real
+# (with WHOLE=1: the sample too small to split, every rank running the loop whole).
 check_ranks() {
     local scenario="$1" name="$2"; shift 2
     "$BIN" run "$scenario" --no-report -o "$name-1" "$@" 2>"$name-1.log" ||
@@ -47,8 +48,10 @@ check_ranks() {
         mpirun -np "$ranks" "$BIN" run "$scenario" --no-report -o "$out" \
             --threads "$threads" "$@" 2>"$out.log" ||
             { fail "$name on $layout: $(tail -2 "$out.log")"; continue; }
-        grep -q "pair loop is split over $ranks of $ranks ranks" "$out.log" ||
-            fail "$name on $layout: the pair loop was not split ($(grep split "$out.log"))"
+        local said="pair loop is split over $ranks of $ranks ranks"
+        [ "${WHOLE:-0}" = 1 ] && said="every rank runs it whole"
+        grep -q "$said" "$out.log" ||
+            fail "$name on $layout: not '$said' ($(grep split "$out.log"))"
         same_files "$name-1" "$out"
     done
     echo "$name: 1, 2x1, 2x2 and 3x1 compared; contacts per particle at the end:" \
@@ -63,6 +66,13 @@ dense_cell=("${small_grains[@]}" --set 'box.max=["10.5 mm", "10.5 mm", "10.5 mm"
 check_ranks "$EXAMPLES/periodic_triaxial.toml" cell "${dense_cell[@]}" \
     --set stages[1].steps=1500 --set stages[1].output_interval=250 \
     --set 'stages[1].cell.z.strain_rate="40 /s"'
+# The demo (2,000 spheres: one chunk of the list, too few to split), shortened: a fast
+# consolidation to a loose equilibrium, 2,000 steps of the drained shear.
+WHOLE=1 check_ranks "$EXAMPLES/demo.toml" demo --set stages[0].steps=6000 \
+    --set 'stages[0].cell.max_strain_rate="1000 /s"' --set stages[0].consolidate.stress_tolerance=0.5 \
+    --set stages[0].consolidate.isotropy_tolerance=1 \
+    --set stages[0].consolidate.unbalanced_force_ratio=1 --set stages[0].consolidate.kinetic_ratio=1 \
+    --set stages[1].steps=2000 --set stages[1].output_interval=500
 # The cube and the cylinder with VTK snapshots (particles and contacts) as well.
 { cat "$EXAMPLES/cube_mesh_walls.toml"; printf '[output]\nvtk_interval = 1500\n'; } > cube.toml
 check_ranks cube.toml cube "${small_grains[@]}" \
