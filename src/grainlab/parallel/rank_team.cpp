@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 #ifdef GRAINLAB_WITH_MPI
 #include <mpi.h>
@@ -89,19 +90,10 @@ void RankTeam::abort_all(int status) {
     std::exit(status);
 }
 
-void RankTeam::share_ranges([[maybe_unused]] void* data,
-                            [[maybe_unused]] std::span<const std::size_t> first) const {
-#ifdef GRAINLAB_WITH_MPI
-    if (size_ == 1) return;
-    counts_.resize(size_);
-    displacements_.resize(size_);
-    for (int r = 0; r < size_; ++r) {
-        counts_[r] = as_count(first[r + 1] - first[r]);
-        displacements_[r] = as_count(first[r]);
-    }
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_BYTE, data, counts_.data(), displacements_.data(), MPI_BYTE,
-                   MPI_COMM_WORLD);
-#endif
+void RankTeam::share_ranges(void* data, std::span<const std::size_t> first) const {
+    // Rank r's range is the piece [first[r], first[r + 1]).
+    const auto ranks = static_cast<std::size_t>(size_);
+    share_pieces(data, first.first(ranks), first.subspan(1, ranks));
 }
 
 void RankTeam::share_pieces([[maybe_unused]] void* data,
@@ -143,27 +135,25 @@ void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte
 #endif
 }
 
-int RankTeam::max_of(int value) const {
+namespace {
+// The largest of every rank's `value` (int or double).
+template <class T>
+T largest_of_ranks(T value, [[maybe_unused]] int ranks) {
 #ifdef GRAINLAB_WITH_MPI
-    if (size_ > 1) {
-        int largest = value;
-        MPI_Allreduce(&value, &largest, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    if (ranks > 1) {
+        T largest = value;
+        MPI_Allreduce(&value, &largest, 1, std::is_same_v<T, int> ? MPI_INT : MPI_DOUBLE, MPI_MAX,
+                      MPI_COMM_WORLD);
         return largest;
     }
 #endif
     return value;
 }
+}  // namespace
 
-double RankTeam::max_of(double value) const {
-#ifdef GRAINLAB_WITH_MPI
-    if (size_ > 1) {
-        double largest = value;
-        MPI_Allreduce(&value, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-        return largest;
-    }
-#endif
-    return value;
-}
+int RankTeam::max_of(int value) const { return largest_of_ranks(value, size_); }
+
+double RankTeam::max_of(double value) const { return largest_of_ranks(value, size_); }
 
 void RankTeam::barrier() const {
 #ifdef GRAINLAB_WITH_MPI
