@@ -18,11 +18,12 @@ std::size_t first_pair(const ChunkShare& share, const neighbor::PairContacts& pa
     return pairs.row_start[first_particle(share, pairs, r)];
 }
 
-// Rank r's bytes begin at first(r) * unit, for r = 0 .. ranks (the last: where they end).
+// Rank r's bytes begin at first(r) * unit, for r = 0 .. ranks (the last: where they end;
+// `bounds` = ranks + 1).
 template <class First>
-const std::vector<std::size_t>& byte_ranges(std::vector<std::size_t>& out, const ChunkShare& share,
+const std::vector<std::size_t>& byte_ranges(std::vector<std::size_t>& out, std::size_t bounds,
                                             std::size_t unit, First first) {
-    out.resize(share.first_chunk.size());
+    out.resize(bounds);
     for (std::size_t r = 0; r < out.size(); ++r) out[r] = first(static_cast<int>(r)) * unit;
     return out;
 }
@@ -39,7 +40,7 @@ void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare&
                                const SweptSums& sums, ChunkSweep& sweep) {
     if (team.alone() || share.count == 0) return;
     const auto particles = [&](std::size_t unit) -> const std::vector<std::size_t>& {
-        return byte_ranges(ranges_, share, unit,
+        return byte_ranges(ranges_, share.first_chunk.size(), unit,
                            [&](int r) { return first_particle(share, pairs, r); });
     };
     if (sums.onsets) {  // an onset's solution reads both bodies' sums (contact_onset.hpp)
@@ -49,7 +50,7 @@ void RankExchange::share_sweep(const parallel::RankTeam& team, const ChunkShare&
     if (sums.growth_force) team.share_ranges(sums.growth_force->data(), particles(sizeof(double)));
     if (sums.contact_count) team.share_ranges(sums.contact_count->data(), particles(1));
     team.share_ranges(sweep.tallies.data(),
-                      byte_ranges(ranges_, share, sizeof(ContactTally),
+                      byte_ranges(ranges_, share.first_chunk.size(), sizeof(ContactTally),
                                   [&](int r) { return first_chunk(share, r); }));
     if (!sums.onsets) return;
     // Each own chunk's onsets: their number, then the records (a pair's hold no pointer).
@@ -78,10 +79,8 @@ namespace {
 // Rank r's bytes of a per-particle array of `unit` bytes: its kicked particles'.
 const std::vector<std::size_t>& particle_bytes(std::vector<std::size_t>& out,
                                                const KickPieces& pieces, std::size_t unit) {
-    out.resize(pieces.first_piece.size());
-    for (std::size_t r = 0; r < out.size(); ++r)
-        out[r] = pieces.particle_bound(static_cast<int>(r)) * unit;
-    return out;
+    return byte_ranges(out, pieces.first_piece.size(), unit,
+                       [&](int r) { return pieces.particle_bound(r); });
 }
 }  // namespace
 
@@ -151,7 +150,7 @@ void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkSh
                                    neighbor::PairContacts& pairs) {
     if (team.alone() || share.count == 0) return;
     const auto own_pairs = [&](std::size_t unit) -> const std::vector<std::size_t>& {
-        return byte_ranges(ranges_, share, unit,
+        return byte_ranges(ranges_, share.first_chunk.size(), unit,
                            [&](int r) { return first_pair(share, pairs, r); });
     };
     team.share_ranges(pairs.history_slot.data(), own_pairs(sizeof(neighbor::HistoryPool::Slot)));

@@ -168,8 +168,7 @@ void Simulation::reset_ledger() {
 // above a Coulomb limit that changed (the dashpot now sees the full-step velocities), whose
 // slip is booked as friction.
 void Simulation::refresh_forces() {
-    share_dynamics();
-    rebuild_lists();
+    rebuild_lists();  // with every rank's dynamics brought in first
     compute_forces(0.0, true);
     planes_.keep_as_previous();
     cylinders_.keep_as_previous();
@@ -370,14 +369,14 @@ void Simulation::step(bool observe) {
     update_wall_servos();
     const double wall_move =
         std::max({planes_.advance(dt), cylinders_.advance(dt), meshes_.advance(dt)});
+    // The kick started the sums of its own particles only: a new cut may give this rank
+    // others, or every particle (a list no longer split), whose sums start again.
+    bool forces_started = start_forces_in_kick;
     if (cell_flipped || lists_outdated(wall_move)) {
-        // The kick started the sums of its own particles only: the new cut may give this
-        // rank others, or every particle (a list no longer split).
-        const bool kicked_own_only = kick_pieces_.split();
+        forces_started = forces_started && !kick_pieces_.split();
         rebuild_lists();
-        if (start_forces_in_kick && kicked_own_only) restart_force_sums();
     }
-    compute_forces(dt, observe, start_forces_in_kick);
+    compute_forces(dt, observe, forces_started);
     growth_.book_strain_work(particles_, growth_force_, ledger_);
     planes_.book_work(ledger_);
     cylinders_.book_work(ledger_);
@@ -446,12 +445,6 @@ bool Simulation::lists_outdated(double wall_move) const {
     const double move2 = parallel::RankTeam::world().max_of(
         search_.largest_move2(particles_, box_, kick_pieces_.begin(), kick_pieces_.end()));
     return search_.needs_rebuild_after(move2, box_, wall_move, growth);
-}
-
-void Simulation::restart_force_sums() {
-    DashpotSums* dashpots = dissipative_.dashpot.enabled() ? &dissipative_.dashpot : nullptr;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-        start_force_sums(particles_, i, particles_.mass(i), settings_.gravity, dashpots);
 }
 
 void Simulation::share_pair_histories() const {

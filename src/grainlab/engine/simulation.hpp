@@ -294,8 +294,6 @@ private:
     void share_dynamics() const;
     void share_drifted_motion();
     bool lists_outdated(double wall_move) const;
-    // Every particle's force sums back at their start (integrator.hpp: start_force_sums).
-    void restart_force_sums();
     void split_pair_loop();
     const std::string& wall_name(std::uint32_t wall_number) const;
 
