@@ -80,14 +80,17 @@ std::vector<ContactRecord> wall_contact_snapshot(const Simulation& sim) {
     auto cylinders = sim.cylinder_walls();
     auto meshes = sim.mesh_walls();
     ContactTally tally;
+    // Every contact, as one chunk of every particle.
+    const std::array<std::uint32_t, 2> all{0, static_cast<std::uint32_t>(p.size())};
+    const WallChunks chunks{all, 0, 1, std::span<ContactTally>(&tally, 1)};
     const auto planes_count = static_cast<std::uint32_t>(planes.size());
     const auto cylinders_count = static_cast<std::uint32_t>(cylinders.size());
     std::visit(
         [&](const auto& table) {
-            wall_forces(table, p, planes, 0.0, tally, nullptr, false, 0, nullptr, &out);
-            wall_forces(table, p, cylinders, 0.0, tally, nullptr, false, planes_count, nullptr,
+            wall_forces(table, p, planes, 0.0, chunks, nullptr, false, 0, nullptr, &out);
+            wall_forces(table, p, cylinders, 0.0, chunks, nullptr, false, planes_count, nullptr,
                         &out);
-            wall_forces(table, p, meshes, 0.0, tally, nullptr, false,
+            wall_forces(table, p, meshes, 0.0, chunks, nullptr, false,
                         planes_count + cylinders_count, nullptr, &out);
         },
         sim.contact_model());

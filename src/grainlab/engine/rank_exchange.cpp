@@ -1,5 +1,6 @@
 #include "grainlab/engine/rank_exchange.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -146,6 +147,29 @@ void RankExchange::share_dynamics(const parallel::RankTeam& team, const KickPiec
     }
 }
 
+void RankExchange::share_wall_sweep(const parallel::RankTeam& team, const ChunkShare& share,
+                                    std::vector<ContactTally>& tallies,
+                                    std::initializer_list<std::vector<WallSums>*> chunk_sums,
+                                    std::initializer_list<std::size_t> walls,
+                                    std::vector<std::uint64_t>& touched) {
+    if (team.alone() || share.count == 0) return;
+    const auto chunks = [&](std::size_t unit) -> const std::vector<std::size_t>& {
+        return byte_ranges(ranges_, share.first_chunk.size(), unit,
+                           [&](int r) { return first_chunk(share, r); });
+    };
+    team.share_ranges(tallies.data(), chunks(sizeof(ContactTally)));
+    const std::size_t* n = walls.begin();
+    for (std::vector<WallSums>* sums : chunk_sums) {
+        if (*n > 0) team.share_ranges(sums->data(), chunks(*n * sizeof(WallSums)));
+        ++n;
+    }
+    team.gather_all(std::as_bytes(std::span(touched)), all_, offsets_);
+    touched.resize(all_.size() / sizeof(std::uint64_t));
+    std::memcpy(touched.data(), all_.data(), all_.size());
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+}
+
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                                    neighbor::PairContacts& pairs) {
     if (team.alone() || share.count == 0) return;
@@ -174,6 +198,35 @@ void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkSh
         for (std::size_t b = first_block[first_chunk(share, r)];
              b < first_block[first_chunk(share, r + 1)]; ++b)
             pairs.history_pools[b].transfer_state(reader);
+    }
+}
+
+}  // namespace grainlab::engine
+
+namespace grainlab::engine {
+
+void RankExchange::share_wall_histories(const parallel::RankTeam& team, const ChunkShare& share,
+                                        const neighbor::PairContacts& pairs,
+                                        neighbor::WallContacts& contacts) {
+    if (team.alone() || share.count == 0 || contacts.size() == 0) return;
+    // Rank r's particles begin at piece_begin_[r]; particle i's owner is the last rank whose
+    // particles begin at or before it (a rank without chunks begins where the next does).
+    piece_begin_.resize(share.first_chunk.size());
+    for (int r = 0; r <= team.size(); ++r) piece_begin_[r] = first_particle(share, pairs, r);
+    const auto owner = [&](std::uint32_t i) {
+        return std::upper_bound(piece_begin_.begin(), piece_begin_.end() - 1, i) -
+               piece_begin_.begin() - 1;
+    };
+    // Each rank's in list order.
+    mine_.clear();
+    for (std::size_t k = 0; k < contacts.size(); ++k)
+        if (owner(contacts.particle[k]) == team.rank()) put(mine_, &contacts.history[k], 1);
+    team.gather_all(mine_, all_, offsets_);
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+        std::size_t& at = offsets_[static_cast<std::size_t>(owner(contacts.particle[k]))];
+        std::memcpy(static_cast<void*>(&contacts.history[k]), all_.data() + at,
+                    sizeof(contact::ContactHistory));
+        at += sizeof(contact::ContactHistory);
     }
 }
 

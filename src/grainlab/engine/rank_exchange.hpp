@@ -2,7 +2,7 @@
 // What the ranks of a run exchange around the pair loop they split (chunk_share.hpp). Every
 // rank holds the whole state; after a sweep each rank's own particles (the bodies of its own
 // chunks) have their sums complete, and its own chunks their tallies, onsets and contact
-// histories. Each rank kicks its own particles (kick_pieces.hpp) and shares their motion
+// histories, those of its particles' wall contacts included (wall_set.hpp). Each rank kicks its own particles (kick_pieces.hpp) and shares their motion
 // after the drift, so that every rank has every position and velocity the rest of the step
 // reads (walls, cell, growth, list). What every rank reads of the sweep (tallies, onsets,
 // growth forces, contact numbers) is shared at once, in place; the rest only when something
@@ -10,6 +10,7 @@
 // observation, a saved state, a stage's change) and the histories (also a list build),
 // since within the step a rank reads those of its own particles and chunks alone.
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 #include "grainlab/core/particles.hpp"
@@ -17,6 +18,7 @@
 #include "grainlab/engine/chunk_sweep.hpp"
 #include "grainlab/engine/dissipative_forces.hpp"
 #include "grainlab/engine/kick_pieces.hpp"
+#include "grainlab/engine/wall_set.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
 #include "grainlab/parallel/rank_team.hpp"
 
@@ -47,9 +49,20 @@ class RankExchange {
     // and their positions (and orientations) too `with_positions`.
     void share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p,
                         DissipativeForces& dissipative, bool with_positions);
+    // Of the walls' sweep of each rank's own chunks: the chunks' tallies, their rows of the
+    // chunk sums of each wall set (`walls` walls each), and the union of the features the
+    // contacts touched (`touched`, ascending and unique on every rank after).
+    void share_wall_sweep(const parallel::RankTeam& team, const ChunkShare& share,
+                          std::vector<ContactTally>& tallies,
+                          std::initializer_list<std::vector<WallSums>*> chunk_sums,
+                          std::initializer_list<std::size_t> walls,
+                          std::vector<std::uint64_t>& touched);
     // The histories (slots, pools, friction totals) of every chunk: every rank's own.
     void share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                          neighbor::PairContacts& pairs);
+    // The histories of the wall contacts of every rank's own particles.
+    void share_wall_histories(const parallel::RankTeam& team, const ChunkShare& share,
+                              const neighbor::PairContacts& pairs, neighbor::WallContacts& contacts);
 
   private:
     // Scratch: each rank's byte range of an array, the bytes sent and received.

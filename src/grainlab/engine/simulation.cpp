@@ -217,7 +217,7 @@ void Simulation::set_growth_factor(double factor, double rate) {
 void Simulation::remove_particles(std::span<const ParticleId> ids) {
     const RemovalPlan plan = plan_removal(particles_, ids);
     if (plan.kept.size() == particles_.size()) return;
-    share_pair_histories();
+    share_contact_histories();
     share_dynamics();
     double leaving = removed_kinetic_energy(particles_, plan);
     const auto shifts = box_ ? box_->shift_table() : std::array<Vec3, 27>{};
@@ -297,13 +297,6 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 sweep.template operator()<SweepOptions{false, true, false}>();
             else
                 sweep.template operator()<SweepOptions{false, false, false}>();
-            rank_exchange_.share_sweep(team, chunk_share_, pairs_, particles_,
-                                       {dashpots, growth_force, observe ? &contact_count_ : nullptr,
-                                        onsets},
-                                       chunk_sweep_);
-            if (!team.alone()) histories_shared_ = false;
-            if (kick_pieces_.split()) dynamics_shared_ = false;  // the others' sums partial
-            chunk_sweep_.add_tallies(tally_);
             std::vector<ContactOnset>* wall_onsets = onsets ? &wall_onsets_.items : nullptr;
             wall_onsets_.items.clear();
             if (onsets)
@@ -313,15 +306,36 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                 for (auto& pair_onsets : chunk_sweep_.onsets) pair_onsets.clear();
             const OnsetMotion motion{kinematic_step, &onset_last_increment_,
                                      &onset_next_increment_, settings_.damping};
-            engine::wall_forces(table, particles_, planes_, kinematic_step, tally_, dashpots,
+            // Before the sweep's share, which then carries the walls' part of the growth
+            // forces too.
+            const bool split_walls = walls_split(onsets);
+            const WallChunks chunks = wall_chunks(split_walls);
+            engine::wall_forces(table, particles_, planes_, kinematic_step, chunks, dashpots,
                                 stress, 0, growth_force, nullptr, wall_onsets, &motion);
-            engine::wall_forces(table, particles_, cylinders_, kinematic_step, tally_, dashpots,
+            engine::wall_forces(table, particles_, cylinders_, kinematic_step, chunks, dashpots,
                                 stress, static_cast<std::uint32_t>(planes_.size()), growth_force,
                                 nullptr, wall_onsets, &motion);
-            engine::wall_forces(table, particles_, meshes_, kinematic_step, tally_, dashpots,
+            engine::wall_forces(table, particles_, meshes_, kinematic_step, chunks, dashpots,
                                 stress,
                                 static_cast<std::uint32_t>(planes_.size() + cylinders_.size()),
                                 growth_force, nullptr, wall_onsets, &motion);
+            rank_exchange_.share_sweep(team, chunk_share_, pairs_, particles_,
+                                       {dashpots, growth_force, observe ? &contact_count_ : nullptr,
+                                        onsets},
+                                       chunk_sweep_);
+            if (split_walls)
+                rank_exchange_.share_wall_sweep(team, chunk_share_, wall_tallies_,
+                                                {&planes_.chunk_sums, &cylinders_.chunk_sums,
+                                                 &meshes_.chunk_sums},
+                                                {planes_.size(), cylinders_.size(), meshes_.size()},
+                                                meshes_.touched);
+            if (!team.alone()) histories_shared_ = false;
+            if (kick_pieces_.split()) dynamics_shared_ = false;  // the others' sums partial
+            planes_.add_chunk_sums();
+            cylinders_.add_chunk_sums();
+            meshes_.add_chunk_sums();
+            chunk_sweep_.add_tallies(tally_);
+            for (const ContactTally& t : wall_tallies_) tally_.add(t);
             if (onsets) {
                 using Law = typename std::decay_t<decltype(table)>::Law_t;
                 const double exponent = Law::strain_overlap_exponent - 1.0;
@@ -416,19 +430,36 @@ void Simulation::split_pair_loop() {
 }
 
 // What the rest of the step reads of the particles other ranks kicked: the motion of those
-// beside its own chunks for the sweep, every particle's where walls, a growth or onset forces
-// read them (rank_exchange.hpp).
+// beside its own chunks for the sweep (each rank sweeps its own particles' wall contacts),
+// every particle's where a growth or onset forces read them (rank_exchange.hpp).
 void Simulation::share_drifted_motion() {
     if (!kick_pieces_.split()) return;
     const parallel::RankTeam& team = parallel::RankTeam::world();
-    const bool sweep_alone_reads = planes_.size() + cylinders_.size() + meshes_.size() == 0 &&
-                                   !growth_.growing() && !settings_.onset_forces;
+    const bool sweep_alone_reads = !growth_.growing() && !settings_.onset_forces;
     if (sweep_alone_reads)
         rank_exchange_.share_boundary_motion(team, chunk_share_, pairs_, particles_);
     else
         rank_exchange_.share_motion(team, kick_pieces_, particles_);
     motion_shared_ = !sweep_alone_reads;
     dynamics_shared_ = false;
+}
+
+// Each rank sweeps the walls' contacts of its own particles, except where a growth or the
+// onset forces read every particle's (then every rank sweeps them all, the same bits).
+bool Simulation::walls_split(bool onsets) const {
+    return kick_pieces_.split() && !onsets && !growth_.growing();
+}
+
+WallChunks Simulation::wall_chunks(bool split) {
+    const auto& first_body = pairs_.chunks.first_body;
+    if (first_body.empty()) {  // no pairs: one chunk of every particle
+        whole_chunk_ = {0, static_cast<std::uint32_t>(particles_.size())};
+        wall_tallies_.assign(1, ContactTally{});
+        return {whole_chunk_, 0, 1, wall_tallies_};
+    }
+    wall_tallies_.assign(first_body.size() - 1, ContactTally{});
+    if (!split) return {first_body, 0, wall_tallies_.size(), wall_tallies_};
+    return {first_body, chunk_share_.own_begin(), chunk_share_.own_end(), wall_tallies_};
 }
 
 void Simulation::share_dynamics() const {
@@ -447,14 +478,18 @@ bool Simulation::lists_outdated(double wall_move) const {
     return search_.needs_rebuild_after(move2, box_, wall_move, growth);
 }
 
-void Simulation::share_pair_histories() const {
+void Simulation::share_contact_histories() const {
     if (histories_shared_) return;
-    rank_exchange_.share_histories(parallel::RankTeam::world(), chunk_share_, pairs_);
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    rank_exchange_.share_histories(team, chunk_share_, pairs_);
+    for (neighbor::WallContacts* contacts :
+         {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
+        rank_exchange_.share_wall_histories(team, chunk_share_, pairs_, *contacts);
     histories_shared_ = true;
 }
 
 void Simulation::rebuild_lists() {
-    share_pair_histories();  // the build carries every pair's history over
+    share_contact_histories();  // the build carries every pair's history over
     share_dynamics();        // and sorts every particle (the new cut may give this rank any)
     neighbor::SavedWallHistory saved_planes, saved_cylinders, saved_meshes;
     saved_planes.save(particles_, planes_.contacts);

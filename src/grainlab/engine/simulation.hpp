@@ -8,6 +8,7 @@
 //      body damping from those forces and the drift velocities
 //   5. half kick with the new forces; kinetic energy
 //   6. health check (finite values, overlap below the failure threshold)
+#include <array>
 #include <cstdint>
 #include <istream>
 #include <optional>
@@ -126,10 +127,20 @@ public:
     // The same into `out`, whose elements (and their names' storage) are reused: for a
     // reading every step without allocating (lab/boundary_smoothing.hpp).
     void wall_readings(std::vector<WallReading>& out) const;
-    const WallSet<boundary::PlaneWall>& plane_walls() const { return planes_; }
-    const WallSet<boundary::CylinderWall>& cylinder_walls() const { return cylinders_; }
+    // Each with every contact's history, those of other ranks' particles included.
+    const WallSet<boundary::PlaneWall>& plane_walls() const {
+        share_contact_histories();
+        return planes_;
+    }
+    const WallSet<boundary::CylinderWall>& cylinder_walls() const {
+        share_contact_histories();
+        return cylinders_;
+    }
     // Mesh walls; contact_area holds each mesh's area in contact in the last step.
-    const WallSet<boundary::MeshWall>& mesh_walls() const { return meshes_; }
+    const WallSet<boundary::MeshWall>& mesh_walls() const {
+        share_contact_histories();
+        return meshes_;
+    }
     // In 2D the sample is a unit thickness (1 m) along z: its volume is its area times 1 m.
     SampleGeometry geometry() const {
         SampleGeometry g = sample_geometry(box_, planes_.walls, cylinders_.walls, meshes_.walls);
@@ -145,7 +156,7 @@ public:
     const std::optional<boundary::PeriodicBox>& box() const { return box_; }
     // Every pair's history, those of chunks other ranks sweep included (rank_exchange.hpp).
     const neighbor::PairContacts& pair_contacts() const {
-        share_pair_histories();
+        share_contact_histories();
         return pairs_;
     }
     // The contacts whose normal force the last step set at their onset (contact_onset.hpp):
@@ -158,7 +169,7 @@ public:
     // Keeps (or stops keeping) each pair's frictional dissipation since its bodies touched,
     // `pair_contacts().friction_total`, from now on, starting at zero for every pair.
     void track_pair_friction(bool on);
-    const neighbor::WallContacts& wall_contacts() const { return planes_.contacts; }
+    const neighbor::WallContacts& wall_contacts() const { return plane_walls().contacts; }
     const SimulationSettings& settings() const { return settings_; }
     const std::vector<contact::Material>& materials() const { return materials_; }
     contact::LawKind law() const { return law_; }
@@ -287,12 +298,16 @@ private:
     void update_wall_servos();
 
     void check_health() const;
-    // Brings in the histories of the chunks other ranks own, if a sweep changed them since.
-    void share_pair_histories() const;
+    // Brings in the histories of the chunks other ranks own and of the wall contacts of their
+    // particles, if a sweep changed them since.
+    void share_contact_histories() const;
     // Brings in the velocities, forces and damping forces of the particles other ranks kick,
     // if a step changed them since.
     void share_dynamics() const;
     void share_drifted_motion();
+    bool walls_split(bool onsets) const;
+    // The chunks this rank's wall sweep covers, its tallies made ready (wall_tallies_).
+    WallChunks wall_chunks(bool split);
     bool lists_outdated(double wall_move) const;
     void split_pair_loop();
     const std::string& wall_name(std::uint32_t wall_number) const;
@@ -304,17 +319,22 @@ private:
     contact::ContactModel model_;
     SimulationSettings settings_;
     std::optional<boundary::PeriodicBox> box_;
-    WallSet<boundary::PlaneWall> planes_;
-    WallSet<boundary::CylinderWall> cylinders_;
-    WallSet<boundary::MeshWall> meshes_;
+    // Mutable for the histories of other ranks' particles' contacts, as pairs_ below.
+    mutable WallSet<boundary::PlaneWall> planes_;
+    mutable WallSet<boundary::CylinderWall> cylinders_;
+    mutable WallSet<boundary::MeshWall> meshes_;
     SampleGeometry initial_geometry_;
     neighbor::NeighborSearch search_;
     // Mutable for the histories of chunks other ranks sweep, brought in when first read
-    // (share_pair_histories): a cache of state every rank holds the same, not a change of it.
+    // (share_contact_histories): a cache of state every rank holds the same, not a change of it.
     mutable neighbor::PairContacts pairs_;
     energy::EnergyLedger ledger_;
     ContactTally tally_;
     ChunkSweep chunk_sweep_;  // order and scratch of the pair loop
+    // The walls' tallies per chunk of the pair list (wall_set.hpp), summed after the pairs';
+    // the one chunk of a list without pairs.
+    std::vector<ContactTally> wall_tallies_;
+    std::array<std::uint32_t, 2> whole_chunk_{};
     // The ranks' split of the pair loop (chunk_share.hpp; the whole loop on one rank), what
     // they exchange, and whether every rank has every chunk's histories since the last sweep.
     // Which particles each rank kicks (kick_pieces.hpp), and whether every rank has every

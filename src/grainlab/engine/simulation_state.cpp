@@ -356,7 +356,7 @@ void Simulation::transfer_state(Io& io) {
 }
 
 void Simulation::save_state(std::ostream& out) const {
-    share_pair_histories();  // a state holds every chunk's histories
+    share_contact_histories();  // a state holds every chunk's histories
     share_dynamics();        // and every particle's forces and velocities
     std::ostringstream content;
     StateWriter writer(content);

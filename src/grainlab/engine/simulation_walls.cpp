@@ -70,6 +70,7 @@ void Simulation::reference_new_extents() {
 
 void Simulation::remove_mesh_wall(std::size_t k) {
     if (meshes_.walls.at(k).removed) return;
+    share_contact_histories();  // the strain energy that leaves with it
     const auto leaves = [k](std::uint32_t, std::uint16_t w) { return w == k; };
     const double leaving = std::visit(
         [&](const auto& table) {
@@ -110,13 +111,20 @@ void Simulation::update_wall_servos() {
     const double dt = settings_.time_step;
     // How far an idle servo may travel: the diagonal of the box around the particles and
     // its wall (a cylinder's reference point lies on its surface, so this covers the radius).
+    // Over every rank's own particles: the others' positions may be those of an earlier
+    // drift here. Every rank asks at the same step (the contact counts are every rank's).
     auto reach_of = [&](const auto& wall) {
         Vec3 lo = wall.reference_point(), hi = lo;
-        for (std::size_t i = 0; i < particles_.size(); ++i)
+        for (std::size_t i = kick_pieces_.begin(); i < kick_pieces_.end(); ++i)
             for (int a = 0; a < 3; ++a) {
                 lo[a] = std::min(lo[a], particles_.position[i][a] - particles_.radius[i]);
                 hi[a] = std::max(hi[a], particles_.position[i][a] + particles_.radius[i]);
             }
+        const parallel::RankTeam& team = parallel::RankTeam::world();
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = -team.max_of(-lo[a]);
+            hi[a] = team.max_of(hi[a]);
+        }
         return norm(hi - lo);
     };
     update_servos(

@@ -48,6 +48,26 @@ inline double release_work(const contact::ContactHistory& h, const Vec3& slip, d
     return -0.5 * time_step * dot(h.tangential_force, slip);
 }
 
+// What the contacts of one chunk's bodies with one wall add up: the per-wall sums of WallSet
+// are kept per chunk of the pair list (neighbor/pair_chunks.hpp) and added in chunk order,
+// so they come out the same whichever rank swept a chunk (engine/rank_exchange.hpp).
+struct WallSums {
+    boundary::GeneralizedForce force, dashpot;
+    double stiffness = 0.0, damping = 0.0;
+    std::uint64_t contacts = 0;
+};
+
+// The chunks a wall sweep covers: chunk c books the contacts of its bodies
+// [first_body[c], first_body[c + 1]) into tallies[c] and into its row of each set's
+// chunk_sums; the sweep evaluates the chunks [begin, end) and leaves the others' rows zero.
+struct WallChunks {
+    std::span<const std::uint32_t> first_body;
+    std::size_t begin = 0, end = 0;
+    std::span<ContactTally> tallies;
+
+    std::size_t count() const { return first_body.size() - 1; }
+};
+
 template <class Wall>
 struct WallSet {
     std::vector<Wall> walls;
@@ -63,8 +83,39 @@ struct WallSet {
     // Servos: distance moved since the wall last touched a particle, and how far it may go
     // so (the extent of the particles and the wall when it lost contact).
     std::vector<double> idle_travel, idle_reach;
+    // The last sweep's sums per chunk and wall, [c * size() + w], and (walls of features)
+    // the features its contacts touched, (wall << 32 | feature), ascending and unique.
+    std::vector<WallSums> chunk_sums;
+    std::vector<std::uint64_t> touched;
 
     std::size_t size() const { return walls.size(); }
+
+    // The per-wall sums from the chunks' in chunk order, and each wall of features' area
+    // in contact from the touched features, each counted once (paper 000 eq 5).
+    void add_chunk_sums() {
+        const std::size_t n = walls.size();
+        force.assign(n, {});
+        dashpot.assign(n, {});
+        stiffness.assign(n, 0.0);
+        damping.assign(n, 0.0);
+        contact_count.assign(n, 0);
+        for (std::size_t k = 0; k < chunk_sums.size(); ++k) {
+            const std::size_t w = k % n;
+            const WallSums& s = chunk_sums[k];
+            force[w] += s.force;
+            dashpot[w] += s.dashpot;
+            stiffness[w] += s.stiffness;
+            damping[w] += s.damping;
+            contact_count[w] += s.contacts;
+        }
+        if constexpr (boundary::MultiContactWall<Wall>) {
+            contact_area.assign(n, 0.0);
+            for (const std::uint64_t t : touched) {
+                const auto w = static_cast<std::size_t>(t >> 32);
+                contact_area[w] += walls[w].feature_area(static_cast<std::uint32_t>(t));
+            }
+        }
+    }
 
     // Moves every wall by its velocity over one step; returns the largest surface move
     // since the last list build.
@@ -155,6 +206,7 @@ struct WallContactEvaluation {
     const Table& table;
     ParticleStore& p;
     WallSet<Wall>& set;
+    WallSums* sums;  // the chunk's row of set.chunk_sums
     double time_step;
     ContactTally& tally;
     DashpotSums* dashpots;
@@ -208,16 +260,17 @@ struct WallContactEvaluation {
             Law::evaluate(table(p.material[i], wall.material), kin, history);
         p.force[i] += r.force_on_i;
         p.torque[i] += moment(r.force_on_i);
-        set.force[w] += {r.force_on_i, dot(r.force_on_i, point.radial)};
-        set.stiffness[w] += r.normal_stiffness;
-        set.damping[w] += r.normal_damping;
-        ++set.contact_count[w];
+        WallSums& sum = sums[w];
+        sum.force += {r.force_on_i, dot(r.force_on_i, point.radial)};
+        sum.stiffness += r.normal_stiffness;
+        sum.damping += r.normal_damping;
+        ++sum.contacts;
         if (dashpots) {
             dashpots->force[i] += r.dashpot_on_i;
             dashpots->torque[i] += moment(r.dashpot_on_i);
             // The power on the particle alone: book_work books the wall's side.
             tally.dashpot_power += dot(r.dashpot_on_i, v_point);
-            set.dashpot[w] += {r.dashpot_on_i, dot(r.dashpot_on_i, point.radial)};
+            sum.dashpot += {r.dashpot_on_i, dot(r.dashpot_on_i, point.radial)};
         }
         tally.strain_normal += r.normal_strain_energy;
         tally.strain_tangential += history.tangential_strain_energy;
@@ -400,27 +453,46 @@ void resolve_feature_run(const WallContactEvaluation<Table, Wall>& evaluate, std
     }
 }
 
-// Forces between particles and the walls of one shape; `growth_force` as for pair_forces.
+// Forces between particles and the walls of one shape, chunk by chunk over the chunks
+// `chunks` covers; `growth_force` as for pair_forces. The per-wall sums are left in
+// set.chunk_sums and set.touched for WallSet::add_chunk_sums, once every chunk's are in.
 template <class Table, class Wall>
 void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, double time_step,
-                 ContactTally& tally, DashpotSums* dashpots, bool stress,
+                 const WallChunks& chunks, DashpotSums* dashpots, bool stress,
                  std::uint32_t wall_number_offset, std::vector<double>* growth_force = nullptr,
                  std::vector<ContactRecord>* record = nullptr,
                  std::vector<ContactOnset>* onsets = nullptr,
                  const OnsetMotion* motion = nullptr) {
     const std::size_t n = set.walls.size();
+    // Sized before the sweep: an onset keeps a pointer to its wall's force.
     set.force.assign(n, {});
-    set.dashpot.assign(n, {});
-    set.stiffness.assign(n, 0.0);
-    set.damping.assign(n, 0.0);
-    set.contact_count.assign(n, 0);
+    set.chunk_sums.assign(chunks.count() * n, WallSums{});
+    set.touched.clear();
     auto& contacts = set.contacts;
-    const WallContactEvaluation<Table, Wall> evaluate{table,  p,
-                                                      set,    time_step,
-                                                      tally,  dashpots,
-                                                      stress, wall_number_offset,
-                                                      growth_force, record,
-                                                      onsets,       motion};
+    if (chunks.begin == chunks.end || n == 0) return;
+    const auto& first_body = chunks.first_body;
+    const std::uint32_t lo = first_body[chunks.begin], hi = first_body[chunks.end];
+    const auto evaluation = [&](std::size_t c) {
+        return WallContactEvaluation<Table, Wall>{
+            table,        p,      set,     set.chunk_sums.data() + c * n,
+            time_step,    chunks.tallies[c], dashpots, stress,
+            wall_number_offset, growth_force, record, onsets,
+            motion};
+    };
+    // The list is ordered by wall, then particle: within a wall's run the chunk only grows.
+    std::size_t c = chunks.begin;
+    std::uint32_t run_wall = ~std::uint32_t{0};
+    const auto chunk_of = [&](std::size_t k) {
+        if (contacts.wall[k] != run_wall) {
+            run_wall = contacts.wall[k];
+            c = chunks.begin;
+        }
+        while (contacts.particle[k] >= first_body[c + 1]) ++c;
+        return c;
+    };
+    const auto swept = [&](std::size_t k) {
+        return contacts.particle[k] >= lo && contacts.particle[k] < hi;
+    };
     if constexpr (boundary::MultiContactWall<Wall>) {
         FeatureRunScratch scratch;
         for (std::size_t begin = 0; begin < contacts.size();) {
@@ -428,27 +500,24 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
             while (end < contacts.size() && contacts.particle[end] == contacts.particle[begin] &&
                    contacts.wall[end] == contacts.wall[begin])
                 ++end;
-            resolve_feature_run(evaluate, begin, end, scratch);
+            if (swept(begin)) resolve_feature_run(evaluation(chunk_of(begin)), begin, end, scratch);
             begin = end;
         }
-        // Area in contact: each touched feature counted once (paper 000 eq 5).
-        set.contact_area.assign(n, 0.0);
         std::sort(scratch.touched.begin(), scratch.touched.end());
         scratch.touched.erase(std::unique(scratch.touched.begin(), scratch.touched.end()),
                               scratch.touched.end());
-        for (const std::uint64_t t : scratch.touched) {
-            const auto w = static_cast<std::size_t>(t >> 32);
-            set.contact_area[w] += set.walls[w].feature_area(static_cast<std::uint32_t>(t));
-        }
+        set.touched = std::move(scratch.touched);
     } else {
         for (std::size_t k = 0; k < contacts.size(); ++k) {
+            if (!swept(k)) continue;
             const std::uint32_t i = contacts.particle[k];
             const std::uint16_t w = contacts.wall[k];
+            const auto evaluate = evaluation(chunk_of(k));
             const auto point = particle_wall_contact(set.walls[w], p, i);
             if (point)
                 evaluate(i, w, *point, contacts.history[k]);
             else
-                open_wall_candidate(contacts.history[k], tally,
+                open_wall_candidate(contacts.history[k], evaluate.tally,
                                     wall_release_work(set.walls[w], p, i, contacts.history[k],
                                                       time_step));
         }
