@@ -95,32 +95,56 @@ void RankExchange::share_motion(const parallel::RankTeam& team, const KickPieces
         team.share_ranges(p.orientation.data(), particle_bytes(ranges_, pieces, sizeof(double)));
 }
 
+namespace {
+// The motion of the particles [begin, end): positions, velocities, spins (and ellipses'
+// orientations), array after array.
+std::size_t motion_bytes(const ParticleStore& p, std::size_t begin, std::size_t end) {
+    return (end - begin) * (3 * sizeof(Vec3) + (p.ellipses() ? sizeof(double) : 0));
+}
+
+void pack_motion(std::vector<std::byte>& out, const ParticleStore& p, std::size_t begin,
+                 std::size_t end) {
+    out.clear();
+    for (const auto* v : {&p.position, &p.velocity, &p.angular_velocity})
+        put(out, v->data() + begin, end - begin);
+    if (p.ellipses()) put(out, p.orientation.data() + begin, end - begin);
+}
+
+template <class T>
+const std::byte* take(const std::byte* in, T* values, std::size_t n) {
+    std::memcpy(static_cast<void*>(values), in, n * sizeof(T));
+    return in + n * sizeof(T);
+}
+
+void unpack_motion(const std::byte* in, ParticleStore& p, std::size_t begin, std::size_t end) {
+    for (auto* v : {&p.position, &p.velocity, &p.angular_velocity})
+        in = take(in, v->data() + begin, end - begin);
+    if (p.ellipses()) take(in, p.orientation.data() + begin, end - begin);
+}
+}  // namespace
+
+// Between the owners (ranks 0 .. owners - 1, cyclically): a rank's sweep reads the last chunk
+// of the previous owner and the first of the next, so each sends those two alone.
 void RankExchange::share_boundary_motion(const parallel::RankTeam& team, const ChunkShare& share,
                                          const neighbor::PairContacts& pairs, ParticleStore& p) {
-    if (team.alone() || share.count == 0) return;
+    const int r = team.rank(), owners = share.owners;
+    if (team.alone() || share.count == 0 || r >= owners) return;
+    const int previous = (r + owners - 1) % owners, next = (r + 1) % owners;
     const auto& first_body = pairs.chunks.first_body;
-    const auto share_ends = [&](bool last) {
-        // Rank r's first (or last) chunk, empty for a rank without chunks.
-        const auto chunk_bytes = [&](std::size_t unit) {
-            piece_begin_.resize(static_cast<std::size_t>(team.size()));
-            piece_end_.resize(piece_begin_.size());
-            for (int r = 0; r < team.size(); ++r) {
-                const std::size_t begin = share.first_chunk[r], end = share.first_chunk[r + 1];
-                const std::size_t c = last && end > begin ? end - 1 : begin;
-                piece_begin_[r] = first_body[c] * unit;
-                piece_end_[r] = (end > begin ? first_body[c + 1] : first_body[c]) * unit;
-            }
-        };
-        chunk_bytes(sizeof(Vec3));
-        for (auto* v : {&p.position, &p.velocity, &p.angular_velocity})
-            team.share_pieces(v->data(), piece_begin_, piece_end_);
-        if (p.ellipses()) {
-            chunk_bytes(sizeof(double));
-            team.share_pieces(p.orientation.data(), piece_begin_, piece_end_);
-        }
+    const auto bodies_of = [&](std::size_t c) {
+        return std::pair<std::size_t, std::size_t>{first_body[c], first_body[c + 1]};
     };
-    share_ends(false);
-    share_ends(true);
+    const auto [first_begin, first_end] = bodies_of(share.own_begin());
+    const auto [last_begin, last_end] = bodies_of(share.own_end() - 1);
+    const auto [before_begin, before_end] = bodies_of(share.first_chunk[previous + 1] - 1);
+    const auto [after_begin, after_end] = bodies_of(share.first_chunk[next]);
+    pack_motion(mine_, p, first_begin, first_end);
+    pack_motion(to_next_, p, last_begin, last_end);
+    all_.resize(motion_bytes(p, before_begin, before_end));
+    from_next_.resize(motion_bytes(p, after_begin, after_end));
+    team.exchange_with_neighbours(previous, next, mine_, to_next_, all_, from_next_);
+    unpack_motion(all_.data(), p, before_begin, before_end);
+    unpack_motion(from_next_.data(), p, after_begin, after_end);
 }
 
 void RankExchange::share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces,

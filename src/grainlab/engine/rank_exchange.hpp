@@ -41,8 +41,9 @@ class RankExchange {
                      ChunkSweep& sweep);
     // Positions, velocities, spins (and ellipses' orientations) of every rank's particles.
     void share_motion(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p);
-    // The same of the particles of every rank's first and last chunks only: the chunks beside
-    // each rank's own, all a sweep reads of the others' particles.
+    // The same of the chunks beside this rank's own only (the last of the previous rank that
+    // owns chunks, the first of the next), all its sweep reads of the others' particles: sent
+    // between neighbours, point to point.
     void share_boundary_motion(const parallel::RankTeam& team, const ChunkShare& share,
                                const neighbor::PairContacts& pairs, ParticleStore& p);
     // Velocities, spins, forces, torques and the damping forces of every rank's particles,
@@ -67,9 +68,9 @@ class RankExchange {
   private:
     // Scratch: each rank's byte range of an array, the bytes sent and received.
     std::vector<std::size_t> ranges_;
-    std::vector<std::byte> mine_, all_;
+    std::vector<std::byte> mine_, all_, to_next_, from_next_;
     std::vector<std::size_t> offsets_;
-    std::vector<std::size_t> piece_begin_, piece_end_;
+    std::vector<std::size_t> piece_begin_;
 };
 
 }  // namespace grainlab::engine

@@ -447,7 +447,8 @@ void Simulation::share_drifted_motion() {
 // Each rank sweeps the walls' contacts of its own particles, except where a growth or the
 // onset forces read every particle's (then every rank sweeps them all, the same bits).
 bool Simulation::walls_split(bool onsets) const {
-    return kick_pieces_.split() && !onsets && !growth_.growing();
+    const bool walls = planes_.size() + cylinders_.size() + meshes_.size() > 0;
+    return walls && kick_pieces_.split() && !onsets && !growth_.growing();
 }
 
 WallChunks Simulation::wall_chunks(bool split) {

@@ -135,6 +135,28 @@ void RankTeam::gather_all(std::span<const std::byte> mine, std::vector<std::byte
 #endif
 }
 
+void RankTeam::exchange_with_neighbours([[maybe_unused]] int previous, [[maybe_unused]] int next,
+                                        [[maybe_unused]] std::span<const std::byte> to_previous,
+                                        [[maybe_unused]] std::span<const std::byte> to_next,
+                                        [[maybe_unused]] std::span<std::byte> from_previous,
+                                        [[maybe_unused]] std::span<std::byte> from_next) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ == 1) return;
+    // Tag 0 travels to the previous rank, tag 1 to the next: two messages between the same
+    // two ranks (two owners, each the other's previous and next) keep their directions.
+    MPI_Request requests[4];
+    MPI_Irecv(from_previous.data(), as_count(from_previous.size()), MPI_BYTE, previous, 1,
+              MPI_COMM_WORLD, &requests[0]);
+    MPI_Irecv(from_next.data(), as_count(from_next.size()), MPI_BYTE, next, 0, MPI_COMM_WORLD,
+              &requests[1]);
+    MPI_Isend(to_previous.data(), as_count(to_previous.size()), MPI_BYTE, previous, 0,
+              MPI_COMM_WORLD, &requests[2]);
+    MPI_Isend(to_next.data(), as_count(to_next.size()), MPI_BYTE, next, 1, MPI_COMM_WORLD,
+              &requests[3]);
+    MPI_Waitall(4, requests, MPI_STATUSES_IGNORE);
+#endif
+}
+
 namespace {
 // The largest of every rank's `value` (int or double).
 template <class T>

@@ -5,7 +5,7 @@
 //
 // Every rank runs the same program on the same replicated state, so every rank calls the
 // same collectives in the same order; only the pair loop's chunks are split between them
-// (engine/chunk_share.hpp).
+// (engine/chunk_share.hpp), and the motion at the chunks' ends goes to the neighbours alone.
 #include <cstddef>
 #include <span>
 #include <string>
@@ -48,6 +48,14 @@ class RankTeam {
     // each begins.
     void gather_all(std::span<const std::byte> mine, std::vector<std::byte>& all,
                     std::vector<std::size_t>& offsets) const;
+    // Point to point: sends `to_previous` to rank `previous` and `to_next` to rank `next`,
+    // and receives into `from_previous` and `from_next` what they sent this rank as their
+    // next and previous (of exactly those sizes; `previous` and `next` may be one rank).
+    // Only the ranks named exchange: every rank that calls it names ranks that name it.
+    void exchange_with_neighbours(int previous, int next, std::span<const std::byte> to_previous,
+                                  std::span<const std::byte> to_next,
+                                  std::span<std::byte> from_previous,
+                                  std::span<std::byte> from_next) const;
     // The largest of every rank's `value`.
     int max_of(int value) const;
     double max_of(double value) const;
