@@ -1,14 +1,16 @@
 #pragma once
 // What the ranks of a run exchange around the pair loop they split (chunk_share.hpp). Every
 // rank holds the whole state; after a sweep each rank's own particles (the bodies of its own
-// chunks) have their sums complete, and its own chunks their tallies, onsets and contact
-// histories, those of its particles' wall contacts included (wall_set.hpp). Each rank kicks its own particles (kick_pieces.hpp) and shares their motion
-// after the drift, so that every rank has every position and velocity the rest of the step
-// reads (walls, cell, growth, list). What every rank reads of the sweep (tallies, onsets,
-// growth forces, contact numbers) is shared at once, in place; the rest only when something
-// reads it outside the step: the forces, the kicked velocities and the damping forces (an
-// observation, a saved state, a stage's change) and the histories (also a list build),
-// since within the step a rank reads those of its own particles and chunks alone.
+// chunks) have their sums complete, and its own chunks their tallies, onsets, wall sums and
+// contact histories, those of its particles' wall contacts included (wall_set.hpp). Each rank
+// kicks its own particles (kick_pieces.hpp) and shares their motion after the drift, so that
+// every rank has every position and velocity the rest of the step reads: the neighbours'
+// sweeps the boundary chunks', a growth or onset forces every particle's. What every rank
+// reads of the sweep (tallies, wall sums, onsets, growth forces, contact numbers) is shared
+// at once, in place; the rest only when something reads it outside the step: the forces,
+// the kicked velocities and the damping forces (an observation, a saved state, a stage's
+// change) and the histories (also a list build), since within the step a rank reads those
+// of its own particles and chunks alone.
 #include <cstdint>
 #include <initializer_list>
 #include <vector>
