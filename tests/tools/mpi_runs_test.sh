@@ -3,8 +3,9 @@
 # (docs/parallel-runs.md): a periodic cell under a stress servo, a cube in six mesh walls three
 # of which are servo-controlled, and paper 001's cylinder (radius growth under a servo, a
 # cylinder wall, a drained triaxial shear) and the demo (too small to split), each on 1, 2
-# and 3 ranks (3 oversubscribed on a 2-core machine) with 1 and 2 threads per rank; paper 003's 2D ellipses and a periodic
-# drained triaxial test with checkpoints by the clock on 2 ranks. Then: a run interrupted on
+# and 3 ranks (3 oversubscribed on a 2-core machine) with 1 and 2 threads per rank; on 2
+# ranks, the cylinder's growth to a pressure that turns the walls' sweep from split to whole,
+# paper 003's 2D ellipses and a periodic drained triaxial test with checkpoints by the clock. Then: a run interrupted on
 # 2 ranks resumes on 1 (and one interrupted on 1 resumes on 2) to the files of an
 # uninterrupted run; a sample too small to split says so and still runs; a rank killed stops
 # the whole run within seconds.
@@ -113,6 +114,45 @@ axial_strain_rate = "20 /s"
 axial_strain = 0.15
 SCENARIO
 check_ranks cylinder.toml cylinder
+
+# A growth to a pressure that starts just above it: the radii cannot shrink below their start,
+# so nothing grows and each rank sweeps its own particles' wall contacts, until the pressure
+# falls below the target and every rank sweeps them all, reading the others' (frictional)
+# wall histories. The pressure is never held to 1e-5 in the steps given: both runs fail alike
+# (exit 3) and leave the same partial series.
+{ sed '/^\[\[stages\]\]/,$d' "$EXAMPLES/paper001_cylinder_linear.toml"; cat <<'SCENARIO'
+[[stages]]
+name = "grow"
+steps = 9000
+output_interval = 500
+wall_servo = { top = { stress = "100 kPa", active = false }, cell = { stress = "100 kPa", active = false } }
+[stages.grow]
+factor = 1.38
+rate = "150 /s"
+
+[[stages]]
+name = "settle"
+steps = 3000
+output_interval = 100
+
+[[stages]]
+name = "regrow"
+steps = 3000
+output_interval = 100
+[stages.grow]
+pressure = "2.91 MPa"
+rate = "50 /s"
+stress_tolerance = 1e-5
+SCENARIO
+} > regrow.toml
+regrow=(--no-report --set 'simulation.contact_onset="law"' --set materials[1].friction=0.5)
+status_1=0 status_2=0
+"$BIN" run regrow.toml -o regrow-1 "${regrow[@]}" 2>regrow-1.log || status_1=$?
+mpirun -np 2 "$BIN" run regrow.toml -o regrow-2 "${regrow[@]}" 2>regrow-2.log || status_2=$?
+[ "$status_1" = "$status_2" ] || fail "regrow: status $status_1 on one process, $status_2 on 2 ranks"
+grep -q "split over 2 of 2 ranks" regrow-2.log || fail "regrow: the pair loop was not split"
+same_files regrow-1 regrow-2
+echo "regrow: the walls swept split, then whole, on 2 ranks compared (status $status_1)"
 
 # Paper 003's 2D pluviation of ellipses (their own pair path, balanced onset forces), shortened.
 "$BIN" run "$EXAMPLES/paper003_pluviation.toml" --no-report -o ellipses-1 \

@@ -138,12 +138,13 @@ void RankExchange::share_boundary_motion(const parallel::RankTeam& team, const C
     const auto [last_begin, last_end] = bodies_of(share.own_end() - 1);
     const auto [before_begin, before_end] = bodies_of(share.first_chunk[previous + 1] - 1);
     const auto [after_begin, after_end] = bodies_of(share.first_chunk[next]);
-    pack_motion(mine_, p, first_begin, first_end);
+    pack_motion(to_previous_, p, first_begin, first_end);
     pack_motion(to_next_, p, last_begin, last_end);
-    all_.resize(motion_bytes(p, before_begin, before_end));
+    from_previous_.resize(motion_bytes(p, before_begin, before_end));
     from_next_.resize(motion_bytes(p, after_begin, after_end));
-    team.exchange_with_neighbours(previous, next, mine_, to_next_, all_, from_next_);
-    unpack_motion(all_.data(), p, before_begin, before_end);
+    team.exchange_with_neighbours(previous, next, to_previous_, to_next_, from_previous_,
+                                  from_next_);
+    unpack_motion(from_previous_.data(), p, before_begin, before_end);
     unpack_motion(from_next_.data(), p, after_begin, after_end);
 }
 
@@ -173,25 +174,23 @@ void RankExchange::share_dynamics(const parallel::RankTeam& team, const KickPiec
 
 void RankExchange::share_wall_sweep(const parallel::RankTeam& team, const ChunkShare& share,
                                     std::vector<ContactTally>& tallies,
-                                    std::initializer_list<std::vector<WallSums>*> chunk_sums,
-                                    std::initializer_list<std::size_t> walls,
-                                    std::vector<std::uint64_t>& touched) {
+                                    std::initializer_list<ChunkSumsOf> chunk_sums,
+                                    std::vector<std::uint64_t>* touched) {
     if (team.alone() || share.count == 0) return;
     const auto chunks = [&](std::size_t unit) -> const std::vector<std::size_t>& {
         return byte_ranges(ranges_, share.first_chunk.size(), unit,
                            [&](int r) { return first_chunk(share, r); });
     };
     team.share_ranges(tallies.data(), chunks(sizeof(ContactTally)));
-    const std::size_t* n = walls.begin();
-    for (std::vector<WallSums>* sums : chunk_sums) {
-        if (*n > 0) team.share_ranges(sums->data(), chunks(*n * sizeof(WallSums)));
-        ++n;
-    }
-    team.gather_all(std::as_bytes(std::span(touched)), all_, offsets_);
-    touched.resize(all_.size() / sizeof(std::uint64_t));
-    std::memcpy(touched.data(), all_.data(), all_.size());
-    std::sort(touched.begin(), touched.end());
-    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (const ChunkSumsOf& set : chunk_sums)
+        if (set.walls > 0)
+            team.share_ranges(set.sums->data(), chunks(set.walls * sizeof(WallSums)));
+    if (!touched) return;
+    team.gather_all(std::as_bytes(std::span(*touched)), all_, offsets_);
+    touched->resize(all_.size() / sizeof(std::uint64_t));
+    std::memcpy(touched->data(), all_.data(), all_.size());
+    std::sort(touched->begin(), touched->end());
+    touched->erase(std::unique(touched->begin(), touched->end()), touched->end());
 }
 
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,
@@ -225,21 +224,18 @@ void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkSh
     }
 }
 
-}  // namespace grainlab::engine
-
-namespace grainlab::engine {
 
 void RankExchange::share_wall_histories(const parallel::RankTeam& team, const ChunkShare& share,
                                         const neighbor::PairContacts& pairs,
                                         neighbor::WallContacts& contacts) {
     if (team.alone() || share.count == 0 || contacts.size() == 0) return;
-    // Rank r's particles begin at piece_begin_[r]; particle i's owner is the last rank whose
+    // Rank r's particles begin at particle_first_[r]; particle i's owner is the last rank whose
     // particles begin at or before it (a rank without chunks begins where the next does).
-    piece_begin_.resize(share.first_chunk.size());
-    for (int r = 0; r <= team.size(); ++r) piece_begin_[r] = first_particle(share, pairs, r);
+    particle_first_.resize(share.first_chunk.size());
+    for (int r = 0; r <= team.size(); ++r) particle_first_[r] = first_particle(share, pairs, r);
     const auto owner = [&](std::uint32_t i) {
-        return std::upper_bound(piece_begin_.begin(), piece_begin_.end() - 1, i) -
-               piece_begin_.begin() - 1;
+        return std::upper_bound(particle_first_.begin(), particle_first_.end() - 1, i) -
+               particle_first_.begin() - 1;
     };
     // Each rank's in list order.
     mine_.clear();

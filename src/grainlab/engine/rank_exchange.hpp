@@ -52,14 +52,18 @@ class RankExchange {
     // and their positions (and orientations) too `with_positions`.
     void share_dynamics(const parallel::RankTeam& team, const KickPieces& pieces, ParticleStore& p,
                         DissipativeForces& dissipative, bool with_positions);
-    // Of the walls' sweep of each rank's own chunks: the chunks' tallies, their rows of the
-    // chunk sums of each wall set (`walls` walls each), and the union of the features the
-    // contacts touched (`touched`, ascending and unique on every rank after).
+    // A wall set's chunk sums (wall_set.hpp), `walls` a chunk.
+    struct ChunkSumsOf {
+        std::vector<WallSums>* sums;
+        std::size_t walls;
+    };
+    // Of the walls' sweep of each rank's own chunks: the chunks' tallies, their rows of each
+    // wall set's chunk sums, and (where given: walls of features) the union of the features
+    // the contacts touched (ascending and unique on every rank after).
     void share_wall_sweep(const parallel::RankTeam& team, const ChunkShare& share,
                           std::vector<ContactTally>& tallies,
-                          std::initializer_list<std::vector<WallSums>*> chunk_sums,
-                          std::initializer_list<std::size_t> walls,
-                          std::vector<std::uint64_t>& touched);
+                          std::initializer_list<ChunkSumsOf> chunk_sums,
+                          std::vector<std::uint64_t>* touched);
     // The histories (slots, pools, friction totals) of every chunk: every rank's own.
     void share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                          neighbor::PairContacts& pairs);
@@ -68,11 +72,13 @@ class RankExchange {
                               const neighbor::PairContacts& pairs, neighbor::WallContacts& contacts);
 
   private:
-    // Scratch: each rank's byte range of an array, the bytes sent and received.
+    // Scratch: each rank's byte range of an array, the bytes sent and received (to and from
+    // every rank, the previous and the next), where each rank's begin, and each rank's first
+    // particle.
     std::vector<std::size_t> ranges_;
-    std::vector<std::byte> mine_, all_, to_next_, from_next_;
+    std::vector<std::byte> mine_, all_, to_previous_, from_previous_, to_next_, from_next_;
     std::vector<std::size_t> offsets_;
-    std::vector<std::size_t> piece_begin_;
+    std::vector<std::size_t> particle_first_;
 };
 
 }  // namespace grainlab::engine

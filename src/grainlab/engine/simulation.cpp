@@ -309,6 +309,8 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
             // Before the sweep's share, which then carries the walls' part of the growth
             // forces too.
             const bool split_walls = walls_split(onsets);
+            // A sweep of every contact after one split by ranks reads the others' histories.
+            if (!split_walls) share_wall_histories();
             const WallChunks chunks = wall_chunks(split_walls);
             engine::wall_forces(table, particles_, planes_, kinematic_step, chunks, dashpots,
                                 stress, 0, growth_force, nullptr, wall_onsets, &motion);
@@ -323,12 +325,14 @@ void Simulation::compute_forces(double kinematic_step, bool observe, bool forces
                                        {dashpots, growth_force, observe ? &contact_count_ : nullptr,
                                         onsets},
                                        chunk_sweep_);
-            if (split_walls)
+            if (split_walls) {
                 rank_exchange_.share_wall_sweep(team, chunk_share_, wall_tallies_,
-                                                {&planes_.chunk_sums, &cylinders_.chunk_sums,
-                                                 &meshes_.chunk_sums},
-                                                {planes_.size(), cylinders_.size(), meshes_.size()},
-                                                meshes_.touched);
+                                                {{&planes_.chunk_sums, planes_.size()},
+                                                 {&cylinders_.chunk_sums, cylinders_.size()},
+                                                 {&meshes_.chunk_sums, meshes_.size()}},
+                                                meshes_.size() > 0 ? &meshes_.touched : nullptr);
+                wall_histories_split_ = true;
+            }
             if (!team.alone()) histories_shared_ = false;
             if (kick_pieces_.split()) dynamics_shared_ = false;  // the others' sums partial
             planes_.add_chunk_sums();
@@ -480,13 +484,19 @@ bool Simulation::lists_outdated(double wall_move) const {
 }
 
 void Simulation::share_contact_histories() const {
+    share_wall_histories();
     if (histories_shared_) return;
-    const parallel::RankTeam& team = parallel::RankTeam::world();
-    rank_exchange_.share_histories(team, chunk_share_, pairs_);
+    rank_exchange_.share_histories(parallel::RankTeam::world(), chunk_share_, pairs_);
+    histories_shared_ = true;
+}
+
+void Simulation::share_wall_histories() const {
+    if (!wall_histories_split_) return;
     for (neighbor::WallContacts* contacts :
          {&planes_.contacts, &cylinders_.contacts, &meshes_.contacts})
-        rank_exchange_.share_wall_histories(team, chunk_share_, pairs_, *contacts);
-    histories_shared_ = true;
+        rank_exchange_.share_wall_histories(parallel::RankTeam::world(), chunk_share_, pairs_,
+                                            *contacts);
+    wall_histories_split_ = false;
 }
 
 void Simulation::rebuild_lists() {

@@ -301,6 +301,8 @@ private:
     // Brings in the histories of the chunks other ranks own and of the wall contacts of their
     // particles, if a sweep changed them since.
     void share_contact_histories() const;
+    // The wall contacts' alone, if the last wall sweep was split by ranks.
+    void share_wall_histories() const;
     // Brings in the velocities, forces and damping forces of the particles other ranks kick,
     // if a step changed them since.
     void share_dynamics() const;
@@ -343,6 +345,9 @@ private:
     KickPieces kick_pieces_;
     mutable RankExchange rank_exchange_;
     mutable bool histories_shared_ = true;
+    // Whether each rank has only its own particles' wall contacts' histories current (a wall
+    // sweep split by ranks since they were last shared; the same on every rank).
+    mutable bool wall_histories_split_ = false;
     mutable bool dynamics_shared_ = true;
     // Whether every rank has every particle's position and velocity since the last drift (the
     // sweep alone reads the others': those beside its own chunks are shared then).

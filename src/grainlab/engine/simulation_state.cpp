@@ -370,6 +370,7 @@ void Simulation::restore_state(std::istream& in, const std::string& source) {
     StateReader reader(content.stream(), source, content.size());
     transfer_state(reader);
     histories_shared_ = dynamics_shared_ = motion_shared_ = true;  // every rank read all
+    wall_histories_split_ = false;
     split_pair_loop();                            // the restored list's chunks
     check_restored_state(reader);
     set_materials(materials_);  // the law tables and dashpot flag, from this scenario

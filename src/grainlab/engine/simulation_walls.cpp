@@ -70,7 +70,8 @@ void Simulation::reference_new_extents() {
 
 void Simulation::remove_mesh_wall(std::size_t k) {
     if (meshes_.walls.at(k).removed) return;
-    share_contact_histories();  // the strain energy that leaves with it
+    share_contact_histories();  // the strain energy that leaves with it, from every contact
+    share_dynamics();           // and every particle's position
     const auto leaves = [k](std::uint32_t, std::uint16_t w) { return w == k; };
     const double leaving = std::visit(
         [&](const auto& table) {

@@ -94,7 +94,9 @@ struct WallSet {
     // in contact from the touched features, each counted once (paper 000 eq 5).
     void add_chunk_sums() {
         const std::size_t n = walls.size();
-        force.assign(n, {});
+        // In place: an onset of the sweep points at its wall's force (wall_forces).
+        force.resize(n);
+        std::fill(force.begin(), force.end(), boundary::GeneralizedForce{});
         dashpot.assign(n, {});
         stiffness.assign(n, 0.0);
         damping.assign(n, 0.0);
@@ -464,7 +466,8 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
                  std::vector<ContactOnset>* onsets = nullptr,
                  const OnsetMotion* motion = nullptr) {
     const std::size_t n = set.walls.size();
-    // Sized before the sweep: an onset keeps a pointer to its wall's force.
+    // Sized before the sweep: an onset keeps a pointer to its wall's force, which
+    // add_chunk_sums fills in place.
     set.force.assign(n, {});
     set.chunk_sums.assign(chunks.count() * n, WallSums{});
     set.touched.clear();

@@ -2,6 +2,8 @@
 // build makes them (neighbor_search.cpp) and the force loop relies on them.
 #include "grainlab/neighbor/contact_list_checks.hpp"
 
+#include <tuple>
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -118,6 +120,13 @@ std::optional<std::string> wall_list_inconsistency(
         if (contacts.feature[k] >= features_of(contacts.wall[k]))
             return fmt::format("a candidate of feature {} of a wall of {}", contacts.feature[k],
                                features_of(contacts.wall[k]));
+        // The list build's order, which the force loop's chunks and feature runs read.
+        const auto key = [&](std::size_t c) {
+            return std::tuple(contacts.wall[c], contacts.particle[c], contacts.feature[c]);
+        };
+        if (k > 0 && !(key(k - 1) < key(k)))
+            return fmt::format("wall candidates out of order at {} (by wall, particle, feature)",
+                               k);
     }
     return std::nullopt;
 }
