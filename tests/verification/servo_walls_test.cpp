@@ -6,6 +6,8 @@
 // and a cylinder with platens and a radial servo wall (paper 001).
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -257,6 +259,47 @@ TEST(ServoWalls, CubeHolds100kPa) { check_servo(cube(1e5), 1e5); }
 TEST(ServoWalls, CubeHolds1MPa) { check_servo(cube(1e6), 1e6); }
 TEST(ServoWalls, CylinderHolds100kPa) { check_servo(cylinder(1e5), 1e5); }
 TEST(ServoWalls, CylinderHolds1MPa) { check_servo(cylinder(1e6), 1e6); }
+
+// A state saved while the servos close in on the sample, with contact dashpots (whose sum
+// is in the servo's gain, wall_motion.hpp), goes on bit for bit from where it was saved:
+// the walls' sums the next servo update reads are part of the state.
+TEST(ServoWalls, AStateSavedWithDashpotsGoesOnBitForBit) {
+    auto damped = materials();
+    for (auto& m : damped) m.restitution = 0.5;
+    const auto sample = lattice();
+    const auto make = [&](ParticleStore p) {
+        return engine::Simulation(std::move(p), damped, contact::LawKind::hertz_mindlin,
+                                  settings(sample.particles), std::nullopt, cube(1e5).sim.walls());
+    };
+    engine::Simulation sim = make(sample.particles);
+    // Until a servo regulates (below its top speed, where the gain acts) with dashpots.
+    const auto regulating = [&] {
+        for (std::size_t w = 0; w < sim.walls().size(); ++w) {
+            const auto& wall = sim.walls()[w];
+            if (wall.servo.active && sim.plane_walls().damping[w] > 0.0 &&
+                std::abs(wall.compression_speed()) < 0.5 * wall.servo.max_speed)
+                return true;
+        }
+        return false;
+    };
+    int steps = 0;
+    for (; steps < 40000 && !regulating(); ++steps) sim.step();
+    ASSERT_TRUE(regulating()) << steps << " steps";
+    std::stringstream saved;
+    sim.save_state(saved);
+    std::istringstream for_particles(saved.str()), for_state(saved.str());
+    engine::Simulation restored =
+        make(engine::Simulation::particles_of_state(for_particles, "saved", damped));
+    restored.restore_state(for_state, "saved");
+    for (int k = 0; k < 200; ++k) {
+        sim.step();
+        restored.step();
+    }
+    for (std::size_t w = 0; w < sim.walls().size(); ++w)
+        EXPECT_EQ(sim.walls()[w].point, restored.walls()[w].point) << sim.walls()[w].name;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        ASSERT_EQ(sim.particles().position[i], restored.particles().position[i]) << i;
+}
 
 }  // namespace
 }  // namespace grainlab

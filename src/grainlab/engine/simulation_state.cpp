@@ -23,8 +23,9 @@ namespace {
 // moments of inertia; 6: 16-bit history slots into per-block pools, the reference positions
 // as 21-bit fixed-point offsets, the dashpot sums in single precision with their power, no
 // stored masses, byte contact numbers; 7: the materials by name; 8: the dimension; 9: the
-// ellipses' second semi-axes and orientations; 10: removed mesh walls.
-constexpr char format_tag[] = "grainlab-state-10";
+// ellipses' second semi-axes and orientations; 10: removed mesh walls; 11: the walls' dashpot
+// gains (the servo's next update reads them).
+constexpr char format_tag[] = "grainlab-state-11";
 
 // What must agree between the writing and the reading build for raw records to be read.
 std::string layout_signature() {
@@ -222,6 +223,7 @@ void transfer_walls(Io& io, WallSet<Wall>& set) {
     io(set.dashpot);
     io(set.previous_dashpot);
     io(set.stiffness);
+    io(set.damping);
     io(set.contact_count);
     io(set.contact_area);
     io(set.displacement);
@@ -238,7 +240,7 @@ std::optional<std::string> wall_set_inconsistency(const WallSet<Wall>& set,
     const std::size_t n = set.size();
     const auto fits = [n](std::size_t size) { return size == 0 || size == n; };
     if (!fits(set.force.size()) || !fits(set.dashpot.size()) || !fits(set.stiffness.size()) ||
-        !fits(set.contact_count.size()) || !fits(set.contact_area.size()) ||
+        !fits(set.damping.size()) || !fits(set.contact_count.size()) || !fits(set.contact_area.size()) ||
         !fits(set.displacement.size()) || !fits(set.reference.size()) ||
         !fits(set.idle_travel.size()) || set.idle_reach.size() != set.idle_travel.size() ||
         set.previous_force.size() != set.force.size() ||
