@@ -189,8 +189,7 @@ void RankExchange::share_wall_sweep(const parallel::RankTeam& team, const ChunkS
     team.gather_all(std::as_bytes(std::span(*touched)), all_, offsets_);
     touched->resize(all_.size() / sizeof(std::uint64_t));
     std::memcpy(touched->data(), all_.data(), all_.size());
-    std::sort(touched->begin(), touched->end());
-    touched->erase(std::unique(touched->begin(), touched->end()), touched->end());
+    ascending_unique(*touched);
 }
 
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,

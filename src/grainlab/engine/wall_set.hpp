@@ -68,6 +68,12 @@ struct WallChunks {
     std::size_t count() const { return first_body.size() - 1; }
 };
 
+// Sorts `features` (wall << 32 | feature) and keeps each once.
+inline void ascending_unique(std::vector<std::uint64_t>& features) {
+    std::sort(features.begin(), features.end());
+    features.erase(std::unique(features.begin(), features.end()), features.end());
+}
+
 template <class Wall>
 struct WallSet {
     std::vector<Wall> walls;
@@ -476,11 +482,19 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
     const auto& first_body = chunks.first_body;
     const std::uint32_t lo = first_body[chunks.begin], hi = first_body[chunks.end];
     const auto evaluation = [&](std::size_t c) {
-        return WallContactEvaluation<Table, Wall>{
-            table,        p,      set,     set.chunk_sums.data() + c * n,
-            time_step,    chunks.tallies[c], dashpots, stress,
-            wall_number_offset, growth_force, record, onsets,
-            motion};
+        return WallContactEvaluation<Table, Wall>{table,
+                                                  p,
+                                                  set,
+                                                  set.chunk_sums.data() + c * n,
+                                                  time_step,
+                                                  chunks.tallies[c],
+                                                  dashpots,
+                                                  stress,
+                                                  wall_number_offset,
+                                                  growth_force,
+                                                  record,
+                                                  onsets,
+                                                  motion};
     };
     // The list is ordered by wall, then particle: within a wall's run the chunk only grows.
     std::size_t c = chunks.begin;
@@ -503,13 +517,12 @@ void wall_forces(const Table& table, ParticleStore& p, WallSet<Wall>& set, doubl
             while (end < contacts.size() && contacts.particle[end] == contacts.particle[begin] &&
                    contacts.wall[end] == contacts.wall[begin])
                 ++end;
-            if (swept(begin)) resolve_feature_run(evaluation(chunk_of(begin)), begin, end, scratch);
+            if (swept(begin))
+                resolve_feature_run(evaluation(chunk_of(begin)), begin, end, scratch);
             begin = end;
         }
-        std::sort(scratch.touched.begin(), scratch.touched.end());
-        scratch.touched.erase(std::unique(scratch.touched.begin(), scratch.touched.end()),
-                              scratch.touched.end());
         set.touched = std::move(scratch.touched);
+        ascending_unique(set.touched);
     } else {
         for (std::size_t k = 0; k < contacts.size(); ++k) {
             if (!swept(k)) continue;
