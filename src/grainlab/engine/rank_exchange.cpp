@@ -192,6 +192,14 @@ void RankExchange::share_wall_sweep(const parallel::RankTeam& team, const ChunkS
     ascending_unique(*touched);
 }
 
+void RankExchange::join_found_pairs(const parallel::RankTeam& team,
+                                    std::vector<std::uint32_t>& found) {
+    if (team.alone()) return;
+    team.gather_all(std::as_bytes(std::span(found)), all_, offsets_);
+    found.resize(all_.size() / sizeof(std::uint32_t));
+    std::memcpy(found.data(), all_.data(), all_.size());
+}
+
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                                    neighbor::PairContacts& pairs) {
     if (team.alone() || share.count == 0) return;

@@ -64,6 +64,9 @@ class RankExchange {
                           std::vector<ContactTally>& tallies,
                           std::initializer_list<ChunkSumsOf> chunk_sums,
                           std::vector<std::uint64_t>* touched);
+    // Every rank's pairs found by a list build's search (neighbor_search.hpp, search_part),
+    // concatenated in rank order into `found`.
+    void join_found_pairs(const parallel::RankTeam& team, std::vector<std::uint32_t>& found);
     // The histories (slots, pools, friction totals) of every chunk: every rank's own.
     void share_histories(const parallel::RankTeam& team, const ChunkShare& share,
                          neighbor::PairContacts& pairs);

@@ -506,8 +506,20 @@ void Simulation::rebuild_lists() {
     saved_planes.save(particles_, planes_.contacts);
     saved_cylinders.save(particles_, cylinders_.contacts);
     saved_meshes.save(particles_, meshes_.contacts);
-    search_.rebuild(particles_, box_, pairs_);
+    // Each rank searches a part of the cells, the parts joined in rank order (the list of one
+    // process), and carries the histories of the chunks it sweeps: the others' come from
+    // their owners when read.
+    const parallel::RankTeam& team = parallel::RankTeam::world();
+    search_.begin_build(particles_, box_, pairs_);
+    std::vector<std::uint32_t> found = search_.search_part(
+        particles_, box_, static_cast<std::size_t>(team.rank()), static_cast<std::size_t>(team.size()));
+    rank_exchange_.join_found_pairs(team, found);
+    search_.list_pairs(particles_, found, pairs_);
+    std::vector<std::uint32_t>().swap(found);
     split_pair_loop();
+    search_.carry_histories(particles_, box_, pairs_,
+                            [this](std::size_t c) { return chunk_share_.sweeps(c); });
+    histories_shared_ = chunk_share_.whole();
     neighbor::build_wall_candidates(particles_, planes_.walls, search_.skin(), saved_planes,
                                     planes_.contacts);
     neighbor::build_wall_candidates(particles_, cylinders_.walls, search_.skin(), saved_cylinders,

@@ -13,35 +13,11 @@
 #include "grainlab/core/errors.hpp"
 #include "grainlab/neighbor/cell_size.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace grainlab::neighbor {
-namespace {
-
-using Key = std::uint64_t;
-
-Key pair_key(ParticleId a, ParticleId b) {
-    const auto lo = std::min(a, b), hi = std::max(a, b);
-    return (static_cast<Key>(lo) << 32) | hi;
-}
-
-// History of the previous lists, keyed by particle ids so that it survives re-sorting.
-struct SavedHistory {
-    std::vector<std::pair<Key, std::size_t>> index;  // sorted by key
-    std::vector<contact::ContactHistory> history;
-    std::vector<double> friction_total;  // while the pairs track it
-    std::vector<bool> first_is_lower;    // tangential force is stored as the force on `first`
-
-    const std::pair<Key, std::size_t>* find(Key k) const {
-        auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, std::size_t{0}));
-        return (it != index.end() && it->first == k) ? &*it : nullptr;
-    }
-    void sort() { std::sort(index.begin(), index.end()); }
-};
-
-bool has_history(const contact::ContactHistory& h) {
-    return h.tangential_force != Vec3{} || h.tangential_strain_energy != 0.0;
-}
-
-}  // namespace
 
 namespace {
 // The deformation gradient of the cell since the last build, F = H H_ref^-1, upper
@@ -234,51 +210,109 @@ void NeighborSearch::sort_by_cell(ParticleStore& particles,
 }
 
 namespace {
-// The rows of a freshly built list (no history yet) from each pair's first body: a stable
-// counting sort by first body, the order the force loop's chunks need (pair_chunks.hpp; a
-// search of one cell reach already finds the pairs in that order), then the row offsets.
-void store_rows(PairContacts& pairs, const std::vector<std::uint32_t>& first,
+// The rows of a freshly built list (no history yet) from the found (first body, partner)
+// words: a stable counting sort by first body, the order the force loop's chunks need
+// (pair_chunks.hpp; a search of one cell reach already finds the pairs in that order), then
+// the row offsets.
+void store_rows(PairContacts& pairs, std::span<const std::uint32_t> found,
                 std::size_t particles) {
+    const std::size_t listed = found.size() / 2;
     std::vector<std::uint32_t>& start = pairs.row_start;
     start.assign(particles + 1, 0);
-    for (std::uint32_t i : first) ++start[i + 1];
-    std::partial_sum(start.begin(), start.end(), start.begin());
-    if (!std::is_sorted(first.begin(), first.end())) {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        std::vector<std::uint32_t> sorted(pairs.size());
-        for (std::size_t k = 0; k < first.size(); ++k) sorted[fill[first[k]]++] = pairs.partner[k];
-        pairs.partner = std::move(sorted);
+    bool sorted = true;
+    for (std::size_t k = 0; k < listed; ++k) {
+        ++start[found[2 * k] + 1];
+        sorted = sorted && (k == 0 || found[2 * k - 2] <= found[2 * k]);
     }
-    pairs.history_slot.assign(pairs.size(), PairContacts::no_slot);
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    pairs.partner.resize(listed);
+    if (sorted) {
+        for (std::size_t k = 0; k < listed; ++k) pairs.partner[k] = found[2 * k + 1];
+    } else {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t k = 0; k < listed; ++k)
+            pairs.partner[fill[found[2 * k]]++] = found[2 * k + 1];
+    }
+    pairs.history_slot.assign(listed, PairContacts::no_slot);
+}
+
+// The threads a search may use (1 without OpenMP).
+std::size_t search_threads() {
+#ifdef _OPENMP
+    return static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+#else
+    return 1;
+#endif
 }
 }  // namespace
 
-void NeighborSearch::build_pairs(const ParticleStore& particles,
-                                 const std::optional<boundary::PeriodicBox>& box,
-                                 PairContacts& pairs) {
-    pairs.clear();
+void NeighborSearch::classify_searches(const ParticleStore& particles) {
     const std::size_t n = particles.size();
     if (n > max_listed_particles)
         throw InputError(fmt::format(
             "{} particles: the pair list indexes at most {} (27 bits, the image code takes the "
             "other 5 of each pair's 32-bit partner word, neighbor/packed_partner.hpp)",
             n, max_listed_particles));
-    std::vector<std::uint32_t> first;  // of each pair, until the rows are stored
     // Search class of each particle: how many cells its search reaches along each axis. A
     // particle within the cell's design radius reaches one cell; a larger one as many as its
     // reach 2 r + skin needs (wide gradings, cell_size.hpp).
     double smallest_cell = cell_size_[0];
     for (int a = 1; a < 3; ++a) smallest_cell = std::min(smallest_cell, cell_size_[a]);
-    std::vector<int> search_class(n, 1);
+    search_class_.assign(n, 1);
     max_search_class_ = 1;
     for (std::size_t i = 0; i < n; ++i) {
         const double reach = 2.0 * particles.radius[i] + skin_;
         if (reach <= cell_target_) continue;
-        search_class[i] = clamped_cells(std::ceil(reach / smallest_cell), 1, 1 << 30);
-        max_search_class_ = std::max(max_search_class_, search_class[i]);
+        search_class_[i] = clamped_cells(std::ceil(reach / smallest_cell), 1, 1 << 30);
+        max_search_class_ = std::max(max_search_class_, search_class_[i]);
     }
-    const bool uniform = max_search_class_ == 1;
+}
 
+std::size_t NeighborSearch::part_cell(std::size_t cell_begin, std::size_t cell_end,
+                                      std::size_t part, std::size_t parts) const {
+    if (part >= parts) return cell_end;
+    const std::size_t first = cell_start_[cell_begin], last = cell_start_[cell_end];
+    const std::size_t particle = first + (last - first) * part / parts;
+    // The first cell whose particles begin at or after that one.
+    const auto at = std::lower_bound(cell_start_.begin() + static_cast<std::ptrdiff_t>(cell_begin),
+                                     cell_start_.begin() + static_cast<std::ptrdiff_t>(cell_end),
+                                     static_cast<std::uint32_t>(particle));
+    return static_cast<std::size_t>(at - cell_start_.begin());
+}
+
+std::vector<std::uint32_t> NeighborSearch::search_part(
+    const ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box,
+    std::size_t part, std::size_t parts) const {
+    const std::size_t cells = cell_start_.size() - 1;
+    const std::size_t begin = part_cell(0, cells, part, parts),
+                      end = part_cell(0, cells, part + 1, parts);
+    // A few pieces per thread, taken as threads come free; their pairs are joined in piece
+    // order, the order of one thread's search.
+    const std::size_t threads = particles.size() > 4096 ? search_threads() : 1;
+    const std::size_t pieces = threads > 1 ? 4 * threads : 1;
+    std::vector<std::vector<std::uint32_t>> found(pieces);
+    const std::ptrdiff_t piece_count = static_cast<std::ptrdiff_t>(pieces);
+#pragma omp parallel for schedule(dynamic) if (pieces > 1)
+    for (std::ptrdiff_t piece = 0; piece < piece_count; ++piece) {
+        const std::size_t q = static_cast<std::size_t>(piece);
+        search_cells(particles, box, part_cell(begin, end, q, pieces),
+                     part_cell(begin, end, q + 1, pieces), found[q]);
+    }
+    if (pieces == 1) return std::move(found[0]);
+    std::size_t words = 0;
+    for (const auto& f : found) words += f.size();
+    std::vector<std::uint32_t> all;
+    all.reserve(words);
+    for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
+    return all;
+}
+
+void NeighborSearch::search_cells(const ParticleStore& particles,
+                                  const std::optional<boundary::PeriodicBox>& box,
+                                  std::size_t cell_begin, std::size_t cell_end,
+                                  std::vector<std::uint32_t>& found) const {
+    const bool uniform = max_search_class_ == 1;
+    const std::vector<int>& search_class = search_class_;
     // The cells along one axis within `reach` of `home`, each once.
     std::array<std::vector<int>, 3> axis_cells;
     auto list_axis_cells = [&](int a, int home, int reach) {
@@ -299,50 +333,50 @@ void NeighborSearch::build_pairs(const ParticleStore& particles,
         }
     };
 
-    for (int cz = 0; cz < cells_[2]; ++cz)
-        for (int cy = 0; cy < cells_[1]; ++cy)
-            for (int cx = 0; cx < cells_[0]; ++cx) {
-                const int home = (cz * cells_[1] + cy) * cells_[0] + cx;
-                for (std::uint32_t i = cell_start_[home]; i < cell_start_[home + 1]; ++i) {
-                    const double ri = particles.radius[i];
-                    const int class_i = search_class[i];
-                    list_axis_cells(0, cx, class_i);
-                    list_axis_cells(1, cy, class_i);
-                    list_axis_cells(2, cz, class_i);
-                    for (int oz : axis_cells[2])
-                        for (int oy : axis_cells[1])
-                            for (int ox : axis_cells[0]) {
-                                const int other = (oz * cells_[1] + oy) * cells_[0] + ox;
-                                // Each pair is listed once, by the particle of the higher
-                                // class (its search covers the other), else by the lower
-                                // index.
-                                const std::uint32_t from = uniform
-                                                               ? std::max(cell_start_[other], i + 1)
-                                                               : cell_start_[other];
-                                for (std::uint32_t j = from; j < cell_start_[other + 1]; ++j) {
-                                    if (!uniform && (search_class[j] > class_i ||
-                                                     (search_class[j] == class_i && j <= i)))
-                                        continue;
-                                    // Stored as (lower index, higher index), as a
-                                    // uniform search finds them.
-                                    const std::uint32_t lo = std::min(i, j), hi = std::max(i, j);
-                                    Vec3 d;
-                                    boundary::ImageCode code = boundary::no_image;
-                                    if (box)
-                                        code = box->nearest_image(particles.position[lo],
-                                                                  particles.position[hi], d);
-                                    else
-                                        d = particles.position[hi] - particles.position[lo];
-                                    const double reach_ij = ri + particles.radius[j] + skin_;
-                                    if (norm2(d) < reach_ij * reach_ij) {
-                                        first.push_back(lo);
-                                        pairs.partner.push_back(pack_partner(hi, code));
-                                    }
-                                }
+    // Home cells in their numbering, x fastest, z slowest.
+    for (std::size_t home = cell_begin; home < cell_end; ++home) {
+        const int cx = static_cast<int>(home % static_cast<std::size_t>(cells_[0]));
+        const int cy = static_cast<int>(home / static_cast<std::size_t>(cells_[0]) %
+                                        static_cast<std::size_t>(cells_[1]));
+        const int cz = static_cast<int>(home / (static_cast<std::size_t>(cells_[0]) *
+                                                static_cast<std::size_t>(cells_[1])));
+        for (std::uint32_t i = cell_start_[home]; i < cell_start_[home + 1]; ++i) {
+            const double ri = particles.radius[i];
+            const int class_i = search_class[i];
+            list_axis_cells(0, cx, class_i);
+            list_axis_cells(1, cy, class_i);
+            list_axis_cells(2, cz, class_i);
+            for (int oz : axis_cells[2])
+                for (int oy : axis_cells[1])
+                    for (int ox : axis_cells[0]) {
+                        const int other = (oz * cells_[1] + oy) * cells_[0] + ox;
+                        // Each pair is listed once, by the particle of the higher class (its
+                        // search covers the other), else by the lower index.
+                        const std::uint32_t from =
+                            uniform ? std::max(cell_start_[other], i + 1) : cell_start_[other];
+                        for (std::uint32_t j = from; j < cell_start_[other + 1]; ++j) {
+                            if (!uniform && (search_class[j] > class_i ||
+                                             (search_class[j] == class_i && j <= i)))
+                                continue;
+                            // Stored as (lower index, higher index), as a uniform search
+                            // finds them.
+                            const std::uint32_t lo = std::min(i, j), hi = std::max(i, j);
+                            Vec3 d;
+                            boundary::ImageCode code = boundary::no_image;
+                            if (box)
+                                code = box->nearest_image(particles.position[lo],
+                                                          particles.position[hi], d);
+                            else
+                                d = particles.position[hi] - particles.position[lo];
+                            const double reach_ij = ri + particles.radius[j] + skin_;
+                            if (norm2(d) < reach_ij * reach_ij) {
+                                found.push_back(lo);
+                                found.push_back(pack_partner(hi, code));
                             }
-                }
-            }
-    store_rows(pairs, first, n);
+                        }
+                    }
+        }
+    }
 }
 
 void NeighborSearch::build_chunks(PairContacts& pairs) const {
@@ -400,61 +434,37 @@ void NeighborSearch::build_chunks(PairContacts& pairs) const {
 
 void NeighborSearch::rebuild(ParticleStore& particles,
                              const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs) {
-    // Save the history that exists, keyed by ids.
-    SavedHistory saved_pairs;
-    pairs.for_each_pair([&](std::uint32_t i, std::size_t k, const contact::ContactHistory& h) {
-        if (!has_history(h)) return;
-        const ParticleId a = particles.id[i], b = particles.id[pairs.second(k)];
-        saved_pairs.index.emplace_back(pair_key(a, b), saved_pairs.history.size());
-        saved_pairs.history.push_back(h);
-        if (pairs.tracking_friction) saved_pairs.friction_total.push_back(pairs.friction_total[k]);
-        saved_pairs.first_is_lower.push_back(a < b);
-    });
-    saved_pairs.sort();
+    begin_build(particles, box, pairs);
+    list_pairs(particles, search_part(particles, box, 0, 1), pairs);
+    carry_histories(particles, box, pairs, [](std::size_t) { return true; });
+}
 
+void NeighborSearch::begin_build(ParticleStore& particles,
+                                 const std::optional<boundary::PeriodicBox>& box,
+                                 const PairContacts& pairs) {
+    saved_histories_.save(particles, pairs);
     sort_by_cell(particles, box);
-    build_pairs(particles, box, pairs);
+    classify_searches(particles);
+}
+
+void NeighborSearch::list_pairs(const ParticleStore& particles,
+                                std::span<const std::uint32_t> found, PairContacts& pairs) {
+    pairs.clear();
+    store_rows(pairs, found, particles.size());
     pairs.shrink_to_fit();
     build_chunks(pairs);
     pairs.cut_blocks(block_pairs_);
-    if (pairs.tracking_friction) pairs.friction_total.assign(pairs.size(), 0.0);
-    // Each block's pool gets room for its pairs that touch now or carry a history (the
-    // contacts of the next force sweep), then the carried histories, in list order.
-    const auto shifts = box ? box->shift_table() : std::array<Vec3, 27>{};
-    constexpr std::size_t not_carried = ~std::size_t{0};
-    std::vector<std::size_t> carried(pairs.size(), not_carried);  // index into saved_pairs
-    std::vector<std::size_t> contacts(pairs.chunks.blocks(), 0);
-    for (std::size_t c = 0; c < pairs.chunks.count(); ++c) {
-        const std::size_t pairs_begin = pairs.chunk_begin(c);
-        for (std::uint32_t i = pairs.chunks.first_body[c]; i < pairs.chunks.first_body[c + 1]; ++i)
-            for (std::size_t k = pairs.row_start[i]; k < pairs.row_start[i + 1]; ++k) {
-                const std::uint32_t j = pairs.second(k);
-                if (const auto* hit = saved_pairs.find(pair_key(particles.id[i], particles.id[j])))
-                    carried[k] = hit->second;
-                const Vec3 d =
-                    particles.position[j] + shifts[pairs.image(k)] - particles.position[i];
-                const double reach = particles.radius[i] + particles.radius[j];
-                if (carried[k] != not_carried || norm2(d) < reach * reach)
-                    ++contacts[pairs.chunks.first_block[c] +
-                               (k - pairs_begin) / pairs.chunks.block_pairs];
-            }
-    }
-    for (std::size_t b = 0; b < contacts.size(); ++b) pairs.history_pools[b].reset(contacts[b]);
-    pairs.for_each_pair_pool([&](std::uint32_t i, std::size_t k, HistoryPool& pool) {
-        if (carried[k] == not_carried) return;
-        const std::size_t saved = carried[k];
-        contact::ContactHistory h = saved_pairs.history[saved];
-        const bool first_is_lower = particles.id[i] < particles.id[pairs.second(k)];
-        if (saved_pairs.first_is_lower[saved] != first_is_lower)
-            h.tangential_force = -h.tangential_force;
-        pairs.history_slot[k] = pool.take();
-        pool[pairs.history_slot[k]] = h;
-        if (pairs.tracking_friction) pairs.friction_total[k] = saved_pairs.friction_total[saved];
-    });
+}
 
+void NeighborSearch::carry_histories(const ParticleStore& particles,
+                                     const std::optional<boundary::PeriodicBox>& box,
+                                     PairContacts& pairs,
+                                     const std::function<bool(std::size_t)>& carries) {
+    saved_histories_.carry(particles, box, pairs, carries);
     reference_positions_.store(particles.position);
     // The cell grid is needed again only at the next build, which recomputes it.
     std::vector<std::uint32_t>().swap(cell_start_);
+    std::vector<int>().swap(search_class_);
     if (box) {
         reference_lengths_ = box->length;
         reference_tilt_ = box->tilt;

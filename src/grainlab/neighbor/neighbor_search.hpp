@@ -4,12 +4,15 @@
 // than the skin) since the last build. At each build particles are sorted by cell for
 // memory locality and the contact history is carried over by matching particle ids.
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "grainlab/boundary/periodic_box.hpp"
 #include "grainlab/core/particles.hpp"
 #include "grainlab/neighbor/contact_lists.hpp"
+#include "grainlab/neighbor/pair_history_carry.hpp"
 #include "grainlab/neighbor/reference_positions.hpp"
 
 namespace grainlab::neighbor {
@@ -50,6 +53,29 @@ class NeighborSearch {
     void rebuild(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box,
                  PairContacts& pairs);
 
+    // The same build in phases, for ranks that split its search and its carried histories
+    // (engine/simulation.cpp): rebuild() is
+    //   begin_build; list_pairs(search_part(0 of 1)); carry_histories(every chunk).
+    // Saves the histories by ids, wraps and sorts the particles, lays the cell grid.
+    void begin_build(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box,
+                     const PairContacts& pairs);
+    // The pairs listed from the home cells of part `part` of `parts` (runs of whole cells
+    // of about as many particles each), as (first body, partner) word pairs in the order of
+    // the search. The parts' words concatenated in part order are those of one part, for any
+    // number of parts: each part is searched by as many threads the same way.
+    std::vector<std::uint32_t> search_part(const ParticleStore& particles,
+                                           const std::optional<boundary::PeriodicBox>& box,
+                                           std::size_t part, std::size_t parts) const;
+    // The list of every part's pairs (`found`, concatenated in part order): rows, chunks,
+    // blocks; no history yet.
+    void list_pairs(const ParticleStore& particles, std::span<const std::uint32_t> found,
+                    PairContacts& pairs);
+    // The saved histories into the chunks c with carries(c) (pair_history_carry.hpp); the
+    // rebuild criterion's references taken: the build is complete.
+    void carry_histories(const ParticleStore& particles,
+                         const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs,
+                         const std::function<bool(std::size_t)>& carries);
+
     std::size_t bytes() const;
 
     // What the rebuild criterion remembers of the last build (engine/state_archive.hpp);
@@ -66,8 +92,14 @@ class NeighborSearch {
 
   private:
     void sort_by_cell(ParticleStore& particles, const std::optional<boundary::PeriodicBox>& box);
-    void build_pairs(const ParticleStore& particles,
-                     const std::optional<boundary::PeriodicBox>& box, PairContacts& pairs);
+    void classify_searches(const ParticleStore& particles);
+    // Appends the pairs listed from the home cells [cell_begin, cell_end) to `found`.
+    void search_cells(const ParticleStore& particles,
+                      const std::optional<boundary::PeriodicBox>& box, std::size_t cell_begin,
+                      std::size_t cell_end, std::vector<std::uint32_t>& found) const;
+    // The first home cell of part `part` of `parts` of the cells [cell_begin, cell_end).
+    std::size_t part_cell(std::size_t cell_begin, std::size_t cell_end, std::size_t part,
+                          std::size_t parts) const;
     void build_chunks(PairContacts& pairs) const;
 
     double skin_;
@@ -85,6 +117,9 @@ class NeighborSearch {
     Vec3 lower_;
     // Particles of cell c are [start[c], start[c+1]); kept during a build only.
     std::vector<std::uint32_t> cell_start_;
+    // How many cells each particle's search reaches along an axis; during a build only.
+    std::vector<int> search_class_;
+    PairHistoryCarry saved_histories_;  // between begin_build and carry_histories
 };
 
 }  // namespace grainlab::neighbor
