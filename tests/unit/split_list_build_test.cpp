@@ -56,10 +56,13 @@ Sample random_sample(std::size_t count, double size_ratio, bool periodic, std::u
 // the particles moved by a fraction of the skin (the next build sorts them anew).
 void give_histories_and_move(Sample& s, PairContacts& pairs, std::uint64_t seed) {
     const ParticleStore& p = s.particles;
+    pairs.tracking_friction = true;
+    pairs.friction_total.assign(pairs.size(), 0.0);
     for (std::size_t k = 0; k < pairs.size(); ++k) {
         const ParticleId a = p.id[pairs.first(k)], b = p.id[pairs.second(k)];
         if ((a + b) % 2) continue;
         pairs.set_history(k, {{a + 1.0, -(b + 1.0), 0.5 * a}, 1.0 + a + 0.25 * b});
+        pairs.friction_total[k] = 3.0 + a + b;
     }
     testing::Random rng(seed);
     for (Vec3& x : s.particles.position)
@@ -110,6 +113,7 @@ void expect_same_chunk(const PairContacts& a, const PairContacts& b, std::size_t
         const contact::ContactHistory ha = a.history_of(k), hb = b.history_of(k);
         ASSERT_EQ(ha.tangential_force, hb.tangential_force) << "pair " << k;
         ASSERT_EQ(ha.tangential_strain_energy, hb.tangential_strain_energy) << "pair " << k;
+        ASSERT_EQ(a.friction_total[k], b.friction_total[k]) << "pair " << k;
     }
     for (std::size_t block = a.chunks.first_block[c]; block < a.chunks.first_block[c + 1]; ++block)
         EXPECT_EQ(a.history_pools[block].size(), b.history_pools[block].size());
@@ -144,6 +148,17 @@ TEST(SplitListBuild, PartsOfANarrowPeriodicSampleJoinToTheWholeList) {
 }
 
 TEST(SplitListBuild, PartsOfAWideGradingJoinToTheWholeList) {
+    {  // The large spheres' searches list pairs out of row order: the join must sort them.
+        Sample s = random_sample(3000, 20.0, false, 7);
+        NeighborSearch search(s.skin);
+        PairContacts pairs;
+        search.begin_build(s.particles, s.box, pairs);
+        const std::vector<std::uint32_t> found = search.search_part(s.particles, s.box, 0, 1);
+        bool in_row_order = true;
+        for (std::size_t w = 2; w < found.size(); w += 2)
+            in_row_order = in_row_order && found[w - 2] <= found[w];
+        EXPECT_FALSE(in_row_order);
+    }
     for (const std::size_t parts : {2u, 5u}) {
         SCOPED_TRACE(parts);
         const TwoBuilds b = build_both(3000, 20.0, false, parts, every_chunk);
@@ -158,6 +173,7 @@ TEST(SplitListBuild, PartsOfAWideGradingJoinToTheWholeList) {
 // The threads of one search cut its part into pieces joined in order: the same list. On a
 // wide grading, where a row's pairs come from several pieces.
 TEST(SplitListBuild, ThreadsOfOneSearchGiveTheListOfOne) {
+    if (!engine::built_with_openmp()) GTEST_SKIP() << "one thread without OpenMP";
     const int before = engine::max_threads();
     engine::set_thread_count(1);
     const TwoBuilds one = build_both(6000, 20.0, false, 1, every_chunk);
@@ -169,6 +185,21 @@ TEST(SplitListBuild, ThreadsOfOneSearchGiveTheListOfOne) {
     ASSERT_EQ(one.split_pairs.history_slot, two.split_pairs.history_slot);
     for (std::size_t c = 0; c < one.split_pairs.chunks.count(); ++c)
         expect_same_chunk(one.split_pairs, two.split_pairs, c);
+}
+
+// More parts than cells with particles, some parts empty, and no particles at all.
+TEST(SplitListBuild, EmptyPartsAndAnEmptySampleJoinToTheWholeList) {
+    const TwoBuilds b = build_both(40, 1.2, false, 64, every_chunk);
+    expect_same_lists(b);
+    ASSERT_GT(b.whole_pairs.size(), 0u);
+    for (std::size_t c = 0; c < b.whole_pairs.chunks.count(); ++c)
+        expect_same_chunk(b.whole_pairs, b.split_pairs, c);
+    Sample none;
+    NeighborSearch search(1e-4);
+    PairContacts pairs;
+    split_build(search, none, pairs, 3, every_chunk);
+    EXPECT_EQ(pairs.size(), 0u);
+    EXPECT_EQ(pairs.row_start, std::vector<std::uint32_t>{0});
 }
 
 TEST(SplitListBuild, ChunksNotCarriedHoldNoHistory) {

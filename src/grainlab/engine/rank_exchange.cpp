@@ -197,7 +197,7 @@ void RankExchange::join_found_pairs(const parallel::RankTeam& team,
     if (team.alone()) return;
     team.gather_all(std::as_bytes(std::span(found)), all_, offsets_);
     found.resize(all_.size() / sizeof(std::uint32_t));
-    std::memcpy(found.data(), all_.data(), all_.size());
+    if (!all_.empty()) std::memcpy(found.data(), all_.data(), all_.size());
 }
 
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,

@@ -4,6 +4,8 @@
 #include <array>
 #include <cstddef>
 #include <numeric>
+#include <type_traits>
+#include <utility>
 
 namespace grainlab::neighbor {
 namespace {
@@ -38,14 +40,32 @@ void PairHistoryCarry::save(const ParticleStore& particles, const PairContacts& 
         first_is_lower_[at] = a < b;
         if (pairs.tracking_friction) friction_total_[at] = pairs.friction_total[k];
     });
+    // Each row ascending by the higher id, for a bisection: a large sphere of a wide grading
+    // touches hundreds of others.
+    std::vector<std::uint32_t> order(saved);
+    std::iota(order.begin(), order.end(), 0u);
+    for (std::size_t row = 0; row + 1 < start_.size(); ++row)
+        std::sort(order.begin() + start_[row], order.begin() + start_[row + 1],
+                  [&](std::uint32_t a, std::uint32_t b) { return higher_[a] < higher_[b]; });
+    const auto permute = [&](auto& values) {
+        if (values.empty()) return;
+        std::remove_reference_t<decltype(values)> sorted(values.size());
+        for (std::size_t s = 0; s < saved; ++s) sorted[s] = values[order[s]];
+        values = std::move(sorted);
+    };
+    permute(higher_);
+    permute(history_);
+    permute(first_is_lower_);
+    permute(friction_total_);
 }
 
 std::uint32_t PairHistoryCarry::find(ParticleId a, ParticleId b) const {
     const ParticleId lower = std::min(a, b), higher = std::max(a, b);
     if (std::size_t{lower} + 1 >= start_.size()) return not_saved;
-    for (std::uint32_t s = start_[lower]; s < start_[lower + 1]; ++s)
-        if (higher_[s] == higher) return s;
-    return not_saved;
+    const auto row_end = higher_.begin() + start_[lower + 1];
+    const auto at = std::lower_bound(higher_.begin() + start_[lower], row_end, higher);
+    return at != row_end && *at == higher ? static_cast<std::uint32_t>(at - higher_.begin())
+                                          : not_saved;
 }
 
 void PairHistoryCarry::carry(const ParticleStore& particles,

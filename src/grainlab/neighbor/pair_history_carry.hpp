@@ -3,10 +3,10 @@
 // lists the pairs anew: saved by the ids of each pair's bodies before, given back to the
 // pairs that persist after.
 //
-// The saved histories are grouped by the lower id of their pair (a compressed row per id), so
-// finding a listed pair's history reads the few saved pairs of one id: a particle touches a
-// dozen others at most, where a bisection of every saved pair would cost some 16 scattered
-// reads per listed pair. The new list's chunks (pair_chunks.hpp) take their histories apart,
+// The saved histories are grouped by the lower id of their pair (a compressed row per id,
+// ascending by the higher id), so finding a listed pair's history bisects the saved pairs of
+// one id: a few for a narrow grading, where a bisection of every saved pair would cost some
+// 16 scattered reads per listed pair. The new list's chunks (pair_chunks.hpp) take their histories apart,
 // each chunk's pools in its own list order, so the chunks are carried in parallel with the
 // same slots as one thread, and a rank of a run may carry only the chunks it sweeps
 // (engine/chunk_share.hpp): the others' come from their owners.
@@ -39,7 +39,8 @@ class PairHistoryCarry {
     // The saved history of the pair of ids (a, b), or not_saved.
     std::uint32_t find(ParticleId a, ParticleId b) const;
 
-    // The saved pairs of lower id l are [start_[l], start_[l + 1]), with their higher ids.
+    // The saved pairs of lower id l are [start_[l], start_[l + 1]), ascending by their
+    // higher ids.
     std::vector<std::uint32_t> start_;
     std::vector<ParticleId> higher_;
     std::vector<contact::ContactHistory> history_;
