@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -121,11 +122,10 @@ void Simulation::update_wall_servos() {
                 lo[a] = std::min(lo[a], particles_.position[i][a] - particles_.radius[i]);
                 hi[a] = std::max(hi[a], particles_.position[i][a] + particles_.radius[i]);
             }
-        const parallel::RankTeam& team = parallel::RankTeam::world();
-        for (int a = 0; a < 3; ++a) {
-            lo[a] = -team.max_of(-lo[a]);
-            hi[a] = team.max_of(hi[a]);
-        }
+        std::array<double, 6> bounds{-lo.x, -lo.y, -lo.z, hi.x, hi.y, hi.z};  // all maxima
+        parallel::RankTeam::world().max_of(bounds);
+        lo = {-bounds[0], -bounds[1], -bounds[2]};
+        hi = {bounds[3], bounds[4], bounds[5]};
         return norm(hi - lo);
     };
     update_servos(

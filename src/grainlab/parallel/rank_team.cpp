@@ -177,6 +177,16 @@ int RankTeam::max_of(int value) const { return largest_of_ranks(value, size_); }
 
 double RankTeam::max_of(double value) const { return largest_of_ranks(value, size_); }
 
+void RankTeam::max_of(std::span<double> values) const {
+#ifdef GRAINLAB_WITH_MPI
+    if (size_ > 1 && !values.empty())
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, MPI_MAX,
+                      MPI_COMM_WORLD);
+#else
+    (void)values;
+#endif
+}
+
 void RankTeam::barrier() const {
 #ifdef GRAINLAB_WITH_MPI
     if (size_ > 1) MPI_Barrier(MPI_COMM_WORLD);

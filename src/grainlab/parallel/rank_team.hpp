@@ -59,6 +59,8 @@ class RankTeam {
     // The largest of every rank's `value`.
     int max_of(int value) const;
     double max_of(double value) const;
+    // In place, each of `values` the largest of every rank's (one exchange for them all).
+    void max_of(std::span<double> values) const;
     // Waits until every rank is here.
     void barrier() const;
 
