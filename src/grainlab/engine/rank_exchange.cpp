@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <span>
 #include <sstream>
 #include <string>
 
@@ -27,6 +28,16 @@ const std::vector<std::size_t>& byte_ranges(std::vector<std::size_t>& out, std::
     out.resize(bounds);
     for (std::size_t r = 0; r < out.size(); ++r) out[r] = first(static_cast<int>(r)) * unit;
     return out;
+}
+
+// Every rank's `values` (trivially copyable), concatenated in rank order into `values`;
+// `all` and `offsets` the scratch of the gather.
+template <class T>
+void concatenate_ranks(const parallel::RankTeam& team, std::vector<T>& values,
+                       std::vector<std::byte>& all, std::vector<std::size_t>& offsets) {
+    team.gather_all(std::as_bytes(std::span(values)), all, offsets);
+    values.resize(all.size() / sizeof(T));
+    if (!all.empty()) std::memcpy(values.data(), all.data(), all.size());
 }
 
 template <class T>
@@ -186,18 +197,13 @@ void RankExchange::share_wall_sweep(const parallel::RankTeam& team, const ChunkS
         if (set.walls > 0)
             team.share_ranges(set.sums->data(), chunks(set.walls * sizeof(WallSums)));
     if (!touched) return;
-    team.gather_all(std::as_bytes(std::span(*touched)), all_, offsets_);
-    touched->resize(all_.size() / sizeof(std::uint64_t));
-    std::memcpy(touched->data(), all_.data(), all_.size());
+    concatenate_ranks(team, *touched, all_, offsets_);
     ascending_unique(*touched);
 }
 
 void RankExchange::join_found_pairs(const parallel::RankTeam& team,
                                     std::vector<std::uint32_t>& found) {
-    if (team.alone()) return;
-    team.gather_all(std::as_bytes(std::span(found)), all_, offsets_);
-    found.resize(all_.size() / sizeof(std::uint32_t));
-    if (!all_.empty()) std::memcpy(found.data(), all_.data(), all_.size());
+    if (!team.alone()) concatenate_ranks(team, found, all_, offsets_);
 }
 
 void RankExchange::share_histories(const parallel::RankTeam& team, const ChunkShare& share,

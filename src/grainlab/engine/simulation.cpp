@@ -511,11 +511,12 @@ void Simulation::rebuild_lists() {
     // their owners when read.
     const parallel::RankTeam& team = parallel::RankTeam::world();
     search_.begin_build(particles_, box_, pairs_);
-    std::vector<std::uint32_t> found = search_.search_part(
-        particles_, box_, static_cast<std::size_t>(team.rank()), static_cast<std::size_t>(team.size()));
+    std::vector<std::uint32_t> found =
+        search_.search_part(particles_, box_, static_cast<std::size_t>(team.rank()),
+                            static_cast<std::size_t>(team.size()));
     rank_exchange_.join_found_pairs(team, found);
     search_.list_pairs(particles_, found, pairs_);
-    std::vector<std::uint32_t>().swap(found);
+    std::vector<std::uint32_t>().swap(found);  // freed before the carry takes its pools
     split_pair_loop();
     search_.carry_histories(particles_, box_, pairs_,
                             [this](std::size_t c) { return chunk_share_.sweeps(c); });
